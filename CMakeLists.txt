@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(c30lab VERSION 0.1.0 LANGUAGES CXX)
+
+# c30lab: a cycle-level TMS320C30 DSP-in-the-loop lab. See docs/architecture.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(C30_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(C30_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Every tool lands in build/bin (or <build dir>/bin).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_library(c30_warnings INTERFACE)
+target_compile_options(c30_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(C30_WERROR)
+  target_compile_options(c30_warnings INTERFACE -Werror)
+endif()
+if(C30_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+enable_testing()
+add_subdirectory(emu)
+add_subdirectory(tests)

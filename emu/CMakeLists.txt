@@ -1,0 +1,8 @@
+# emu/: the TMS320C30 itself: number formats and ALU (arith/), the instruction
+# table (isa/), and the command-line tools built on them (tools/).
+add_subdirectory(arith)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/isa/CMakeLists.txt)
+  add_subdirectory(isa)
+endif()
+add_subdirectory(tools)
+add_subdirectory(bench)

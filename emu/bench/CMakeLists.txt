@@ -1,0 +1,21 @@
+# Benchmarks (Google Benchmark). Not part of the test run: `cmake --build build --target bench`
+# builds and runs them; figures are recorded in docs/performance.md.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: the bench target is disabled (apt install libbenchmark-dev)")
+  return()
+endif()
+add_executable(bench_arith bench_arith.cpp)
+target_link_libraries(bench_arith PRIVATE c30_arith benchmark::benchmark c30_warnings)
+set_target_properties(bench_arith PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+set(C30_BENCHES bench_arith)
+if(TARGET bench_isa)
+  list(APPEND C30_BENCHES bench_isa)
+endif()
+add_custom_target(bench
+  COMMAND bench_arith --benchmark_min_time=0.5
+  DEPENDS ${C30_BENCHES}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  USES_TERMINAL
+  COMMENT "Running benchmarks (figures: docs/performance.md)")

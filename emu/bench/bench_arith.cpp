@@ -1,0 +1,76 @@
+// Throughput of the arithmetic library's hot operations: what the emulator's
+// execute stage pays per float instruction. Operands are drawn from a fixed
+// table of varied values so the branches see realistic data.
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "arith/float_ops.hpp"
+
+namespace {
+
+constexpr size_t kTable = 4096;  // a power of two: cheap wrap-around
+
+struct Operands {
+  std::array<c30::Extended, kTable> f;
+  std::array<uint32_t, kTable> i;
+  Operands() {
+    std::mt19937_64 rng(0xC30);
+    for (size_t k = 0; k < kTable; ++k) {
+      // Exponents within +-20 of 0 keep most results in range, as real code does.
+      const auto e = static_cast<int8_t>(static_cast<int>(rng() % 41) - 20);
+      f[k] = c30::Extended{e, static_cast<uint32_t>(rng())};
+      i[k] = static_cast<uint32_t>(rng());
+    }
+  }
+};
+
+const Operands& operands() {
+  static const Operands ops;
+  return ops;
+}
+
+template <c30::Extended (*Op)(c30::Extended, c30::Extended, uint32_t&)>
+void binary_float(benchmark::State& state) {
+  const auto& ops = operands();
+  uint32_t st = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(Op(ops.f[k & (kTable - 1)], ops.f[(k + 1) & (kTable - 1)], st));
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void float_conversion(benchmark::State& state) {
+  const auto& ops = operands();
+  uint32_t st = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c30::float_(ops.i[k & (kTable - 1)], st));
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void fix_conversion(benchmark::State& state) {
+  const auto& ops = operands();
+  uint32_t st = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c30::fix(ops.f[k & (kTable - 1)], st));
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+}  // namespace
+
+BENCHMARK(binary_float<c30::addf>)->Name("ADDF");
+BENCHMARK(binary_float<c30::mpyf>)->Name("MPYF");
+BENCHMARK(float_conversion)->Name("FLOAT");
+BENCHMARK(fix_conversion)->Name("FIX");
+
+BENCHMARK_MAIN();

@@ -1,0 +1,13 @@
+# Catch2 unit tests (ctest) live beside the module they pin: tests/unit/<module>/.
+# Python tests of the tools (pytest) live in tests/py and run from the Makefile.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# A Catch2 v2 main shared by every unit-test executable.
+add_library(c30_catch_main STATIC unit/catch_main.cpp)
+target_link_libraries(c30_catch_main PUBLIC Catch2::Catch2)
+
+add_subdirectory(unit/arith)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/isa/CMakeLists.txt)
+  add_subdirectory(unit/isa)
+endif()
