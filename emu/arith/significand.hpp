@@ -52,18 +52,17 @@ constexpr Packed normalise(int64_t sig, int exp, Extended max_pos = kMostPositiv
                            Extended max_neg = kMostNegative) {
   if (sig == 0) return {kZero, st::kZ};
   const bool negative = sig < 0;
-  // Right shifts: the magnitude exceeds the normalised range.
-  while (sig >= 2 * kOne || sig < -2 * kOne) {
-    sig = floor_shift(sig, 1);
-    ++exp;
-  }
-  // Left shifts: count the non-significant sign bits of the 33-bit value.
+  // The first non-sign bit must end at bit 31: a positive shift count moves it
+  // left (exact), a negative one right, discarding bits (floor), which keeps a
+  // value inside the normalised interval because its bounds are powers of two.
   const uint64_t bits = static_cast<uint64_t>(negative ? ~sig : sig);
-  const int shift = std::countl_zero(bits) - 32;  // 0 when bit 31 is the first non-sign bit
-  if (shift > 0) {
+  const int shift = std::countl_zero(bits) - 32;
+  if (shift >= 0) {
     sig = static_cast<int64_t>(static_cast<uint64_t>(sig) << shift);
-    exp -= shift;
+  } else {
+    sig >>= -shift;
   }
+  exp -= shift;
   if (exp > 127) return {negative ? max_neg : max_pos, st::kV | sign_flag(negative)};
   if (exp <= -128) return {kZero, st::kUF | sign_flag(negative)};
   return {Extended{static_cast<int8_t>(exp), pack_mantissa(sig)}, sign_flag(negative)};
