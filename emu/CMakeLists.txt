@@ -1,6 +1,7 @@
-# emu/: the TMS320C30 itself: number formats and ALU (arith/), the instruction
-# table (isa/), and the command-line tools built on them (tools/).
+# emu/: the TMS320C30 itself: number formats and ALU (arith/), COFF files (coff/),
+# the instruction table (isa/), and the command-line tools built on them (tools/).
 add_subdirectory(arith)
+add_subdirectory(coff)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/isa/CMakeLists.txt)
   add_subdirectory(isa)
 endif()

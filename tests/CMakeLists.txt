@@ -8,6 +8,7 @@ add_library(c30_catch_main STATIC unit/catch_main.cpp)
 target_link_libraries(c30_catch_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(unit/arith)
+add_subdirectory(unit/coff)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/isa/CMakeLists.txt)
   add_subdirectory(unit/isa)
 endif()
