@@ -9,6 +9,7 @@ target_link_libraries(c30_catch_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(unit/arith)
 add_subdirectory(unit/coff)
+add_subdirectory(unit/link)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/isa/CMakeLists.txt)
   add_subdirectory(unit/isa)
 endif()

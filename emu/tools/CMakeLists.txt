@@ -1,2 +1,6 @@
 find_package(CLI11 REQUIRED)
 add_subdirectory(c30float)
+add_subdirectory(c30ld)
+if(TARGET c30_isa)
+  add_subdirectory(c30dis)
+endif()

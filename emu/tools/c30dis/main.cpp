@@ -1,0 +1,108 @@
+// c30dis: disassembles C30 COFF files or raw words in TI syntax.
+// Line format (stable, scripts parse it; docs/tools.md):
+//   AAAAAA  WWWWWWWW  TEXT        an instruction (hex address, hex word, TI syntax)
+//   name:                         a label (a symbol at the next address)
+//   ; section NAME ...            a section header comment
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "arith/number_text.hpp"
+#include "coff/coff.hpp"
+#include "isa/decoder.hpp"
+#include "isa/disassembler.hpp"
+
+namespace {
+
+using Labels = std::multimap<uint32_t, std::string>;
+
+void print_line(uint32_t address, uint32_t word, const std::string& text) {
+  std::printf("%06X  %08X  %s\n", address & 0xFFFFFFu, word, text.c_str());
+}
+
+std::string disassemble_at(uint32_t word, uint32_t address, const Labels* labels) {
+  c30::isa::DisassemblyOptions opt;
+  opt.address = address;
+  if (labels) {
+    opt.symbols = [labels](uint32_t a) -> std::string {
+      auto it = labels->find(a);
+      return it == labels->end() ? std::string() : it->second;
+    };
+  }
+  return c30::isa::disassemble(word, opt);
+}
+
+int disassemble_file(const std::string& path) {
+  auto r = c30::coff::read_file(path);
+  if (!r.file) {
+    std::cerr << "c30dis: error: " << path << ": " << r.error.message << " (at byte offset " << r.error.offset << ")\n";
+    return 2;
+  }
+  const c30::coff::File& f = *r.file;
+  // Symbols with a section become labels; in an object, addresses are section-relative.
+  Labels labels;
+  for (const auto& s : f.symbols) {
+    if (s.section <= 0 || s.storage_class == c30::coff::kClassFile) continue;
+    if (static_cast<size_t>(s.section) > f.sections.size()) continue;
+    if (s.name == f.sections[static_cast<size_t>(s.section) - 1].name) continue;  // section symbols
+    labels.emplace(static_cast<uint32_t>(s.value) & 0xFFFFFFu, s.name);
+  }
+  for (const auto& sec : f.sections) {
+    if (!sec.loadable()) continue;
+    std::printf("; section %s at 0x%06X, %u words\n", sec.name.c_str(), sec.run_address, sec.size);
+    for (uint32_t i = 0; i < sec.data.size(); ++i) {
+      const uint32_t address = sec.run_address + i;
+      auto [lo, hi] = labels.equal_range(address);
+      for (auto it = lo; it != hi; ++it) std::printf("%s:\n", it->second.c_str());
+      print_line(address, sec.data[i], disassemble_at(sec.data[i], address, &labels));
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"c30dis: disassemble TMS320C30 COFF files or raw instruction words (TI syntax)"};
+  std::vector<std::string> files, words;
+  std::string start_text = "0";
+  app.add_option("FILE", files, "COFF object or executable (.obj, .out)");
+  app.add_option("--word", words, "disassemble these raw words instead (hex, e.g. 0x0C800000)");
+  app.add_option("--start", start_text, "address of the first --word (hex), for PC-relative targets");
+  app.footer("Output: one `AAAAAA  WWWWWWWW  TEXT` line per word; labels as `name:` lines; section\n"
+             "headers as `; section ...` comments. Illegal words print as `.word 0x...`.\n"
+             "Exit status: 0 ok, 2 bad usage or unreadable input.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "c30dis: error: " << e.what() << " (see c30dis --help)\n";
+    return 2;
+  }
+  if (words.empty() && files.empty()) {
+    std::cerr << "c30dis: error: give a FILE or --word WORD... (see c30dis --help)\n";
+    return 2;
+  }
+  if (!words.empty()) {
+    const auto start = c30::parse_hex_word(start_text, 6, false);
+    if (!start) {
+      std::cerr << "c30dis: error: bad --start address '" << start_text << "' (expected up to 6 hex digits)\n";
+      return 2;
+    }
+    uint32_t address = *start;
+    for (const std::string& text : words) {
+      const auto w = c30::parse_hex_word(text, 8, false);
+      if (!w) {
+        std::cerr << "c30dis: error: bad word '" << text << "' (expected up to 8 hex digits)\n";
+        return 2;
+      }
+      print_line(address, *w, disassemble_at(*w, address, nullptr));
+      ++address;
+    }
+  }
+  int status = 0;
+  for (const std::string& f : files) status = std::max(status, disassemble_file(f));
+  return status;
+}
