@@ -1,13 +1,12 @@
-# Unit and property tests of the arithmetic library.
+# Unit and property tests of the arithmetic library. The property tests compare
+# the library with an independent exact oracle (oracle.cpp) over >= 1M random
+# operands per operation (C30_PROPERTY_ITERATIONS overrides, e.g. under ASan).
 add_executable(test_arith
   test_formats.cpp
   test_float_ops.cpp
   test_int_ops.cpp
+  test_property.cpp
+  oracle.cpp
 )
-foreach(f oracle.cpp test_property.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
-    target_sources(test_arith PRIVATE ${f})
-  endif()
-endforeach()
 target_link_libraries(test_arith PRIVATE c30_arith c30_catch_main c30_warnings)
 catch_discover_tests(test_arith TEST_PREFIX "arith: ")
