@@ -19,11 +19,26 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_library(c30_warnings INTERFACE)
 target_compile_options(c30_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports false -Wrestrict errors inside std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(c30_warnings INTERFACE -Wno-restrict)
+endif()
 if(C30_WERROR)
   target_compile_options(c30_warnings INTERFACE -Werror)
 endif()
 if(C30_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets (tests/fuzz, docs/reliability.md): a separate clang build dir.
+# Everything is compiled with ASan+UBSan and fuzzer coverage instrumentation;
+# only the fuzz targets link libFuzzer itself (-fsanitize=fuzzer).
+option(C30_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+if(C30_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "C30_FUZZ=ON needs clang: CC=clang CXX=clang++ cmake ... -DC30_FUZZ=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -10,6 +10,15 @@ target_link_libraries(c30_catch_main PUBLIC Catch2::Catch2)
 add_subdirectory(unit/arith)
 add_subdirectory(unit/coff)
 add_subdirectory(unit/link)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/isa/CMakeLists.txt)
-  add_subdirectory(unit/isa)
+add_subdirectory(unit/core)
+add_subdirectory(unit/sim)
+add_subdirectory(unit/isa)
+
+# libFuzzer targets; C30_FUZZ is declared (and its sanitizer flags set) in the
+# top-level CMakeLists.txt. See docs/reliability.md.
+if(C30_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/asm/CMakeLists.txt)
+  add_subdirectory(unit/asm)
 endif()

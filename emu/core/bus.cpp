@@ -1,0 +1,226 @@
+#include "core/bus.hpp"
+
+#include <algorithm>
+
+namespace c30::core {
+
+namespace {
+
+constexpr uint32_t kAddressMask = 0xFFFFFF;
+constexpr uint32_t kPeripheralFirst = 0x808000;
+constexpr uint32_t kPeripheralLast = 0x8097FF;
+constexpr uint32_t kRomWords = 0x1000;
+constexpr uint32_t kPageShift = 12;
+constexpr uint32_t kPrimaryWritable = 0x1FFE;  // HOLDST (bit 0) is read-only
+constexpr uint32_t kExpansionWritable = 0xF8;   // SWW and WTCNT only (c30-facts §3.3)
+
+bool in(uint32_t a, uint32_t first, uint32_t last) { return a >= first && a <= last; }
+
+}  // namespace
+
+const char* resource_name(Resource r) {
+  switch (r) {
+    case Resource::kRam0: return "RAM0";
+    case Resource::kRam1: return "RAM1";
+    case Resource::kRom: return "ROM";
+    case Resource::kPrimaryBus: return "primary bus";
+    case Resource::kExpansionBus: return "expansion bus";
+    case Resource::kPeripheralBus: return "peripheral bus";
+    case Resource::kNone: break;
+  }
+  return "none";
+}
+
+Bus::Bus(BusConfig config) : config_(std::move(config)), pages_(1u << (24 - kPageShift)) {
+  if (config_.microcomputer_mode) rom_.assign(kRomWords, 0);
+}
+
+void Bus::reset() {
+  primary_control_ = kPrimaryControlReset;
+  expansion_control_ = kExpansionControlReset;
+}
+
+// SWW (bits 4-3) combines the external RDY with the internal count WTCNT
+// (bits 7-5). RDY and the internal ready are active low and are ANDed (10:
+// ready when either is) or ORed (11: ready only when both are); at reset
+// SWW = 11 and WTCNT = 7, so zero-wait memory still costs 7 wait states
+// (c30-facts.md §3.3; docs/fidelity.md W1).
+uint8_t Bus::wait_states(uint32_t control, uint8_t ready) const {
+  const uint32_t sww = (control >> 3) & 3u;
+  const auto wtcnt = static_cast<uint8_t>((control >> 5) & 7u);
+  switch (sww) {
+    case 0: return ready;
+    case 1: return wtcnt;
+    case 2: return std::min(ready, wtcnt);
+    default: return std::max(ready, wtcnt);
+  }
+}
+
+Access Bus::classify(uint32_t address) const {
+  address &= kAddressMask;
+  if (in(address, kRam0, kRam0 + kRamWords - 1)) return {Resource::kRam0, 0};
+  if (in(address, kRam1, kRam1 + kRamWords - 1)) return {Resource::kRam1, 0};
+  if (address < kRomWords && config_.microcomputer_mode) return {Resource::kRom, 0};
+  if (in(address, kPeripheralFirst, kPeripheralLast)) return {Resource::kPeripheralBus, 0};
+  if (in(address, 0x800000, 0x807FFF)) {
+    uint8_t ready = config_.expansion_ready_wait_states;
+    if (const Device* d = device_at(address)) ready = d->ready_wait_states();
+    return {Resource::kExpansionBus, wait_states(expansion_control_, ready)};
+  }
+  uint8_t ready = config_.primary_ready_wait_states;
+  if (const Device* d = device_at(address)) ready = d->ready_wait_states();
+  return {Resource::kPrimaryBus, wait_states(primary_control_, ready)};
+}
+
+Device* Bus::device_at(uint32_t address) const {
+  for (const Attached& a : devices_) {
+    if (a.range.contains(address)) return a.device;
+  }
+  return nullptr;
+}
+
+void Bus::attach(AddressRange range, Device* device) { devices_.push_back({range, device}); }
+
+bool Bus::external_populated(const std::vector<AddressRange>& ranges, uint32_t address) const {
+  return std::any_of(ranges.begin(), ranges.end(), [&](const AddressRange& r) { return r.contains(address); });
+}
+
+uint32_t* Bus::external_word(uint32_t address, bool allocate) {
+  auto& page = pages_[address >> kPageShift];
+  if (!page) {
+    if (!allocate) return nullptr;
+    page = std::make_unique<Page>();
+    page->fill(0);
+  }
+  return &(*page)[address & ((1u << kPageShift) - 1)];
+}
+
+const uint32_t* Bus::external_word(uint32_t address) const {
+  const auto& page = pages_[address >> kPageShift];
+  return page ? &(*page)[address & ((1u << kPageShift) - 1)] : nullptr;
+}
+
+void Bus::fault(FaultKind kind, uint32_t address, bool write, uint32_t value) {
+  faults_.push_back({kind, address, write, value});
+}
+
+std::vector<BusFault> Bus::take_faults() {
+  std::vector<BusFault> out;
+  out.swap(faults_);
+  return out;
+}
+
+uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {
+  address &= kAddressMask;
+  const Access where = classify(address);
+  if (access) *access = where;
+  switch (where.resource) {
+    case Resource::kRam0:
+    case Resource::kRam1: return ram_[address - kRam0];
+    case Resource::kRom: return rom_[address];
+    case Resource::kPeripheralBus:
+      if (address == kPrimaryBusControl) return primary_control_;
+      if (address == kExpansionBusControl) return expansion_control_;
+      if (Device* d = device_at(address)) return d->read(address, cycle);
+      fault(FaultKind::kReserved, address, false, 0);
+      return 0;
+    case Resource::kExpansionBus:
+      if (Device* d = device_at(address)) return d->read(address, cycle);
+      if (!external_populated(config_.expansion_memory, address)) {
+        fault(in(address, 0x802000, 0x803FFF) || in(address, 0x806000, 0x807FFF) ? FaultKind::kReserved
+                                                                                 : FaultKind::kUnmapped,
+              address, false, 0);
+        return 0;
+      }
+      break;
+    case Resource::kPrimaryBus:
+      if (Device* d = device_at(address)) return d->read(address, cycle);
+      if (!external_populated(config_.primary_memory, address)) {
+        fault(FaultKind::kUnmapped, address, false, 0);
+        return 0;
+      }
+      break;
+    case Resource::kNone: return 0;
+  }
+  const uint32_t* w = external_word(address);
+  return w ? *w : 0;
+}
+
+void Bus::write(uint32_t address, uint32_t value, uint64_t cycle, Access* access) {
+  address &= kAddressMask;
+  const Access where = classify(address);
+  if (access) *access = where;
+  switch (where.resource) {
+    case Resource::kRam0:
+    case Resource::kRam1: ram_[address - kRam0] = value; return;
+    case Resource::kRom: return;  // mask ROM: writes have no effect
+    case Resource::kPeripheralBus:
+      if (address == kPrimaryBusControl) {
+        primary_control_ = (primary_control_ & ~kPrimaryWritable) | (value & kPrimaryWritable);
+        return;
+      }
+      if (address == kExpansionBusControl) {
+        expansion_control_ = (expansion_control_ & ~kExpansionWritable) | (value & kExpansionWritable);
+        return;
+      }
+      if (Device* d = device_at(address)) return d->write(address, value, cycle);
+      fault(FaultKind::kReserved, address, true, value);
+      return;
+    case Resource::kExpansionBus:
+      if (Device* d = device_at(address)) return d->write(address, value, cycle);
+      if (!external_populated(config_.expansion_memory, address)) {
+        fault(in(address, 0x802000, 0x803FFF) || in(address, 0x806000, 0x807FFF) ? FaultKind::kReserved
+                                                                                 : FaultKind::kUnmapped,
+              address, true, value);
+        return;
+      }
+      break;
+    case Resource::kPrimaryBus:
+      if (Device* d = device_at(address)) return d->write(address, value, cycle);
+      if (!external_populated(config_.primary_memory, address)) {
+        fault(FaultKind::kUnmapped, address, true, value);
+        return;
+      }
+      break;
+    case Resource::kNone: return;
+  }
+  *external_word(address, true) = value;
+}
+
+uint32_t Bus::peek(uint32_t address) const {
+  address &= kAddressMask;
+  switch (classify(address).resource) {
+    case Resource::kRam0:
+    case Resource::kRam1: return ram_[address - kRam0];
+    case Resource::kRom: return rom_[address];
+    case Resource::kPeripheralBus:
+      if (address == kPrimaryBusControl) return primary_control_;
+      if (address == kExpansionBusControl) return expansion_control_;
+      return 0;
+    default: {
+      const uint32_t* w = external_word(address);
+      return w ? *w : 0;
+    }
+  }
+}
+
+bool Bus::poke(uint32_t address, uint32_t value) {
+  address &= kAddressMask;
+  switch (classify(address).resource) {
+    case Resource::kRam0:
+    case Resource::kRam1: ram_[address - kRam0] = value; return true;
+    case Resource::kRom: rom_[address] = value; return true;  // the loader programs the ROM
+    case Resource::kPeripheralBus: return false;
+    case Resource::kExpansionBus:
+      if (device_at(address) || !external_populated(config_.expansion_memory, address)) return false;
+      break;
+    case Resource::kPrimaryBus:
+      if (device_at(address) || !external_populated(config_.primary_memory, address)) return false;
+      break;
+    case Resource::kNone: return false;
+  }
+  *external_word(address, true) = value;
+  return true;
+}
+
+}  // namespace c30::core

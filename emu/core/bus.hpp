@@ -1,0 +1,125 @@
+// The C30's address space (c30-facts.md §3.1) as the CPU and DMA see it:
+// internal RAM blocks 0 and 1, the optional internal ROM, the primary and
+// expansion external buses with their wait states (§3.3), and memory-mapped
+// devices (peripherals, the host mailbox) attached to address ranges.
+//
+// Every access reports which memory resource served it and how many wait
+// states it cost, so the cycle model can apply TI's conflict rules. Accesses
+// to reserved or unpopulated addresses are recorded as faults for the CPU to
+// report with its PC and cycle (policy: warn once per address, or stop).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace c30::core {
+
+// The memory resources TI's conflict rules distinguish (TI-UG 8-x, c30-facts §5.4).
+enum class Resource : uint8_t { kRam0, kRam1, kRom, kPrimaryBus, kExpansionBus, kPeripheralBus, kNone };
+
+const char* resource_name(Resource r);
+
+struct Access {
+  Resource resource = Resource::kNone;
+  uint8_t wait_states = 0;
+};
+
+// A memory-mapped device: peripherals and the mailbox. `cycle` is the CPU
+// cycle of the access, so a device can catch up its own state first.
+class Device {
+ public:
+  virtual ~Device() = default;
+  virtual uint32_t read(uint32_t address, uint64_t cycle) = 0;
+  virtual void write(uint32_t address, uint32_t value, uint64_t cycle) = 0;
+  // Extra wait states beyond the bus's own (e.g. a slow host port); 0 default.
+  virtual uint8_t ready_wait_states() const { return 0; }
+};
+
+struct AddressRange {
+  uint32_t first = 0;
+  uint32_t last = 0;
+  bool contains(uint32_t a) const { return a >= first && a <= last; }
+};
+
+struct BusConfig {
+  bool microcomputer_mode = false;  // MC/MP pin: true = internal ROM at 0x000000-0x000FFF
+  // External memory that exists (responds) on each bus; anything else on that
+  // bus is unmapped. Default: all of the primary and MSTRB address ranges.
+  std::vector<AddressRange> primary_memory = {{0x000000, 0x7FFFFF}, {0x80A000, 0xFFFFFF}};
+  std::vector<AddressRange> expansion_memory = {{0x800000, 0x801FFF}};
+  // Wait states an external memory's own RDY adds (0 = zero-wait SRAM).
+  uint8_t primary_ready_wait_states = 0;
+  uint8_t expansion_ready_wait_states = 0;
+};
+
+enum class FaultKind : uint8_t { kReserved, kUnmapped };
+
+struct BusFault {
+  FaultKind kind = FaultKind::kUnmapped;
+  uint32_t address = 0;
+  bool write = false;
+  uint32_t value = 0;  // written value
+};
+
+class Bus {
+ public:
+  static constexpr uint32_t kRam0 = 0x809800;
+  static constexpr uint32_t kRam1 = 0x809C00;
+  static constexpr uint32_t kRamWords = 0x400;
+  static constexpr uint32_t kPrimaryBusControl = 0x808064;
+  static constexpr uint32_t kExpansionBusControl = 0x808060;
+  static constexpr uint32_t kPrimaryControlReset = 0x000010F8;  // SWW = 11, WTCNT = 7, BNKCMP = 16
+  static constexpr uint32_t kExpansionControlReset = 0x000000F8;
+
+  explicit Bus(BusConfig config = {});
+
+  void reset();  // bus-control registers to their reset values (memory is kept)
+
+  uint32_t read(uint32_t address, uint64_t cycle, Access* access = nullptr);
+  void write(uint32_t address, uint32_t value, uint64_t cycle, Access* access = nullptr);
+
+  // Loader / debugger access: no wait states, no faults, no device side effects
+  // for memory; devices are not touched (peek returns 0 for them).
+  uint32_t peek(uint32_t address) const;
+  bool poke(uint32_t address, uint32_t value);  // false if the address holds no memory
+
+  // Where an access would go, without doing it (the cycle model's question).
+  Access classify(uint32_t address) const;
+
+  void attach(AddressRange range, Device* device);
+
+  // Faults recorded since the last take_faults().
+  bool has_faults() const { return !faults_.empty(); }
+  std::vector<BusFault> take_faults();
+
+  uint32_t primary_control() const { return primary_control_; }
+  uint32_t expansion_control() const { return expansion_control_; }
+
+ private:
+  struct Attached {
+    AddressRange range;
+    Device* device;
+  };
+  using Page = std::array<uint32_t, 4096>;
+
+  uint32_t* external_word(uint32_t address, bool allocate);
+  const uint32_t* external_word(uint32_t address) const;
+  Device* device_at(uint32_t address) const;
+  bool external_populated(const std::vector<AddressRange>& ranges, uint32_t address) const;
+  uint8_t wait_states(uint32_t control, uint8_t ready) const;
+  void fault(FaultKind kind, uint32_t address, bool write, uint32_t value);
+
+  BusConfig config_;
+  std::array<uint32_t, 2 * kRamWords> ram_{};
+  std::vector<uint32_t> rom_;
+  std::vector<std::unique_ptr<Page>> pages_;  // external memory, allocated on first write
+  std::vector<Attached> devices_;
+  uint32_t primary_control_ = kPrimaryControlReset;
+  uint32_t expansion_control_ = kExpansionControlReset;
+  std::vector<BusFault> faults_;
+};
+
+}  // namespace c30::core

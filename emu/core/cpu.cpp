@@ -1,0 +1,361 @@
+#include "core/cpu.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "arith/status.hpp"
+#include "core/handlers/exec_context.hpp"
+#include "isa/disassembler.hpp"
+
+namespace c30::core {
+
+namespace {
+
+constexpr uint32_t kLow24 = 0x00FFFFFFu;
+constexpr uint32_t kStWritable = 0x3DFF;     // C30 ST: bits 13-10 and 8-0 (bit 9 reserved, 14-31 read 0)
+constexpr uint32_t kIeWritable = 0x07FF07FF;  // CPU enables 10-0, DMA enables 26-16
+constexpr uint32_t kIfWritable = 0x000007FF;  // INT0-3, XINT/RINT 0-1, TINT0-1, DINT
+constexpr uint32_t kIofOutputs = 0x66;        // I/OXF0, OUTXF0, I/OXF1, OUTXF1
+constexpr uint32_t kInterruptMask = 0x7FF;
+constexpr size_t kCacheSize = 1u << 12;
+
+std::string hex6(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%06X", v & kLow24);
+  return b;
+}
+
+}  // namespace
+
+Cpu::Cpu(Bus& bus) : bus_(bus), cache_(kCacheSize) {}
+
+void Cpu::reset() {
+  s_ = CpuState{};
+  bus_.reset();
+  cycle_ = 0;
+  instructions_ = 0;
+  delay_slots_ = 0;
+  delay_armed_ = false;
+  delay_taken_ = false;
+  repeat_single_ = false;
+  idle_ = false;
+  stop_ = StopReason::kNone;
+  invalidate_decode_cache();
+  // XF input levels show in IOF bits 3 and 7 (c30-facts.md §1.5).
+  set_xf_input(0, xf_inputs_[0]);
+  set_xf_input(1, xf_inputs_[1]);
+  s_.pc = bus_.peek(0) & kLow24;  // the reset vector holds the entry address (§3.7)
+}
+
+void Cpu::invalidate_decode_cache() {
+  for (CacheEntry& e : cache_) e.address = 0xFFFFFFFF;
+}
+
+std::vector<std::string> Cpu::take_warnings() {
+  std::vector<std::string> out;
+  out.swap(warnings_);
+  return out;
+}
+
+void Cpu::set_interrupt_pin(unsigned n, bool asserted) {
+  if (n < int_pins_.size()) int_pins_[n] = asserted;
+}
+
+void Cpu::set_xf_input(unsigned n, bool high) {
+  if (n > 1) return;
+  xf_inputs_[n] = high;
+  const uint32_t bit = n == 0 ? 0x08u : 0x80u;
+  s_.iof = high ? (s_.iof | bit) : (s_.iof & ~bit);
+}
+
+bool Cpu::xf_output(unsigned n) const {
+  const uint32_t out_bit = n == 0 ? 0x04u : 0x40u;
+  return (s_.iof & out_bit) != 0;
+}
+
+// The level on XF1: its output latch when configured as an output, else the pin.
+bool Cpu::xf1_blocks() const {
+  if (s_.iof & 0x20u) return (s_.iof & 0x40u) != 0;
+  return xf_inputs_[1];
+}
+
+void Cpu::set_xf0(bool high) { s_.iof = high ? (s_.iof | 0x04u) : (s_.iof & ~0x04u); }
+
+bool Cpu::interrupt_pending() const {
+  uint32_t flags = s_.if_;
+  for (unsigned n = 0; n < int_pins_.size(); ++n) {
+    if (int_pins_[n]) flags |= 1u << n;
+  }
+  return (flags & s_.ie & kInterruptMask) != 0;
+}
+
+const isa::DecodedInstruction& Cpu::decode_at(uint32_t address, uint32_t word) {
+  CacheEntry& e = cache_[address & (kCacheSize - 1)];
+  if (e.address != address || e.word != word) {
+    e.address = address;
+    e.word = word;
+    e.decoded = isa::decode(word, decode_options_);
+  }
+  return e.decoded;
+}
+
+uint32_t Cpu::read_data(uint32_t address) {
+  Access a;
+  const uint32_t v = bus_.read(address, cycle_, &a);
+  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address & kLow24, v, false, a};
+  return v;
+}
+
+void Cpu::write_data(uint32_t address, uint32_t value) {
+  Access a;
+  bus_.write(address, value, cycle_, &a);
+  if (info_.access_count < info_.accesses.size()) {
+    info_.accesses[info_.access_count++] = {address & kLow24, value, true, a};
+  }
+}
+
+// The SP update of PUSH/POP/CALL/RETS happens in the decode stage (UG 8-2).
+void Cpu::push(uint32_t value) {
+  s_.sp += 1;
+  note_decode_write(isa::reg::kSP);
+  note_address_registers(1u << isa::reg::kSP);
+  write_data(s_.sp & kLow24, value);
+}
+
+uint32_t Cpu::pop() {
+  const uint32_t v = read_data(s_.sp & kLow24);
+  s_.sp -= 1;
+  note_decode_write(isa::reg::kSP);
+  note_address_registers(1u << isa::reg::kSP);
+  return v;
+}
+
+void Cpu::jump(uint32_t target) {
+  next_pc_ = target & kLow24;
+  jumped_ = true;
+}
+
+void Cpu::delayed_jump(uint32_t target, bool taken) {
+  delay_armed_ = true;
+  delay_taken_ = taken;
+  delay_target_ = target & kLow24;
+}
+
+void Cpu::start_repeat_single(uint32_t count) {
+  s_.rc = count;
+  s_.rs = s_.re = (info_.pc + 1) & kLow24;
+  s_.st |= st::kRM;
+  repeat_single_ = true;
+  note_write(isa::reg::kRC);
+  note_write(isa::reg::kRS);
+  note_write(isa::reg::kRE);
+}
+
+void Cpu::start_repeat_block(uint32_t end) {
+  s_.rs = (info_.pc + 1) & kLow24;
+  s_.re = end & kLow24;
+  s_.st |= st::kRM;
+  note_write(isa::reg::kRS);
+  note_write(isa::reg::kRE);
+}
+
+void Cpu::enter_idle() {
+  s_.st |= st::kGIE;  // IDLE sets GIE and waits (c30-facts.md §3.8)
+  idle_ = true;
+}
+
+void Cpu::trap(unsigned vector_address) {
+  s_.st &= ~st::kGIE;
+  push(info_.pc + 1);
+  jump(read_data(vector_address));
+}
+
+void Cpu::write_register(unsigned reg, uint32_t value) {
+  using namespace isa::reg;
+  note_write(reg);
+  switch (reg) {
+    case kST: {
+      if (value & st::kCC) cache_clear_requested_ = true;  // CC clears the cache and reads as 0
+      uint32_t v = value & kStWritable & ~st::kCC;
+      // RM cannot be set while RC is 0 or -1 (TI-UG 7-8).
+      if ((v & st::kRM) && !(s_.st & st::kRM) && (s_.rc == 0 || s_.rc == 0xFFFFFFFFu)) v &= ~st::kRM;
+      s_.st = v;
+      return;
+    }
+    case kIE: s_.ie = value & kIeWritable; return;
+    case kIF: s_.if_ = value & kIfWritable; return;
+    case kIOF: s_.iof = (s_.iof & ~kIofOutputs) | (value & kIofOutputs); return;
+    default: s_.set(reg, value); return;
+  }
+}
+
+// Interrupts are taken at an instruction boundary when GIE, the IE bit and the
+// IF bit are all set, outside delay slots and RPTS loops (§3.8). The IF bit
+// is cleared, GIE is cleared, the next PC is pushed, PC = mem[vector].
+bool Cpu::take_interrupt() {
+  for (unsigned n = 0; n < int_pins_.size(); ++n) {
+    if (int_pins_[n]) s_.if_ |= 1u << n;  // level-sensitive pins set IF again (UG 7-32)
+  }
+  if (!(s_.st & st::kGIE)) return false;
+  const uint32_t pending = s_.if_ & s_.ie & kInterruptMask;
+  if (!pending) return false;
+  const unsigned bit = static_cast<unsigned>(std::countr_zero(pending));
+  s_.if_ &= ~(1u << bit);
+  s_.st &= ~st::kGIE;
+  info_.pc = s_.pc;
+  s_.sp += 1;
+  write_data(s_.sp & kLow24, s_.pc);
+  s_.pc = read_data(bit + 1) & kLow24;
+  cycle_ += 4;  // functional estimate; the cycle model charges the pipeline
+  return true;
+}
+
+// Program errors TI forbids and whose effect it leaves undefined: stop with
+// a message instead of guessing (TI-UG 7-9 delay slots; 7-6 block ends).
+const char* Cpu::forbidden_here(const isa::DecodedInstruction& d) const {
+  using C = isa::InstructionClass;
+  const C k = d.row->klass;
+  const bool changes_flow = k == C::kConditionalBranch || k == C::kDecrementBranch || k == C::kConditionalCall ||
+                            k == C::kConditionalTrap || k == C::kConditionalReturn || k == C::kAbsoluteBranch ||
+                            k == C::kRepeatSingle || d.row->semantics == isa::Semantics::kIdle ||
+                            d.row->semantics == isa::Semantics::kIdle2;
+  if (delay_slots_ > 0 && changes_flow) {
+    return "a branch, call, return, trap, repeat or IDLE in the delay slots of a delayed branch (TI-UG 7-9)";
+  }
+  if ((s_.st & st::kRM) && !repeat_single_ && info_.pc == s_.re && changes_flow) {
+    return "a branch, call, return, trap, repeat or IDLE as the last instruction of a repeat block (TI-UG 7-6)";
+  }
+  const bool delayed = d.row->timing == isa::TimingClass::kDelayedBranch;
+  if ((s_.st & st::kRM) && !repeat_single_ && delayed && s_.re >= info_.pc && s_.re - info_.pc <= 3) {
+    return "a delayed branch whose delay slots reach the end of a repeat block (TI-UG 7-6)";
+  }
+  return nullptr;
+}
+
+bool Cpu::halts_here(const isa::DecodedInstruction& d) const {
+  if (s_.st & st::kGIE) return false;
+  const auto key = d.row->semantics;
+  const bool unconditional = d.operands.condition == 0;
+  if (key == isa::Semantics::kBr) return (d.operands.list[0].value & kLow24) == info_.pc;
+  if ((key == isa::Semantics::kBCondRel) && unconditional) return next_pc_ == info_.pc && jumped_;
+  return false;
+}
+
+void Cpu::report_bus_faults() {
+  for (const BusFault& f : bus_.take_faults()) {
+    const std::string what = std::string(f.kind == FaultKind::kReserved ? "reserved" : "unmapped") + " address " +
+                             hex6(f.address) + (f.write ? " written" : " read") + " at PC " + hex6(info_.pc) +
+                             ", cycle " + std::to_string(cycle_);
+    if (unmapped_policy_ == UnmappedPolicy::kStop) {
+      if (stop_ == StopReason::kNone) {
+        stop_ = StopReason::kBusFault;
+        fault_ = {what, info_.pc, cycle_};
+      }
+      continue;
+    }
+    if (std::find(warned_addresses_.begin(), warned_addresses_.end(), f.address) == warned_addresses_.end()) {
+      warned_addresses_.push_back(f.address);
+      warnings_.push_back(what);
+    }
+  }
+}
+
+void Cpu::hold_instruction() { held_ = true; }
+
+StopReason Cpu::step() {
+  stop_ = StopReason::kNone;
+  info_ = StepInfo{};
+  if (idle_) {
+    if (!interrupt_pending()) return (s_.ie & kInterruptMask) ? StopReason::kIdle : StopReason::kHalted;
+    idle_ = false;
+  }
+  if (delay_slots_ == 0 && !repeat_single_) info_.interrupt_taken = take_interrupt();
+  info_.interrupt_accesses = info_.access_count;
+  // An RPTS repetition runs the held word again without a fetch (UG 7-2).
+  info_.fetched = !(repeat_single_ && repeat_pending_);
+  repeat_pending_ = false;
+
+  const uint32_t pc = s_.pc;
+  info_.pc = pc;
+  const uint32_t word = bus_.read(pc, cycle_);
+  info_.word = word;
+  const isa::DecodedInstruction& d = decode_at(pc, word);
+  if (!d.legal()) {
+    report_bus_faults();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "illegal instruction 0x%08X at PC 0x%06X, cycle %llu: %s", word, pc & kLow24,
+                  static_cast<unsigned long long>(cycle_), isa::describe_illegal(d).c_str());
+    fault_ = {buf, pc, cycle_};
+    return StopReason::kIllegal;
+  }
+  info_.row = d.row;
+  if (const char* why = forbidden_here(d)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s at PC 0x%06X, cycle %llu: %s", d.row->mnemonic.data(), pc & kLow24,
+                  static_cast<unsigned long long>(cycle_), why);
+    fault_ = {buf, pc, cycle_};
+    return StopReason::kIllegal;
+  }
+
+  // Interlocked loads and SIGI drive XF0 low and wait while XF1 is high
+  // (UG 7-13): the instruction does not retire; interrupts may be taken.
+  const auto timing = d.row->timing;
+  if (timing == isa::TimingClass::kInterlockedLoad || timing == isa::TimingClass::kInterlockedSignal) {
+    set_xf0(false);
+    if (xf1_blocks()) {
+      cycle_ += 1;
+      info_.wait_cycles = 1;
+      return StopReason::kNone;
+    }
+  }
+
+  next_pc_ = (pc + 1) & kLow24;
+  jumped_ = false;
+  held_ = false;
+  delay_armed_ = false;
+  {
+    ExecContext ctx(*this, d);
+    handler_for(d.row->semantics)(ctx);
+  }
+  cycle_ += isa::base_cycles(timing);
+  ++instructions_;
+  info_.retired = true;
+  report_bus_faults();
+  const bool halted = halts_here(d);
+  finish_instruction(next_pc_);
+  if (stop_ != StopReason::kNone) return stop_;
+  return halted ? StopReason::kHalted : StopReason::kNone;
+}
+
+// Where execution goes next: a taken standard branch; the end of a delayed
+// branch's three slots; the end of a repeat block (RE reached with RM set:
+// RC -= 1, back to RS while RC >= 0, c30-facts.md §4.8); else PC + 1.
+void Cpu::finish_instruction(uint32_t next_pc) {
+  const uint32_t pc = info_.pc;
+  info_.took_branch = jumped_;
+  if (delay_slots_ > 0) {
+    if (--delay_slots_ == 0 && delay_taken_) {
+      next_pc = delay_target_;
+      info_.took_branch = true;
+      jumped_ = true;
+    }
+  }
+  if (delay_armed_) {
+    delay_slots_ = 3;
+    delay_armed_ = false;
+  }
+  if (!jumped_ && (s_.st & st::kRM) && pc == s_.re) {
+    s_.rc -= 1;
+    if (static_cast<int32_t>(s_.rc) >= 0) {
+      next_pc = s_.rs;
+      info_.repeated = true;
+      repeat_pending_ = true;
+    } else {
+      s_.st &= ~st::kRM;
+      repeat_single_ = false;
+    }
+  }
+  s_.pc = next_pc & kLow24;
+}
+
+}  // namespace c30::core

@@ -1,0 +1,189 @@
+// The TMS320C30 CPU: fetch, decode (address generation), read, execute, with
+// delayed branches, repeat modes, interrupts and traps (c30-facts.md §3.7-3.8,
+// §4.7-4.9; TI-UG ch. 7, 13).
+//
+// step() retires one instruction at a time (the `functional` mode). The cycle
+// model reads what each step did (StepInfo: the memory accesses, registers
+// written, branch kind) and charges TI's pipeline rules on top; it never
+// changes architectural results.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/bus.hpp"
+#include "core/cpu_state.hpp"
+#include "isa/decoder.hpp"
+
+namespace c30::core {
+
+// Interrupt flag bits (IF/IE bits 0-10, c30-facts.md §1.4) and vectors (§3.7).
+enum InterruptBit : unsigned {
+  kInt0 = 0, kInt1, kInt2, kInt3, kXint0, kRint0, kXint1, kRint1, kTint0, kTint1, kDint,
+  kInterruptCount
+};
+
+enum class StopReason : uint8_t {
+  kNone,
+  kHalted,          // branch-to-self with GIE = 0, or IDLE that nothing can wake
+  kIdle,            // in IDLE, waiting for an interrupt (not a stop: time may pass)
+  kIllegal,         // illegal opcode fetched
+  kBusFault,        // an unmapped/reserved access with the `stop` policy
+  kSoftwareBreak,   // SWI (the emulator-interrupt instruction)
+  kBreakpoint,      // debugger breakpoint (set by the caller)
+};
+
+enum class UnmappedPolicy : uint8_t { kWarn, kStop };
+
+// What one retired instruction did, for the cycle model, traces and profiles.
+struct MemoryAccess {
+  uint32_t address = 0;
+  uint32_t value = 0;
+  bool write = false;
+  Access where{};
+};
+
+struct StepInfo {
+  uint32_t pc = 0;
+  uint32_t word = 0;
+  const isa::InstructionRow* row = nullptr;
+  std::array<MemoryAccess, 4> accesses{};
+  uint8_t access_count = 0;
+  uint32_t registers_written = 0;   // bit n = register n, written by the execute stage
+  uint32_t decode_writes = 0;       // AR/SP updates made by the decode stage (addressing, PUSH/POP)
+  uint32_t address_registers_used = 0;  // registers the decode stage used for addressing
+  uint8_t interrupt_accesses = 0;   // accesses[0..n) belong to the interrupt entry
+  bool fetched = true;              // false for RPTS repetitions (fetched once, UG 7-2)
+  bool retired = false;             // false while an interlocked instruction waits
+  bool took_branch = false;          // PC changed by this instruction (not counting delay)
+  bool interrupt_taken = false;      // an interrupt was entered before this instruction
+  bool repeated = false;             // an RPTS/RPTB iteration re-executed this instruction
+  uint32_t wait_cycles = 0;          // interlocked-handshake waiting
+};
+
+struct Fault {
+  std::string message;
+  uint32_t pc = 0;
+  uint64_t cycle = 0;
+};
+
+class Cpu {
+ public:
+  explicit Cpu(Bus& bus);
+
+  // Hardware reset: ST = IE = IF = IOF = 0, bus control to reset values,
+  // PC = the reset vector mem[0] (c30-facts.md §3.9).
+  void reset();
+
+  // Retires one instruction (or takes an interrupt and then retires the first
+  // handler instruction). Returns kNone normally.
+  StopReason step();
+
+  CpuState& state() { return s_; }
+  const CpuState& state() const { return s_; }
+  Bus& bus() { return bus_; }
+  uint64_t cycle() const { return cycle_; }
+  uint64_t instructions() const { return instructions_; }
+  const StepInfo& last_step() const { return info_; }
+  const Fault& fault() const { return fault_; }
+  std::vector<std::string> take_warnings();
+
+  // Time advanced by the caller (the cycle model or an idle fast-forward).
+  void add_cycles(uint64_t n) { cycle_ += n; }
+  void set_cycle(uint64_t c) { cycle_ = c; }
+
+  // External INT0-3 pins, level-sensitive, active low (TI-UG 7-32).
+  void set_interrupt_pin(unsigned n, bool asserted);
+  // A peripheral event sets its IF bit.
+  void raise_interrupt(unsigned bit) { s_.if_ |= 1u << bit; }
+  // XF0/XF1 input levels (IOF bits 3 and 7 when the pins are inputs).
+  void set_xf_input(unsigned n, bool high);
+  bool xf_output(unsigned n) const;  // level driven when the pin is an output
+
+  bool idle() const { return idle_; }
+  // True when an enabled interrupt is pending (what wakes IDLE).
+  bool interrupt_pending() const;
+
+  void set_unmapped_policy(UnmappedPolicy p) { unmapped_policy_ = p; }
+  void set_silicon(isa::Silicon s) { decode_options_.silicon = s; }
+
+  // Predecoded instruction cache (keyed by address, checked against the word).
+  void invalidate_decode_cache();
+  // ST.CC was written with 1 since the last call (the instruction cache must be cleared).
+  bool take_cache_clear() {
+    const bool c = cache_clear_requested_;
+    cache_clear_requested_ = false;
+    return c;
+  }
+
+  // ---- used by the instruction handlers (emu/core/handlers/) ----
+  uint32_t read_data(uint32_t address);
+  void write_data(uint32_t address, uint32_t value);
+  void push(uint32_t value);
+  uint32_t pop();
+  void jump(uint32_t target);                   // standard: next PC = target
+  void delayed_jump(uint32_t target, bool taken);  // after the next three instructions
+  void start_repeat_single(uint32_t count);     // RPTS
+  void start_repeat_block(uint32_t end);        // RPTB
+  void enter_idle();
+  void trap(unsigned vector_address);           // push PC+1, GIE = 0, PC = mem[vector]
+  void software_break() { stop_ = StopReason::kSoftwareBreak; }
+  void write_register(unsigned reg, uint32_t value);  // integer write with side effects
+  void write_float_register(unsigned reg, Extended value) { s_.r[reg] = value; note_write(reg); }
+  void note_write(unsigned reg) { info_.registers_written |= 1u << reg; }
+  void note_address_registers(uint32_t regs) { info_.address_registers_used |= regs; }
+  void note_decode_write(unsigned reg) { info_.decode_writes |= 1u << reg; }
+  // Interlocked handshake (TI-UG 7-13): true while the instruction must wait.
+  bool xf1_blocks() const;
+  void set_xf0(bool high);
+  void hold_instruction();  // the current instruction does not retire this step (waiting)
+  uint32_t pc() const { return info_.pc; }
+
+ private:
+  struct CacheEntry {
+    uint32_t address = 0xFFFFFFFF;
+    uint32_t word = 0;
+    isa::DecodedInstruction decoded{};
+  };
+
+  const isa::DecodedInstruction& decode_at(uint32_t address, uint32_t word);
+  bool take_interrupt();
+  void finish_instruction(uint32_t next_pc);
+  void report_bus_faults();
+  bool halts_here(const isa::DecodedInstruction& d) const;
+  const char* forbidden_here(const isa::DecodedInstruction& d) const;
+
+  Bus& bus_;
+  CpuState s_;
+  uint64_t cycle_ = 0;
+  uint64_t instructions_ = 0;
+  StepInfo info_;
+  Fault fault_;
+  StopReason stop_ = StopReason::kNone;
+  std::vector<std::string> warnings_;
+  std::vector<uint32_t> warned_addresses_;
+  UnmappedPolicy unmapped_policy_ = UnmappedPolicy::kWarn;
+  isa::DecodeOptions decode_options_{};
+
+  // Control flow of the instruction being executed.
+  uint32_t next_pc_ = 0;
+  bool jumped_ = false;
+  bool held_ = false;
+  // Delayed branch: slots still to run and where to go after them.
+  int delay_slots_ = 0;
+  bool delay_taken_ = false;
+  uint32_t delay_target_ = 0;
+  bool delay_armed_ = false;  // set by the branch itself; slots count from the next instruction
+  bool repeat_single_ = false;  // an RPTS loop is running (not interruptible)
+  bool repeat_pending_ = false;  // the next instruction is a repeat iteration
+  bool idle_ = false;
+  std::array<bool, 4> int_pins_{};
+  std::array<bool, 2> xf_inputs_{};
+
+  std::vector<CacheEntry> cache_;
+  bool cache_clear_requested_ = false;  // ST.CC written: the cycle model clears the instruction cache
+};
+
+}  // namespace c30::core

@@ -1,0 +1,31 @@
+#include "core/loader.hpp"
+
+#include <cstdio>
+
+namespace c30::core {
+
+LoadResult load(const coff::File& file, Bus& bus) {
+  LoadResult r;
+  for (const coff::Section& s : file.sections) {
+    if (!s.loadable()) continue;
+    for (uint32_t i = 0; i < s.data.size(); ++i) {
+      const uint32_t address = (s.load_address + i) & 0xFFFFFFu;
+      if (!bus.poke(address, s.data[i])) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "section %s: word %u at address 0x%06X is not in emulated memory",
+                      s.name.c_str(), i, address);
+        r.error = buf;
+        return r;
+      }
+      ++r.words;
+    }
+  }
+  if (file.optional_header) {
+    r.entry = file.optional_header->entry & 0xFFFFFFu;
+    r.has_entry = true;
+  }
+  r.ok = true;
+  return r;
+}
+
+}  // namespace c30::core

@@ -1,0 +1,92 @@
+// The cycle model: TI's four-stage pipeline (fetch, decode, read, execute;
+// TI-UG 8-2) applied to the instructions the CPU retires, in order.
+//
+// For each instruction it computes the cycle it enters each stage from the
+// rules below, each a named step in retire() citing its source:
+//   * a stage takes one instruction at a time, and an instruction leaves a
+//     stage only when the next stage is free (in-order; a stall holds every
+//     instruction behind it);
+//   * priority E > R > D > F > DMA for memory (UG 8-3): older instructions'
+//     accesses are reserved first, so younger fetches wait for them;
+//   * branch conflicts: after an instruction that changes the PC the standard
+//     way (branches, calls, returns, traps, RPTS/RPTB set-up, interrupts) the
+//     next fetch waits until it has executed (UG 7-9, 8-6): 4 cycles;
+//     delayed branches cost nothing extra;
+//   * register conflicts: decode waits until an earlier instruction's execute
+//     has written a register of a group the decode uses for addressing
+//     (group 1 AR0-7/IR0/IR1/BK, group 2 DP, group 3 SP; UG 8-6);
+//   * memory conflicts: each internal RAM block serves two accesses per
+//     cycle, the ROM, each external bus and the peripheral bus one; an access
+//     holds its resource for 1 + wait states cycles (docs/fidelity.md T3-T5);
+//   * the instruction cache serves external fetches without a bus cycle;
+//   * RPTS fetches its instruction once.
+// The model never changes what the CPU computes; it only says when.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "core/bus.hpp"
+#include "core/cpu.hpp"
+#include "core/instruction_cache.hpp"
+
+namespace c30::core {
+
+enum class StallCause : uint8_t { kBranch, kRegister, kMemory, kWaitState, kCacheMiss, kInterlock, kDma, kCount };
+const char* stall_cause_name(StallCause c);
+
+struct CycleStats {
+  std::array<uint64_t, static_cast<size_t>(StallCause::kCount)> stalls{};
+  uint64_t cache_hits = 0;
+  uint64_t cache_misses = 0;
+  uint64_t total_stalls() const;
+};
+
+class PipelineModel {
+ public:
+  explicit PipelineModel(const Bus& bus) : bus_(bus) { reset(); }
+
+  void reset();
+  // Accounts one retired instruction (and the interrupt entry before it, if
+  // any). Returns the cycle at which its execute stage completes.
+  uint64_t retire(const StepInfo& step, uint32_t st_at_fetch);
+  // Time passed outside the pipeline (IDLE): nothing is fetched before `cycle`.
+  void idle_until(uint64_t cycle);
+  void clear_cache() { cache_.clear(); }
+
+  uint64_t now() const { return last_.done; }
+  const CycleStats& stats() const { return stats_; }
+  // Stall cycles of the most recent retire(), by cause.
+  const std::array<uint16_t, static_cast<size_t>(StallCause::kCount)>& last_stalls() const { return last_stalls_; }
+
+ private:
+  struct Timing {
+    uint64_t fetch = 0, decode = 0, read = 0, execute = 0, done = 0;
+  };
+  static constexpr size_t kWindow = 256;  // cycles of resource bookkeeping kept ahead
+
+  // First cycle >= t at which `r` has room for an access lasting `length` cycles; reserves it.
+  uint64_t reserve(Resource r, uint64_t t, uint32_t length);
+  uint8_t capacity(Resource r) const;
+  void charge(StallCause c, uint64_t cycles);
+  void commit_charges(uint64_t stall_cycles);
+  uint64_t account(const StepInfo& step, uint32_t st, bool pseudo_interrupt);
+
+  const Bus& bus_;
+  InstructionCache cache_;
+  Timing last_{};
+  uint64_t fetch_barrier_ = 0;  // no fetch before this cycle (branch conflicts, IDLE)
+  bool barrier_is_branch_ = false;
+  // When the execute-stage write of each register group completes.
+  std::array<uint64_t, 3> group_ready_{};
+  // Resource use per cycle: ring buffer indexed by cycle % kWindow.
+  std::array<std::array<uint8_t, kWindow>, 7> use_{};
+  std::array<uint64_t, kWindow> use_cycle_{};
+  CycleStats stats_;
+  std::array<uint16_t, static_cast<size_t>(StallCause::kCount)> last_stalls_{};
+  bool previous_repeat_single_ = false;
+  std::array<uint64_t, static_cast<size_t>(StallCause::kCount)> pending_{};
+  bool retired_any_ = false;
+};
+
+}  // namespace c30::core

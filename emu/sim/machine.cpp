@@ -1,0 +1,111 @@
+#include "sim/machine.hpp"
+
+#include <algorithm>
+
+#include "core/loader.hpp"
+
+namespace c30::sim {
+
+const char* run_end_name(RunEnd e) {
+  switch (e) {
+    case RunEnd::kHalted: return "halted";
+    case RunEnd::kCycleLimit: return "cycle limit reached";
+    case RunEnd::kIllegal: return "illegal instruction";
+    case RunEnd::kBusFault: return "bus fault";
+    case RunEnd::kSoftwareBreak: return "SWI";
+    case RunEnd::kBreakpoint: return "breakpoint";
+  }
+  return "?";
+}
+
+Machine::Machine(MachineConfig config)
+    : config_(std::move(config)), bus_(config_.bus), cpu_(bus_), pipeline_(bus_), mailbox_(config_.mailbox) {
+  bus_.attach({mailbox_reg::kBase, mailbox_reg::kLast}, &mailbox_);
+  cpu_.set_unmapped_policy(config_.on_unmapped);
+  cpu_.reset();
+}
+
+void Machine::reset() {
+  cpu_.reset();
+  pipeline_.reset();
+  mailbox_.reset();
+  if (entry_) cpu_.state().pc = *entry_;
+}
+
+bool Machine::load(const coff::File& executable, std::string& error) {
+  const core::LoadResult r = core::load(executable, bus_);
+  if (!r.ok) {
+    error = r.error;
+    return false;
+  }
+  entry_.reset();
+  if (r.has_entry) entry_ = r.entry;
+  reset();
+  return true;
+}
+
+RunEnd Machine::step() {
+  const uint32_t pc = cpu_.state().pc;
+  if (!resume_from_breakpoint_ && !breakpoints_.empty() &&
+      std::find(breakpoints_.begin(), breakpoints_.end(), pc) != breakpoints_.end()) {
+    resume_from_breakpoint_ = true;
+    return RunEnd::kBreakpoint;
+  }
+  resume_from_breakpoint_ = false;
+  sync_interrupt_pins();
+  const uint32_t st_at_fetch = cpu_.state().st;
+  const core::StopReason why = cpu_.step();
+  if (config_.mode == Mode::kCycle) {
+    if (cpu_.take_cache_clear()) pipeline_.clear_cache();
+    const core::StepInfo& info = cpu_.last_step();
+    if (info.retired) {
+      cpu_.set_cycle(pipeline_.retire(info, st_at_fetch));
+    } else if (why == core::StopReason::kNone) {
+      pipeline_.idle_until(cpu_.cycle());  // an interlocked instruction waited a cycle
+    }
+  }
+  if (observer_ && why != core::StopReason::kIdle && why != core::StopReason::kIllegal) {
+    observer_(observer_user_, cpu_);
+  }
+  switch (why) {
+    case core::StopReason::kNone:
+    case core::StopReason::kBreakpoint: return RunEnd::kCycleLimit;  // "keep going"
+    case core::StopReason::kIdle:
+      cpu_.add_cycles(1);
+      if (config_.mode == Mode::kCycle) pipeline_.idle_until(cpu_.cycle());
+      return RunEnd::kCycleLimit;
+    case core::StopReason::kHalted: return RunEnd::kHalted;
+    case core::StopReason::kIllegal: return RunEnd::kIllegal;
+    case core::StopReason::kBusFault: return RunEnd::kBusFault;
+    case core::StopReason::kSoftwareBreak: return RunEnd::kSoftwareBreak;
+  }
+  return RunEnd::kCycleLimit;
+}
+
+// A host post pulses the mailbox's interrupt pin: the CPU latches it in IF
+// (TI-UG 7-32), once per post (docs/mailbox.md).
+void Machine::sync_interrupt_pins() {
+  if (mailbox_.take_interrupt_pulses()) cpu_.raise_interrupt(core::kInt0 + mailbox_.interrupt_pin());
+}
+
+// An idle CPU with nothing pending costs no host time: jump to `limit` (the
+// caller's next event, e.g. the next sample's post).
+void Machine::fast_forward_idle(uint64_t limit) {
+  if (!cpu_.idle() || cpu_.interrupt_pending() || cpu_.cycle() >= limit) return;
+  if ((cpu_.state().ie & 0x7FFu) == 0) return;  // nothing can wake it: step() reports the halt
+  cpu_.set_cycle(limit);
+  if (config_.mode == Mode::kCycle) pipeline_.idle_until(limit);
+}
+
+RunEnd Machine::run_until(uint64_t cycle) {
+  while (cpu_.cycle() < cycle) {
+    sync_interrupt_pins();
+    fast_forward_idle(cycle);
+    if (cpu_.cycle() >= cycle) break;
+    const RunEnd e = step();
+    if (e != RunEnd::kCycleLimit) return e;
+  }
+  return RunEnd::kCycleLimit;
+}
+
+}  // namespace c30::sim

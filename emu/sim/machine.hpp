@@ -1,0 +1,96 @@
+// A whole emulated C30 system: bus, CPU, and (next) peripherals, the cycle
+// model and the host mailbox, with one run loop. c30run and the host program
+// drive the chip only through this class.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "coff/coff.hpp"
+#include "core/bus.hpp"
+#include "core/cpu.hpp"
+#include "core/pipeline_model.hpp"
+#include "sim/mailbox.hpp"
+
+namespace c30::sim {
+
+enum class Mode : uint8_t { kFunctional, kCycle };
+
+struct MachineConfig {
+  core::BusConfig bus;
+  Mode mode = Mode::kCycle;
+  double clkin_hz = 40e6;  // CLKIN; one instruction cycle = 2 CLKIN periods (c30-facts.md §5.1)
+  core::UnmappedPolicy on_unmapped = core::UnmappedPolicy::kWarn;
+  MailboxConfig mailbox;
+};
+
+enum class RunEnd : uint8_t {
+  kHalted,       // the program stopped itself (self-branch with GIE = 0, IDLE nothing can wake)
+  kCycleLimit,   // run_until / max cycles reached
+  kIllegal,      // illegal instruction (fault() says where)
+  kBusFault,     // unmapped/reserved access with the stop policy
+  kSoftwareBreak,
+  kBreakpoint,
+};
+
+// Called after every retired instruction (traces, profiles); may be empty.
+using StepObserver = void (*)(void* user, const core::Cpu& cpu);
+
+class Machine {
+  void sync_interrupt_pins();
+  void fast_forward_idle(uint64_t limit);
+
+ public:
+  explicit Machine(MachineConfig config = {});
+
+  // Loads an executable and resets the chip; PC starts at the entry point.
+  bool load(const coff::File& executable, std::string& error);
+  void reset();
+
+  // Runs until the cycle count reaches `cycle` or the program stops.
+  RunEnd run_until(uint64_t cycle);
+  RunEnd step();
+
+  core::Cpu& cpu() { return cpu_; }
+  const core::Cpu& cpu() const { return cpu_; }
+  core::Bus& bus() { return bus_; }
+  const core::PipelineModel& pipeline() const { return pipeline_; }
+  Mailbox& mailbox() { return mailbox_; }
+
+  // ---- host API: the only way the host program talks to the DSP ----
+  // Posts a message stamped with the current DSP cycle (raises the host interrupt).
+  Mailbox::PostResult post(uint32_t type, std::span<const uint32_t> words) {
+    return mailbox_.post(type, words, cpu_.cycle());
+  }
+  std::vector<MailboxMessage> take_replies() { return mailbox_.take_replies(); }
+  uint64_t cycle() const { return cpu_.cycle(); }
+  const MachineConfig& config() const { return config_; }
+  double cycle_seconds() const { return 2.0 / config_.clkin_hz; }
+
+  void set_observer(StepObserver observer, void* user) {
+    observer_ = observer;
+    observer_user_ = user;
+  }
+  void add_breakpoint(uint32_t address) { breakpoints_.push_back(address & 0xFFFFFFu); }
+  void clear_breakpoints() { breakpoints_.clear(); }
+
+ private:
+  MachineConfig config_;
+  core::Bus bus_;
+  core::Cpu cpu_;
+  core::PipelineModel pipeline_;
+  Mailbox mailbox_;
+  std::optional<uint32_t> entry_;
+  StepObserver observer_ = nullptr;
+  void* observer_user_ = nullptr;
+  std::vector<uint32_t> breakpoints_;
+  bool resume_from_breakpoint_ = false;
+};
+
+const char* run_end_name(RunEnd e);
+
+}  // namespace c30::sim

@@ -1,0 +1,173 @@
+// c30run: runs a C30 COFF executable on the emulator until it halts.
+// Output formats (--regs, --dump, --trace, --stats) are stable: docs/tools.md.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "arith/number_text.hpp"
+#include "coff/coff.hpp"
+#include "profiler.hpp"
+#include "run_report.hpp"
+#include "sim/machine.hpp"
+
+namespace {
+
+// Exit statuses (docs/tools.md).
+constexpr int kExitHalted = 0;
+constexpr int kExitUsage = 2;
+constexpr int kExitCycleLimit = 3;
+constexpr int kExitFault = 4;
+
+bool parse_clock(const std::string& text, double& hz) {
+  std::string t = text;
+  double scale = 1.0;
+  auto ends = [&](const char* suffix) {
+    const std::string s(suffix);
+    if (t.size() > s.size() && t.compare(t.size() - s.size(), s.size(), s) == 0) {
+      t.resize(t.size() - s.size());
+      return true;
+    }
+    return false;
+  };
+  if (ends("MHz") || ends("mhz")) scale = 1e6;
+  else if (ends("kHz") || ends("khz")) scale = 1e3;
+  else if (ends("Hz") || ends("hz")) scale = 1.0;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size() || !(v > 0)) return false;
+  hz = v * scale;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"c30run: run a TMS320C30 COFF executable on the emulator"};
+  std::string program, mode = "cycle", clock = "40MHz", on_unmapped = "warn", trace_file, chrome_file, folded_file;
+  bool profile = false;
+  uint64_t max_cycles = 100'000'000;
+  bool regs = false, stats = false;
+  std::vector<std::string> dumps;
+  app.add_option("PROGRAM", program, "COFF executable (.out) from c30as/c30ld")->required();
+  app.add_option("--max-cycles", max_cycles, "stop after this many cycles (exit 3); default 100000000");
+  app.add_option("--mode", mode, "cycle (pipeline timing) or functional (fastest)")
+      ->check(CLI::IsMember({"cycle", "functional"}));
+  app.add_option("--clock", clock, "CLKIN frequency for times, e.g. 40MHz, 33.3MHz (cycle = 2 CLKIN periods)");
+  app.add_option("--on-unmapped", on_unmapped, "warn (report once per address) or stop (exit 4)")
+      ->check(CLI::IsMember({"warn", "stop"}));
+  app.add_flag("--regs", regs, "print every register at the end");
+  app.add_option("--dump", dumps, "print memory after the run: ADDR[:COUNT] or SYMBOL[:COUNT] (repeatable)");
+  app.add_flag("--stats", stats, "print instructions, cycles, CPI and time");
+  app.add_option("--trace", trace_file, "write one line per executed instruction to FILE");
+  app.add_flag("--profile", profile, "print cycles, instructions and stalls per function (COFF symbols)");
+  app.add_option("--chrome-trace", chrome_file, "write function/interrupt spans as Chrome Trace Event JSON (Perfetto)");
+  app.add_option("--folded", folded_file, "write folded stacks weighted by cycles (flame graphs)");
+  app.footer(
+      "Stops when the program branches to itself with GIE = 0, or idles with no interrupt enabled.\n"
+      "Exit status: 0 halted, 2 bad usage or unreadable program, 3 --max-cycles reached,\n"
+      "4 illegal instruction, bus fault with --on-unmapped stop, or SWI.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "c30run: error: " << e.what() << " (see c30run --help)\n";
+    return kExitUsage;
+  }
+
+  c30::sim::MachineConfig config;
+  config.mode = mode == "functional" ? c30::sim::Mode::kFunctional : c30::sim::Mode::kCycle;
+  config.on_unmapped = on_unmapped == "stop" ? c30::core::UnmappedPolicy::kStop : c30::core::UnmappedPolicy::kWarn;
+  if (!parse_clock(clock, config.clkin_hz)) {
+    std::cerr << "c30run: error: bad --clock '" << clock << "' (expected e.g. 40MHz)\n";
+    return kExitUsage;
+  }
+  auto file = c30::coff::read_file(program);
+  if (!file.file) {
+    std::cerr << "c30run: error: " << program << ": " << file.error.message << " (at byte offset "
+              << file.error.offset << ")\n";
+    return kExitUsage;
+  }
+  std::vector<c30::tools::DumpRequest> requests;
+  for (const std::string& d : dumps) {
+    c30::tools::DumpRequest r;
+    std::string error;
+    if (!c30::tools::parse_dump(d, *file.file, r, error)) {
+      std::cerr << "c30run: error: bad --dump '" << d << "': " << error << "\n";
+      return kExitUsage;
+    }
+    requests.push_back(r);
+  }
+
+  c30::sim::Machine machine(config);
+  std::string error;
+  if (!machine.load(*file.file, error)) {
+    std::cerr << "c30run: error: " << program << ": " << error << "\n";
+    return kExitUsage;
+  }
+  std::ofstream trace_out;
+  c30::tools::Tracer tracer(trace_out, *file.file);
+  if (!trace_file.empty()) {
+    trace_out.open(trace_file);
+    if (!trace_out) {
+      std::cerr << "c30run: error: cannot write trace file '" << trace_file << "'\n";
+      return kExitUsage;
+    }
+  }
+  const bool profiling = profile || !chrome_file.empty() || !folded_file.empty();
+  c30::tools::Profiler profiler(*file.file, machine, !chrome_file.empty());
+  struct Observers {
+    c30::tools::Tracer* tracer;
+    c30::tools::Profiler* profiler;
+  } observers{trace_file.empty() ? nullptr : &tracer, profiling ? &profiler : nullptr};
+  if (observers.tracer || observers.profiler) {
+    machine.set_observer(
+        [](void* user, const c30::core::Cpu& cpu) {
+          auto* o = static_cast<Observers*>(user);
+          if (o->tracer) c30::tools::Tracer::observe(o->tracer, cpu);
+          if (o->profiler) c30::tools::Profiler::observe(o->profiler, cpu);
+        },
+        &observers);
+  }
+
+  const c30::sim::RunEnd end = machine.run_until(max_cycles);
+  for (const std::string& w : machine.cpu().take_warnings()) std::cerr << "c30run: warning: " << w << "\n";
+  int status = kExitHalted;
+  const auto& cpu = machine.cpu();
+  switch (end) {
+    case c30::sim::RunEnd::kHalted: break;
+    case c30::sim::RunEnd::kCycleLimit:
+      std::cerr << "c30run: stopped: --max-cycles " << max_cycles << " reached at PC "
+                << c30::format_word(cpu.state().pc, 6) << "\n";
+      status = kExitCycleLimit;
+      break;
+    case c30::sim::RunEnd::kIllegal:
+    case c30::sim::RunEnd::kBusFault:
+      std::cerr << "c30run: error: " << cpu.fault().message << "\n";
+      status = kExitFault;
+      break;
+    case c30::sim::RunEnd::kSoftwareBreak:
+      std::cerr << "c30run: stopped: SWI at PC " << c30::format_word(cpu.last_step().pc, 6) << "\n";
+      status = kExitFault;
+      break;
+    case c30::sim::RunEnd::kBreakpoint: break;
+  }
+  if (regs) c30::tools::print_registers(std::cout, cpu.state());
+  for (const auto& r : requests) c30::tools::print_dump(std::cout, machine.bus(), r);
+  if (stats) c30::tools::print_stats(std::cout, machine);
+  if (profile) profiler.write_profile(std::cout);
+  auto write_out = [&](const std::string& path, auto&& body) {
+    std::ofstream out(path);
+    body(out);
+    if (!out) {
+      std::cerr << "c30run: error: cannot write '" << path << "'\n";
+      status = std::max(status, kExitUsage);
+    }
+  };
+  if (!folded_file.empty()) write_out(folded_file, [&](std::ostream& o) { profiler.write_folded(o); });
+  if (!chrome_file.empty()) {
+    write_out(chrome_file, [&](std::ostream& o) { profiler.write_chrome_trace(o, machine.cycle_seconds() * 1e6); });
+  }
+  return status;
+}

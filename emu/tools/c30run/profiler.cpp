@@ -1,0 +1,150 @@
+#include "profiler.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace c30::tools {
+
+namespace {
+
+using S = isa::Semantics;
+
+bool is_call(S k) { return k == S::kCall || k == S::kCallCondReg || k == S::kCallCondRel || k == S::kTrapCond; }
+bool is_return(S k) { return k == S::kRetSCond || k == S::kRetICond; }
+
+std::string json_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+Profiler::Profiler(const coff::File& program, const sim::Machine& machine, bool chrome)
+    : machine_(machine), chrome_(chrome) {
+  for (size_t i = 0; i < program.sections.size(); ++i) {
+    if (!(program.sections[i].flags & coff::kStyText)) continue;
+    for (const coff::Symbol& s : program.symbols) {
+      if (s.section != static_cast<int16_t>(i + 1) || s.storage_class == coff::kClassFile) continue;
+      if (s.name == program.sections[i].name) continue;
+      // Prefer global names (functions) over local labels at the same address.
+      auto [it, fresh] = symbols_.emplace(static_cast<uint32_t>(s.value) & 0xFFFFFFu, s.name);
+      if (!fresh && s.storage_class == coff::kClassExternal) it->second = s.name;
+    }
+  }
+  // Local labels inside a function (loop:, done:) would split it: keep only
+  // globals where the file has any.
+  bool has_globals = false;
+  for (const coff::Symbol& s : program.symbols) has_globals |= s.storage_class == coff::kClassExternal && s.section > 0;
+  if (has_globals) {
+    for (auto it = symbols_.begin(); it != symbols_.end();) {
+      const coff::Symbol* s = program.find_symbol(it->second);
+      it = (s && s->storage_class != coff::kClassExternal) ? symbols_.erase(it) : std::next(it);
+    }
+  }
+}
+
+const std::string& Profiler::function_at(uint32_t pc) const {
+  auto it = symbols_.upper_bound(pc);
+  if (it == symbols_.begin()) return unknown_;
+  return std::prev(it)->second;
+}
+
+void Profiler::observe(void* self, const core::Cpu& cpu) { static_cast<Profiler*>(self)->step(cpu); }
+
+void Profiler::step(const core::Cpu& cpu) {
+  const core::StepInfo& info = cpu.last_step();
+  const std::string& fn = function_at(info.pc);
+  if (!started_) {
+    started_ = true;
+    current_ = fn;
+    if (chrome_) events_.push_back({true, fn, 0, false});
+  }
+  if (info.interrupt_taken) {  // the ISR's first instruction: a new frame
+    stack_.push_back(current_);
+    current_ = fn;
+    if (chrome_) events_.push_back({true, fn, last_cycle_, true});
+  } else if (fn != current_ && stack_.empty()) {
+    // Straight-line flow into another symbol (no call): a new top-level span.
+    if (chrome_) {
+      events_.push_back({false, current_, last_cycle_, false});
+      events_.push_back({true, fn, last_cycle_, false});
+    }
+    current_ = fn;
+  } else if (fn != current_) {
+    current_ = fn;  // a jump between labels inside a callee: keep the stack
+  }
+  const uint64_t cycles = cpu.cycle() - last_cycle_;
+  last_cycle_ = cpu.cycle();
+  FunctionStats& f = functions_[current_];
+  f.cycles += cycles;
+  f.instructions += 1;
+  if (machine_.config().mode == sim::Mode::kCycle) {
+    for (uint16_t s : machine_.pipeline().last_stalls()) f.stalls += s;
+  }
+  std::string key;
+  for (const std::string& frame : stack_) key += frame + ";";
+  folded_[key + current_] += cycles;
+
+  if (!info.row) return;
+  const S k = info.row->semantics;
+  if (is_call(k) && info.took_branch) {
+    stack_.push_back(current_);
+    current_ = function_at(cpu.state().pc);
+    if (chrome_) events_.push_back({true, current_, last_cycle_, false});
+  } else if (is_return(k) && info.took_branch && !stack_.empty()) {
+    if (chrome_) events_.push_back({false, current_, last_cycle_, k == S::kRetICond});
+    current_ = stack_.back();
+    stack_.pop_back();
+  }
+}
+
+void Profiler::write_profile(std::ostream& out) const {
+  std::vector<std::pair<std::string, FunctionStats>> rows(functions_.begin(), functions_.end());
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+    return a.second.cycles != b.second.cycles ? a.second.cycles > b.second.cycles : a.first < b.first;
+  });
+  uint64_t total = 0;
+  for (const auto& r : rows) total += r.second.cycles;
+  char line[160];
+  std::snprintf(line, sizeof line, "%-24s %12s %7s %12s %10s\n", "function", "cycles", "%", "instructions", "stalls");
+  out << line;
+  for (const auto& [name, s] : rows) {
+    std::snprintf(line, sizeof line, "%-24s %12llu %6.2f%% %12llu %10llu\n", name.c_str(),
+                  static_cast<unsigned long long>(s.cycles), total ? 100.0 * static_cast<double>(s.cycles) / static_cast<double>(total) : 0.0,
+                  static_cast<unsigned long long>(s.instructions), static_cast<unsigned long long>(s.stalls));
+    out << line;
+  }
+}
+
+void Profiler::write_folded(std::ostream& out) const {
+  for (const auto& [stack, cycles] : folded_) out << stack << " " << cycles << "\n";
+}
+
+void Profiler::write_chrome_trace(std::ostream& out, double cycle_us) {
+  // Close whatever is still open at the end of the run.
+  std::vector<std::string> open;
+  for (const Event& e : events_) {
+    if (e.begin) open.push_back(e.name);
+    else if (!open.empty()) open.pop_back();
+  }
+  while (!open.empty()) {
+    events_.push_back({false, open.back(), last_cycle_, false});
+    open.pop_back();
+  }
+  out << "{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n";
+  for (size_t i = 0; i < events_.size(); ++i) {
+    const Event& e = events_[i];
+    char ts[64];
+    std::snprintf(ts, sizeof ts, "%.4f", static_cast<double>(e.cycle) * cycle_us);
+    out << "{\"name\":\"" << json_escape(e.name) << "\",\"cat\":\"" << (e.interrupt ? "interrupt" : "function")
+        << "\",\"ph\":\"" << (e.begin ? "B" : "E") << "\",\"ts\":" << ts << ",\"pid\":1,\"tid\":1,\"args\":{\"cycle\":"
+        << e.cycle << "}}" << (i + 1 < events_.size() ? ",\n" : "\n");
+  }
+  out << "]}\n";
+}
+
+}  // namespace c30::tools

@@ -1,0 +1,57 @@
+// Cycle attribution for c30run: which function (from the COFF symbols) each
+// retired instruction's cycles belong to, the call stack (CALL/CALLcond/TRAP
+// and interrupts push, RETS/RETI pop), and three outputs:
+//   --profile       a table per function: cycles, instructions, stalls, sorted by cycles
+//   --chrome-trace  Chrome Trace Event JSON (function and interrupt spans; exact cycles in args)
+//   --folded        folded stacks weighted by cycles, for flame graphs
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "coff/coff.hpp"
+#include "core/cpu.hpp"
+#include "sim/machine.hpp"
+
+namespace c30::tools {
+
+class Profiler {
+ public:
+  Profiler(const coff::File& program, const sim::Machine& machine, bool chrome);
+  static void observe(void* self, const core::Cpu& cpu);
+
+  void write_profile(std::ostream& out) const;
+  void write_folded(std::ostream& out) const;
+  void write_chrome_trace(std::ostream& out, double cycle_us);
+
+ private:
+  struct FunctionStats {
+    uint64_t cycles = 0, instructions = 0, stalls = 0;
+  };
+  struct Event {
+    bool begin;
+    std::string name;
+    uint64_t cycle;
+    bool interrupt;
+  };
+
+  const std::string& function_at(uint32_t pc) const;
+  void step(const core::Cpu& cpu);
+
+  const sim::Machine& machine_;
+  bool chrome_;
+  std::map<uint32_t, std::string> symbols_;  // address -> name (text symbols)
+  std::string unknown_ = "?";
+  std::map<std::string, FunctionStats> functions_;
+  std::map<std::string, uint64_t> folded_;
+  std::vector<std::string> stack_;  // callers of the current function
+  std::string current_;
+  uint64_t last_cycle_ = 0;
+  bool started_ = false;
+  std::vector<Event> events_;
+};
+
+}  // namespace c30::tools

@@ -1,0 +1,122 @@
+#include "run_report.hpp"
+
+#include <cstdio>
+
+#include "arith/number_text.hpp"
+#include "isa/disassembler.hpp"
+#include "isa/registers.hpp"
+
+namespace c30::tools {
+
+bool parse_dump(const std::string& text, const coff::File& program, DumpRequest& out, std::string& error) {
+  std::string where = text;
+  out.count = 1;
+  if (const auto colon = text.rfind(':'); colon != std::string::npos) {
+    where = text.substr(0, colon);
+    const std::string count = text.substr(colon + 1);
+    char* end = nullptr;
+    const unsigned long n = std::strtoul(count.c_str(), &end, 0);
+    if (count.empty() || *end != '\0' || n == 0 || n > 0x1000000) {
+      error = "COUNT '" + count + "' is not a number from 1 to 16777216";
+      return false;
+    }
+    out.count = static_cast<uint32_t>(n);
+  }
+  if (const coff::Symbol* s = program.find_symbol(where); s && s->section != coff::kSectionUndefined) {
+    out.address = static_cast<uint32_t>(s->value) & 0xFFFFFFu;
+    return true;
+  }
+  if (const auto a = parse_hex_word(where, 6, false)) {
+    out.address = *a;
+    return true;
+  }
+  error = "'" + where + "' is neither a symbol of the program nor a hex address of up to 6 digits";
+  return false;
+}
+
+void print_registers(std::ostream& out, const core::CpuState& s) {
+  char line[96];
+  for (unsigned i = 0; i < 8; ++i) {
+    std::snprintf(line, sizeof line, "R%u = %s (%s)\n", i, format_extended(s.r[i]).c_str(),
+                  shortest_decimal(s.r[i], FloatFormat::Extended).c_str());
+    out << line;
+  }
+  for (unsigned reg = isa::reg::kAR0; reg < isa::reg::kCount; ++reg) {
+    std::snprintf(line, sizeof line, "%s = 0x%08X\n", std::string(isa::register_name(reg)).c_str(), s.get(reg));
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "PC = 0x%06X\n", s.pc);
+  out << line;
+}
+
+void print_dump(std::ostream& out, core::Bus& bus, const DumpRequest& r) {
+  char line[48];
+  for (uint32_t i = 0; i < r.count; ++i) {
+    const uint32_t a = (r.address + i) & 0xFFFFFFu;
+    std::snprintf(line, sizeof line, "0x%06X: 0x%08X\n", a, bus.peek(a));
+    out << line;
+  }
+}
+
+void print_stats(std::ostream& out, const sim::Machine& m) {
+  const auto& cpu = m.cpu();
+  const double cycles = static_cast<double>(cpu.cycle());
+  const double instructions = static_cast<double>(cpu.instructions());
+  char line[128];
+  std::snprintf(line, sizeof line, "instructions: %llu\n", static_cast<unsigned long long>(cpu.instructions()));
+  out << line;
+  std::snprintf(line, sizeof line, "cycles: %llu\n", static_cast<unsigned long long>(cpu.cycle()));
+  out << line;
+  std::snprintf(line, sizeof line, "CPI: %.3f\n", instructions > 0 ? cycles / instructions : 0.0);
+  out << line;
+  std::snprintf(line, sizeof line, "time: %.3f us at CLKIN %.3f MHz\n", cycles * m.cycle_seconds() * 1e6,
+                m.config().clkin_hz / 1e6);
+  out << line;
+  if (m.config().mode != sim::Mode::kCycle) {
+    out << "mode: functional (base cycles only; no stalls modelled)\n";
+    return;
+  }
+  const core::CycleStats& cs = m.pipeline().stats();
+  std::snprintf(line, sizeof line, "stalls: %llu\n", static_cast<unsigned long long>(cs.total_stalls()));
+  out << line;
+  for (size_t i = 0; i < cs.stalls.size(); ++i) {
+    std::snprintf(line, sizeof line, "stalls.%s: %llu\n", core::stall_cause_name(static_cast<core::StallCause>(i)),
+                  static_cast<unsigned long long>(cs.stalls[i]));
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "cache.hits: %llu\ncache.misses: %llu\n",
+                static_cast<unsigned long long>(cs.cache_hits), static_cast<unsigned long long>(cs.cache_misses));
+  out << line;
+}
+
+Tracer::Tracer(std::ostream& out, const coff::File& program) : out_(out), program_(program) {}
+
+void Tracer::observe(void* self, const core::Cpu& cpu) {
+  auto& t = *static_cast<Tracer*>(self);
+  const core::StepInfo& info = cpu.last_step();
+  const core::CpuState& s = cpu.state();
+  isa::DisassemblyOptions opt;
+  opt.address = info.pc;
+  char head[64];
+  std::snprintf(head, sizeof head, "%llu %06X %08X ", static_cast<unsigned long long>(cpu.cycle()), info.pc,
+                info.word);
+  std::string line = head + isa::disassemble(info.word, opt);
+  std::string effects;
+  for (unsigned reg = 0; reg < isa::reg::kCount; ++reg) {
+    if (!((info.registers_written | info.decode_writes) & (1u << reg))) continue;
+    effects += " " + std::string(isa::register_name(reg)) + "=";
+    effects += reg < 8 ? format_extended(s.r[reg]) : format_word(s.get(reg));
+  }
+  for (unsigned i = 0; i < info.access_count; ++i) {
+    const core::MemoryAccess& a = info.accesses[i];
+    if (!a.write) continue;
+    char w[40];
+    std::snprintf(w, sizeof w, " [%06X]=%08X", a.address, a.value);
+    effects += w;
+  }
+  if (!effects.empty()) line += " ;" + effects;
+  t.out_ << line << "\n";
+  (void)t.program_;
+}
+
+}  // namespace c30::tools

@@ -1,0 +1,38 @@
+// c30run's reports: registers, memory dumps, statistics and the per-instruction
+// trace (a commit log: what each instruction wrote). Formats: docs/tools.md.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "coff/coff.hpp"
+#include "core/cpu.hpp"
+#include "sim/machine.hpp"
+
+namespace c30::tools {
+
+struct DumpRequest {
+  uint32_t address = 0;
+  uint32_t count = 1;
+};
+
+// "ADDR[:COUNT]" (hex address) or "SYMBOL[:COUNT]" (a symbol of the program).
+bool parse_dump(const std::string& text, const coff::File& program, DumpRequest& out, std::string& error);
+
+void print_registers(std::ostream& out, const core::CpuState& s);
+void print_dump(std::ostream& out, core::Bus& bus, const DumpRequest& r);
+void print_stats(std::ostream& out, const sim::Machine& m);
+
+// One line per retired instruction:
+//   CYCLE  PC  WORD  DISASSEMBLY  [; REG=VALUE ... [ADDR]=VALUE ...]
+class Tracer {
+ public:
+  Tracer(std::ostream& out, const coff::File& program);
+  static void observe(void* self, const core::Cpu& cpu);
+
+ private:
+  std::ostream& out_;
+  const coff::File& program_;
+};
+
+}  // namespace c30::tools

@@ -1,0 +1,151 @@
+// Every class of assembler error: its exact message and location
+// (file:line:column), and the 20-error limit.
+#include <catch2/catch.hpp>
+
+#include "asm_test_util.hpp"
+
+using namespace c30::as;
+
+namespace {
+
+// The first diagnostic of assembling `source`, formatted without the excerpt.
+std::string first_diagnostic(const std::string& source, Options options = {}) {
+  const Result r = test::assemble_text(source, options);
+  for (const auto& d : r.diagnostics.all()) {
+    c30::Diagnostic plain = d;
+    plain.source_line.clear();
+    return c30::format_diagnostic(plain);
+  }
+  return "(no diagnostics)";
+}
+
+struct ErrorCase {
+  const char* source;
+  const char* expected;
+};
+
+}  // namespace
+
+TEST_CASE("each error class: message and location", "[asm][errors]") {
+  const ErrorCase cases[] = {
+      // lexer and numbers
+      {" ldi 5?,r0", "test.asm:1:7: error: unexpected character '?'"},
+      {" .string \"abc", "test.asm:1:10: error: unterminated string (missing closing '\"')"},
+      {" ldi 0x1G,r0", "test.asm:1:6: error: invalid digit 'G' in hexadecimal number '0x1G'"},
+      {" ldi 19q,r0", "test.asm:1:6: error: invalid digit '9' in octal number '19q'"},
+      {" ldi 102b,r0", "test.asm:1:6: error: invalid digit '2' in binary number '102b'"},
+      {" .word 0x100000000", "test.asm:1:8: error: number '0x100000000' does not fit in 32 bits"},
+      {" ldi 1.5.2,r0", "test.asm:1:6: error: invalid number '1.5.2'"},
+      // expressions
+      {" ldi (1+2,r0", "test.asm:1:10: error: expected ')' to close the '(' at column 6, got ','"},
+      {" ldi 4/0,r0", "test.asm:1:7: error: division by zero"},
+      {" ldi 1 2,r0", "test.asm:1:8: error: unexpected '2' in operand '1 2'"},
+      {"x: nop\n ldi x*2,r0", "test.asm:2:7: error: relocatable value 'x' cannot be used with '*' (only symbol + constant, "
+                              "symbol - constant and label - label in one section are allowed)"},
+      {"x: nop\n ldi -x,r0", "test.asm:2:6: error: relocatable value 'x' cannot be used with '-' (only symbol + constant, "
+                             "symbol - constant and label - label in one section are allowed)"},
+      {"x: nop\n .data\ny: .word x-y", "test.asm:3:11: error: cannot subtract 'y' from 'x': only labels of the same section can be subtracted"},
+      {" .word 1.5", "test.asm:1:8: error: .word takes integers; use .float for '1.5'"},
+      {" .word 1 << 64", "test.asm:1:10: error: shift count 64 is outside 0-63"},
+      // operand syntax
+      {" ldi *ar8,r0", "test.asm:1:7: error: expected AR0-AR7 in indirect operand '*ar8', got 'ar8'"},
+      {" ldi *++ar0++,r0", "test.asm:1:6: error: indirect operand '*++ar0++' has both a pre- and a post-modification"},
+      {" ldi *+ar0(ir1)b,r0", "test.asm:1:6: error: '*+ar0(ir1)b' is not a C30 indirect operand: bit-reversed addressing is only *ARn++(IR0)B"},
+      {" ldi *+ar0(1)%,r0", "test.asm:1:6: error: '*+ar0(1)%' is not a C30 indirect operand: circular addressing (%) needs a post-modify form: *ARn++(d)% or *ARn--(d)%"},
+      {" ldi *ar0(3),r0", "test.asm:1:6: error: '*ar0(3)' is not a C30 indirect operand: a displacement needs + - ++ -- before ARn or ++ -- after it"},
+      {" ldi *ar0++x,r0", "test.asm:1:12: error: unexpected 'x' after indirect operand"},
+      {" ldi ,r0", "test.asm:1:6: error: missing operand 1 of LDI"},
+      // operand kinds, registers, counts, mnemonics
+      {" mpyf3 r0,r1,ar1", "test.asm:1:14: error: expected a register R0-R7 for MPYF3's destination, got 'ar1'"},
+      {" addf ar0,r1", "test.asm:1:7: error: expected a register R0-R7 for ADDF's source, got 'ar0'"},
+      {" sti r0,5", "test.asm:1:9: error: expected @address or an indirect operand for STI's destination, got '5'"},
+      {" addi3 5,r1,r2", "test.asm:1:8: error: expected a register or an indirect operand with displacement 0 or 1 or IR0/IR1 "
+                         "(e.g. *AR0++, *+AR1(IR0)) for ADDI3's first source, got '5'"},
+      {" db r1,0", "test.asm:1:5: error: expected an auxiliary register AR0-AR7 for DB's counter register, got 'r1'"},
+      {" addf 300.0", "test.asm:1:2: error: ADDF takes 2 or 3 operands, got 1"},
+      {" br r0", "test.asm:1:5: error: expected an address (0-0xFFFFFF or a label) for BR's target, got 'r0'"},
+      {" foo r0", "test.asm:1:2: error: unknown instruction 'foo'"},
+      {" .foo", "test.asm:1:2: error: unknown directive '.foo'"},
+      {" ldi *ar0,r1 || addi *ar1,r2", "test.asm:1:14: error: 'LDI || ADDI' is not a parallel pair of the C30"},
+      {"|| stf r0,*ar0", "test.asm:1:1: error: '||' must follow the instruction it runs in parallel with"},
+      {" ldi r0,r1 || sti r0,*ar0", "test.asm:1:6: error: expected an indirect operand with displacement 0 or 1 or IR0/IR1 "
+                                    "(e.g. *AR0++, *+AR1(IR0)) for LDI's source, got 'r0'"},
+      {" idle2", "test.asm:1:2: error: IDLE2 needs C30 silicon revision 7 or later (assemble with --mrev 7)"},
+      // immediates and displacements (c30-facts.md §4.10)
+      {" ldi 70000,r0", "test.asm:1:6: error: immediate 70000 is out of range for LDI's source (signed: -32768..65535)"},
+      {" ldi -32769,r0", "test.asm:1:6: error: immediate -32769 is out of range for LDI's source (signed: -32768..65535)"},
+      {" and -1,r0", "test.asm:1:6: error: immediate -1 is out of range for AND's source (unsigned: 0..65535)"},
+      {" addf 300.0,r0", "test.asm:1:7: error: short float immediate '300.0' is out of range: the exponent must be -7..+7 "
+                         "(magnitude 0.0078125..255.9375, or 0)"},
+      {" addf 0.001,r0", "test.asm:1:7: error: short float immediate '0.001' is out of range: the exponent must be -7..+7 "
+                         "(magnitude 0.0078125..255.9375, or 0)"},
+      {" ldi 1.5,r0", "test.asm:1:6: error: expected an integer immediate for LDI's source, got '1.5'"},
+      {" ldi *+ar0(256),r0", "test.asm:1:12: error: displacement 256 in '*+ar0(256)' is outside 0-255"},
+      {" addi3 *+ar0(2),r1,r2", "test.asm:1:14: error: 3-operand and parallel instructions allow only displacement 0 or 1 "
+                                "(or IR0/IR1); '*+ar0(2)' has 2"},
+      {" ldi @0x1000000,r0", "test.asm:1:6: error: direct address 16777216 is outside 0-0xFFFFFF"},
+      {" br 0x1000000", "test.asm:1:5: error: address 16777216 is outside 0-0xFFFFFF"},
+      {" trapu 32", "test.asm:1:8: error: trap number 32 is outside 0-31"},
+      {" ldp 0x809800", "test.asm:1:6: error: LDP takes a data-page number (0-255) or a label, got the constant '0x809800'; "
+                        "write 'LDP @0x809800' for the page of an address (bits 23-16)"},
+      // branches
+      {" bu 0x100", "test.asm:1:5: error: PC-relative BU to the absolute address 0x100 needs the final placement of this "
+                    "section: branch to a label, or use BR/CALL"},
+      {"x: .space 40000\n bu x", "test.asm:2:5: error: branch target 'x' is -40001 words away; a PC-relative displacement "
+                                 "reaches -32768..32767"},
+      // symbols, sections, directives
+      {"a: nop\na: nop", "test.asm:2:1: error: 'a' is already defined at test.asm:1"},
+      {"a .set 1\na .set 2", "test.asm:2:1: error: 'a' is already defined at test.asm:1"},
+      {" .space n\nn .set 4", "test.asm:1:9: error: the .space size must be known here (it uses a symbol defined later)"},
+      {" .def nowhere", "test.asm:1:7: error: 'nowhere' is declared with .def but never defined"},
+      {" .bss buf,4\n .sect \".bss\"", "test.asm:2:8: error: '.bss' is an uninitialized section (.usect); .sect cannot switch to it"},
+      {"b .usect \"ram\",4\n .sect \"ram\"", "test.asm:2:8: error: 'ram' is an uninitialized section (.usect); .sect cannot switch to it"},
+      {" .align 3", "test.asm:1:9: error: .align needs a power of two 1-0x8000, got 3"},
+      {" .global 5", "test.asm:1:10: error: expected a symbol name for .global"},
+      {"x .set y+1", "test.asm:1:8: error: this .set/.equ value depends on a symbol that is not defined in this file"},
+      {" .float x\nx: nop", "test.asm:1:9: error: a float cannot be relocatable ('x')"},
+      // includes
+      {" .copy \"missing.asm\"", "test.asm:1:8: error: cannot open included file 'missing.asm'"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.source);
+    CHECK(first_diagnostic(c.source) == c.expected);
+  }
+}
+
+TEST_CASE("errors fail the assembly, warnings do not", "[asm][errors]") {
+  CHECK_FALSE(test::assemble_text(" ldi 70000,r0").ok());
+  const Result w = test::assemble_text(" ldf *ar0,r1\n|| ldf *ar1,r1\n stf r0,*ar2 || stf r1,*ar2++\n");
+  CHECK(w.ok());
+  CHECK(test::diagnostics_text(w) ==
+        "test.asm:2:1: warning: both loads of this parallel pair write R1; TI leaves the result undefined\n"
+        "    || ldf *ar1,r1\n    ^\n"
+        "test.asm:3:14: warning: both stores of this parallel pair write the same address; TI leaves the result undefined\n"
+        "     stf r0,*ar2 || stf r1,*ar2++\n                 ^\n");
+  CHECK(test::assemble_text(" stf r0,*ar2 || stf r1,*+ar2").diagnostics.all().empty());   // different addresses
+  const Result ext = test::assemble_text(" call far");
+  CHECK(ext.ok());
+  CHECK(first_diagnostic(" call far") ==
+        "test.asm:1:7: warning: 'far' is not defined in this file; assuming an external symbol (declare it with .ref or .global)");
+  CHECK(test::assemble_text(" .ref far\n call far").diagnostics.all().empty());
+}
+
+TEST_CASE("include cycles are reported with the chain", "[asm][errors]") {
+  const Result r = test::assemble_files({{"a.asm", " nop\n .copy \"b.asm\"\n"}, {"b.asm", " .include a.asm\n"}});
+  REQUIRE(r.diagnostics.all().size() == 1);
+  CHECK(c30::format_diagnostic(r.diagnostics.all()[0]).rfind("b.asm:1:11: error: include cycle: a.asm -> b.asm -> a.asm", 0) == 0);
+}
+
+TEST_CASE("at most 20 errors, in source order, then a note", "[asm][errors]") {
+  std::string source;
+  for (int i = 0; i < 30; ++i) source += (i % 2 ? " ldi 70000,r0\n" : " ldi *ar9,r0\n");  // pass-2 and parse errors interleaved
+  const Result r = test::assemble_text(source);
+  const auto& all = r.diagnostics.all();
+  REQUIRE(all.size() == 21);
+  for (std::size_t i = 0; i < 20; ++i) {
+    CHECK(all[i].severity == c30::Severity::kError);
+    CHECK(all[i].where.line == i + 1);
+  }
+  CHECK(all[20].severity == c30::Severity::kNote);
+  CHECK(all[20].message == "too many errors (20); stopping");
+}

@@ -1,0 +1,10 @@
+add_executable(test_core
+  test_addressing.cpp
+  test_execution.cpp
+  test_control.cpp
+  test_interrupts.cpp
+  test_cycles.cpp
+  test_handlers.cpp
+)
+target_link_libraries(test_core PRIVATE c30_sim c30_asm c30_link c30_catch_main c30_warnings)
+catch_discover_tests(test_core TEST_PREFIX "core: ")

@@ -1,0 +1,227 @@
+// The cycle model against TI's pipeline rules (docs/cycle-model.md). Expected
+// counts are worked out by hand from the stage rules: an instruction enters
+// fetch, decode, read, execute on consecutive cycles unless a rule holds it;
+// the count is the cycle its execute stage completes (pipeline fill included).
+#include "run_program.hpp"
+
+using c30::core::StallCause;
+using c30::test::build;
+
+namespace {
+
+struct Timed {
+  uint64_t cycles;
+  c30::core::CycleStats stats;
+  c30::core::CpuState state;
+};
+
+Timed timed(const std::string& src, const char* map = c30::test::kRamMap) {
+  c30::sim::Machine m;
+  const auto r = c30::test::run(m, build(src, map));
+  REQUIRE(r.end == c30::sim::RunEnd::kHalted);
+  return {r.cycles, m.pipeline().stats(), r.state};
+}
+
+uint64_t stalls(const Timed& t, StallCause c) { return t.stats.stalls[static_cast<size_t>(c)]; }
+
+const char* kExternalMap = R"(
+MEMORY {
+  EXT:  origin = 0x001000, length = 0x1000
+  RAM0: origin = 0x809800, length = 0x400
+  RAM1: origin = 0x809C00, length = 0x400
+}
+SECTIONS {
+  .text: > EXT
+  .data: > RAM1
+  .fast: > RAM0
+}
+)";
+
+}  // namespace
+
+TEST_CASE("straight-line code: one instruction per cycle after a 3-cycle fill", "[core][cycles]") {
+  // 10 single-cycle instructions and BR $: the k-th completes at k + 4.
+  std::string src = "        .text\n";
+  for (int i = 0; i < 10; ++i) src += "        nop\n";
+  const auto t = timed(src + "        br    $\n");
+  CHECK(t.cycles == 14u);
+  CHECK(t.stats.total_stalls() == 0u);
+}
+
+TEST_CASE("a standard branch costs 4 cycles, a delayed one 1 (TI Example 8-2)", "[core][cycles]") {
+  // BR: done 4, target fetched at 4 -> done 8; BR $ fetched at 5 -> done 9.
+  const auto br = timed(R"(
+        .text
+        br    there
+        nop
+        nop
+        nop
+there:  nop
+        br    $
+)");
+  CHECK(br.cycles == 9u);
+  CHECK(stalls(br, StallCause::kBranch) == 3u);
+  // BRD + three slots + target, all back to back: 5 instructions, done at 8.
+  const auto brd = timed(R"(
+        .text
+        brd   three
+        mpyf  r0, r0
+        addf  r0, r0
+        subf  r0, r0
+        and   0, r0
+three:  br    $
+)");
+  CHECK(brd.cycles == 8u);
+  CHECK(brd.stats.total_stalls() == 0u);
+}
+
+TEST_CASE("register conflicts: 2, 1, 0 stall cycles (UG 8-6)", "[core][cycles]") {
+  const auto back_to_back = timed(R"(
+        .text
+        ldp   pa
+        nop                      ; two instructions: the DP write is done in time
+        nop
+        ldi   @pa, ar1           ; AR1 written in execute
+        ldi   *ar1, r0           ; needs AR1 in decode: waits 2 cycles
+        br    $
+pa:     .word 0809800h
+)");
+  CHECK(stalls(back_to_back, StallCause::kRegister) == 2u);
+  CHECK(back_to_back.cycles == 11u);  // 6 instructions + 3 fill + 2 stalls
+  const auto one_between = timed(R"(
+        .text
+        ldi   7, ar1
+        nop
+        ldi   *ar1, r0
+        br    $
+)");
+  CHECK(stalls(one_between, StallCause::kRegister) == 1u);
+  const auto two_between = timed(R"(
+        .text
+        ldi   7, ar1
+        nop
+        nop
+        ldi   *ar1, r0
+        br    $
+)");
+  CHECK(stalls(two_between, StallCause::kRegister) == 0u);
+  // Other group-1 registers conflict too; DP and SP are groups of their own.
+  CHECK(stalls(timed(".text\n ldi 1, ir0\n ldi *+ar2(ir0), r0\n br $\n"), StallCause::kRegister) == 2u);
+  CHECK(stalls(timed(".text\n ldi 1, ir0\n ldi @0, r0\n br $\n"), StallCause::kRegister) == 0u);
+  CHECK(stalls(timed(".text\n ldp 0\n ldi @0, r0\n br $\n"), StallCause::kRegister) == 2u);
+  // An AR updated by indirect addressing (decode) is no conflict for the next one.
+  CHECK(stalls(timed(".text\n ldi *ar1++, r0\n ldi *ar1++, r1\n br $\n"), StallCause::kRegister) == 0u);
+  // Using an AR as an ordinary operand is not address generation.
+  CHECK(stalls(timed(".text\n ldi 7, ar1\n addi ar1, r0\n br $\n"), StallCause::kRegister) == 0u);
+}
+
+TEST_CASE("RPTS: 4 cycles of set-up, then one per repetition, fetched once", "[core][cycles]") {
+  const auto t = timed(R"(
+        .text
+        rpts  9
+        addi  3, r0
+        br    $
+)");
+  // RPTS 4 + 10 repetitions + BR $ + 3 fill = 18.
+  CHECK(t.cycles == 18u);
+  CHECK(t.state.r[0].mantissa == 30u);
+}
+
+TEST_CASE("external fetches pay the reset wait states; a cache serves a loop", "[core][cycles]") {
+  // Reset: SWW = 11, WTCNT = 7 -> every external access costs 7 extra cycles.
+  const auto slow = timed(R"(
+        .text
+        nop
+        nop
+        br    $
+)", kExternalMap);
+  CHECK(slow.cycles == 27u);  // 3 fetches of 8 cycles + 3 fill
+  CHECK(stalls(slow, StallCause::kWaitState) == 21u);
+  // A loop run 4 times from external memory: with the cache enabled the
+  // first pass misses and the next three hit.
+  const char* loop = R"(
+        .text
+        %s
+        ldi   3, ar0
+loop:   nop
+        nop
+        db    ar0, loop
+        br    $
+)";
+  char off[256], on[256];
+  std::snprintf(off, sizeof off, loop, "nop");
+  std::snprintf(on, sizeof on, loop, "or 800h, st");
+  const auto uncached = timed(off, kExternalMap);
+  const auto cached = timed(on, kExternalMap);
+  CHECK(cached.stats.cache_hits >= 9u);
+  CHECK(cached.cycles < uncached.cycles);
+  CHECK(uncached.stats.cache_hits == 0u);
+}
+
+TEST_CASE("software wait states follow the bus-control register", "[core][cycles]") {
+  // SWW = 01 with WTCNT = 2 -> 2 wait states per external access.
+  const auto t = timed(R"(
+        .sect ".fast"
+start:  ldp   pbc
+        ldi   @pbc, ar0
+        ldi   4Ah, r0            ; WTCNT = 2 (bits 7-5 = 010), SWW = 01 (bits 4-3)
+        sti   r0, *ar0
+        br    code
+pbc:    .word 808064h
+        .text
+code:   nop
+        br    $
+)", kExternalMap);
+  // The two external fetches cost 2 wait states each.
+  CHECK(stalls(t, StallCause::kWaitState) == 4u);
+}
+
+TEST_CASE("a RAM block serves two accesses a cycle: fetch + 2 data waits", "[core][cycles]") {
+  // LDF || LDF reading two words of RAM0 in the cycle RAM0 also fetches.
+  const char* src = R"(
+        .text
+        ldp   pa
+        ldi   @pa, ar0
+        ldi   @pb, ar1
+        nop
+        nop
+        ldf   *ar0, r0
+||      ldf   *ar1, r1
+        nop
+        nop
+        br    $
+pa:     .word %s
+pb:     .word %s
+a0:     .float 1.0
+        .data
+a1:     .float 2.0
+a2:     .float 3.0
+)";
+  char same[512], other[512];
+  std::snprintf(same, sizeof same, src, "a0", "a0");
+  std::snprintf(other, sizeof other, src, "a1", "a2");
+  CHECK(stalls(timed(same), StallCause::kMemory) == 1u);
+  CHECK(stalls(timed(other), StallCause::kMemory) == 0u);
+}
+
+TEST_CASE("functional and cycle modes retire the same state", "[core][cycles]") {
+  const char* src = R"(
+        .text
+        ldp   pa
+        ldi   @pa, ar0
+        ldi   7, rc
+        ldf   0.0, r2
+        rptb  end
+        mpyf3 *ar0, *ar0++, r0
+||      addf3 r0, r2, r2
+end:    nop
+        addf  r0, r2
+        br    $
+pa:     .word v
+v:      .float 1.0, 2.0, 3.0, 4.0, 0.5, 0.25, 1.5, 2.5, 0.0
+)";
+  const auto f = c30::test::run_source(src, c30::sim::Mode::kFunctional);
+  const auto c = c30::test::run_source(src, c30::sim::Mode::kCycle);
+  CHECK(f.state == c.state);
+  CHECK(f.instructions == c.instructions);
+}

@@ -1,0 +1,107 @@
+// Interrupts: IE/IF/GIE, the vector table, priorities, RETI, IDLE, and the
+// places where interrupts are held off (c30-facts.md §3.7, §3.8; TI-UG 7-32).
+#include "run_program.hpp"
+
+using c30::test::build;
+namespace st = c30::st;
+
+namespace {
+
+const char* kIsrProgram = R"(
+        .sect ".vectors"
+        .word start              ; reset
+        .word isr0               ; INT0
+        .word isr1               ; INT1
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   3, ie              ; EINT0, EINT1
+        or    2000h, st          ; GIE
+        idle                     ; wait for an interrupt
+        ldi   r5, r6             ; after the ISR returns
+        andn  2000h, st
+        br    $
+isr0:   addi  1, r5
+        ldi   if, r7             ; the INT0 flag was cleared on entry
+        reti
+isr1:   addi  100, r5
+        reti
+stk:    .word 0809f00h
+)";
+
+}  // namespace
+
+TEST_CASE("an interrupt wakes IDLE, runs its ISR and returns", "[core][interrupts]") {
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(build(kIsrProgram), error));
+  m.run_until(200);
+  CHECK(m.cpu().idle());
+  m.cpu().raise_interrupt(c30::core::kInt0);
+  const auto end = m.run_until(2000);
+  CHECK(end == c30::sim::RunEnd::kHalted);
+  CHECK(m.cpu().state().r[6].mantissa == 1u);
+  CHECK((m.cpu().state().r[7].mantissa & 1u) == 0u);
+}
+
+TEST_CASE("the lowest-numbered pending interrupt is taken first", "[core][interrupts]") {
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(build(kIsrProgram), error));
+  m.run_until(200);
+  m.cpu().raise_interrupt(c30::core::kInt1);
+  m.cpu().raise_interrupt(c30::core::kInt0);
+  m.run_until(3000);
+  // INT0 first; RETI re-enables GIE, then INT1 is taken before IDLE's successor.
+  CHECK(m.cpu().state().r[6].mantissa == 101u);
+}
+
+TEST_CASE("a level-triggered pin sets IF again while it stays asserted", "[core][interrupts]") {
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(build(kIsrProgram), error));
+  m.run_until(200);
+  m.cpu().set_interrupt_pin(0, true);
+  m.run_until(260);
+  m.cpu().set_interrupt_pin(0, false);
+  m.run_until(3000);
+  CHECK(m.cpu().state().r[5].mantissa >= 2u);  // serviced more than once
+}
+
+TEST_CASE("no interrupt is taken inside the slots of a delayed branch or an RPTS loop", "[core][interrupts]") {
+  const char* src = R"(
+        .sect ".vectors"
+        .word start
+        .word isr0
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   1, ie
+        or    2000h, st
+        ldi   0, r0
+        rpts  99
+        addi  1, r0
+        ldi   r0, r1             ; the ISR copies r0 here: 100 if the loop was atomic
+        andn  2000h, st
+        br    $
+isr0:   ldi   r0, r2
+        reti
+stk:    .word 0809f00h
+)";
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(build(src), error));
+  m.run_until(40);  // inside the RPTS loop
+  m.cpu().raise_interrupt(c30::core::kInt0);
+  m.run_until(5000);
+  CHECK(m.cpu().state().r[0].mantissa == 100u);
+  CHECK(m.cpu().state().r[2].mantissa == 100u);  // taken only after the loop
+}
+
+TEST_CASE("IDLE with no interrupt enabled halts", "[core][interrupts]") {
+  const auto r = c30::test::run_source(R"(
+        .text
+        idle
+)");
+  CHECK(r.end == c30::sim::RunEnd::kHalted);
+}

@@ -1,0 +1,96 @@
+// The host mailbox and the host API (docs/mailbox.md): posts raise the host
+// interrupt, replies come back stamped with their cycle, overruns are flagged
+// and counted, an idle DSP fast-forwards.
+#include "../core/run_program.hpp"
+
+namespace {
+
+// An ISR that doubles every inbound word and replies with type + 1.
+const char* kEcho = R"(
+        .sect ".vectors"
+        .word start
+        .word host_isr            ; INT0
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   @mbox, ar7
+        ldi   1, ie               ; EINT0
+        or    2000h, st
+wait:   idle
+        br    wait
+host_isr:
+        ldi   *+ar7(1), rc        ; IN_LENGTH
+        ldi   *+ar7(2), r1        ; IN_TYPE
+        addi  1, r1
+        sti   r1, *+ar7(5)        ; OUT_TYPE
+        ldi   @inw, ar0
+        ldi   @outw, ar1
+        ldi   *+ar7(1), r2        ; word count for the doorbell
+        subi  1, rc
+        rptb  copy
+        ldi   *ar0++, r0
+        addi  r0, r0
+copy:   sti   r0, *ar1++
+        sti   r0, *+ar7(4)        ; IN_ACK: releases the pin
+        sti   r2, *+ar7(6)        ; DOORBELL
+        reti
+stk:    .word 0809f00h
+mbox:   .word 0804000h
+inw:    .word 0804100h
+outw:   .word 0804200h
+)";
+
+}  // namespace
+
+TEST_CASE("host posts, the DSP's ISR replies, stamped with its cycle", "[sim][mailbox]") {
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(c30::test::build(kEcho), error));
+  m.run_until(1000);
+  REQUIRE(m.cpu().idle());
+  const uint32_t words[] = {1, 2, 3};
+  const uint64_t posted_at = m.cycle();
+  REQUIRE(m.post(7, words) == c30::sim::Mailbox::PostResult::kAccepted);
+  m.run_until(posted_at + 5000);
+  auto replies = m.take_replies();
+  REQUIRE(replies.size() == 1);
+  CHECK(replies[0].type == 8u);
+  CHECK(replies[0].words == std::vector<uint32_t>{2, 4, 6});
+  CHECK(replies[0].cycle > posted_at);
+  CHECK(replies[0].cycle < posted_at + 5000);
+  CHECK(m.mailbox().inbound_pending() == 0u);
+  CHECK(m.mailbox().overruns().empty());
+}
+
+TEST_CASE("a post into a full inbound FIFO is rejected and recorded", "[sim][mailbox]") {
+  c30::sim::Machine m;
+  const uint32_t w[] = {1};
+  CHECK(m.post(1, w) == c30::sim::Mailbox::PostResult::kAccepted);
+  CHECK(m.post(2, w) == c30::sim::Mailbox::PostResult::kOverrun);  // nothing ran: still unread
+  REQUIRE(m.mailbox().overruns().size() == 1);
+  CHECK(m.mailbox().overruns()[0].inbound);
+  CHECK(m.mailbox().overruns()[0].type == 2u);
+  CHECK((m.mailbox().read(c30::sim::mailbox_reg::kStatus, 0) & 0x4u) != 0);
+  std::vector<uint32_t> too_long(65, 0);
+  CHECK(m.post(3, too_long) == c30::sim::Mailbox::PostResult::kTooLong);
+}
+
+TEST_CASE("replies the host does not take overrun the outbound FIFO", "[sim][mailbox]") {
+  c30::sim::Mailbox box({0, 1, 2});
+  for (uint32_t i = 0; i < 3; ++i) box.write(c30::sim::mailbox_reg::kDoorbell, 0, 100 + i);
+  REQUIRE(box.overruns().size() == 1);
+  CHECK_FALSE(box.overruns()[0].inbound);
+  CHECK(box.overruns()[0].cycle == 102u);
+  CHECK(box.take_replies().size() == 2u);
+}
+
+TEST_CASE("an idle DSP fast-forwards to the next event", "[sim][mailbox]") {
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(c30::test::build(kEcho), error));
+  m.run_until(1000);
+  const uint64_t before = m.cpu().instructions();
+  m.run_until(10'000'000);  // 10 M cycles of idling
+  CHECK(m.cycle() == 10'000'000u);
+  CHECK(m.cpu().instructions() == before);
+}
