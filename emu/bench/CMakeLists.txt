@@ -9,12 +9,17 @@ add_executable(bench_arith bench_arith.cpp)
 target_link_libraries(bench_arith PRIVATE c30_arith benchmark::benchmark c30_warnings)
 set_target_properties(bench_arith PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
-set(C30_BENCHES bench_arith)
+add_executable(bench_emu bench_emu.cpp)
+target_link_libraries(bench_emu PRIVATE c30_sim c30_asm c30_link benchmark::benchmark c30_warnings)
+set_target_properties(bench_emu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+set(C30_BENCHES bench_arith bench_emu)
 if(TARGET bench_isa)
   list(APPEND C30_BENCHES bench_isa)
 endif()
 add_custom_target(bench
   COMMAND bench_arith --benchmark_min_time=0.5
+  COMMAND bench_emu --benchmark_min_time=1
   DEPENDS ${C30_BENCHES}
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL
