@@ -77,6 +77,9 @@ class Machine {
   }
   void add_breakpoint(uint32_t address) { breakpoints_.push_back(address & 0xFFFFFFu); }
   void clear_breakpoints() { breakpoints_.clear(); }
+  void remove_breakpoint(uint32_t address) {
+    std::erase(breakpoints_, address & 0xFFFFFFu);
+  }
 
  private:
   MachineConfig config_;

@@ -8,6 +8,7 @@
 
 #include "arith/number_text.hpp"
 #include "coff/coff.hpp"
+#include "debugger.hpp"
 #include "profiler.hpp"
 #include "run_report.hpp"
 #include "sim/machine.hpp"
@@ -46,7 +47,7 @@ bool parse_clock(const std::string& text, double& hz) {
 int main(int argc, char** argv) {
   CLI::App app{"c30run: run a TMS320C30 COFF executable on the emulator"};
   std::string program, mode = "cycle", clock = "40MHz", on_unmapped = "warn", trace_file, chrome_file, folded_file;
-  bool profile = false;
+  bool profile = false, debug = false;
   uint64_t max_cycles = 100'000'000;
   bool regs = false, stats = false;
   std::vector<std::string> dumps;
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
   app.add_option("--dump", dumps, "print memory after the run: ADDR[:COUNT] or SYMBOL[:COUNT] (repeatable)");
   app.add_flag("--stats", stats, "print instructions, cycles, CPI and time");
   app.add_option("--trace", trace_file, "write one line per executed instruction to FILE");
+  app.add_flag("--debug", debug, "interactive debugger: breakpoints, step, continue, registers, memory, watchpoints");
   app.add_flag("--profile", profile, "print cycles, instructions and stalls per function (COFF symbols)");
   app.add_option("--chrome-trace", chrome_file, "write function/interrupt spans as Chrome Trace Event JSON (Perfetto)");
   app.add_option("--folded", folded_file, "write folded stacks weighted by cycles (flame graphs)");
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
     std::cerr << "c30run: error: " << program << ": " << error << "\n";
     return kExitUsage;
   }
+  if (debug) return c30::tools::run_debugger(machine, *file.file, std::cin, std::cout, max_cycles);
   std::ofstream trace_out;
   c30::tools::Tracer tracer(trace_out, *file.file);
   if (!trace_file.empty()) {

@@ -1,0 +1,133 @@
+#include "debugger.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arith/number_text.hpp"
+#include "isa/disassembler.hpp"
+#include "run_report.hpp"
+
+namespace c30::tools {
+
+namespace {
+
+struct Watch {
+  uint32_t address;
+  uint32_t value;
+};
+
+bool resolve(const std::string& text, const coff::File& program, uint32_t& address) {
+  if (const coff::Symbol* s = program.find_symbol(text); s && s->section != coff::kSectionUndefined) {
+    address = static_cast<uint32_t>(s->value) & 0xFFFFFFu;
+    return true;
+  }
+  if (auto a = parse_hex_word(text, 6, false)) {
+    address = *a;
+    return true;
+  }
+  return false;
+}
+
+void where(std::ostream& out, sim::Machine& m) {
+  const uint32_t pc = m.cpu().state().pc;
+  isa::DisassemblyOptions opt;
+  opt.address = pc;
+  char line[64];
+  std::snprintf(line, sizeof line, "cycle %llu  PC %06X  ", static_cast<unsigned long long>(m.cycle()), pc);
+  out << line << isa::disassemble(m.bus().peek(pc), opt) << "\n";
+}
+
+}  // namespace
+
+int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, std::ostream& out,
+                 uint64_t max_cycles) {
+  std::vector<Watch> watches;
+  out << "c30run debugger: `help` lists the commands\n";
+  where(out, m);
+  std::string line;
+  while (out << "(c30) " << std::flush, std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string cmd, a, b;
+    words >> cmd >> a >> b;
+    if (cmd.empty()) continue;
+    if (cmd == "q" || cmd == "quit") return 0;
+    if (cmd == "help" || cmd == "h") {
+      out << "b ADDR|SYM  delete ADDR  s [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]  w ADDR|SYM  q\n";
+      continue;
+    }
+    uint32_t address = 0;
+    if (cmd == "b" || cmd == "delete" || cmd == "w") {
+      if (!resolve(a, program, address)) {
+        out << "error: '" << a << "' is neither a symbol nor a hex address\n";
+        continue;
+      }
+      if (cmd == "b") {
+        m.add_breakpoint(address);
+        out << "breakpoint at " << format_word(address, 6) << "\n";
+      } else if (cmd == "delete") {
+        m.remove_breakpoint(address);
+        out << "breakpoint at " << format_word(address, 6) << " removed\n";
+      } else {
+        watches.push_back({address, m.bus().peek(address)});
+        out << "watching " << format_word(address, 6) << "\n";
+      }
+      continue;
+    }
+    if (cmd == "r") {
+      print_registers(out, m.cpu().state());
+      continue;
+    }
+    if (cmd == "x" || cmd == "d") {
+      uint32_t n = cmd == "x" ? 1 : 8;
+      address = cmd == "d" ? (m.cpu().state().pc >= 2 ? m.cpu().state().pc - 2 : 0) : 0;
+      if (!a.empty() && !resolve(a, program, address)) {
+        out << "error: '" << a << "' is neither a symbol nor a hex address\n";
+        continue;
+      }
+      if (!b.empty()) n = static_cast<uint32_t>(std::strtoul(b.c_str(), nullptr, 0));
+      if (cmd == "x") {
+        print_dump(out, m.bus(), {address, n});
+        continue;
+      }
+      for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t pc = (address + i) & 0xFFFFFFu;
+        isa::DisassemblyOptions opt;
+        opt.address = pc;
+        char head[40];
+        std::snprintf(head, sizeof head, "%s%06X  %08X  ", pc == m.cpu().state().pc ? "=> " : "   ", pc,
+                      m.bus().peek(pc));
+        out << head << isa::disassemble(m.bus().peek(pc), opt) << "\n";
+      }
+      continue;
+    }
+    if (cmd == "s" || cmd == "c") {
+      const uint64_t count = cmd == "s" ? (a.empty() ? 1 : std::strtoull(a.c_str(), nullptr, 0)) : UINT64_MAX;
+      sim::RunEnd end = sim::RunEnd::kCycleLimit;
+      for (uint64_t i = 0; i < count && m.cycle() < max_cycles; ++i) {
+        end = m.step();
+        bool watched = false;
+        for (Watch& w : watches) {
+          const uint32_t now = m.bus().peek(w.address);
+          if (now != w.value) {
+            out << "watchpoint " << format_word(w.address, 6) << ": " << format_word(w.value) << " -> "
+                << format_word(now) << "\n";
+            w.value = now;
+            watched = true;
+          }
+        }
+        if (end != sim::RunEnd::kCycleLimit || watched) break;
+      }
+      if (end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault) out << "stopped: " << m.cpu().fault().message << "\n";
+      else if (end != sim::RunEnd::kCycleLimit) out << "stopped: " << sim::run_end_name(end) << "\n";
+      else if (m.cycle() >= max_cycles) out << "stopped: --max-cycles reached\n";
+      where(out, m);
+      continue;
+    }
+    out << "error: unknown command '" << cmd << "' (help lists them)\n";
+  }
+  return 0;
+}
+
+}  // namespace c30::tools

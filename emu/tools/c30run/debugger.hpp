@@ -1,0 +1,22 @@
+// c30run --debug: an interactive command loop over a Machine. Commands (also
+// listed by `help`):
+//   b ADDR|SYMBOL     breakpoint           d [ADDR|SYMBOL] [N]  disassemble (default: around PC)
+//   delete ADDR       remove breakpoint    r                    registers
+//   s [N]             step N instructions  x ADDR|SYMBOL [N]    memory words
+//   c                 continue             w ADDR|SYMBOL        watchpoint (stop when the word changes)
+//   q                 quit
+#pragma once
+
+#include <istream>
+#include <ostream>
+
+#include "coff/coff.hpp"
+#include "sim/machine.hpp"
+
+namespace c30::tools {
+
+// Runs the command loop until `q` or end of input; returns c30run's exit status.
+int run_debugger(sim::Machine& machine, const coff::File& program, std::istream& in, std::ostream& out,
+                 uint64_t max_cycles);
+
+}  // namespace c30::tools

@@ -1,0 +1,147 @@
+"""c30run, c30ld and c30dis as a user runs them: formats, exit codes, errors."""
+import json
+import re
+
+import pytest
+
+PROGRAM = """
+        .global start, fir, scale
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   3, ar4
+again:  call  fir
+        call  scale
+        db    ar4, again
+        br    $
+fir:    ldi   @pc, ar0
+        ldf   0.0, r2
+        rpts  15
+        addf  *ar0++, r2
+        rets
+scale:  mpyf  2.0, r2
+        stf   r2, @result
+        rets
+stk:    .word 0809f00h
+pc:     .word coef
+result: .word 0
+coef:   .float 1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16
+"""
+
+
+@pytest.fixture()
+def program(tmp_path, run_tool):
+    src = tmp_path / "prog.asm"
+    src.write_text(PROGRAM)
+    out = tmp_path / "prog.out"
+    p = run_tool("c30as", "-o", out, src)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
+def test_regs_dump_stats(run_tool, program):
+    p = run_tool("c30run", program, "--regs", "--dump", "result", "--dump", "coef:2", "--stats")
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    # sum(1..16) = 136, doubled = 272 = 1.0625 * 2^8 -> 08:08000000
+    assert "R2 = 08:08000000 (272)" in lines
+    assert re.search(r"^AR4 = 0x00FFFFFF$", p.stdout, re.M)
+    assert re.search(r"^PC = 0x[0-9A-F]{6}$", p.stdout, re.M)
+    dump = [l for l in lines if re.match(r"^0x[0-9A-F]{6}: 0x[0-9A-F]{8}$", l)]
+    assert dump[0].endswith("0x08080000")  # STF of 272.0
+    assert dump[1].endswith("0x00000000") and dump[2].endswith("0x01000000")  # 1.0, 2.0
+    stats = dict(l.split(": ", 1) for l in lines if ": " in l and not l.startswith("0x"))
+    assert int(stats["instructions"]) > 0
+    assert int(stats["cycles"]) >= int(stats["instructions"])
+    assert "stalls.wait state" in stats
+
+
+def test_functional_and_cycle_modes_agree_on_state(run_tool, program):
+    a = run_tool("c30run", program, "--regs", "--mode", "functional")
+    b = run_tool("c30run", program, "--regs", "--mode", "cycle")
+    assert a.stdout == b.stdout
+
+
+def test_trace_is_a_commit_log(run_tool, program, tmp_path):
+    trace = tmp_path / "t.txt"
+    assert run_tool("c30run", program, "--trace", trace).returncode == 0
+    lines = trace.read_text().splitlines()
+    assert re.match(r"^\d+ [0-9A-F]{6} [0-9A-F]{8} \S", lines[0])
+    assert any(" ; R2=" in l for l in lines)
+    assert any(re.search(r"\[[0-9A-F]{6}\]=[0-9A-F]{8}", l) for l in lines)  # the STF
+
+
+def test_profile_folded_chrome(run_tool, program, tmp_path):
+    folded, chrome = tmp_path / "f.txt", tmp_path / "c.json"
+    p = run_tool("c30run", program, "--profile", "--folded", folded, "--chrome-trace", chrome)
+    assert p.returncode == 0, p.stderr
+    table = p.stdout.splitlines()
+    assert table[0].split()[:2] == ["function", "cycles"]
+    assert table[1].split()[0] == "fir"  # the hottest function first
+    stacks = dict(l.rsplit(" ", 1) for l in folded.read_text().splitlines())
+    assert "start;fir" in stacks and "start;scale" in stacks
+    trace = json.loads(chrome.read_text())
+    names = {e["name"] for e in trace["traceEvents"]}
+    assert {"start", "fir", "scale"} <= names
+    assert all("cycle" in e["args"] for e in trace["traceEvents"])
+
+
+def test_debugger_session(run_tool, program):
+    p = run_tool("c30run", program, "--debug", stdin="b scale\nc\nx result\nw result\nc\nfoo\nq\n")
+    assert p.returncode == 0
+    assert "stopped: breakpoint" in p.stdout
+    assert "watchpoint" in p.stdout
+    assert "unknown command 'foo'" in p.stdout
+
+
+def test_exit_codes(run_tool, tmp_path):
+    def build(text, name):
+        src = tmp_path / f"{name}.asm"
+        src.write_text(text)
+        out = tmp_path / f"{name}.out"
+        assert run_tool("c30as", "-o", out, src).returncode == 0
+        return out
+
+    spin = build("        .text\n        or 2000h, st\nloop:   br loop\n", "spin")
+    p = run_tool("c30run", spin, "--max-cycles", "1000")
+    assert p.returncode == 3 and "--max-cycles 1000 reached" in p.stderr
+    bad = build("        .text\n        nop\n        .word 03FFFFFFFh\n", "bad")
+    p = run_tool("c30run", bad)
+    assert p.returncode == 4 and "illegal instruction 0x3FFFFFFF at PC" in p.stderr
+    unmapped = build("        .text\n        ldi @p, ar0\n        ldi *ar0, r0\n        br $\np: .word 0806000h\n", "un")
+    p = run_tool("c30run", unmapped, "--on-unmapped", "stop")
+    assert p.returncode == 4 and "reserved address" in p.stderr
+    junk = tmp_path / "junk.out"
+    junk.write_bytes(b"MZ" + b"\0" * 40)
+    p = run_tool("c30run", junk)
+    assert p.returncode == 2 and "bad magic" in p.stderr
+    assert run_tool("c30run", junk, "--mode", "warp").returncode == 2
+    assert run_tool("c30run", junk, "--clock", "fast").returncode == 2
+
+
+def test_c30ld_with_command_file_and_map(run_tool, tmp_path):
+    (tmp_path / "a.asm").write_text("        .global start, f\n        .text\nstart:  call f\n        br $\n")
+    (tmp_path / "b.asm").write_text("        .global f\n        .text\nf:      ldi 5, r0\n        rets\n")
+    for n in "ab":
+        assert run_tool("c30as", "-c", "-o", tmp_path / f"{n}.obj", tmp_path / f"{n}.asm").returncode == 0
+    cmd = tmp_path / "map.cmd"
+    cmd.write_text("MEMORY { RAM0: origin = 0x809800, length = 0x400 }\nSECTIONS { .text: > RAM0 }\n")
+    out, mapf = tmp_path / "p.out", tmp_path / "p.map"
+    p = run_tool("c30ld", "-o", out, "-T", cmd, "-m", mapf, tmp_path / "a.obj", tmp_path / "b.obj")
+    assert p.returncode == 0, p.stderr
+    assert "0x809802  global  f" in mapf.read_text()
+    dis = run_tool("c30dis", out).stdout.splitlines()
+    assert "809800  62809802  CALL f" in dis or "809800  62809802  CALL 0x809802" in dis
+    assert "f:" in dis
+    cmd.write_text("MEMORY { RAM0: origin = 0x809800, length = 0x1 }\nSECTIONS { .text: > RAM0 }\n")
+    p = run_tool("c30ld", "-o", out, "-T", cmd, tmp_path / "a.obj", tmp_path / "b.obj")
+    assert p.returncode == 1 and "does not fit in region 'RAM0'" in p.stderr
+    p = run_tool("c30ld", "-o", out, tmp_path / "a.obj")
+    assert p.returncode == 1 and "undefined symbol 'f'" in p.stderr
+
+
+def test_c30dis_words(run_tool):
+    p = run_tool("c30dis", "--word", "0x0C800000", "0x6A00FFF9", "0x3FFFFFFF", "--start", "6")
+    assert p.stdout.splitlines() == [
+        "000006  0C800000  NOP", "000007  6A00FFF9  BU 0x000001", "000008  3FFFFFFF  .word 0x3FFFFFFF"]
+    assert run_tool("c30dis", "--word", "xyz").returncode == 2
