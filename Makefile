@@ -14,9 +14,9 @@ build: setup
 	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DC30_WERROR=ON > /dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job. Until the SCARA lab lands this is the number-calculator demo.
+# The main job. Until the SCARA lab lands: c30float and a FIR filter on the emulator.
 run: build
-	@bash .ci/demo.sh $(BUILD)/bin
+	@bash .ci/demo.sh $(BUILD)/bin $(BUILD)/demo
 
 # Every test: unit and property tests (ctest), the same under ASan+UBSan, then pytest.
 test: build
