@@ -43,3 +43,11 @@ taps:   .float 0.0625, 0.0625, 0.0625, 0.0625, 0.0625, 0.0625, 0.0625, 0.0625
         .align 16
 dline:  .space 16
 _out:   .space 64
+
+* Expectations checked by tests/unit/core/test_programs.cpp (both modes):
+; expect _out = 0xFC000000
+; expect _out+1 = 0xFD000000
+; expect _out+2 = 0xFD400000
+; expect _out+15 = 0x00000000
+; expect _out+63 = 0x00000000
+; expect AR5 = 0x00FFFFFF
