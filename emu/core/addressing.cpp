@@ -39,14 +39,10 @@ uint32_t bit_reversed_add(uint32_t ar, uint32_t ir0) {
 IndirectResult indirect_address(const CpuState& s, const isa::Operand& op) {
   using isa::IndexSource;
   using isa::Modify;
-  const isa::IndirectModeRow* mode = isa::find_indirect_mode(op.mod);
   const uint32_t ar = s.ar[op.ar & 7u];
-  IndirectResult r;
-  r.ar = op.ar & 7u;
-  if (!mode) {  // the decoder rejects 0x1A-0x1F; be safe anyway
-    r.address = ar & kLow24;
-    return r;
-  }
+  IndirectResult r{ar & kLow24, false, op.ar & 7u, ar};
+  const isa::IndirectModeRow* mode = isa::find_indirect_mode(op.mod);
+  if (!mode || mode->index == IndexSource::kNone) return r;  // *ARn (0x1A-0x1F never decode)
   int64_t index = 0;
   switch (mode->index) {
     case IndexSource::kNone: break;
@@ -66,17 +62,14 @@ IndirectResult indirect_address(const CpuState& s, const isa::Operand& op) {
       r.new_value = moved;
       break;
     case Modify::kPost:
-      r.address = ar & kLow24;
-      r.updates = mode->index != IndexSource::kNone;
+      r.updates = true;
       r.new_value = moved;
       break;
     case Modify::kPostCircular:
-      r.address = ar & kLow24;
       r.updates = true;
       r.new_value = circular_update(ar, index, s.bk);
       break;
     case Modify::kPostBitReversed:
-      r.address = ar & kLow24;
       r.updates = true;
       r.new_value = bit_reversed_add(ar, s.ir0);
       break;

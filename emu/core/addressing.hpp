@@ -12,12 +12,13 @@
 namespace c30::core {
 
 struct IndirectResult {
-  uint32_t address = 0;   // the 24-bit address used
-  bool updates = false;   // ARn is modified
-  unsigned ar = 0;        // which ARn
-  uint32_t new_value = 0; // its new value
+  uint32_t address;   // the 24-bit address used
+  bool updates;       // ARn is modified
+  unsigned ar;        // which ARn
+  uint32_t new_value; // its new value
 };
 
+// Every field is set.
 IndirectResult indirect_address(const CpuState& s, const isa::Operand& op);
 
 constexpr uint32_t direct_address(const CpuState& s, const isa::Operand& op) {

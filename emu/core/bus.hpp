@@ -86,6 +86,16 @@ class Bus {
   uint32_t peek(uint32_t address) const;
   bool poke(uint32_t address, uint32_t value);  // false if the address holds no memory
 
+  // The word of internal RAM at `address` (24-bit), or nullptr: the CPU's
+  // fast path for the two RAM blocks, which have no wait states or devices.
+  uint32_t* internal_ram(uint32_t address) {
+    const uint32_t off = address - kRam0;
+    return off < 2 * kRamWords ? &ram_[off] : nullptr;
+  }
+  static Resource ram_block(uint32_t address) {
+    return address - kRam0 < kRamWords ? Resource::kRam0 : Resource::kRam1;
+  }
+
   // Where an access would go, without doing it (the cycle model's question).
   Access classify(uint32_t address) const;
 

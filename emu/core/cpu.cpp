@@ -58,7 +58,8 @@ std::vector<std::string> Cpu::take_warnings() {
 }
 
 void Cpu::set_interrupt_pin(unsigned n, bool asserted) {
-  if (n < int_pins_.size()) int_pins_[n] = asserted;
+  if (n >= 4) return;
+  pin_mask_ = asserted ? (pin_mask_ | (1u << n)) : (pin_mask_ & ~(1u << n));
 }
 
 void Cpu::set_xf_input(unsigned n, bool high) {
@@ -81,13 +82,7 @@ bool Cpu::xf1_blocks() const {
 
 void Cpu::set_xf0(bool high) { s_.iof = high ? (s_.iof | 0x04u) : (s_.iof & ~0x04u); }
 
-bool Cpu::interrupt_pending() const {
-  uint32_t flags = s_.if_;
-  for (unsigned n = 0; n < int_pins_.size(); ++n) {
-    if (int_pins_[n]) flags |= 1u << n;
-  }
-  return (flags & s_.ie & kInterruptMask) != 0;
-}
+bool Cpu::interrupt_pending() const { return ((s_.if_ | pin_mask_) & s_.ie & kInterruptMask) != 0; }
 
 const isa::DecodedInstruction& Cpu::decode_at(uint32_t address, uint32_t word) {
   CacheEntry& e = cache_[address & (kCacheSize - 1)];
@@ -100,6 +95,13 @@ const isa::DecodedInstruction& Cpu::decode_at(uint32_t address, uint32_t word) {
 }
 
 uint32_t Cpu::read_data(uint32_t address) {
+  address &= kLow24;
+  if (const uint32_t* ram = bus_.internal_ram(address)) {  // fast path: no wait states, no devices
+    if (info_.access_count < info_.accesses.size()) {
+      info_.accesses[info_.access_count++] = {address, *ram, false, {bus_.ram_block(address), 0}};
+    }
+    return *ram;
+  }
   Access a;
   const uint32_t v = bus_.read(address, cycle_, &a);
   if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address & kLow24, v, false, a};
@@ -107,6 +109,14 @@ uint32_t Cpu::read_data(uint32_t address) {
 }
 
 void Cpu::write_data(uint32_t address, uint32_t value) {
+  address &= kLow24;
+  if (uint32_t* ram = bus_.internal_ram(address)) {
+    *ram = value;
+    if (info_.access_count < info_.accesses.size()) {
+      info_.accesses[info_.access_count++] = {address, value, true, {bus_.ram_block(address), 0}};
+    }
+    return;
+  }
   Access a;
   bus_.write(address, value, cycle_, &a);
   if (info_.access_count < info_.accesses.size()) {
@@ -193,9 +203,7 @@ void Cpu::write_register(unsigned reg, uint32_t value) {
 // IF bit are all set, outside delay slots and RPTS loops (§3.8). The IF bit
 // is cleared, GIE is cleared, the next PC is pushed, PC = mem[vector].
 bool Cpu::take_interrupt() {
-  for (unsigned n = 0; n < int_pins_.size(); ++n) {
-    if (int_pins_[n]) s_.if_ |= 1u << n;  // level-sensitive pins set IF again (UG 7-32)
-  }
+  s_.if_ |= pin_mask_;  // level-sensitive pins set IF again (UG 7-32)
   if (!(s_.st & st::kGIE)) return false;
   const uint32_t pending = s_.if_ & s_.ie & kInterruptMask;
   if (!pending) return false;
@@ -213,6 +221,9 @@ bool Cpu::take_interrupt() {
 // Program errors TI forbids and whose effect it leaves undefined: stop with
 // a message instead of guessing (TI-UG 7-9 delay slots; 7-6 block ends).
 const char* Cpu::forbidden_here(const isa::DecodedInstruction& d) const {
+  if (delay_slots_ == 0 && !(s_.st & st::kRM)) return nullptr;  // the common case
+  // Only program-control instructions can break these rules.
+  if (d.row->timing == isa::TimingClass::kSingleCycle) return nullptr;
   using C = isa::InstructionClass;
   const C k = d.row->klass;
   const bool changes_flow = k == C::kConditionalBranch || k == C::kDecrementBranch || k == C::kConditionalCall ||
@@ -242,6 +253,7 @@ bool Cpu::halts_here(const isa::DecodedInstruction& d) const {
 }
 
 void Cpu::report_bus_faults() {
+  if (!bus_.has_faults()) return;
   for (const BusFault& f : bus_.take_faults()) {
     const std::string what = std::string(f.kind == FaultKind::kReserved ? "reserved" : "unmapped") + " address " +
                              hex6(f.address) + (f.write ? " written" : " read") + " at PC " + hex6(info_.pc) +
@@ -262,9 +274,27 @@ void Cpu::report_bus_faults() {
 
 void Cpu::hold_instruction() { held_ = true; }
 
+// Clears what step() fills in (the access log is only valid up to access_count).
+void Cpu::reset_step_info() {
+  info_.pc = 0;
+  info_.word = 0;
+  info_.row = nullptr;
+  info_.access_count = 0;
+  info_.registers_written = 0;
+  info_.decode_writes = 0;
+  info_.address_registers_used = 0;
+  info_.interrupt_accesses = 0;
+  info_.fetched = true;
+  info_.retired = false;
+  info_.took_branch = false;
+  info_.interrupt_taken = false;
+  info_.repeated = false;
+  info_.wait_cycles = 0;
+}
+
 StopReason Cpu::step() {
   stop_ = StopReason::kNone;
-  info_ = StepInfo{};
+  reset_step_info();
   if (idle_) {
     if (!interrupt_pending()) return (s_.ie & kInterruptMask) ? StopReason::kIdle : StopReason::kHalted;
     idle_ = false;

@@ -152,6 +152,7 @@ class Cpu {
   bool take_interrupt();
   void finish_instruction(uint32_t next_pc);
   void report_bus_faults();
+  void reset_step_info();
   bool halts_here(const isa::DecodedInstruction& d) const;
   const char* forbidden_here(const isa::DecodedInstruction& d) const;
 
@@ -179,7 +180,7 @@ class Cpu {
   bool repeat_single_ = false;  // an RPTS loop is running (not interruptible)
   bool repeat_pending_ = false;  // the next instruction is a repeat iteration
   bool idle_ = false;
-  std::array<bool, 4> int_pins_{};
+  uint32_t pin_mask_ = 0;  // INT0-3 pins asserted (bit n = INTn)
   std::array<bool, 2> xf_inputs_{};
 
   std::vector<CacheEntry> cache_;

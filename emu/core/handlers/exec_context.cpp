@@ -6,42 +6,58 @@ namespace c30::core {
 
 using isa::OperandType;
 
+namespace {
+
+// Registers besides ARn that an indirect mode's address generation reads
+// (IR0, IR1, BK), by modification code (c30-facts.md §4.2): the register-
+// conflict groups of the cycle model need them.
+constexpr std::array<uint32_t, 32> kModeRegisters = [] {
+  std::array<uint32_t, 32> t{};
+  for (unsigned m = 0x08; m <= 0x0F; ++m) t[m] |= 1u << isa::reg::kIR0;
+  for (unsigned m = 0x10; m <= 0x17; ++m) t[m] |= 1u << isa::reg::kIR1;
+  t[0x19] |= 1u << isa::reg::kIR0;
+  for (unsigned m : {0x06u, 0x07u, 0x0Eu, 0x0Fu, 0x16u, 0x17u}) t[m] |= 1u << isa::reg::kBK;
+  return t;
+}();
+
+}  // namespace
+
 ExecContext::ExecContext(Cpu& c, const isa::DecodedInstruction& decoded)
     : cpu(c), s(c.state()), d(decoded) {
   // Decode stage: every address from the old ARs, then the AR updates.
-  std::array<IndirectResult, isa::kMaxOperands> updates{};
+  IndirectResult updates[2];
+  size_t update_slot[2];
+  unsigned n_updates = 0;
   uint32_t used = 0;
-  for (size_t i = 0; i < count(); ++i) {
+  const size_t n = count();
+  for (size_t i = 0; i < n; ++i) {
     const isa::Operand& o = op(i);
     if (o.type == OperandType::kDirect) {
       address_[i] = direct_address(s, o);
       used |= 1u << isa::reg::kDP;
     } else if (o.type == OperandType::kIndirect) {
-      updates[i] = indirect_address(s, o);
-      address_[i] = updates[i].address;
-      used |= 1u << (isa::reg::kAR0 + updates[i].ar);
-      if (o.mod >= 0x08 && o.mod <= 0x0F) used |= 1u << isa::reg::kIR0;
-      if (o.mod >= 0x10 && o.mod <= 0x17) used |= 1u << isa::reg::kIR1;
-      if (o.mod == 0x19) used |= 1u << isa::reg::kIR0;
-      if (o.mod == 0x06 || o.mod == 0x07 || o.mod == 0x0E || o.mod == 0x0F || o.mod == 0x16 || o.mod == 0x17) {
-        used |= 1u << isa::reg::kBK;
+      const IndirectResult r = indirect_address(s, o);
+      address_[i] = r.address;
+      used |= (1u << (isa::reg::kAR0 + r.ar)) | kModeRegisters[o.mod & 31u];
+      if (r.updates && n_updates < 2) {
+        updates[n_updates] = r;
+        update_slot[n_updates++] = i;
       }
     }
   }
-  // Write the AR updates so that, when two operands modify one ARn, the
-  // winner's update is written last (docs/fidelity.md G2): the field in bits
-  // 15-8 for MPY||ADD (TI-UG 13-26) and for LD||LD / ST||ST and the T format,
-  // the field in bits 7-0 for op||store (MAME's order; TI calls it undefined).
-  const bool low_field_wins = d.row->klass == isa::InstructionClass::kParallelOpStore;
-  auto field_rank = [&](size_t i) {
-    const bool high = slot(i).field.lsb >= 8;
-    return high == low_field_wins ? 0 : 1;  // 1 = written last
-  };
-  for (int pass = 0; pass < 2; ++pass) {
-    for (size_t i = 0; i < count(); ++i) {
-      if (op(i).type != OperandType::kIndirect || !updates[i].updates || field_rank(i) != pass) continue;
-      s.ar[updates[i].ar] = updates[i].new_value;
-      cpu.note_decode_write(isa::reg::kAR0 + updates[i].ar);
+  if (n_updates) {
+    // When two operands modify one ARn the winner's update is written last
+    // (docs/fidelity.md G2): the field in bits 15-8 for MPY||ADD (TI-UG 13-26),
+    // LD||LD, ST||ST and the T format; the field in bits 7-0 for op||store
+    // (MAME's order; TI calls it undefined).
+    if (n_updates == 2) {
+      const bool low_field_wins = d.row->klass == isa::InstructionClass::kParallelOpStore;
+      const bool first_is_high = slot(update_slot[0]).field.lsb >= 8;
+      if (first_is_high != low_field_wins) std::swap(updates[0], updates[1]);  // the winner goes second
+    }
+    for (unsigned k = 0; k < n_updates; ++k) {
+      s.ar[updates[k].ar] = updates[k].new_value;
+      cpu.note_decode_write(isa::reg::kAR0 + updates[k].ar);
     }
   }
   cpu.note_address_registers(used);

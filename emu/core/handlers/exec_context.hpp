@@ -45,7 +45,7 @@ class ExecContext {
   void commit_flags(unsigned dst_reg, uint32_t st_after);
 
  private:
-  std::array<uint32_t, isa::kMaxOperands> address_{};
+  std::array<uint32_t, isa::kMaxOperands> address_;  // valid for memory operands only
 };
 
 using Handler = void (*)(ExecContext&);
