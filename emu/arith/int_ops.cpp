@@ -59,6 +59,14 @@ constexpr int shift_count(uint32_t count) { return static_cast<int8_t>(count << 
 
 constexpr bool bit(uint32_t v, int n) { return ((v >> n) & 1u) != 0; }
 
+// Left shifts are the same for ASH and LSH: C = the last bit shifted out;
+// by 32 the result is 0 with C = bit 0; beyond, 0 with C = 0 (fidelity I5).
+uint32_t shift_left(uint32_t dst, int n, uint32_t& st) {
+  if (n > 32) return shifted(0, false, st);
+  const uint32_t r = n == 32 ? 0u : dst << n;
+  return shifted(r, bit(dst, 32 - n), st);
+}
+
 }  // namespace
 
 uint32_t addi(uint32_t dst, uint32_t src, uint32_t& st) { return add(dst, src, 0, st); }
@@ -100,11 +108,7 @@ void tstb(uint32_t dst, uint32_t src, uint32_t& st) { logical(dst & src, st); }
 uint32_t ash(uint32_t dst, uint32_t count, uint32_t& st) {
   const int n = shift_count(count);
   if (n == 0) return shifted(dst, false, st);
-  if (n > 0) {
-    if (n > 32) return shifted(0, false, st);
-    const uint32_t r = n == 32 ? 0u : dst << n;
-    return shifted(r, bit(dst, 32 - n), st);
-  }
+  if (n > 0) return shift_left(dst, n, st);
   const int m = -n;
   const auto v = static_cast<int32_t>(dst);
   if (m >= 32) return shifted(static_cast<uint32_t>(v >> 31), bit(dst, 31), st);
@@ -115,11 +119,7 @@ uint32_t ash(uint32_t dst, uint32_t count, uint32_t& st) {
 uint32_t lsh(uint32_t dst, uint32_t count, uint32_t& st) {
   const int n = shift_count(count);
   if (n == 0) return shifted(dst, false, st);
-  if (n > 0) {
-    if (n > 32) return shifted(0, false, st);
-    const uint32_t r = n == 32 ? 0u : dst << n;
-    return shifted(r, bit(dst, 32 - n), st);
-  }
+  if (n > 0) return shift_left(dst, n, st);
   const int m = -n;
   if (m > 32) return shifted(0, false, st);
   const uint32_t r = m == 32 ? 0u : dst >> m;

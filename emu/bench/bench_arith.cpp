@@ -44,26 +44,25 @@ void binary_float(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void float_conversion(benchmark::State& state) {
+// One-operand conversions: FLOAT reads the integer table, FIX the float one.
+template <typename Op>
+void conversion(benchmark::State& state, Op op) {
   const auto& ops = operands();
   uint32_t st = 0;
   size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(c30::float_(ops.i[k & (kTable - 1)], st));
+    benchmark::DoNotOptimize(op(ops, k & (kTable - 1), st));
     ++k;
   }
   state.SetItemsProcessed(state.iterations());
 }
 
+void float_conversion(benchmark::State& state) {
+  conversion(state, [](const Operands& o, size_t i, uint32_t& st) { return c30::float_(o.i[i], st); });
+}
+
 void fix_conversion(benchmark::State& state) {
-  const auto& ops = operands();
-  uint32_t st = 0;
-  size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(c30::fix(ops.f[k & (kTable - 1)], st));
-    ++k;
-  }
-  state.SetItemsProcessed(state.iterations());
+  conversion(state, [](const Operands& o, size_t i, uint32_t& st) { return c30::fix(o.f[i], st); });
 }
 
 }  // namespace
