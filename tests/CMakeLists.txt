@@ -11,7 +11,9 @@ add_subdirectory(unit/arith)
 add_subdirectory(unit/coff)
 add_subdirectory(unit/link)
 add_subdirectory(unit/core)
+add_subdirectory(unit/periph)
 add_subdirectory(unit/sim)
+add_subdirectory(unit/cc)
 add_subdirectory(unit/isa)
 
 # libFuzzer targets; C30_FUZZ is declared (and its sanitizer flags set) in the

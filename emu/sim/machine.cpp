@@ -19,8 +19,15 @@ const char* run_end_name(RunEnd e) {
 }
 
 Machine::Machine(MachineConfig config)
-    : config_(std::move(config)), bus_(config_.bus), cpu_(bus_), pipeline_(bus_), mailbox_(config_.mailbox) {
+    : config_(std::move(config)),
+      bus_(config_.bus),
+      cpu_(bus_),
+      pipeline_(bus_),
+      mailbox_(config_.mailbox),
+      periph_(bus_, config_.peripherals) {
   bus_.attach({mailbox_reg::kBase, mailbox_reg::kLast}, &mailbox_);
+  periph_.set_interrupt_sink([this](unsigned bit, uint64_t) { cpu_.raise_interrupt(bit); });
+  periph_.set_ie_source([this] { return cpu_.state().ie; });
   cpu_.set_unmapped_policy(config_.on_unmapped);
   cpu_.reset();
 }
@@ -29,6 +36,7 @@ void Machine::reset() {
   cpu_.reset();
   pipeline_.reset();
   mailbox_.reset();
+  periph_.reset();
   if (entry_) cpu_.state().pc = *entry_;
 }
 
@@ -67,6 +75,7 @@ RunEnd Machine::step() {
   if (observer_ && why != core::StopReason::kIdle && why != core::StopReason::kIllegal) {
     observer_(observer_user_, cpu_);
   }
+  periph_.advance_to(cpu_.cycle());
   switch (why) {
     case core::StopReason::kNone:
     case core::StopReason::kBreakpoint: return RunEnd::kCycleLimit;  // "keep going"
@@ -85,16 +94,25 @@ RunEnd Machine::step() {
 // A host post pulses the mailbox's interrupt pin: the CPU latches it in IF
 // (TI-UG 7-32), once per post (docs/mailbox.md).
 void Machine::sync_interrupt_pins() {
-  if (mailbox_.take_interrupt_pulses()) cpu_.raise_interrupt(core::kInt0 + mailbox_.interrupt_pin());
+  if (mailbox_.take_interrupt_pulses()) {
+    const unsigned bit = core::kInt0 + mailbox_.interrupt_pin();
+    cpu_.raise_interrupt(bit);
+    periph_.notify_interrupt(bit, cpu_.cycle());  // INTn can synchronise the DMA too
+  }
 }
 
 // An idle CPU with nothing pending costs no host time: jump to `limit` (the
 // caller's next event, e.g. the next sample's post).
+// Peripheral events (timer and serial interrupts, DMA transfers) still happen
+// on time: the jump stops at each one so an interrupt can wake the CPU.
 void Machine::fast_forward_idle(uint64_t limit) {
-  if (!cpu_.idle() || cpu_.interrupt_pending() || cpu_.cycle() >= limit) return;
-  if ((cpu_.state().ie & 0x7FFu) == 0) return;  // nothing can wake it: step() reports the halt
-  cpu_.set_cycle(limit);
-  if (config_.mode == Mode::kCycle) pipeline_.idle_until(limit);
+  while (cpu_.idle() && !cpu_.interrupt_pending() && cpu_.cycle() < limit) {
+    if ((cpu_.state().ie & 0x7FFu) == 0) return;  // nothing can wake it: step() reports the halt
+    const uint64_t to = std::min(limit, std::max(periph_.next_event_cycle(), cpu_.cycle() + 1));
+    periph_.advance_to(to);
+    cpu_.set_cycle(to);
+    if (config_.mode == Mode::kCycle) pipeline_.idle_until(to);
+  }
 }
 
 RunEnd Machine::run_until(uint64_t cycle) {

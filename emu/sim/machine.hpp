@@ -14,6 +14,7 @@
 #include "core/bus.hpp"
 #include "core/cpu.hpp"
 #include "core/pipeline_model.hpp"
+#include "periph/peripherals.hpp"
 #include "sim/mailbox.hpp"
 
 namespace c30::sim {
@@ -26,6 +27,7 @@ struct MachineConfig {
   double clkin_hz = 40e6;  // CLKIN; one instruction cycle = 2 CLKIN periods (c30-facts.md §5.1)
   core::UnmappedPolicy on_unmapped = core::UnmappedPolicy::kWarn;
   MailboxConfig mailbox;
+  periph::PeripheralsConfig peripherals;
 };
 
 enum class RunEnd : uint8_t {
@@ -60,6 +62,7 @@ class Machine {
   core::Bus& bus() { return bus_; }
   const core::PipelineModel& pipeline() const { return pipeline_; }
   Mailbox& mailbox() { return mailbox_; }
+  periph::Peripherals& peripherals() { return periph_; }
 
   // ---- host API: the only way the host program talks to the DSP ----
   // Posts a message stamped with the current DSP cycle (raises the host interrupt).
@@ -87,6 +90,7 @@ class Machine {
   core::Cpu cpu_;
   core::PipelineModel pipeline_;
   Mailbox mailbox_;
+  periph::Peripherals periph_;
   std::optional<uint32_t> entry_;
   StepObserver observer_ = nullptr;
   void* observer_user_ = nullptr;

@@ -94,3 +94,38 @@ TEST_CASE("an idle DSP fast-forwards to the next event", "[sim][mailbox]") {
   CHECK(m.cycle() == 10'000'000u);
   CHECK(m.cpu().instructions() == before);
 }
+
+TEST_CASE("a timer interrupt wakes an idle DSP through the fast-forward", "[sim][periph]") {
+  // Timer 0: period 99, internal clock, pulse mode -> TINT0 every 2 * (99 + 1)
+  // cycles (docs/peripherals.md). The ISR counts; IDLE waits between ticks.
+  const char* src = R"(
+        .sect ".vectors"
+        .word start
+        .space 8
+        .word tick               ; TINT0 at vector 9
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   @t0, ar0
+        ldi   99, r0
+        sti   r0, *+ar0(8)       ; period
+        ldi   2C0h, r0           ; CLKSRC | HLD | GO
+        sti   r0, *ar0
+        ldi   100h, ie           ; ETINT0
+        or    2000h, st
+wait:   idle
+        br    wait
+tick:   addi  1, r5
+        reti
+stk:    .word 0809f00h
+t0:     .word 0808020h
+)";
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(c30::test::build(src), error));
+  m.run_until(20'000);
+  const auto ticks = m.cpu().state().r[5].mantissa;
+  CHECK(ticks >= 98u);
+  CHECK(ticks <= 100u);
+  CHECK(m.cpu().instructions() < 20u + 4u * ticks);  // idle time cost no instructions
+}
