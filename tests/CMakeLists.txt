@@ -13,7 +13,9 @@ add_subdirectory(unit/link)
 add_subdirectory(unit/core)
 add_subdirectory(unit/periph)
 add_subdirectory(unit/sim)
-add_subdirectory(unit/cc)
+if(TARGET c30_cc)  # the compiler (firmware/) is built before the tests
+  add_subdirectory(unit/cc)
+endif()
 add_subdirectory(unit/isa)
 
 # libFuzzer targets; C30_FUZZ is declared (and its sanitizer flags set) in the
