@@ -105,3 +105,38 @@ TEST_CASE("IDLE with no interrupt enabled halts", "[core][interrupts]") {
 )");
   CHECK(r.end == c30::sim::RunEnd::kHalted);
 }
+
+TEST_CASE("an interrupt pending at a delayed branch waits for its three slots", "[core][interrupts]") {
+  // The ISR records R0: the slots add 1, 2, 4; if the interrupt came inside
+  // the slots R0 would be seen as 1 or 3 instead of 7.
+  const char* src = R"(
+        .sect ".vectors"
+        .word start
+        .word isr0
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   1, ie
+        ldi   0, r0
+        or    2000h, st
+        brd   done
+        addi  1, r0
+        addi  2, r0
+        addi  4, r0
+done:   andn  2000h, st
+        br    $
+isr0:   ldi   r0, r2
+        reti
+stk:    .word 0809f00h
+)";
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(build(src), error));
+  // Step to the BRD, raise INT0 there, and finish.
+  while (m.cpu().last_step().row == nullptr || m.cpu().last_step().row->semantics != c30::isa::Semantics::kBrD) {
+    REQUIRE(m.step() == c30::sim::RunEnd::kCycleLimit);
+  }
+  m.cpu().raise_interrupt(c30::core::kInt0);
+  m.run_until(10'000);
+  CHECK(m.cpu().state().r[2].mantissa == 7u);
+}
