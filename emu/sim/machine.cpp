@@ -37,6 +37,7 @@ void Machine::reset() {
   pipeline_.reset();
   mailbox_.reset();
   periph_.reset();
+  next_peripheral_event_ = periph_.next_event_cycle();
   if (entry_) cpu_.state().pc = *entry_;
 }
 
@@ -75,7 +76,7 @@ RunEnd Machine::step() {
   if (observer_ && why != core::StopReason::kIdle && why != core::StopReason::kIllegal) {
     observer_(observer_user_, cpu_);
   }
-  periph_.advance_to(cpu_.cycle());
+  sync_peripherals();
   switch (why) {
     case core::StopReason::kNone:
     case core::StopReason::kBreakpoint: return RunEnd::kCycleLimit;  // "keep going"
@@ -98,11 +99,26 @@ void Machine::sync_interrupt_pins() {
     const unsigned bit = core::kInt0 + mailbox_.interrupt_pin();
     cpu_.raise_interrupt(bit);
     periph_.notify_interrupt(bit, cpu_.cycle());  // INTn can synchronise the DMA too
+    next_peripheral_event_ = periph_.next_event_cycle();
   }
 }
 
 // An idle CPU with nothing pending costs no host time: jump to `limit` (the
 // caller's next event, e.g. the next sample's post).
+// The peripherals only need time when one of them has an event due, or when
+// the instruction touched a peripheral register (that can start a timer or a
+// DMA transfer, i.e. move the next event): advancing them every step would
+// cost more than the instruction.
+void Machine::sync_peripherals() {
+  const uint64_t now = cpu_.cycle();
+  bool touched = false;
+  const core::StepInfo& info = cpu_.last_step();
+  for (unsigned i = 0; i < info.access_count; ++i) touched |= info.accesses[i].where.resource == core::Resource::kPeripheralBus;
+  if (!touched && now < next_peripheral_event_) return;
+  periph_.advance_to(now);
+  next_peripheral_event_ = periph_.next_event_cycle();
+}
+
 // Peripheral events (timer and serial interrupts, DMA transfers) still happen
 // on time: the jump stops at each one so an interrupt can wake the CPU.
 void Machine::fast_forward_idle(uint64_t limit) {
@@ -110,6 +126,7 @@ void Machine::fast_forward_idle(uint64_t limit) {
     if ((cpu_.state().ie & 0x7FFu) == 0) return;  // nothing can wake it: step() reports the halt
     const uint64_t to = std::min(limit, std::max(periph_.next_event_cycle(), cpu_.cycle() + 1));
     periph_.advance_to(to);
+    next_peripheral_event_ = periph_.next_event_cycle();
     cpu_.set_cycle(to);
     if (config_.mode == Mode::kCycle) pipeline_.idle_until(to);
   }

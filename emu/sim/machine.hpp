@@ -45,6 +45,7 @@ using StepObserver = void (*)(void* user, const core::Cpu& cpu);
 class Machine {
   void sync_interrupt_pins();
   void fast_forward_idle(uint64_t limit);
+  void sync_peripherals();
 
  public:
   explicit Machine(MachineConfig config = {});
@@ -91,6 +92,7 @@ class Machine {
   core::PipelineModel pipeline_;
   Mailbox mailbox_;
   periph::Peripherals periph_;
+  uint64_t next_peripheral_event_ = 0;
   std::optional<uint32_t> entry_;
   StepObserver observer_ = nullptr;
   void* observer_user_ = nullptr;
