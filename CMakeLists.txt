@@ -44,4 +44,5 @@ endif()
 
 enable_testing()
 add_subdirectory(emu)
+add_subdirectory(firmware)
 add_subdirectory(tests)

@@ -1,0 +1,218 @@
+// The pipeline: host cpp -> lex -> parse -> check -> lower -> allocate ->
+// emit; then c30as's library and c30ld's library for objects and executables.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "asm/assembler.hpp"
+#include "asm/object_writer.hpp"
+#include "cc/cc.hpp"
+#include "cc/compiler.hpp"
+#include "cc/ir.hpp"
+
+#ifndef C30CC_INCLUDE_DIR
+#define C30CC_INCLUDE_DIR "firmware/include"
+#endif
+
+namespace c30::cc {
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q += "'\\''";
+    else q += c;
+  }
+  return q + "'";
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `cpp -nostdinc -I firmware/include ...` on `path`; false (and errors) on failure.
+bool preprocess(const std::string& path, const Options& opt, std::string& out, DiagnosticList& diags,
+                const std::string& shown_name) {
+  char out_name[] = "/tmp/c30cc-cpp-XXXXXX";
+  char err_name[] = "/tmp/c30cc-err-XXXXXX";
+  const int fo = mkstemp(out_name);
+  const int fe = mkstemp(err_name);
+  if (fo < 0 || fe < 0) { diags.error({shown_name, 0, 0}, "cannot create a temporary file for cpp"); return false; }
+  close(fo);
+  close(fe);
+  std::string cmd = "cpp -nostdinc -undef -D__C30__=1 -D__c30cc__=1 -I " + shell_quote(C30CC_INCLUDE_DIR);
+  for (const auto& d : opt.include_dirs) cmd += " -I " + shell_quote(d);
+  for (const auto& d : opt.defines) cmd += " -D" + shell_quote(d);
+  cmd += " " + shell_quote(path) + " -o " + shell_quote(out_name) + " 2> " + shell_quote(err_name);
+  const int rc = std::system(cmd.c_str());
+  out = read_all(out_name);
+  std::string err = read_all(err_name);
+  std::remove(out_name);
+  std::remove(err_name);
+  if (rc != 0) {
+    // cpp's own messages are already "file:line:col: error: ..."
+    std::istringstream lines(err);
+    std::string l;
+    bool any = false;
+    while (std::getline(lines, l)) {
+      if (l.find("error") == std::string::npos) continue;
+      Diagnostic d;
+      d.severity = Severity::kError;
+      d.message = l;
+      diags.report(d);
+      any = true;
+    }
+    if (!any) diags.error({shown_name, 0, 0}, "the preprocessor (cpp) failed");
+    return false;
+  }
+  return true;
+}
+
+CompileResult compile_text(Context& ctx, const std::string& text, const std::string& name, const Options& opt) {
+  CompileResult r;
+  std::vector<Token> toks = lex(ctx, text, name);
+  Program prog;
+  if (!ctx.diags.at_limit()) prog = parse(ctx, toks);
+  if (!ctx.diags.has_errors()) check(ctx, prog);
+  if (!ctx.diags.has_errors()) {
+    LowerOptions lo;
+    lo.opt_level = opt.opt_level;
+    lo.source_comments = opt.source_comments;
+    lo.fast_mpyi = opt.fast_mpyi;
+    IrUnit unit = lower(ctx, prog, lo);
+    std::vector<Allocation> allocs;
+    for (auto& f : unit.funcs) allocs.push_back(allocate(f, opt.opt_level));
+    if (!ctx.diags.has_errors()) r.assembly = emit(unit, allocs);
+  }
+  r.diagnostics = ctx.diags;
+  return r;
+}
+
+}  // namespace
+
+CompileResult compile_source(const std::string& text, const std::string& name, const Options& opt) {
+  Context ctx;
+  {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    std::string l;
+    while (std::getline(in, l)) lines.push_back(l);
+    ctx.lines[name] = lines;
+  }
+  if (!opt.preprocess) return compile_text(ctx, text, name, opt);
+  char in_name[] = "/tmp/c30cc-src-XXXXXX";
+  const int fd = mkstemp(in_name);
+  if (fd < 0) {
+    CompileResult r;
+    r.diagnostics.error({name, 0, 0}, "cannot create a temporary file");
+    return r;
+  }
+  if (::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) {}
+  close(fd);
+  std::string out;
+  DiagnosticList d{50};
+  const bool ok = preprocess(in_name, opt, out, d, name);
+  std::remove(in_name);
+  if (!ok) {
+    CompileResult r;
+    r.diagnostics = d;
+    return r;
+  }
+  // the temporary file's name in line markers is the source's name
+  const std::string tmp = std::string("\"") + in_name + "\"";
+  const std::string shown = "\"" + name + "\"";
+  for (size_t p = out.find(tmp); p != std::string::npos; p = out.find(tmp, p + shown.size())) out.replace(p, tmp.size(), shown);
+  return compile_text(ctx, out, name, opt);
+}
+
+CompileResult compile_file(const std::string& path, const Options& opt) {
+  Context ctx;
+  std::ifstream probe(path);
+  if (!probe) {
+    CompileResult r;
+    r.diagnostics.error({path, 0, 0}, "cannot read the file");
+    return r;
+  }
+  if (!opt.preprocess) return compile_text(ctx, read_all(path), path, opt);
+  std::string out;
+  DiagnosticList d{50};
+  if (!preprocess(path, opt, out, d, path)) {
+    CompileResult r;
+    r.diagnostics = d;
+    return r;
+  }
+  return compile_text(ctx, out, path, opt);
+}
+
+ObjectResult assemble(const std::string& assembly, const std::string& name) {
+  ObjectResult r;
+  auto a = as::assemble_source(assembly, name, {});
+  r.diagnostics = a.diagnostics;
+  if (a.ok()) r.object = as::to_coff(a.program);
+  return r;
+}
+
+link::Result link_with_runtime(const std::vector<link::InputObject>& objects, const std::string& command_file,
+                               const std::string& command_file_name) {
+  link::Result fail;
+  const auto& rt = runtime_sources();
+  std::vector<link::InputObject> all;
+  auto add_asm = [&](const std::string& name, const std::string& text) {
+    ObjectResult o = assemble(text, name);
+    for (const auto& d : o.diagnostics.all()) fail.diagnostics.report(d);
+    if (o.object) all.push_back({name, std::move(*o.object)});
+  };
+  add_asm(rt.front().first, rt.front().second);
+  std::set<int> vectors;
+  for (const auto& o : objects) {
+    all.push_back(o);
+    for (const auto& s : o.file.symbols) {
+      const std::string p = "__c30_vector_";
+      if (s.storage_class == coff::kClassExternal && s.section > 0 && s.name.rfind(p, 0) == 0)
+        vectors.insert(std::atoi(s.name.c_str() + p.size()));
+    }
+  }
+  for (size_t i = 1; i + 1 < rt.size(); ++i) add_asm(rt[i].first, rt[i].second);
+  // vector table: word 0 = reset, words 1-63 = interrupts and traps (TI-UG 6-22)
+  std::string vt = "\t.sect\t\".vectors\"\n\t.word\t_c_int00\n";
+  for (int v = 1; v < 64; ++v) {
+    vt += "\t.word\t" + (vectors.count(v) ? "__c30_vector_" + std::to_string(v) : std::string("__c30_unhandled")) + "\n";
+    if (vectors.count(v)) vt = "\t.ref\t__c30_vector_" + std::to_string(v) + "\n" + vt;
+  }
+  add_asm("vectors.asm", "\t.ref\t_c_int00\n\t.ref\t__c30_unhandled\n" + vt);
+  add_asm(rt.back().first, rt.back().second);
+  if (fail.diagnostics.has_errors()) return fail;
+  link::Options lo;
+  lo.command_file = command_file;
+  lo.command_file_name = command_file_name;
+  return link::link(all, lo);
+}
+
+BuildResult build_program(const std::vector<std::pair<std::string, std::string>>& sources, const Options& options,
+                          const std::string& command_file) {
+  BuildResult b;
+  std::vector<link::InputObject> objs;
+  for (const auto& [name, text] : sources) {
+    CompileResult c = compile_source(text, name, options);
+    for (const auto& d : c.diagnostics.all()) b.diagnostics.report(d);
+    b.assembly.push_back(c.assembly);
+    if (!c.ok()) continue;
+    ObjectResult o = assemble(c.assembly, name + ".asm");
+    for (const auto& d : o.diagnostics.all()) b.diagnostics.report(d);
+    if (o.object) objs.push_back({name, std::move(*o.object)});
+  }
+  if (b.diagnostics.has_errors()) return b;
+  link::Result l = link_with_runtime(objs, command_file, "cmd");
+  for (const auto& d : l.diagnostics.all()) b.diagnostics.report(d);
+  b.executable = std::move(l.executable);
+  return b;
+}
+
+}  // namespace c30::cc

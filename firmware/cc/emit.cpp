@@ -1,0 +1,471 @@
+// Instruction selection and emission: IR + allocation -> C30 assembly.
+// Each IR instruction becomes the shortest C30 sequence for its operands:
+// the 2-operand form when the destination is the first source, the 3-operand
+// form for two registers, G-format sources (immediate, direct @global,
+// indirect *+ARn(d)) folded in where the instruction allows them. Constants
+// that do not fit an immediate field go to a per-unit constant pool in .data
+// and are read by direct addressing (small memory model: DP is the data page).
+// Scratch registers R0, R1, AR0 (target.hpp) carry spilled values and
+// addresses within one instruction.
+//
+// Hooks for later stages: parallel MPYF3||ADDF3 fusion, RPTS/RPTB loops and
+// delayed-branch filling belong in a pass over the emitted Line list before
+// print (see `Line` below); nothing here depends on instruction order beyond it.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "arith/formats.hpp"
+#include "cc/ir.hpp"
+#include "cc/target.hpp"
+
+namespace c30::cc {
+namespace {
+
+enum class ImmKind { kSigned, kUnsigned, kFloat };
+
+bool short_float_ok(double v, std::string& text) {
+  if (v == 0.0) { text = "0.0"; return true; }
+  const double a = std::fabs(v);
+  if (a < 0.0078125 || a >= 256.0) return false;
+  const auto e = c30::encode_short(v);
+  if (c30::short_to_double(static_cast<uint16_t>(e.word)) != v) return false;
+  char b[64];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  text = b;
+  if (text.find('.') == std::string::npos && text.find('e') == std::string::npos) text += ".0";
+  return true;
+}
+
+std::string hex32(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0%08Xh", v);
+  return b;
+}
+
+class Emitter {
+ public:
+  explicit Emitter(std::ostringstream& out) : out_(out) {}
+
+  void function(const IrFunc& f, Allocation& al) {
+    f_ = &f;
+    al_ = &al;
+    layout();
+    const bool isr = f.is_interrupt;
+    line("");
+    if (f.is_global) line("\t.global\t" + f.name);
+    if (f.vector >= 0) {
+      line("\t.global\t__c30_vector_" + std::to_string(f.vector));
+      line("__c30_vector_" + std::to_string(f.vector) + ":");
+    }
+    line(f.name + ":");
+    prologue(isr);
+    for (size_t i = 0; i < f.code.size(); ++i) inst(f.code[i], i + 1 == f.code.size());
+  }
+
+  void finish(const IrUnit& u) {
+    for (const auto& d : u.data) line(d);
+    std::string text = out_.str();
+    for (const auto& r : refs_)
+      if (text.find("\n" + r + ":") == std::string::npos) line("\t.ref\t" + r);
+    if (!pool_.empty()) {
+      line("\t.data");
+      for (const auto& [value, label] : pool_order_) line(label + ":\t.word\t" + value);
+    }
+  }
+
+ private:
+  // ------------------------------------------------------------ output
+  void line(const std::string& s) { out_ << s << "\n"; }
+  void ins(const std::string& mnemonic, const std::string& ops = "") {
+    out_ << "\t" << mnemonic;
+    if (!ops.empty()) out_ << "\t" << ops;
+    out_ << "\n";
+  }
+  std::string pool(const std::string& value) {
+    auto it = pool_.find(value);
+    if (it != pool_.end()) return it->second;
+    const std::string label = "LC" + std::to_string(pool_.size());
+    pool_[value] = label;
+    pool_order_.push_back({value, label});
+    return label;
+  }
+  static std::string label_name(int l) { return "L" + std::to_string(l); }
+
+  // ------------------------------------------------------------ frame
+  void layout() {
+    int next = 1;
+    auto& fr = const_cast<IrFunc*>(f_)->frame;
+    for (int pass = 0; pass < 2; ++pass) {
+      for (auto& o : fr) {
+        if (o.fixed || (pass == 0) != (o.size == 1)) continue;
+        o.offset = next;
+        next += o.size;
+      }
+    }
+    locals_ = next - 1;
+    need_fp_ = !fr.empty();
+    saved_.clear();
+    if (f_->is_interrupt) {
+      // everything this handler (or what it calls) may touch
+      std::vector<bool> s = al_->used;
+      s[kR0] = s[kR1] = s[kAR0] = true;
+      if (f_->has_call) for (int r : {kR0, kR1, kR2, kR3, kAR0, kAR1, kAR2}) s[static_cast<size_t>(r)] = true;
+      for (int r = 0; r < kNumRegs; ++r) if (s[static_cast<size_t>(r)] && r != kAR3) saved_.push_back(r);
+    } else {
+      for (int r = 0; r < kNumRegs; ++r) if (al_->used[static_cast<size_t>(r)] && Target::is_callee_saved(r) && r != kAR3) saved_.push_back(r);
+    }
+  }
+
+  void save(int r) {
+    ins("PUSH", reg_name(r));
+    if (is_ext_reg(r) && (f_->is_interrupt || al_->used_float[static_cast<size_t>(r)])) ins("PUSHF", reg_name(r));
+  }
+  void restore(int r) {
+    if (is_ext_reg(r) && (f_->is_interrupt || al_->used_float[static_cast<size_t>(r)])) ins("POPF", reg_name(r));
+    ins("POP", reg_name(r));
+  }
+
+  void prologue(bool isr) {
+    if (isr) {
+      ins("PUSH", "ST");
+      ins("PUSH", "DP");
+      ins("LDP", "__c30_exit_code");  // the data page (small model)
+      if (f_->has_call) for (const char* r : {"IR0", "IR1", "BK", "RS", "RE", "RC"}) ins("PUSH", r);
+    }
+    if (need_fp_) {
+      ins("PUSH", "AR3");
+      ins("LDI", "SP,AR3");
+      if (locals_ > 0) add_sp(locals_, "ADDI");
+    }
+    for (int r : saved_) save(r);
+  }
+  void add_sp(int n, const char* op) {
+    if (n <= 32767) ins(op, std::to_string(n) + ",SP");
+    else ins(op, "@" + pool(hex32(static_cast<uint32_t>(n))) + ",SP");
+  }
+
+  void epilogue() {
+    for (size_t i = saved_.size(); i-- > 0;) restore(saved_[i]);
+    if (need_fp_) {
+      if (locals_ > 0) ins("LDI", "AR3,SP");
+      ins("POP", "AR3");
+    }
+    if (f_->is_interrupt) {
+      if (f_->has_call) for (const char* r : {"RC", "RE", "RS", "BK", "IR1", "IR0"}) ins("POP", r);
+      ins("POP", "DP");
+      ins("POP", "ST");
+      ins("RETI");
+    } else {
+      ins("RETS");
+    }
+  }
+
+  // ------------------------------------------------------------ operands
+  int phys(const Opnd& o) const { return o.kind == Opnd::kReg ? al_->reg[static_cast<size_t>(o.reg)] : -1; }
+  int spill_obj(int v) const { return al_->spill[static_cast<size_t>(v)]; }
+
+  // *+ARn(k) for any k (large k through AR0)
+  std::string disp(int ar, int64_t k) {
+    if (k == 0) return std::string("*") + reg_name(ar);
+    if (k > 0 && k <= Target::kMaxDisplacement) return std::string("*+") + reg_name(ar) + "(" + std::to_string(k) + ")";
+    if (k < 0 && -k <= Target::kMaxDisplacement) return std::string("*-") + reg_name(ar) + "(" + std::to_string(-k) + ")";
+    if (ar != kAR0) ins("LDI", std::string(reg_name(ar)) + ",AR0");
+    ins("ADDI", imm_text(k, ImmKind::kSigned) + ",AR0");
+    return "*AR0";
+  }
+  std::string slot(int obj, int64_t off = 0) { return disp(kAR3, f_->frame[static_cast<size_t>(obj)].offset + off); }
+
+  std::string mem(const Opnd& m) {
+    switch (m.kind) {
+      case Opnd::kGlobal: {
+        refs_.insert(m.sym);
+        std::string s = "@" + m.sym;
+        if (m.imm > 0) s += "+" + std::to_string(m.imm);
+        else if (m.imm < 0) s += std::to_string(m.imm);
+        return s;
+      }
+      case Opnd::kFrame: return slot(m.obj, m.imm);
+      case Opnd::kInd: {
+        Opnd base;
+        base.kind = Opnd::kReg;
+        base.reg = m.reg;
+        const int r = phys(base);
+        if (r >= kAR0 && r <= kAR7) return disp(r, m.imm);
+        ins("LDI", src(base, ImmKind::kSigned, Cls::kInt) + ",AR0");
+        return disp(kAR0, m.imm);
+      }
+      default: return "?";
+    }
+  }
+
+  std::string imm_text(int64_t v, ImmKind k) {
+    const int32_t s = static_cast<int32_t>(static_cast<uint32_t>(v & 0xFFFFFFFF));
+    if (k == ImmKind::kSigned && s >= -32768 && s <= 32767) return std::to_string(s);
+    if (k == ImmKind::kUnsigned && s >= 0 && s <= 65535) return std::to_string(s);
+    return "@" + pool(hex32(static_cast<uint32_t>(s)));
+  }
+  std::string fimm_text(double v) {
+    std::string t;
+    if (short_float_ok(v, t)) return t;
+    return "@" + pool(hex32(c30::encode_single(v).word));
+  }
+
+  // A G-format source: register, immediate, direct or indirect.
+  std::string src(const Opnd& o, ImmKind k, Cls c) {
+    switch (o.kind) {
+      case Opnd::kReg: {
+        const int r = phys(o);
+        if (r >= 0) return reg_name(r);
+        return slot(spill_obj(o.reg));
+      }
+      case Opnd::kImm:
+        if (c == Cls::kFloat) return fimm_text(static_cast<double>(o.imm));
+        return imm_text(o.imm, k);
+      case Opnd::kFImm: return fimm_text(o.f);
+      default: return mem(o);
+    }
+  }
+  static bool is_register_text(const std::string& s) { return !s.empty() && s[0] != '*' && s[0] != '@' && (s[0] == 'R' || s[0] == 'A'); }
+
+  std::string in_reg(const Opnd& o, Cls c, int scratch, ImmKind k = ImmKind::kSigned) {
+    const int r = phys(o);
+    if (r >= 0) return reg_name(r);
+    ins(c == Cls::kFloat ? "LDF" : "LDI", src(o, k, c) + "," + reg_name(scratch));
+    return reg_name(scratch);
+  }
+  // destination register (scratch when spilled) and its write-back
+  std::string dst(const Opnd& d, int scratch) {
+    const int r = phys(d);
+    return r >= 0 ? reg_name(r) : reg_name(scratch);
+  }
+  void commit(const Opnd& d, const std::string& reg_text, Cls c) {
+    if (phys(d) >= 0) return;
+    ins(c == Cls::kFloat ? "STF" : "STI", reg_text + "," + slot(spill_obj(d.reg)));
+  }
+  Cls cls(const Opnd& d) const { return d.kind == Opnd::kReg ? f_->vregs[static_cast<size_t>(d.reg)].cls : Cls::kInt; }
+
+  // ------------------------------------------------------------ instructions
+  void inst(const Inst& i, bool last) {
+    switch (i.op) {
+      case Op::kLabel: line(label_name(i.label) + ":"); return;
+      case Op::kLine: line("; " + i.text); return;
+      case Op::kAsm: line(i.text); return;
+      case Op::kJmp: ins("B", label_name(i.label)); return;
+      case Op::kMov: mov(i); return;
+      case Op::kStore: {
+        const std::string a = in_reg(i.a, i.cls, kR0);
+        ins(i.cls == Cls::kFloat ? "STF" : "STI", a + "," + mem(i.d));
+        return;
+      }
+      case Op::kLea: lea(i); return;
+      case Op::kBin: binop(i); return;
+      case Op::kUn: {
+        const Cls c = cls(i.d);
+        const std::string a = src(i.a, ImmKind::kSigned, c);
+        const std::string d = dst(i.d, kR0);
+        const Un u = static_cast<Un>(i.sub);
+        ins(u == Un::kNeg ? "NEGI" : u == Un::kNot ? "NOT" : "NEGF", a + "," + d);
+        commit(i.d, d, c);
+        return;
+      }
+      case Op::kItoF: case Op::kUtoF: {
+        const std::string a = src(i.a, ImmKind::kSigned, Cls::kInt);
+        const std::string d = dst(i.d, kR0);
+        ins("FLOAT", a + "," + d);
+        if (i.op == Op::kUtoF) {
+          // FLOAT reads the word as signed: add 2^32 when it came out negative
+          ins("LDFU", "0.0,R1");
+          ins("LDFLT", "@" + pool(hex32(c30::encode_single(4294967296.0).word)) + ",R1");
+          ins("ADDF", "R1," + d);
+        }
+        commit(i.d, d, Cls::kFloat);
+        return;
+      }
+      case Op::kFtoI: {
+        // C truncates toward zero; FIX rounds toward minus infinity (TI-UG 13-111):
+        // x >= 0 ? fix(x) : -fix(-x)
+        const std::string a = in_reg(i.a, Cls::kFloat, kR0);
+        ins("NEGF", a + ",R1");
+        ins("FIX", "R1,R1");
+        ins("NEGI", "R1,R1");
+        ins("FIX", a + ",R0");
+        ins("LDILT", "R1,R0");
+        const int r = phys(i.d);
+        if (r >= 0) ins("LDI", std::string("R0,") + reg_name(r));
+        else commit(i.d, "R0", Cls::kInt);
+        return;
+      }
+      case Op::kBr: {
+        compare(i);
+        ins(std::string("B") + cond_name(static_cast<Cond>(i.sub)), label_name(i.label));
+        return;
+      }
+      case Op::kSetCC: {
+        compare(i);
+        const std::string d = dst(i.d, kR0);
+        ins("LDIU", "0," + d);
+        ins(std::string("LDI") + cond_name(static_cast<Cond>(i.sub)), "1," + d);
+        commit(i.d, d, Cls::kInt);
+        return;
+      }
+      case Op::kArg: {
+        const std::string a = in_reg(i.a, i.cls, kR0);
+        ins(i.cls == Cls::kFloat ? "PUSHF" : "PUSH", a);
+        return;
+      }
+      case Op::kCall: {
+        if (!i.text.empty()) { ins("CALL", i.text); refs_.insert(i.text); }
+        else ins("CALLU", in_reg(i.a, Cls::kInt, kR0));
+        if (i.nargs > 0) ins("SUBI", std::to_string(i.nargs) + ",SP");
+        if (i.d.kind == Opnd::kReg) result_from_r0(i.d, i.cls);
+        return;
+      }
+      case Op::kRet: {
+        if (i.a.kind != Opnd::kNone) {
+          const int r = phys(i.a);
+          if (r != kR0) ins(i.cls == Cls::kFloat ? "LDF" : "LDI", src(i.a, ImmKind::kSigned, i.cls) + ",R0");
+        }
+        if (last) epilogue();
+        return;
+      }
+    }
+  }
+
+  void result_from_r0(const Opnd& d, Cls c) {
+    const int r = phys(d);
+    if (r >= 0) ins(c == Cls::kFloat ? "LDF" : "LDI", std::string("R0,") + reg_name(r));
+    else commit(d, "R0", c);
+  }
+
+  void compare(const Inst& i) {
+    const Cls c = i.fcmp ? Cls::kFloat : Cls::kInt;
+    const std::string a = in_reg(i.a, c, kR0);
+    const std::string b = src(i.b, ImmKind::kSigned, c);
+    ins(i.fcmp ? "CMPF" : "CMPI", b + "," + a);
+  }
+
+  void mov(const Inst& i) {
+    const Cls c = cls(i.d);
+    const int r = phys(i.d);
+    if (r >= 0) {
+      if (i.a.kind == Opnd::kReg && phys(i.a) == r) return;
+      ins(c == Cls::kFloat ? "LDF" : "LDI", src(i.a, ImmKind::kSigned, c) + "," + reg_name(r));
+      return;
+    }
+    const std::string a = in_reg(i.a, c, kR0);
+    commit(i.d, a, c);
+  }
+
+  void lea(const Inst& i) {
+    const std::string d = dst(i.d, kR0);
+    const Opnd& m = i.a;
+    if (m.kind == Opnd::kGlobal) {
+      std::string v = m.sym;
+      refs_.insert(m.sym);
+      if (m.imm > 0) v += "+" + std::to_string(m.imm);
+      else if (m.imm < 0) v += std::to_string(m.imm);
+      ins("LDI", "@" + pool(v) + "," + d);
+    } else {
+      std::string base;
+      int64_t k = m.imm;
+      if (m.kind == Opnd::kFrame) {
+        base = "AR3";
+        k += f_->frame[static_cast<size_t>(m.obj)].offset;
+      } else {
+        Opnd b;
+        b.kind = Opnd::kReg;
+        b.reg = m.reg;
+        base = src(b, ImmKind::kSigned, Cls::kInt);
+      }
+      if (base != d) ins("LDI", base + "," + d);
+      if (k != 0) ins("ADDI", imm_text(k, ImmKind::kSigned) + "," + d);
+    }
+    commit(i.d, d, Cls::kInt);
+  }
+
+  void binop(const Inst& i) {
+    const Bin op = static_cast<Bin>(i.sub);
+    const Cls c = cls(i.d);
+    if (is_helper(op)) {
+      const char* name = op == Bin::kMul ? "__mpyi" : op == Bin::kDiv ? "__divi" : op == Bin::kMod ? "__modi"
+                       : op == Bin::kDivU ? "__divu" : op == Bin::kModU ? "__modu" : "__divf";
+      const char* ld = c == Cls::kFloat ? "LDF" : "LDI";
+      const std::string a = src(i.a, ImmKind::kSigned, c);
+      if (a != "R0") ins(ld, a + ",R0");
+      ins(ld, src(i.b, ImmKind::kSigned, c) + ",R1");
+      ins("CALL", name);
+      refs_.insert(name);
+      result_from_r0(i.d, c);
+      return;
+    }
+    const char* mn = nullptr;
+    ImmKind k = ImmKind::kSigned;
+    switch (op) {
+      case Bin::kAdd: mn = "ADDI"; break;
+      case Bin::kSub: mn = "SUBI"; break;
+      case Bin::kMul24: mn = "MPYI"; break;
+      case Bin::kAnd: mn = "AND"; k = ImmKind::kUnsigned; break;
+      case Bin::kOr: mn = "OR"; k = ImmKind::kUnsigned; break;
+      case Bin::kXor: mn = "XOR"; k = ImmKind::kUnsigned; break;
+      case Bin::kShl: mn = "LSH"; break;
+      case Bin::kSar: mn = "ASH"; break;
+      case Bin::kShr: mn = "LSH"; break;
+      case Bin::kAddF: mn = "ADDF"; k = ImmKind::kFloat; break;
+      case Bin::kSubF: mn = "SUBF"; k = ImmKind::kFloat; break;
+      case Bin::kMulF: mn = "MPYF"; k = ImmKind::kFloat; break;
+      default: mn = "?"; break;
+    }
+    const std::string a = in_reg(i.a, c, kR0);
+    std::string b;
+    const bool right = op == Bin::kSar || op == Bin::kShr;
+    if (right && i.b.kind == Opnd::kImm) b = std::to_string(-(i.b.imm & 31));
+    else if (right) {
+      ins("NEGI", src(i.b, ImmKind::kSigned, Cls::kInt) + ",R1");
+      b = "R1";
+    } else {
+      b = src(i.b, k, c);
+    }
+    const std::string d = dst(i.d, kR0);
+    const char* ld = c == Cls::kFloat ? "LDF" : "LDI";
+    if (d == a) ins(mn, b + "," + d);
+    else if (is_register_text(b)) ins(std::string(mn) + "3", b + "," + a + "," + d);
+    else if (b.find(d) != std::string::npos) {
+      ins(ld, a + ",R0");
+      ins(mn, b + ",R0");
+      ins(ld, "R0," + d);
+    } else {
+      ins(ld, a + "," + d);
+      ins(mn, b + "," + d);
+    }
+    commit(i.d, d, c);
+  }
+
+  std::ostringstream& out_;
+  const IrFunc* f_ = nullptr;
+  Allocation* al_ = nullptr;
+  int locals_ = 0;
+  bool need_fp_ = false;
+  std::vector<int> saved_;
+  std::map<std::string, std::string> pool_;
+  std::set<std::string> refs_;
+  std::vector<std::pair<std::string, std::string>> pool_order_;
+};
+
+}  // namespace
+
+std::string emit(const IrUnit& unit, std::vector<Allocation>& allocs) {
+  std::ostringstream out;
+  out << "; generated by c30cc (docs/c-subset.md)\n\t.text\n";
+  Emitter e(out);
+  for (size_t i = 0; i < unit.funcs.size(); ++i) {
+    out << "\t.text\n";
+    e.function(unit.funcs[i], allocs[i]);
+  }
+  e.finish(unit);
+  return out.str();
+}
+
+}  // namespace c30::cc

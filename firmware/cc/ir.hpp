@@ -1,0 +1,114 @@
+// c30cc's IR: per function, a linear list of three-address instructions over
+// virtual registers (int or float class), with labels and explicit branches.
+// Memory operands name a global (+offset), a frame object (+offset) or a
+// virtual register holding an address (+offset). lower.cpp produces it,
+// regalloc.cpp assigns registers, emit.cpp selects C30 instructions for it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cc/cc.hpp"
+
+namespace c30::cc {
+
+enum class Cls : uint8_t { kInt, kFloat };
+
+struct Opnd {
+  enum Kind : uint8_t { kNone, kReg, kImm, kFImm, kGlobal, kFrame, kInd } kind = kNone;
+  int reg = -1;      // kReg; kInd: the base (virtual) register
+  int64_t imm = 0;   // kImm value; kGlobal/kFrame/kInd: word offset
+  double f = 0;      // kFImm
+  std::string sym;   // kGlobal
+  int obj = -1;      // kFrame: frame object index
+  bool is_mem() const { return kind == kGlobal || kind == kFrame || kind == kInd; }
+};
+
+enum class Op : uint8_t {
+  kMov,    // d = a                  (a: reg, imm, fimm or memory; class of d)
+  kStore,  // mem d = a              (a: reg)
+  kLea,    // d = address of mem a
+  kBin,    // d = a <bin> b          (a: reg; b: reg or imm)
+  kUn,     // d = <un> a
+  kItoF, kUtoF, kFtoI,  // conversions; FtoI truncates toward zero (C)
+  kBr,     // if (a <cond> b) goto label   (fcmp: float compare)
+  kSetCC,  // d = (a <cond> b)
+  kJmp, kLabel,
+  kArg,    // push a (arguments are pushed last first)
+  kCall,   // d = call sym / call a;  nargs words popped after
+  kRet,    // return a (optional)
+  kAsm,    // text verbatim
+  kLine,   // source line comment (text)
+};
+
+enum class Bin : uint8_t { kAdd, kSub, kMul24, kMul, kDiv, kMod, kDivU, kModU, kAnd, kOr, kXor, kShl, kSar, kShr,
+                           kAddF, kSubF, kMulF, kDivF };
+enum class Un : uint8_t { kNeg, kNot, kNegF };
+enum class Cond : uint8_t { kEq, kNe, kLt, kLe, kGt, kGe, kLo, kLs, kHi, kHs };
+
+inline bool is_helper(Bin b) { return b == Bin::kMul || b == Bin::kDiv || b == Bin::kMod || b == Bin::kDivU || b == Bin::kModU || b == Bin::kDivF; }
+Cond negate(Cond c);
+Cond swap_operands(Cond c);
+const char* cond_name(Cond c);
+
+struct Inst {
+  Op op = Op::kMov;
+  Opnd d, a, b;
+  uint8_t sub = 0;      // Bin / Un / Cond
+  bool fcmp = false;    // kBr / kSetCC on floats
+  int label = -1;       // kBr, kJmp, kLabel
+  std::string text;     // kCall symbol, kAsm, kLine
+  int nargs = 0;        // kCall
+  Cls cls = Cls::kInt;  // kStore/kArg/kRet value class, kCall result class
+};
+
+struct VReg {
+  Cls cls = Cls::kInt;
+  bool ptr = false;  // holds an address: prefer an AR
+};
+
+struct FrameObj {
+  int size = 1;
+  int offset = 0;      // from AR3 (params negative)
+  bool fixed = false;  // a parameter slot
+};
+
+struct IrFunc {
+  std::string name;    // assembly name
+  bool is_global = true, is_interrupt = false;
+  int vector = -1;
+  std::vector<Inst> code;
+  std::vector<VReg> vregs;
+  std::vector<FrameObj> frame;
+  Loc loc;
+  bool has_call = false;
+};
+
+struct IrUnit {
+  std::vector<IrFunc> funcs;
+  std::vector<std::string> data;  // assembly lines of .data/.bss (globals, strings)
+};
+
+struct LowerOptions {
+  int opt_level = 1;
+  bool source_comments = false;
+  bool fast_mpyi = false;  // int * int with MPYI (24-bit operands) instead of __mpyi
+};
+
+IrUnit lower(Context& ctx, const Program& prog, const LowerOptions& opt);
+
+// Register allocation: for each virtual register, a physical register or a
+// spill frame object (the function gains frame objects for spills).
+struct Allocation {
+  std::vector<int> reg;    // per vreg: physical register or -1
+  std::vector<int> spill;  // per vreg: frame object or -1
+  std::vector<bool> used;  // per physical register
+  std::vector<bool> used_float;  // per physical register: ever holds a float
+};
+Allocation allocate(IrFunc& f, int opt_level);
+
+// Assembly for one unit.
+std::string emit(const IrUnit& unit, std::vector<Allocation>& allocs);
+
+}  // namespace c30::cc

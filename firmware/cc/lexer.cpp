@@ -1,0 +1,358 @@
+// Lexer: preprocessed C text -> tokens. The host `cpp` has already run
+// (driver.cpp); its line markers `# N "file" flags` say where each following
+// line came from. cpp collapses runs of blanks, so a token's column is found
+// again in the original line (read from disk when available): each token is
+// searched for from the end of the previous one; a token cpp produced by macro
+// expansion is not found and takes the column of the text it replaced.
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include "cc/cc.hpp"
+
+namespace c30::cc {
+
+int Context::file_index(const std::string& name) {
+  for (size_t i = 0; i < files.size(); ++i) if (files[i] == name) return static_cast<int>(i);
+  files.push_back(name);
+  if (!lines.count(name)) {
+    std::ifstream in(name);
+    std::vector<std::string> text;
+    std::string l;
+    while (in && std::getline(in, l)) text.push_back(l);
+    lines[name] = std::move(text);
+  }
+  return static_cast<int>(files.size() - 1);
+}
+
+const std::string* Context::line_text(int file, uint32_t line) {
+  if (file < 0 || static_cast<size_t>(file) >= files.size()) return nullptr;
+  auto it = lines.find(files[static_cast<size_t>(file)]);
+  if (it == lines.end() || line == 0 || line > it->second.size()) return nullptr;
+  return &it->second[line - 1];
+}
+
+static SourceLocation where(Context& ctx, Loc at) {
+  SourceLocation s;
+  if (at.file >= 0 && static_cast<size_t>(at.file) < ctx.files.size()) s.file = ctx.files[static_cast<size_t>(at.file)];
+  s.line = at.line;
+  s.column = at.col;
+  return s;
+}
+
+void Context::error(Loc at, std::string message) {
+  const std::string* l = line_text(at.file, at.line);
+  diags.error(where(*this, at), std::move(message), l ? *l : std::string());
+}
+
+void Context::warning(Loc at, std::string message) {
+  const std::string* l = line_text(at.file, at.line);
+  diags.warning(where(*this, at), std::move(message), l ? *l : std::string());
+}
+
+namespace {
+
+const std::set<std::string> kKeywords = {
+    "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
+    "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
+    "short", "signed", "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void",
+    "volatile", "while", "_Bool", "_Complex", "__interrupt", "__asm", "asm", "_Noreturn", "_Alignas",
+    "_Alignof", "_Atomic", "_Generic", "_Static_assert", "_Thread_local", "__attribute__"};
+
+// Longest first.
+const char* const kPuncts[] = {"<<=", ">>=", "...", "->", "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&",
+                               "||", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "##"};
+
+class Lexer {
+ public:
+  Lexer(Context& ctx, const std::string& text, const std::string& name) : ctx_(ctx), s_(text) {
+    file_ = ctx.file_index(name);
+  }
+
+  std::vector<Token> run() {
+    while (pos_ < s_.size()) {
+      if (at_line_start_) {
+        at_line_start_ = false;
+        size_t p = pos_;
+        while (p < s_.size() && (s_[p] == ' ' || s_[p] == '\t')) ++p;
+        if (p < s_.size() && s_[p] == '#') {
+          directive(p + 1);
+          continue;
+        }
+        line_start_ = pos_;
+        search_from_ = 0;
+      }
+      const char c = s_[pos_];
+      if (c == '\n') { newline(); continue; }
+      if (std::isspace(static_cast<unsigned char>(c))) { ++pos_; continue; }
+      if (c == '/' && peek(1) == '/') { while (pos_ < s_.size() && s_[pos_] != '\n') ++pos_; continue; }
+      if (c == '/' && peek(1) == '*') { block_comment(); continue; }
+      token();
+    }
+    Token eof;
+    eof.kind = Tok::kEof;
+    eof.loc = {file_, line_ > 1 ? line_ - 1 : 1, 1};
+    out_.push_back(eof);
+    return std::move(out_);
+  }
+
+ private:
+  char peek(size_t k) const { return pos_ + k < s_.size() ? s_[pos_ + k] : '\0'; }
+
+  void newline() {
+    ++pos_;
+    ++line_;
+    at_line_start_ = true;
+  }
+
+  // `# 12 "file.c" 2` (cpp line marker) or `#line 12 "file.c"`; other
+  // directives (#pragma) are skipped with a warning.
+  void directive(size_t p) {
+    size_t e = s_.find('\n', p);
+    if (e == std::string::npos) e = s_.size();
+    std::string d = s_.substr(p, e - p);
+    size_t i = 0;
+    while (i < d.size() && std::isspace(static_cast<unsigned char>(d[i]))) ++i;
+    if (d.compare(i, 4, "line") == 0) i += 4;
+    while (i < d.size() && std::isspace(static_cast<unsigned char>(d[i]))) ++i;
+    if (i < d.size() && std::isdigit(static_cast<unsigned char>(d[i]))) {
+      uint32_t n = 0;
+      while (i < d.size() && std::isdigit(static_cast<unsigned char>(d[i]))) n = n * 10 + static_cast<uint32_t>(d[i++] - '0');
+      while (i < d.size() && std::isspace(static_cast<unsigned char>(d[i]))) ++i;
+      if (i < d.size() && d[i] == '"') {
+        size_t q = d.find('"', i + 1);
+        if (q != std::string::npos) file_ = ctx_.file_index(d.substr(i + 1, q - i - 1));
+      }
+      line_ = n;
+    } else {
+      const Loc at{file_, line_, static_cast<uint32_t>(p)};
+      if (d.compare(i, 6, "pragma") != 0) ctx_.error(at, "unexpected preprocessor directive '#" + d.substr(i) + "'");
+      ++line_;
+    }
+    pos_ = e < s_.size() ? e + 1 : e;
+    at_line_start_ = true;
+  }
+
+  void block_comment() {
+    const Loc at = here(pos_, "/*");
+    pos_ += 2;
+    while (pos_ < s_.size() && !(s_[pos_] == '*' && peek(1) == '/')) {
+      if (s_[pos_] == '\n') { ++line_; }
+      ++pos_;
+    }
+    if (pos_ >= s_.size()) { ctx_.error(at, "unterminated comment"); return; }
+    pos_ += 2;
+  }
+
+  // Column of the token starting at `p` with spelling `spell`: found again in
+  // the original line if possible.
+  Loc here(size_t p, const std::string& spell) {
+    Loc l{file_, line_, static_cast<uint32_t>(p - line_start_ + 1)};
+    const std::string* orig = ctx_.line_text(file_, line_);
+    if (!orig) return l;
+    size_t from = search_from_;
+    size_t f = orig->find(spell, from);
+    if (f != std::string::npos) {
+      search_from_ = f + spell.size();
+      l.col = static_cast<uint32_t>(f + 1);
+    } else {
+      size_t q = from;
+      while (q < orig->size() && std::isspace(static_cast<unsigned char>((*orig)[q]))) ++q;
+      // skip the macro name it replaced
+      size_t r = q;
+      while (r < orig->size() && (std::isalnum(static_cast<unsigned char>((*orig)[r])) || (*orig)[r] == '_')) ++r;
+      l.col = static_cast<uint32_t>(q + 1);
+      if (r > q) search_from_ = r;
+    }
+    return l;
+  }
+
+  void push(Token t) { out_.push_back(std::move(t)); }
+
+  int escape(size_t& p, Loc at) {
+    // at s_[p] == '\\'
+    ++p;
+    if (p >= s_.size()) return 0;
+    char c = s_[p++];
+    switch (c) {
+      case 'n': return '\n';
+      case 't': return '\t';
+      case 'r': return '\r';
+      case '0': case '1': case '2': case '3': case '4': case '5': case '6': case '7': {
+        int v = c - '0';
+        for (int k = 0; k < 2 && p < s_.size() && s_[p] >= '0' && s_[p] <= '7'; ++k) v = v * 8 + (s_[p++] - '0');
+        return v;
+      }
+      case 'x': {
+        int v = 0;
+        while (p < s_.size() && std::isxdigit(static_cast<unsigned char>(s_[p]))) {
+          const char h = s_[p++];
+          v = v * 16 + (std::isdigit(static_cast<unsigned char>(h)) ? h - '0' : (std::tolower(h) - 'a' + 10));
+        }
+        return v;
+      }
+      case 'a': return 7;
+      case 'b': return 8;
+      case 'f': return 12;
+      case 'v': return 11;
+      case '\\': case '\'': case '"': case '?': return c;
+      default: ctx_.error(at, std::string("unknown escape sequence '\\") + c + "'"); return c;
+    }
+  }
+
+  void token() {
+    const size_t start = pos_;
+    const char c = s_[pos_];
+    Token t;
+    const bool prev_string = last_was_string_;
+    last_was_string_ = false;
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '$') {
+      while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_' || s_[pos_] == '$')) ++pos_;
+      t.text = s_.substr(start, pos_ - start);
+      t.kind = kKeywords.count(t.text) ? Tok::kKeyword : Tok::kIdent;
+      t.loc = here(start, t.text);
+      push(std::move(t));
+      return;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && std::isdigit(static_cast<unsigned char>(peek(1))))) {
+      number(start);
+      return;
+    }
+    if (c == '\'') {
+      size_t p = pos_ + 1;
+      t.loc = here(start, "'");
+      int v = 0;
+      if (p < s_.size() && s_[p] == '\\') v = escape(p, t.loc);
+      else if (p < s_.size()) v = static_cast<unsigned char>(s_[p++]);
+      if (p >= s_.size() || s_[p] != '\'') {
+        ctx_.error(t.loc, "unterminated character constant");
+        while (p < s_.size() && s_[p] != '\n' && s_[p] != '\'') ++p;
+      }
+      pos_ = p < s_.size() && s_[p] == '\'' ? p + 1 : p;
+      t.kind = Tok::kChar;
+      t.ival = v;
+      t.text = s_.substr(start, pos_ - start);
+      push(std::move(t));
+      return;
+    }
+    if (c == '"') {
+      size_t p = pos_ + 1;
+      t.loc = here(start, "\"");
+      std::string v;
+      while (p < s_.size() && s_[p] != '"' && s_[p] != '\n') {
+        if (s_[p] == '\\') v.push_back(static_cast<char>(escape(p, t.loc)));
+        else v.push_back(s_[p++]);
+      }
+      if (p >= s_.size() || s_[p] != '"') ctx_.error(t.loc, "unterminated string literal");
+      else ++p;
+      pos_ = p;
+      // adjacent literals concatenate
+      if (!out_.empty() && out_.back().kind == Tok::kString && prev_string) {
+        out_.back().text += v;
+        last_was_string_ = true;
+        return;
+      }
+      t.kind = Tok::kString;
+      t.text = v;
+      push(std::move(t));
+      last_was_string_ = true;
+      return;
+    }
+    for (const char* p : kPuncts) {
+      const size_t n = std::char_traits<char>::length(p);
+      if (s_.compare(pos_, n, p) == 0) {
+        t.kind = Tok::kPunct;
+        t.text = p;
+        t.loc = here(start, t.text);
+        pos_ += n;
+        push(std::move(t));
+        return;
+      }
+    }
+    if (std::string("+-*/%&|^~!<>=?:;,.(){}[]#").find(c) != std::string::npos) {
+      t.kind = Tok::kPunct;
+      t.text = std::string(1, c);
+      t.loc = here(start, t.text);
+      ++pos_;
+      push(std::move(t));
+      return;
+    }
+    const Loc at = here(start, std::string(1, c));
+    ctx_.error(at, std::string("stray '") + c + "' in program");
+    ++pos_;
+  }
+
+  void number(size_t start) {
+    Token t;
+    size_t p = pos_;
+    bool is_float = false;
+    if (s_[p] == '0' && (peek(1) == 'x' || peek(1) == 'X')) {
+      p += 2;
+      while (p < s_.size() && std::isxdigit(static_cast<unsigned char>(s_[p]))) ++p;
+    } else {
+      while (p < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p]))) ++p;
+      if (p < s_.size() && s_[p] == '.') { is_float = true; ++p; while (p < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p]))) ++p; }
+      if (p < s_.size() && (s_[p] == 'e' || s_[p] == 'E')) {
+        size_t q = p + 1;
+        if (q < s_.size() && (s_[q] == '+' || s_[q] == '-')) ++q;
+        if (q < s_.size() && std::isdigit(static_cast<unsigned char>(s_[q]))) {
+          is_float = true;
+          p = q;
+          while (p < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p]))) ++p;
+        }
+      }
+    }
+    const std::string body = s_.substr(start, p - start);
+    size_t sfx = p;
+    while (p < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[p])) || s_[p] == '_')) ++p;
+    std::string suffix = s_.substr(sfx, p - sfx);
+    pos_ = p;
+    t.text = s_.substr(start, p - start);
+    t.loc = here(start, t.text);
+    for (char& ch : suffix) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (is_float) {
+      t.kind = Tok::kFloat;
+      t.fval = std::strtod(body.c_str(), nullptr);
+      if (suffix == "f") t.is_float_suffix = true;
+      else if (suffix == "l") t.is_long = true;  // long double: rejected by the parser
+      else if (!suffix.empty()) ctx_.error(t.loc, "invalid suffix '" + suffix + "' on floating constant");
+    } else {
+      t.kind = Tok::kInt;
+      const bool octal = body.size() > 1 && body[0] == '0' && body[1] != 'x' && body[1] != 'X';
+      errno = 0;
+      const unsigned long long v = std::strtoull(body.c_str(), nullptr, octal ? 8 : 0);
+      t.ival = static_cast<int64_t>(v);
+      if (v > 0xFFFFFFFFull) ctx_.error(t.loc, "integer constant '" + body + "' does not fit in 32 bits");
+      if (suffix == "u") t.is_unsigned = true;
+      else if (suffix == "l") t.is_long = true;
+      else if (suffix == "ul" || suffix == "lu") { t.is_unsigned = true; t.is_long = true; }
+      else if (suffix == "ll" || suffix == "ull" || suffix == "llu") t.is_long_long = true;
+      else if (!suffix.empty()) ctx_.error(t.loc, "invalid suffix '" + suffix + "' on integer constant");
+      // C: a decimal constant too big for int is long (here: 32 bits, so unsigned);
+      // a hex/octal one that does not fit int is unsigned.
+      if (v > 0x7FFFFFFFull) t.is_unsigned = true;
+    }
+    push(std::move(t));
+  }
+
+  Context& ctx_;
+  const std::string& s_;
+  size_t pos_ = 0;
+  int file_ = 0;
+  uint32_t line_ = 1;
+  size_t line_start_ = 0;
+  size_t search_from_ = 0;
+  bool at_line_start_ = true;
+  bool last_was_string_ = false;
+  std::vector<Token> out_;
+};
+
+}  // namespace
+
+std::vector<Token> lex(Context& ctx, const std::string& text, const std::string& name) {
+  return Lexer(ctx, text, name).run();
+}
+
+}  // namespace c30::cc

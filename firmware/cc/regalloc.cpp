@@ -1,0 +1,184 @@
+// Register allocation: liveness over basic blocks (iterative dataflow), one
+// live interval per virtual register over the linear code, then linear scan
+// (Poletto & Sarkar). An interval live across a call (or a runtime helper)
+// gets a callee-saved register; when none is free the interval is spilled to
+// a frame slot (emit.cpp reloads through the scratch registers). At -O0
+// every virtual register is spilled.
+#include <algorithm>
+#include <set>
+
+#include "cc/ir.hpp"
+#include "cc/target.hpp"
+
+namespace c30::cc {
+namespace {
+
+void uses_defs(const Inst& i, std::vector<int>& uses, std::vector<int>& defs) {
+  auto use = [&](const Opnd& o) { if (o.kind == Opnd::kReg || o.kind == Opnd::kInd) uses.push_back(o.reg); };
+  use(i.a);
+  use(i.b);
+  if (i.d.kind == Opnd::kInd) uses.push_back(i.d.reg);
+  else if (i.d.kind == Opnd::kReg) defs.push_back(i.d.reg);
+}
+
+bool is_call(const Inst& i) { return i.op == Op::kCall || (i.op == Op::kBin && is_helper(static_cast<Bin>(i.sub))); }
+
+}  // namespace
+
+Allocation allocate(IrFunc& f, int opt_level) {
+  const size_t n = f.code.size();
+  const size_t nv = f.vregs.size();
+  Allocation al;
+  al.reg.assign(nv, -1);
+  al.spill.assign(nv, -1);
+  al.used.assign(kNumRegs, false);
+  al.used_float.assign(kNumRegs, false);
+
+  // ---- basic blocks
+  std::map<int, size_t> label_at;
+  for (size_t i = 0; i < n; ++i) if (f.code[i].op == Op::kLabel) label_at[f.code[i].label] = i;
+  std::vector<size_t> starts;
+  for (size_t i = 0; i < n; ++i) {
+    if (i == 0 || f.code[i].op == Op::kLabel) starts.push_back(i);
+    else {
+      const Op p = f.code[i - 1].op;
+      if (p == Op::kBr || p == Op::kJmp || p == Op::kRet) starts.push_back(i);
+    }
+  }
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+  const size_t nb = starts.size();
+  std::vector<size_t> ends(nb);
+  std::map<size_t, size_t> block_of_start;
+  for (size_t b = 0; b < nb; ++b) {
+    ends[b] = b + 1 < nb ? starts[b + 1] : n;
+    block_of_start[starts[b]] = b;
+  }
+  std::vector<std::vector<size_t>> succ(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    if (ends[b] == starts[b]) continue;
+    const Inst& last = f.code[ends[b] - 1];
+    auto to_label = [&](int l) {
+      auto it = label_at.find(l);
+      if (it != label_at.end()) succ[b].push_back(block_of_start[it->second]);
+    };
+    if (last.op == Op::kJmp) to_label(last.label);
+    else if (last.op == Op::kRet && ends[b] < n) {
+      // a kRet inside the body is followed by a jump to the epilogue
+      succ[b].push_back(b + 1);
+    } else {
+      if (last.op == Op::kBr) to_label(last.label);
+      if (b + 1 < nb) succ[b].push_back(b + 1);
+    }
+  }
+  // ---- liveness
+  std::vector<std::set<int>> use(nb), def(nb), in(nb), out(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    for (size_t i = starts[b]; i < ends[b]; ++i) {
+      std::vector<int> u, d;
+      uses_defs(f.code[i], u, d);
+      for (int v : u) if (!def[b].count(v)) use[b].insert(v);
+      for (int v : d) def[b].insert(v);
+    }
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t b = nb; b-- > 0;) {
+      std::set<int> o;
+      for (size_t s : succ[b]) o.insert(in[s].begin(), in[s].end());
+      std::set<int> i2 = use[b];
+      for (int v : o) if (!def[b].count(v)) i2.insert(v);
+      if (o != out[b] || i2 != in[b]) { out[b] = std::move(o); in[b] = std::move(i2); changed = true; }
+    }
+  }
+  // ---- intervals
+  std::vector<long> start(nv, -1), end(nv, -1);
+  auto touch = [&](int v, long p) {
+    if (v < 0) return;
+    const size_t k = static_cast<size_t>(v);
+    if (start[k] < 0 || p < start[k]) start[k] = p;
+    if (p > end[k]) end[k] = p;
+  };
+  for (size_t b = 0; b < nb; ++b) {
+    for (int v : in[b]) touch(v, static_cast<long>(starts[b]));
+    for (int v : out[b]) touch(v, static_cast<long>(ends[b]) - 1 + 1);  // live past the last instruction
+    for (size_t i = starts[b]; i < ends[b]; ++i) {
+      std::vector<int> u, d;
+      uses_defs(f.code[i], u, d);
+      for (int v : u) touch(v, static_cast<long>(i));
+      for (int v : d) touch(v, static_cast<long>(i));
+    }
+  }
+  std::vector<long> calls;
+  for (size_t i = 0; i < n; ++i) if (is_call(f.code[i])) calls.push_back(static_cast<long>(i));
+  auto crosses_call = [&](size_t v) {
+    for (long c : calls) if (start[v] < c && end[v] > c) return true;
+    return false;
+  };
+
+  auto spill = [&](size_t v) {
+    FrameObj o;
+    f.frame.push_back(o);
+    al.spill[v] = static_cast<int>(f.frame.size() - 1);
+    al.reg[v] = -1;
+  };
+
+  std::vector<size_t> order;
+  for (size_t v = 0; v < nv; ++v) if (start[v] >= 0) order.push_back(v);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return start[a] < start[b] || (start[a] == start[b] && a < b); });
+
+  if (opt_level == 0) {
+    for (size_t v : order) spill(v);
+    return al;
+  }
+
+  std::vector<bool> busy(kNumRegs, false);
+  std::vector<size_t> active;
+  for (size_t v : order) {
+    // expire
+    for (auto it = active.begin(); it != active.end();) {
+      if (end[*it] < start[v]) {
+        busy[static_cast<size_t>(al.reg[*it])] = false;
+        it = active.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    const VReg& vr = f.vregs[v];
+    const bool across = crosses_call(v);
+    std::vector<int> pool;
+    auto append = [&](const auto& arr) { for (int r : arr) pool.push_back(r); };
+    if (vr.cls == Cls::kFloat) {
+      if (!across) append(Target::kCallerFloat);
+      append(Target::kCalleeFloat);
+    } else if (vr.ptr) {
+      if (!across) append(Target::kCallerPtr);
+      append(Target::kCalleePtr);
+    } else {
+      if (!across) append(Target::kCallerInt);
+      append(Target::kCalleeInt);
+    }
+    int chosen = -1;
+    for (int r : pool) if (!busy[static_cast<size_t>(r)]) { chosen = r; break; }
+    if (chosen < 0) {
+      // spill the active interval that ends last, if it ends after v and its register fits v
+      size_t victim = v;
+      long far = end[v];
+      for (size_t a : active) {
+        const int r = al.reg[a];
+        if (end[a] > far && std::find(pool.begin(), pool.end(), r) != pool.end()) { far = end[a]; victim = a; }
+      }
+      if (victim == v) { spill(v); continue; }
+      chosen = al.reg[victim];
+      spill(victim);
+      active.erase(std::find(active.begin(), active.end(), victim));
+    }
+    al.reg[v] = chosen;
+    busy[static_cast<size_t>(chosen)] = true;
+    al.used[static_cast<size_t>(chosen)] = true;
+    if (vr.cls == Cls::kFloat) al.used_float[static_cast<size_t>(chosen)] = true;
+    active.push_back(v);
+  }
+  return al;
+}
+
+}  // namespace c30::cc

@@ -1,0 +1,31 @@
+/* c30.h: C30 intrinsics for c30cc programs (docs/c-subset.md, "Intrinsics"). */
+#ifndef C30_H
+#define C30_H
+
+/* Global interrupt enable: ST bit 13 (GIE). */
+#define c30_enable_interrupts()  __asm("\tOR\t0x2000,ST")
+#define c30_disable_interrupts() __asm("\tANDN\t0x2000,ST")
+/* IDLE: sets GIE and waits for an interrupt. */
+#define c30_idle()               __asm("\tIDLE")
+
+/* IE bits (TI-UG 3-9): EINT0..EINT3 = bits 0..3. */
+#define C30_IE_INT0 0x1u
+#define C30_IE_INT1 0x2u
+#define C30_IE_INT2 0x4u
+#define C30_IE_INT3 0x8u
+void c30_set_ie(unsigned mask);
+unsigned c30_get_ie(void);
+unsigned c30_get_if(void);
+void c30_clear_if(unsigned mask);
+
+/* Interrupt vector numbers for __interrupt(N) (TI-UG 6-22, microprocessor mode). */
+#define C30_VECTOR_INT0 1
+#define C30_VECTOR_INT1 2
+#define C30_VECTOR_INT2 3
+#define C30_VECTOR_INT3 4
+#define C30_VECTOR_TINT0 9
+#define C30_VECTOR_TINT1 10
+
+/* No cycle counter yet: the emulator has no timer model at this stage. */
+
+#endif

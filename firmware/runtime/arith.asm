@@ -1,0 +1,107 @@
+* Runtime arithmetic helpers called by c30cc-generated code.
+* Convention (docs/c-subset.md): operands in R0 and R1, result in R0;
+* they may change R0-R3, AR0 and ST (the caller-saved set), nothing else.
+        .global __mpyi, __divu, __modu, __divi, __modi, __divf
+
+* __mpyi: R0 = R0 * R1 (low 32 bits). MPYI multiplies 24-bit operands, so the
+* product is built from 16-bit halves: al*bl + ((ah*bl + al*bh) << 16).
+__mpyi:
+        ldi     R0,R2
+        and     0xFFFF,R2               ; al
+        ldi     R1,R3
+        and     0xFFFF,R3               ; bl
+        lsh     -16,R0                  ; ah
+        lsh     -16,R1                  ; bh
+        mpyi    R3,R0                   ; ah*bl
+        mpyi    R2,R1                   ; al*bh
+        addi    R1,R0
+        lsh     16,R0
+        mpyi    R2,R3                   ; al*bl (16x16: exact in 24-bit MPYI)
+        addi    R3,R0
+        rets
+
+* __c30_udiv: R0 = R0 / R1, R2 = R0 % R1 (unsigned, 32 steps of shift-subtract).
+* ADDC catches the carry out of the partial remainder so the full 32-bit range works.
+* (Division by zero gives quotient 0xFFFFFFFF and remainder = the dividend.)
+__c30_udiv:
+        ldi     0,R2
+        ldi     31,AR0
+__c30_udiv_loop:
+        lsh     1,R0                    ; C = next dividend bit
+        addc    R2,R2                   ; remainder = 2*remainder + bit; C = overflow
+        blo     __c30_udiv_sub          ; overflowed 32 bits: certainly >= divisor
+        cmpi    R1,R2
+        blo     __c30_udiv_next
+__c30_udiv_sub:
+        subi    R1,R2
+        or      1,R0
+__c30_udiv_next:
+        db      AR0,__c30_udiv_loop
+        rets
+
+__divu:
+        call    __c30_udiv
+        rets
+__modu:
+        call    __c30_udiv
+        ldi     R2,R0
+        rets
+
+* Signed: divide the magnitudes; the quotient is negative when the signs differ,
+* the remainder has the sign of the dividend (C99 truncation).
+__divi:
+        ldi     R0,R3
+        xor     R1,R3                   ; sign of the quotient in bit 31
+        push    R3
+        absi    R0
+        absi    R1
+        call    __c30_udiv
+        pop     R3
+        cmpi    0,R3
+        bge     __divi_done
+        negi    R0
+__divi_done:
+        rets
+__modi:
+        push    R0                      ; sign of the remainder = sign of the dividend
+        absi    R0
+        absi    R1
+        call    __c30_udiv
+        ldi     R2,R0
+        pop     R3
+        cmpi    0,R3
+        bge     __modi_done
+        negi    R0
+__modi_done:
+        rets
+
+* __divf: R0 = R0 / R1 (float) by Newton-Raphson on the reciprocal of |R1|:
+* x0 = 1.5 * 2^(-e-1) for |R1| = m * 2^e, then x = x * (2 - |R1| * x), five times
+* (relative error 1/2 -> 2^-32); the quotient is rounded by the final MPYF.
+__divf:
+        pushf   R0                      ; the dividend
+        absf    R1,R2                   ; R2 = |b|
+        pushf   R2
+        pop     R3                      ; R3 = single-precision word of |b|
+        ash     -24,R3                  ; exponent e
+        negi    R3
+        subi    1,R3                    ; -e-1
+        ash     24,R3
+        ldi     0x40,R0
+        lsh     16,R0                   ; mantissa .5 (bit 22)
+        or      R0,R3
+        push    R3
+        popf    R3                      ; x0
+        ldi     4,AR0
+__divf_loop:
+        mpyf3   R3,R2,R0                ; |b| * x
+        subrf   2.0,R0                  ; 2 - |b| * x
+        mpyf    R0,R3                   ; x = x * (2 - |b| * x)
+        db      AR0,__divf_loop
+        popf    R0
+        mpyf    R3,R0                   ; a * (1/|b|)
+        cmpf    0.0,R1
+        bge     __divf_done
+        negf    R0
+__divf_done:
+        rets

@@ -1,0 +1,64 @@
+// Golden snippets of the code c30cc emits (-O1): the instruction choices that
+// matter (3-operand forms, immediates folded, direct addressing, callee saves).
+#include "cc_test.hpp"
+
+using c30::cc::test::assembly_of;
+
+static bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST_CASE("codegen: leaf arithmetic stays in registers with 3-operand forms", "[codegen]") {
+  const std::string a = assembly_of("int f(int a, int b) { return (a + b) - (a & 7); }");
+  INFO(a);
+  CHECK(has(a, "ADDI3"));
+  CHECK(has(a, "AND\t7,"));
+  CHECK(has(a, "SUBI3"));
+  CHECK_FALSE(has(a, "STI"));
+  CHECK(has(a, "RETS"));
+}
+
+TEST_CASE("codegen: globals use direct addressing", "[codegen]") {
+  const std::string a = assembly_of("int g; void f(void) { g = g + 1; }");
+  INFO(a);
+  CHECK(has(a, "LDI\t@_g,"));
+  CHECK(has(a, "STI\t"));
+  CHECK(has(a, ",@_g"));
+}
+
+TEST_CASE("codegen: float constants as short immediates or pool words", "[codegen]") {
+  const std::string a = assembly_of("float f(float x) { return x * 0.5 + 0.1; }");
+  INFO(a);
+  CHECK(has(a, "MPYF\t0.5,"));
+  CHECK(has(a, "ADDF\t@LC"));
+}
+
+TEST_CASE("codegen: (int)f truncates toward zero around FIX", "[codegen]") {
+  const std::string a = assembly_of("int f(float x) { return (int)x; }");
+  INFO(a);
+  CHECK(has(a, "FIX"));
+  CHECK(has(a, "LDILT"));
+}
+
+TEST_CASE("codegen: values live across calls use callee-saved registers", "[codegen]") {
+  const std::string a = assembly_of("int g(int); int f(int x) { int y = g(x); return y + g(y) + x; }");
+  INFO(a);
+  CHECK(has(a, "PUSH\tR4"));
+  CHECK(has(a, "POP\tR4"));
+  CHECK(has(a, "CALL\t_g"));
+  CHECK(has(a, "SUBI\t1,SP"));
+}
+
+TEST_CASE("codegen: -O0 keeps variables in the frame", "[codegen]") {
+  const std::string a = assembly_of("int f(int a) { int b = a + 1; return b; }", 0);
+  INFO(a);
+  CHECK(has(a, "*+AR3("));
+  CHECK(has(a, "*-AR3(2)"));
+}
+
+TEST_CASE("codegen: interrupt functions save what they use and return with RETI", "[codegen]") {
+  const std::string a = assembly_of("int n; __interrupt(1) void isr(void) { n = n + 1; }");
+  INFO(a);
+  CHECK(has(a, "__c30_vector_1:"));
+  CHECK(has(a, "PUSH\tST"));
+  CHECK(has(a, "RETI"));
+  CHECK_FALSE(has(a, "RETS"));
+}

@@ -1,0 +1,45 @@
+// Every diagnostic class: exact message and location.
+#include "cc_test.hpp"
+
+using c30::cc::test::diagnostics_of;
+
+TEST_CASE("diagnostics: out-of-subset constructs", "[diagnostics]") {
+  CHECK(diagnostics_of("long long x;") == "t.c:1:1: error: long long is not supported by c30cc\n");
+  CHECK(diagnostics_of("long double x;") == "t.c:1:1: error: long double is not supported by c30cc\n");
+  CHECK(diagnostics_of("int f(int a, ...);") == "t.c:1:14: error: variadic function is not supported by c30cc\n");
+  CHECK(diagnostics_of("int f(void) { goto out; }") == "t.c:1:15: error: goto is not supported by c30cc\n");
+  CHECK(diagnostics_of("struct s { int a : 3; };") == "t.c:1:18: error: bit-field is not supported by c30cc\n");
+  CHECK(diagnostics_of("union u { int a; };") == "t.c:1:1: error: union is not supported by c30cc\n");
+  CHECK(diagnostics_of("struct s { int a; }; int f(struct s v) { return 0; }") ==
+        "t.c:1:37: error: passing a struct by value is not supported by c30cc\n");
+}
+
+TEST_CASE("diagnostics: C errors, several per run", "[diagnostics]") {
+  CHECK(diagnostics_of("int f(void) { return y; }") == "t.c:1:22: error: 'y' undeclared\n");
+  CHECK(diagnostics_of("int f(void) { int a; a = q; b = 2; return a; }") ==
+        "t.c:1:26: error: 'q' undeclared\nt.c:1:29: error: 'b' undeclared\n");
+  CHECK(diagnostics_of("int f(void) { return g(1); }") == "t.c:1:22: error: implicit declaration of function 'g'\n");
+  CHECK(diagnostics_of("int f(int a) { return a }") == "t.c:1:25: error: expected ';' before '}'\n");
+  CHECK(diagnostics_of("int g(int a, int b); int f(void) { return g(1); }") == "t.c:1:44: error: too few arguments to function 'g'\n");
+  CHECK(diagnostics_of("int g(int a); int f(void) { return g(1, 2); }") == "t.c:1:41: error: too many arguments to function 'g'\n");
+  CHECK(diagnostics_of("int f(float x) { return x % 2; }") ==
+        "t.c:1:27: error: invalid operands to binary % (have 'float' and 'int')\n");
+  CHECK(diagnostics_of("const int k = 1; int f(void) { k = 2; return k; }") ==
+        "t.c:1:32: error: assignment of read-only variable 'k'\n");
+  CHECK(diagnostics_of("int f(void) { 3 = 4; return 0; }") == "t.c:1:15: error: lvalue required as left operand of assignment\n");
+  CHECK(diagnostics_of("struct s { int a; }; int f(struct s *p) { return p->b; }") ==
+        "t.c:1:53: error: 'struct s' has no member named 'b'\n");
+  CHECK(diagnostics_of("void f(void) { return 1; }") == "t.c:1:16: error: 'return' with a value, in function returning void\n");
+  CHECK(diagnostics_of("int f(void) { return; }") == "t.c:1:15: error: 'return' with no value, in function returning non-void\n");
+  CHECK(diagnostics_of("int f(int x) { return *x; }") == "t.c:1:23: error: invalid type argument of unary '*' (have 'int')\n");
+  CHECK(diagnostics_of("int f(void) { break; }") == "t.c:1:15: error: 'break' statement not in loop or switch statement\n");
+  CHECK(diagnostics_of("int g = 1; int h = g;") == "t.c:1:20: error: initializer element is not constant\n");
+  CHECK(diagnostics_of("int a[2] = {1, 2, 3};") == "t.c:1:19: error: excess elements in array initializer\n");
+  CHECK(diagnostics_of("int f(int x) { switch (x) { case 1: case 1: return 0; } return 1; }") ==
+        "t.c:1:37: error: duplicate case value '1'\n");
+}
+
+TEST_CASE("diagnostics: locations survive the preprocessor", "[diagnostics]") {
+  CHECK(diagnostics_of("#define N 3\n\nint f(void) {\n    return   N + zz;\n}\n", true) == "t.c:4:18: error: 'zz' undeclared\n");
+  CHECK(diagnostics_of("#define T long long\nT v;\n", true) == "t.c:2:1: error: long long is not supported by c30cc\n");
+}
