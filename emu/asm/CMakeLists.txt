@@ -3,6 +3,7 @@
 # operands, instruction encoding, the two-pass driver, the object writer and
 # the listing. See docs/asm.md.
 add_library(c30_asm STATIC
+  canonical.cpp
   source_reader.cpp
   lexer.cpp
   numbers.cpp

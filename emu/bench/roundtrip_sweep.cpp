@@ -1,37 +1,15 @@
 // The long round-trip sweep of the benchmark run (the CI test does 1 M):
 // N random 32-bit words; every legal one must disassemble and reassemble to
-// itself (or to its documented GNU-canonical form, tests/unit/asm/test_round_trip.cpp).
+// itself (or to its documented GNU-canonical form: asm/canonical.hpp).
 // Usage: roundtrip_sweep [N]   (default 100000000). Prints progress and a summary.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
 #include "asm/assembler.hpp"
+#include "asm/canonical.hpp"
 #include "isa/decoder.hpp"
 #include "isa/disassembler.hpp"
-#include "isa/indirect_modes.hpp"
-
-namespace {
-
-uint32_t canonical(const c30::isa::DecodedInstruction& d) {
-  uint32_t word = d.word;
-  for (size_t i = 0; i < d.row->operands.count; ++i) {
-    const auto& slot = d.row->operands.slots[i];
-    const auto& op = d.operands.list[i];
-    if (slot.kind != c30::isa::SlotKind::kGeneralSource) continue;
-    if (op.type == c30::isa::OperandType::kIndirect && op.displacement == 0 &&
-        c30::isa::uses_displacement(*c30::isa::find_indirect_mode(op.mod))) {
-      word = (word & ~0xFFFFu) | (uint32_t{c30::isa::kIndirectPlainCode} << 11) | (uint32_t{op.ar} << 8);
-    }
-    if (op.type == c30::isa::OperandType::kImmediate && slot.immediate == c30::isa::ImmediateKind::kShortFloat &&
-        (op.value & 0xF000u) == 0x8000u) {
-      word = (word & ~0xFFFFu) | 0x8000u;
-    }
-  }
-  return word;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   const unsigned long long n = argc > 1 ? std::strtoull(argv[1], nullptr, 0) : 100'000'000ull;
@@ -49,7 +27,7 @@ int main(int argc, char** argv) {
     o.address = address;
     const std::string text = c30::isa::disassemble(d, o);
     const auto back = c30::as::assemble_line(text, address, 7);
-    if (!back.ok() || back.words.size() != 1 || back.words[0] != canonical(d)) {
+    if (!back.ok() || back.words.size() != 1 || back.words[0] != c30::as::canonical_word(d)) {
       if (++failures <= 20) std::printf("FAIL 0x%08X at 0x%06X: '%s'\n", word, address, text.c_str());
     }
     if ((i + 1) % 10'000'000ull == 0) {

@@ -16,6 +16,11 @@ constexpr uint32_t kExpansionWritable = 0xF8;   // SWW and WTCNT only (c30-facts
 
 bool in(uint32_t a, uint32_t first, uint32_t last) { return a >= first && a <= last; }
 
+// The expansion bus's two reserved 8K ranges (c30-facts.md §3.1); the rest is unmapped.
+FaultKind expansion_fault(uint32_t a) {
+  return in(a, 0x802000, 0x803FFF) || in(a, 0x806000, 0x807FFF) ? FaultKind::kReserved : FaultKind::kUnmapped;
+}
+
 }  // namespace
 
 const char* resource_name(Resource r) {
@@ -127,9 +132,7 @@ uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {
     case Resource::kExpansionBus:
       if (Device* d = device_at(address)) return d->read(address, cycle);
       if (!external_populated(config_.expansion_memory, address)) {
-        fault(in(address, 0x802000, 0x803FFF) || in(address, 0x806000, 0x807FFF) ? FaultKind::kReserved
-                                                                                 : FaultKind::kUnmapped,
-              address, false, 0);
+        fault(expansion_fault(address), address, false, 0);
         return 0;
       }
       break;
@@ -169,9 +172,7 @@ void Bus::write(uint32_t address, uint32_t value, uint64_t cycle, Access* access
     case Resource::kExpansionBus:
       if (Device* d = device_at(address)) return d->write(address, value, cycle);
       if (!external_populated(config_.expansion_memory, address)) {
-        fault(in(address, 0x802000, 0x803FFF) || in(address, 0x806000, 0x807FFF) ? FaultKind::kReserved
-                                                                                 : FaultKind::kUnmapped,
-              address, true, value);
+        fault(expansion_fault(address), address, true, value);
         return;
       }
       break;

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "asm/assembler.hpp"
+#include "asm/canonical.hpp"
 #include "isa/decoder.hpp"
 #include "isa/disassembler.hpp"
 #include "isa/indirect_modes.hpp"
@@ -38,26 +39,6 @@ std::size_t iterations() {
     if (n > 0) return static_cast<std::size_t>(n) * 10;  // the property scale is per operand pair elsewhere
   }
   return 1'000'000;
-}
-
-// The word GNU's rules give for what the disassembler prints (see the header comment).
-uint32_t canonical(const isa::DecodedInstruction& d) {
-  uint32_t word = d.word;
-  const isa::InstructionRow& row = *d.row;
-  for (std::size_t i = 0; i < row.operands.count; ++i) {
-    const isa::OperandSlot& slot = row.operands.slots[i];
-    const isa::Operand& op = d.operands.list[i];
-    if (slot.kind != isa::SlotKind::kGeneralSource) continue;
-    if (op.type == isa::OperandType::kIndirect && op.displacement == 0 &&
-        isa::uses_displacement(*isa::find_indirect_mode(op.mod))) {
-      word = (word & ~0xFFFFu) | (uint32_t{isa::kIndirectPlainCode} << 11) | (uint32_t{op.ar} << 8);
-    }
-    if (op.type == isa::OperandType::kImmediate && slot.immediate == isa::ImmediateKind::kShortFloat &&
-        (op.value & 0xF000u) == 0x8000u) {
-      word = (word & ~0xFFFFu) | 0x8000u;
-    }
-  }
-  return word;
 }
 
 }  // namespace
@@ -86,7 +67,7 @@ TEST_CASE("disassemble -> assemble gives the word back for random legal words of
     isa::DisassemblyOptions options;
     options.address = address;
     const std::string text = isa::disassemble(d, options);
-    const uint32_t expected = canonical(d);
+    const uint32_t expected = as::canonical_word(d);
     if (expected != word) ++canonicalised;
     const as::LineAssembly back = as::assemble_line(text, address, 7);
     if (!back.ok() || back.words.size() != 1 || back.words[0] != expected) {
