@@ -1,0 +1,137 @@
+#include "host/plant/scara.hpp"
+
+#include <cmath>
+
+namespace c30::plant {
+
+ScaraModel with_payload(ScaraModel model, double kg) {
+  model.payload = kg;
+  return model;
+}
+
+ScaraModel with_link_scale(ScaraModel model, double factor) {
+  model.mass *= factor;
+  model.inertia *= factor;
+  return model;
+}
+
+double moving_mass(const ScaraModel& model) {
+  return model.mass[2] + model.mass[3] + model.payload;
+}
+
+double coriolis_coefficient(const ScaraModel& model) {
+  const double l1 = model.length[0], l2 = model.length[1], lc2 = model.centroid[1];
+  return model.mass[1] * l1 * lc2 + moving_mass(model) * l1 * l2;
+}
+
+Vector4d reflected_rotor_inertia(const ScaraModel& model) {
+  if (!model.include_rotor_inertia) return Vector4d::Zero();
+  return model.gear.cwiseAbs2().cwiseProduct(model.rotor_inertia);
+}
+
+Matrix4d mass_matrix(const ScaraModel& model, const Vector4d& q) {
+  const double m1 = model.mass[0], m2 = model.mass[1];
+  const double l1 = model.length[0], l2 = model.length[1];
+  const double lc1 = model.centroid[0], lc2 = model.centroid[1];
+  const double I1 = model.inertia[0], I2 = model.inertia[1], I4 = model.inertia[3];
+  const double I3 = model.include_i3 ? model.inertia[2] : 0.0;
+  const double m34 = moving_mass(model);
+  const double K = coriolis_coefficient(model);
+  const double c2 = std::cos(q[1]);
+
+  // N22: everything outboard of joint 2 that turns with q2 (I4 because q4 is
+  // measured in the same sense, I3 only with the flag).
+  const double n22 = m2 * lc2 * lc2 + I2 + m34 * l2 * l2 + I3 + I4;
+  const double n11 = m1 * lc1 * lc1 + I1 + m2 * l1 * l1 + m34 * l1 * l1 + n22 + 2.0 * K * c2;
+  const double n12 = n22 + K * c2;  // coefficient 1 on l1 lc2 c2 [R] (§1.2.2)
+
+  Matrix4d M = Matrix4d::Zero();
+  M(0, 0) = n11;
+  M(0, 1) = M(1, 0) = n12;
+  M(1, 1) = n22;
+  M(2, 2) = m34;
+  M(0, 3) = M(3, 0) = I4;
+  M(1, 3) = M(3, 1) = I4;
+  M(3, 3) = I4;
+  M.diagonal() += reflected_rotor_inertia(model);
+  return M;
+}
+
+Matrix4d coriolis_matrix(const ScaraModel& model, const Vector4d& q, const Vector4d& qd) {
+  const double h = coriolis_coefficient(model) * std::sin(q[1]);
+  Matrix4d C = Matrix4d::Zero();
+  C(0, 0) = -h * qd[1];
+  C(0, 1) = -h * (qd[0] + qd[1]);
+  C(1, 0) = h * qd[0];
+  return C;
+}
+
+Vector4d coriolis(const ScaraModel& model, const Vector4d& q, const Vector4d& qd) {
+  // V112 q1'q2' + V122 q2'² and V211 q1'² (§1.2.2), the product C q'.
+  const double h = coriolis_coefficient(model) * std::sin(q[1]);
+  return Vector4d(-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0], 0.0, 0.0);
+}
+
+Vector4d gravity(const ScaraModel& model, const Vector4d& /*q*/) {
+  return Vector4d(0.0, 0.0, -model.gravity * moving_mass(model), 0.0);
+}
+
+Vector4d friction(const ScaraModel& model, const Vector4d& qd) {
+  Vector4d sign;
+  for (int j = 0; j < 4; ++j) {
+    if (model.friction_sign == FrictionSign::kSmooth) {
+      sign[j] = std::tanh(qd[j] / model.coulomb_velocity);
+    } else {
+      sign[j] = qd[j] > 0.0 ? 1.0 : (qd[j] < 0.0 ? -1.0 : 0.0);
+    }
+  }
+  return model.viscous.cwiseProduct(qd) + model.coulomb.cwiseProduct(sign);
+}
+
+Vector4d inverse_dynamics(const ScaraModel& model, const Vector4d& q, const Vector4d& qd,
+                          const Vector4d& qdd) {
+  return mass_matrix(model, q) * qdd + coriolis(model, q, qd) + gravity(model, q) +
+         friction(model, qd);
+}
+
+Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector4d& q,
+                          const Vector4d& qd, const Vector4d& tau) {
+  data.M = mass_matrix(model, q);
+  data.bias = coriolis(model, q, qd) + gravity(model, q) + friction(model, qd);
+  data.llt.compute(data.M);
+  data.qdd = data.llt.solve(tau - data.bias);
+  return data.qdd;
+}
+
+double kinetic_energy(const ScaraModel& model, const Vector4d& q, const Vector4d& qd) {
+  return 0.5 * qd.dot(mass_matrix(model, q) * qd);
+}
+
+double potential_energy(const ScaraModel& model, const Vector4d& q) {
+  return -moving_mass(model) * model.gravity * q[2];
+}
+
+ToolPose forward_kinematics(const ScaraModel& model, const Vector4d& q) {
+  const double l1 = model.length[0], l2 = model.length[1];
+  ToolPose pose;
+  pose.position = Vector3d(l1 * std::cos(q[0]) + l2 * std::cos(q[0] + q[1]),
+                           l1 * std::sin(q[0]) + l2 * std::sin(q[0] + q[1]),
+                           model.base_height - q[2] - model.tool_offset);
+  pose.yaw = q[0] + q[1] + q[3];
+  return pose;
+}
+
+Matrix34d position_jacobian(const ScaraModel& model, const Vector4d& q) {
+  const double l1 = model.length[0], l2 = model.length[1];
+  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
+  const double s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
+  Matrix34d J = Matrix34d::Zero();
+  J(0, 0) = -l1 * s1 - l2 * s12;
+  J(0, 1) = -l2 * s12;
+  J(1, 0) = l1 * c1 + l2 * c12;
+  J(1, 1) = l2 * c12;
+  J(2, 2) = -1.0;
+  return J;
+}
+
+}  // namespace c30::plant
