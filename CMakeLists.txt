@@ -28,6 +28,11 @@ if(C30_WERROR)
 endif()
 if(C30_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers (false
+  # reports inside libstdc++'s <regex> and <functional>); the Release build keeps it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(c30_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 # libFuzzer targets (tests/fuzz, docs/reliability.md): a separate clang build dir.
