@@ -12,6 +12,10 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr uint32_t kMaxIncludeDepth = 32;
+// Includes can fan out (two .copy lines per file double the tree at every
+// level): bound the total work, not only the depth.
+constexpr size_t kMaxIncludedFiles = 1000;
+constexpr size_t kMaxSourceLines = 1'000'000;
 
 struct Reader {
   const std::vector<std::string>& include_dirs;
@@ -100,6 +104,12 @@ struct Reader {
       if (depth + 1 >= kMaxIncludeDepth) {
         diagnostics.error(where, "includes nested more than " + std::to_string(kMaxIncludeDepth) + " deep", here.text);
         continue;
+      }
+      if (set.files.size() >= kMaxIncludedFiles || set.lines.size() >= kMaxSourceLines) {
+        diagnostics.error(where, "more than " + std::to_string(kMaxIncludedFiles) + " included files or " +
+                                     std::to_string(kMaxSourceLines) + " source lines in one assembly",
+                          here.text);
+        return;
       }
       read(found->first, found->second, depth + 1);
     }

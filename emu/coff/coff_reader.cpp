@@ -93,7 +93,9 @@ class Reader {
     for (uint32_t i = 0; i < nsections_; ++i) {
       const uint64_t o = start + entry * i;
       Section s;
-      name_refs_.push_back({o, in_.u32(o) == 0 && f.version == 2 ? in_.u32(o + 4) : UINT32_MAX});
+      // {0, offset} refers to the string table; eight zero bytes are an empty name.
+      const bool long_name = f.version == 2 && in_.u32(o) == 0 && in_.u32(o + 4) != 0;
+      name_refs_.push_back({o, long_name ? in_.u32(o + 4) : UINT32_MAX});
       s.name = in_.fixed_name(o, 8);
       s.load_address = in_.u32(o + 8);
       s.run_address = in_.u32(o + 12);
@@ -133,7 +135,9 @@ class Reader {
   }
 
   bool symbols(File& f) {
-    if (nsyms_ != 0) {
+    // The string table follows the symbol table; a file with long section
+    // names but no symbols still points symptr at it.
+    if (nsyms_ != 0 || symptr_ != 0) {
       if (!in_.has(symptr_, kSymbolSize * uint64_t{nsyms_})) {
         return fail(12, "symbol table (" + std::to_string(nsyms_) + " entries at " + hex(symptr_) +
                             ") runs past the end of the file");
@@ -157,7 +161,7 @@ class Reader {
     for (uint32_t i = 0; i < nsyms_; ++i) {
       const uint64_t o = symptr_ + kSymbolSize * i;
       Symbol s;
-      if (in_.u32(o) == 0) {
+      if (in_.u32(o) == 0 && in_.u32(o + 4) != 0) {
         if (!string_at(in_.u32(o + 4), o, s.name)) return false;
       } else {
         s.name = in_.fixed_name(o, 8);

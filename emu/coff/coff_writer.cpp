@@ -32,13 +32,13 @@ class StringTable {
     w.u32(static_cast<uint32_t>(4 + data_.size()));
     w.bytes(reinterpret_cast<const uint8_t*>(data_.data()), data_.size());
   }
-  bool empty() const { return data_.empty(); }
 
  private:
   std::vector<char> data_;
 };
 
-// An 8-byte name field: inline when it fits, else {0, string-table offset}.
+// An 8-byte name field: inline when it fits (an empty name is eight zero
+// bytes), else {0, string-table offset}.
 void write_name(ByteWriter& w, const std::string& name, StringTable& strings) {
   if (name.size() <= 8) {
     uint8_t buf[8] = {};
@@ -81,7 +81,12 @@ std::vector<uint8_t> write(const File& file) {
       offset += kLineNumber * s.line_numbers.size();
     }
   }
-  const size_t symptr = nsyms ? offset : 0;
+  bool long_names = false;
+  for (const Section& s : file.sections) long_names |= s.name.size() > 8;
+  for (const Symbol& s : file.symbols) long_names |= s.name.size() > 8;
+  // The string table sits right after the symbols, so with long names symptr
+  // must point there even when there are no symbols.
+  const size_t symptr = (nsyms || long_names) ? offset : 0;
 
   w.u16(kMagicCoff2);
   w.u16(static_cast<uint16_t>(file.sections.size()));
@@ -140,7 +145,7 @@ std::vector<uint8_t> write(const File& file) {
     w.u8(static_cast<uint8_t>(s.aux.size()));
     for (const auto& aux : s.aux) w.bytes(aux.data(), aux.size());
   }
-  if (nsyms || !strings.empty()) strings.write(w);
+  if (nsyms || long_names) strings.write(w);
   return w.take();
 }
 

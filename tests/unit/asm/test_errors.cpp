@@ -149,3 +149,15 @@ TEST_CASE("at most 20 errors, in source order, then a note", "[asm][errors]") {
   CHECK(all[20].severity == c30::Severity::kNote);
   CHECK(all[20].message == "too many errors (20); stopping");
 }
+
+TEST_CASE("includes that fan out stop with an error instead of hanging", "[asm][errors]") {
+  // Found by fuzz_asm (docs/reliability.md A1): every file includes two copies
+  // of itself under new names, doubling the tree at every level.
+  const std::string text = " .copy \"a/x.asm\"\n .copy \"b/x.asm\"\n";
+  c30::as::Options options;
+  options.loader = [&](const std::string&) -> std::optional<std::string> { return text; };
+  // Without the bound on included files this would read ~2^32 files.
+  const auto r = c30::as::assemble_source(text, "x.asm", options);
+  CHECK_FALSE(r.ok());
+  CHECK(r.program.files.size() <= 1001u);
+}

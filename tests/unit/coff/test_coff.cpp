@@ -45,6 +45,15 @@ coff::File sample() {
   return f;
 }
 
+coff::Section section_with(const std::string& name, std::vector<uint32_t> data) {
+  coff::Section s;
+  s.name = name;
+  s.size = static_cast<uint32_t>(data.size());
+  s.data = std::move(data);
+  s.flags = coff::kStyData;
+  return s;
+}
+
 uint32_t le32(const std::vector<uint8_t>& b, size_t o) {
   return b[o] | (b[o + 1] << 8) | (b[o + 2] << 16) | (static_cast<uint32_t>(b[o + 3]) << 24);
 }
@@ -205,4 +214,21 @@ TEST_CASE("every truncation and random corruption is an error or a file, never a
     const auto r = coff::read(b);
     if (!r.file) CHECK_FALSE(r.error.message.empty());
   }
+}
+
+TEST_CASE("empty names and long names without symbols survive a round trip", "[coff]") {
+  // Found by fuzz_coff (docs/reliability.md K1, K2).
+  coff::File f;
+  coff::Section unnamed = section_with(".", {1});
+  unnamed.name = "";
+  coff::Section long_name = section_with(".a_very_long_section_name", {2});
+  f.sections = {unnamed, long_name};
+  auto r = coff::read(coff::write(f));
+  REQUIRE(r.file);
+  CHECK(r.file->sections[0].name.empty());
+  CHECK(r.file->sections[1].name == ".a_very_long_section_name");
+  f.symbols = {{"", 5, 1, 0, coff::kClassStatic, {}}};
+  auto r2 = coff::read(coff::write(f));
+  REQUIRE(r2.file);
+  CHECK(r2.file->symbols[0].name.empty());
 }

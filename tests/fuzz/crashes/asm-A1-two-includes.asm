@@ -1,0 +1,2 @@
+ .copy "a/fuzz"
+ .copy "b/fuzz"
