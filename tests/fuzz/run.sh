@@ -8,9 +8,8 @@
 #   env       FUZZ_BUILD  build directory (default /tmp/fuzz-build)
 #             FUZZ_WORK   scratch directory for new corpus units and logs (default /tmp/fuzz-work)
 #             FUZZ_FLAGS  extra libFuzzer flags, e.g. "-seed=1"
-#             C30_FUZZ_SKIP_KNOWN  1 (default here): the targets step over the open known
-#                         issues K1 (fuzz_coff) and A1 (fuzz_asm) of docs/reliability.md;
-#                         0: report them too (to check a fix; the corpora then hit them at once)
+#             C30_FUZZ_SKIP_KNOWN  0 (default): report everything; 1: step over the (now
+#                         fixed) known issues K1 and A1 of docs/reliability.md
 #
 # One target at a time, one job, one worker (-jobs=1 -workers=1). The checked-in
 # corpus is only read; new units go to $FUZZ_WORK/corpus/<target>. A crash, leak,
@@ -24,7 +23,7 @@ root=$(cd "$here/../.." && pwd)
 build=${FUZZ_BUILD:-/tmp/fuzz-build}
 work=${FUZZ_WORK:-/tmp/fuzz-work}
 merge=0
-export C30_FUZZ_SKIP_KNOWN=${C30_FUZZ_SKIP_KNOWN:-1}
+export C30_FUZZ_SKIP_KNOWN=${C30_FUZZ_SKIP_KNOWN:-0}
 if [[ ${1:-} == -m ]]; then merge=1; shift; fi
 seconds=${1:-60}
 shift || true
