@@ -167,7 +167,8 @@ struct Node {
   std::string sym;          // kStr: the literal's label
   TypeP type;               // expression type (checker), or the named type (cast, sizeof)
   VarP var;                 // kVar, kDecl
-  FuncP fn;                 // kFuncRef
+  Function* fn = nullptr;   // kFuncRef; not owning: Program::funcs owns every function
+                            // (a shared_ptr here would make a cycle for recursive calls)
   const Member* member = nullptr;  // kMember/kArrow (checker)
   std::vector<NodeP> cases; // kSwitch: its case/default nodes
   int label = -1;           // kCase/kDefault: IR label (lowering)

@@ -961,7 +961,7 @@ class Parser {
       }
       if (e && e->fn) {
         NodeP n = new_node(NK::kFuncRef, at);
-        n->fn = e->fn;
+        n->fn = e->fn.get();
         return n;
       }
       if (is("(")) ctx_.error(at, "implicit declaration of function '" + t.text + "'");
