@@ -78,13 +78,18 @@ Access Bus::classify(uint32_t address) const {
 }
 
 Device* Bus::device_at(uint32_t address) const {
+  if (address < devices_first_ || address > devices_last_) return nullptr;  // most accesses: no device near
   for (const Attached& a : devices_) {
     if (a.range.contains(address)) return a.device;
   }
   return nullptr;
 }
 
-void Bus::attach(AddressRange range, Device* device) { devices_.push_back({range, device}); }
+void Bus::attach(AddressRange range, Device* device) {
+  devices_.push_back({range, device});
+  devices_first_ = std::min(devices_first_, range.first);
+  devices_last_ = std::max(devices_last_, range.last);
+}
 
 bool Bus::external_populated(const std::vector<AddressRange>& ranges, uint32_t address) const {
   return std::any_of(ranges.begin(), ranges.end(), [&](const AddressRange& r) { return r.contains(address); });

@@ -127,6 +127,7 @@ class Bus {
   std::vector<uint32_t> rom_;
   std::vector<std::unique_ptr<Page>> pages_;  // external memory, allocated on first write
   std::vector<Attached> devices_;
+  uint32_t devices_first_ = 0xFFFFFFFF, devices_last_ = 0;  // the span of all attached ranges
   uint32_t primary_control_ = kPrimaryControlReset;
   uint32_t expansion_control_ = kExpansionControlReset;
   std::vector<BusFault> faults_;
