@@ -1,5 +1,5 @@
 # emu/: the TMS320C30 itself: number formats and ALU (arith/), COFF files (coff/),
-# the instruction table (isa/), the CPU (core/), and the command-line tools (tools/).
+# the instruction table (isa/), the CPU (core/), the whole machine (sim/), cycle attribution (profile/), and the command-line tools (tools/).
 add_subdirectory(arith)
 add_subdirectory(diag)
 add_subdirectory(coff)
@@ -9,5 +9,6 @@ add_subdirectory(isa)
 add_subdirectory(core)
 add_subdirectory(periph)
 add_subdirectory(sim)
+add_subdirectory(profile)
 add_subdirectory(tools)
 add_subdirectory(bench)

@@ -9,7 +9,7 @@
 #include "arith/number_text.hpp"
 #include "coff/coff.hpp"
 #include "debugger.hpp"
-#include "profiler.hpp"
+#include "profile/profiler.hpp"
 #include "run_report.hpp"
 #include "sim/machine.hpp"
 
@@ -119,17 +119,17 @@ int main(int argc, char** argv) {
     }
   }
   const bool profiling = profile || !chrome_file.empty() || !folded_file.empty();
-  c30::tools::Profiler profiler(*file.file, machine, !chrome_file.empty());
+  c30::profile::Profiler profiler(*file.file, machine, !chrome_file.empty());
   struct Observers {
     c30::tools::Tracer* tracer;
-    c30::tools::Profiler* profiler;
+    c30::profile::Profiler* profiler;
   } observers{trace_file.empty() ? nullptr : &tracer, profiling ? &profiler : nullptr};
   if (observers.tracer || observers.profiler) {
     machine.set_observer(
         [](void* user, const c30::core::Cpu& cpu) {
           auto* o = static_cast<Observers*>(user);
           if (o->tracer) c30::tools::Tracer::observe(o->tracer, cpu);
-          if (o->profiler) c30::tools::Profiler::observe(o->profiler, cpu);
+          if (o->profiler) c30::profile::Profiler::observe(o->profiler, cpu);
         },
         &observers);
   }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace c30::tools {
+namespace c30::profile {
 
 namespace {
 
@@ -83,7 +83,11 @@ void Profiler::step(const core::Cpu& cpu) {
   f.cycles += cycles;
   f.instructions += 1;
   if (machine_.config().mode == sim::Mode::kCycle) {
-    for (uint16_t s : machine_.pipeline().last_stalls()) f.stalls += s;
+    const auto& stalls = machine_.pipeline().last_stalls();
+    for (size_t c = 0; c < stalls.size(); ++c) {
+      f.stalls += stalls[c];
+      f.stalls_by_cause[c] += stalls[c];
+    }
   }
   std::string key;
   for (const std::string& frame : stack_) key += frame + ";";
@@ -132,7 +136,7 @@ void Profiler::write_chrome_trace(std::ostream& out, double cycle_us) {
     else if (!open.empty()) open.pop_back();
   }
   while (!open.empty()) {
-    events_.push_back({false, open.back(), last_cycle_, false});
+    events_.push_back({false, open.back(), std::min(last_cycle_, chrome_end_), false});
     open.pop_back();
   }
   out << "{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n";
@@ -147,4 +151,4 @@ void Profiler::write_chrome_trace(std::ostream& out, double cycle_us) {
   out << "]}\n";
 }
 
-}  // namespace c30::tools
+}  // namespace c30::profile

@@ -1,4 +1,4 @@
-// Cycle attribution for c30run: which function (from the COFF symbols) each
+// Cycle attribution (c30run --profile, c30lab budget): which function (from the COFF symbols) each
 // retired instruction's cycles belong to, the call stack (CALL/CALLcond/TRAP
 // and interrupts push, RETS/RETI pop), and three outputs:
 //   --profile       a table per function: cycles, instructions, stalls, sorted by cycles
@@ -12,11 +12,20 @@
 #include <string>
 #include <vector>
 
+#include <array>
+
 #include "coff/coff.hpp"
 #include "core/cpu.hpp"
+#include "core/pipeline_model.hpp"
 #include "sim/machine.hpp"
 
-namespace c30::tools {
+namespace c30::profile {
+
+// Self cost of one function (cycles of the instructions whose PC lies in it).
+struct FunctionStats {
+  uint64_t cycles = 0, instructions = 0, stalls = 0;
+  std::array<uint64_t, static_cast<size_t>(core::StallCause::kCount)> stalls_by_cause{};
+};
 
 class Profiler {
  public:
@@ -27,10 +36,16 @@ class Profiler {
   void write_folded(std::ostream& out) const;
   void write_chrome_trace(std::ostream& out, double cycle_us);
 
+  const std::map<std::string, FunctionStats>& functions() const { return functions_; }
+  const std::map<std::string, uint64_t>& folded() const { return folded_; }
+  // Stops recording Chrome events (a long run keeps only its first spans).
+  void stop_chrome_events() {
+    chrome_ = false;
+    chrome_end_ = last_cycle_;
+  }
+  size_t chrome_event_count() const { return events_.size(); }
+
  private:
-  struct FunctionStats {
-    uint64_t cycles = 0, instructions = 0, stalls = 0;
-  };
   struct Event {
     bool begin;
     std::string name;
@@ -51,7 +66,8 @@ class Profiler {
   std::string current_;
   uint64_t last_cycle_ = 0;
   bool started_ = false;
+  uint64_t chrome_end_ = UINT64_MAX;  // spans still open then end here
   std::vector<Event> events_;
 };
 
-}  // namespace c30::tools
+}  // namespace c30::profile
