@@ -41,3 +41,30 @@ target_link_libraries(c30_cc PUBLIC c30_asm c30_link c30_coff c30_diag c30_arith
 
 add_executable(c30cc cc/tool/main.cpp)
 target_link_libraries(c30cc PRIVATE c30_cc CLI11::CLI11 c30_warnings)
+
+# The SCARA lab's controllers (controllers/: pure C) and their DSP program
+# (scara/: the mailbox ISR). The DSP image is built with c30cc; the same
+# controller C is also compiled for the host (the host-native cross-check).
+set(SCARA_CONTROLLER_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/controllers/adaptive.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/controllers/pid.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/controllers/scara_controller.c)
+set(SCARA_FIRMWARE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scara/scara_main.c ${SCARA_CONTROLLER_SOURCES})
+set(C30LAB_FIRMWARE_IMAGE ${CMAKE_CURRENT_BINARY_DIR}/scara.out CACHE INTERNAL "the SCARA firmware image")
+set(SCARA_FIRMWARE_OPT "-O1" CACHE STRING "c30cc optimisation level for the SCARA firmware")
+add_custom_command(
+  OUTPUT ${C30LAB_FIRMWARE_IMAGE}
+  COMMAND c30cc ${SCARA_FIRMWARE_OPT} ${SCARA_FIRMWARE_SOURCES} -o ${C30LAB_FIRMWARE_IMAGE}
+          -I ${CMAKE_CURRENT_SOURCE_DIR}/controllers
+  DEPENDS c30cc ${SCARA_FIRMWARE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/controllers/adaptive.h
+          ${CMAKE_CURRENT_SOURCE_DIR}/controllers/pid.h ${CMAKE_CURRENT_SOURCE_DIR}/controllers/scara_controller.h
+          ${CMAKE_CURRENT_SOURCE_DIR}/include/scara_protocol.h ${CMAKE_CURRENT_SOURCE_DIR}/include/mailbox.h
+  COMMENT "c30cc: SCARA firmware"
+  VERBATIM)
+add_custom_target(scara_firmware ALL DEPENDS ${C30LAB_FIRMWARE_IMAGE})
+
+enable_language(C)
+add_library(c30_controllers_native STATIC ${SCARA_CONTROLLER_SOURCES})
+target_include_directories(c30_controllers_native PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/controllers)
+# IEEE single precision as written: no fused multiply-add contraction, no excess precision.
+target_compile_options(c30_controllers_native PRIVATE -std=c99 -Wall -Wextra -ffp-contract=off -fexcess-precision=standard)

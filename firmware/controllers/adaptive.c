@@ -2,7 +2,8 @@
  * Operation counts and the loop structure follow controls.md §1.3.6:
  *   E = q_r - q, E' = q_r' - q', r_x = w1_x E + w2_x E', u_x = r_x s_x,
  *   S_x += u_x, P_x = P0_x + k1_x u_x + k2T_x S_x,
- *   tau = P_a q_r'' + P_b q_r' + P_c q_r + P_p E + P_v E' + P_f. */
+ *   tau = P_f + P_p E + P_v E' + P_c q_r + P_b q_r' + P_a q_r''
+ * (summed in this order; the host-native build sums the same way). */
 #include "adaptive.h"
 
 void adaptive_load(AdaptiveParams *p, const float *block) {
@@ -23,30 +24,50 @@ void adaptive_reset(AdaptiveState *z) {
   for (x = 0; x < ADAPTIVE_LAWS; ++x) z->S[x] = 0.0f;
 }
 
+/* One law x with signal s: u = r s, S += u, and its term P_x s of tau.
+ * Written out per law (no arrays, no loop) so that every parameter is a
+ * constant offset from p and the compiler can keep the values in registers. */
+#define ADAPTIVE_LAW(x, r, s)                                     \
+  u = (r) * (s);                                                  \
+  S = z->S[x] + u;                                                \
+  z->S[x] = S;                                                    \
+  tau = tau + (p->P0[x] + p->k1[x] * u + p->k2T[x] * S) * (s);
+
 float adaptive_step(const AdaptiveParams *p, AdaptiveState *z, const float *in) {
   float qr = in[2];
   float qrd = in[3];
   float qrdd = in[4];
   float E = qr - in[0];
   float Ed = qrd - in[1];
-  float s[ADAPTIVE_LAWS];
-  float P[ADAPTIVE_LAWS];
-  float r = p->w1[0] * E + p->w2[0] * Ed;
-  int x;
-  s[0] = E;
-  s[1] = Ed;
-  s[2] = qr;
-  s[3] = qrd;
-  s[4] = qrdd;
-  s[5] = 1.0f;
-  for (x = 0; x < ADAPTIVE_LAWS; ++x) {
-    float u;
-    if (!p->shared) r = p->w1[x] * E + p->w2[x] * Ed;
-    u = r * s[x];
-    z->S[x] = z->S[x] + u;
-    P[x] = p->P0[x] + p->k1[x] * u + p->k2T[x] * z->S[x];
+  float r;
+  float u;
+  float S;
+  float tau;
+  /* law f (s = 1) first: its P_f is the constant term of tau */
+  if (p->shared) {
+    r = p->w1[0] * E + p->w2[0] * Ed;
+    u = r;
+    S = z->S[5] + u;
+    z->S[5] = S;
+    tau = p->P0[5] + p->k1[5] * u + p->k2T[5] * S;
+    ADAPTIVE_LAW(0, r, E)
+    ADAPTIVE_LAW(1, r, Ed)
+    ADAPTIVE_LAW(2, r, qr)
+    ADAPTIVE_LAW(3, r, qrd)
+    ADAPTIVE_LAW(4, r, qrdd)
+  } else {
+    /* Han's literal form: every law has its own weighting r_x */
+    u = p->w1[5] * E + p->w2[5] * Ed;
+    S = z->S[5] + u;
+    z->S[5] = S;
+    tau = p->P0[5] + p->k1[5] * u + p->k2T[5] * S;
+    ADAPTIVE_LAW(0, p->w1[0] * E + p->w2[0] * Ed, E)
+    ADAPTIVE_LAW(1, p->w1[1] * E + p->w2[1] * Ed, Ed)
+    ADAPTIVE_LAW(2, p->w1[2] * E + p->w2[2] * Ed, qr)
+    ADAPTIVE_LAW(3, p->w1[3] * E + p->w2[3] * Ed, qrd)
+    ADAPTIVE_LAW(4, p->w1[4] * E + p->w2[4] * Ed, qrdd)
   }
-  return P[4] * qrdd + P[3] * qrd + P[2] * qr + P[0] * E + P[1] * Ed + P[5];
+  return tau;
 }
 
 void central_reset(CentralState *z) {

@@ -49,7 +49,8 @@ unsigned scara_compute(const float *joints, float *tau) {
     return 0;
   }
   for (j = 0; j < SCARA_JOINTS; ++j) {
-    const float *in = joints + SCARA_SAMPLE_STRIDE * j;
+    const float *in = joints;
+    joints = joints + SCARA_SAMPLE_STRIDE;
     if (kind[j] == SCARA_CTRL_ADAPTIVE) {
       tau[j] = adaptive_step(adaptive + j, adaptive_state + j, in);
     } else if (kind[j] == SCARA_CTRL_PID) {

@@ -1,0 +1,299 @@
+#include "host/lab/config.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#define TOML_EXCEPTIONS 1
+#include <toml++/toml.h>
+
+namespace c30::lab {
+
+const char* controller_kind_name(ControllerKind k) {
+  switch (k) {
+    case ControllerKind::kAdaptive: return "adaptive";
+    case ControllerKind::kAdaptiveCentral: return "adaptive_central";
+    case ControllerKind::kPid: return "pid";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string where(const toml::node& n, const std::string& origin) {
+  const auto& s = n.source();
+  return origin + ":" + std::to_string(s.begin.line) + ":" + std::to_string(s.begin.column);
+}
+
+[[noreturn]] void fail(const toml::node& n, const std::string& origin, const std::string& message) {
+  throw std::runtime_error(where(n, origin) + ": " + message);
+}
+
+// Reads one table's keys into fields; every key must be known.
+class TableReader {
+ public:
+  TableReader(const toml::table& root, const char* name, const std::string& origin)
+      : origin_(origin), name_(name) {
+    if (const toml::node* n = root.get(name)) {
+      if (!n->is_table()) fail(*n, origin, std::string("[") + name + "] must be a table");
+      table_ = n->as_table();
+    }
+  }
+  ~TableReader() noexcept(false) {
+    if (!table_ || std::uncaught_exceptions()) return;
+    for (const auto& [key, node] : *table_) {
+      if (!used_.count(std::string(key.str())))
+        fail(node, origin_, "unknown key '" + std::string(key.str()) + "' in [" + name_ + "]");
+    }
+  }
+  void number(const char* key, double& out) {
+    if (const toml::node* n = get(key)) {
+      if (auto v = n->value<double>()) out = *v;
+      else fail(*n, origin_, key_name(key) + " must be a number");
+    }
+  }
+  void integer(const char* key, int& out) {
+    if (const toml::node* n = get(key)) {
+      auto v = n->value<int64_t>();
+      if (!v || !n->is_integer()) fail(*n, origin_, key_name(key) + " must be an integer");
+      out = static_cast<int>(*v);
+    }
+  }
+  void unsigned_integer(const char* key, uint64_t& out) {
+    if (const toml::node* n = get(key)) {
+      auto v = n->value<int64_t>();
+      if (!v || !n->is_integer() || *v < 0) fail(*n, origin_, key_name(key) + " must be a non-negative integer");
+      out = static_cast<uint64_t>(*v);
+    }
+  }
+  void boolean(const char* key, bool& out) {
+    if (const toml::node* n = get(key)) {
+      if (auto v = n->value<bool>(); v && n->is_boolean()) out = *v;
+      else fail(*n, origin_, key_name(key) + " must be true or false");
+    }
+  }
+  void string(const char* key, std::string& out, std::initializer_list<const char*> allowed = {}) {
+    if (const toml::node* n = get(key)) {
+      auto v = n->value<std::string>();
+      if (!v || !n->is_string()) fail(*n, origin_, key_name(key) + " must be a string");
+      check_allowed(*n, key, *v, allowed);
+      out = *v;
+    }
+  }
+  void strings(const char* key, std::vector<std::string>& out, std::initializer_list<const char*> allowed) {
+    if (const toml::node* n = get(key)) {
+      const toml::array* a = n->as_array();
+      if (!a) fail(*n, origin_, key_name(key) + " must be an array of strings");
+      out.clear();
+      for (const toml::node& e : *a) {
+        auto v = e.value<std::string>();
+        if (!v || !e.is_string()) fail(e, origin_, key_name(key) + " must be an array of strings");
+        check_allowed(e, key, *v, allowed);
+        out.push_back(*v);
+      }
+    }
+  }
+  void numbers4(const char* key, std::array<double, 4>& out) {
+    if (const toml::node* n = get(key)) {
+      const toml::array* a = n->as_array();
+      if (!a || a->size() != 4) fail(*n, origin_, key_name(key) + " must be an array of 4 numbers (joints 1-4)");
+      for (size_t i = 0; i < 4; ++i) {
+        auto v = (*a)[i].value<double>();
+        if (!v) fail((*a)[i], origin_, key_name(key) + " must be an array of 4 numbers (joints 1-4)");
+        out[i] = *v;
+      }
+    }
+  }
+
+ private:
+  const toml::node* get(const char* key) {
+    used_.insert(key);
+    return table_ ? table_->get(key) : nullptr;
+  }
+  std::string key_name(const char* key) const { return name_ + "." + key; }
+  void check_allowed(const toml::node& n, const char* key, const std::string& v,
+                     std::initializer_list<const char*> allowed) {
+    if (allowed.size() == 0) return;
+    std::string list;
+    for (const char* a : allowed) {
+      if (v == a) return;
+      list += std::string(list.empty() ? "" : ", ") + a;
+    }
+    fail(n, origin_, key_name(key) + " = \"" + v + "\": expected one of " + list);
+  }
+
+  std::string origin_;
+  std::string name_;
+  const toml::table* table_ = nullptr;
+  std::set<std::string> used_;
+};
+
+void read(const toml::table& root, const std::string& origin, ExperimentConfig& c) {
+  static const std::set<std::string> kSections{"experiment", "plant", "sensor", "loop", "dsp", "report", "adaptive", "pid"};
+  for (const auto& [key, node] : root)
+    if (!kSections.count(std::string(key.str())))
+      fail(node, origin, "unknown section or key '" + std::string(key.str()) +
+                             "' (expected [experiment], [plant], [sensor], [loop], [dsp], [report], [adaptive] or [pid])");
+  {
+    TableReader t(root, "experiment", origin);
+    t.string("name", c.name);
+    t.string("trajectory", c.trajectory, {"A", "B", "C", "D"});
+    t.number("duration", c.duration);
+    t.strings("controllers", c.controllers, {"adaptive", "pid"});
+  }
+  {
+    TableReader t(root, "plant", origin);
+    t.number("payload", c.payload);
+    t.number("link_scale", c.link_scale);
+    t.string("drive", c.drive, {"current", "voltage"});
+  }
+  {
+    TableReader t(root, "sensor", origin);
+    t.string("quantisation", c.quantisation, {"none", "floor", "nearest"});
+    t.number("pulses_per_rev", c.pulses_per_rev);
+    t.string("velocity", c.velocity, {"exact", "backward_difference"});
+    t.numbers4("position_noise", c.position_noise);
+    t.numbers4("velocity_noise", c.velocity_noise);
+    t.unsigned_integer("seed", c.seed);
+  }
+  {
+    TableReader t(root, "loop", origin);
+    t.number("sample_period", c.sample_period);
+    t.number("substep", c.substep);
+    t.integer("delay_samples", c.delay_samples);
+  }
+  {
+    TableReader t(root, "dsp", origin);
+    t.string("link", c.link, {"emulator", "native"});
+    t.string("mode", c.mode, {"cycle", "functional"});
+    t.number("clkin_hz", c.clkin_hz);
+    t.string("firmware", c.firmware);
+    t.number("budget_limit", c.budget_limit);
+  }
+  {
+    TableReader t(root, "report", origin);
+    t.boolean("plots", c.plots);
+    t.boolean("profile", c.profile);
+    t.integer("chrome_trace_samples", c.chrome_trace_samples);
+  }
+  {
+    TableReader t(root, "adaptive", origin);
+    t.string("preset", c.adaptive.preset, {"rec2", "han1996_literal"});
+    t.string("form", c.adaptive.form, {"decentral", "central"});
+    t.strings("freeze", c.adaptive.freeze, {"p", "v", "c", "b", "a", "f"});
+  }
+  {
+    TableReader t(root, "pid", origin);
+    t.number("bandwidth", c.pid.bandwidth);
+    t.number("clamp", c.pid.clamp);
+  }
+}
+
+toml::table parse_table(const std::string& text, const std::string& origin) {
+  try {
+    return toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    const auto& s = e.source();
+    throw std::runtime_error(origin + ":" + std::to_string(s.begin.line) + ":" + std::to_string(s.begin.column) +
+                             ": " + std::string(e.description()));
+  }
+}
+
+toml::array array_of(const std::vector<std::string>& v) {
+  toml::array a;
+  for (const auto& s : v) a.push_back(s);
+  return a;
+}
+toml::array array_of(const std::array<double, 4>& v) {
+  toml::array a;
+  for (double x : v) a.push_back(x);
+  return a;
+}
+
+}  // namespace
+
+ExperimentConfig parse_config(const std::string& text, const std::string& origin) {
+  ExperimentConfig c;
+  read(parse_table(text, origin), origin, c);
+  validate(c);
+  return c;
+}
+
+ExperimentConfig load_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the experiment file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return parse_config(s.str(), path);
+}
+
+void apply_override(ExperimentConfig& config, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw std::runtime_error("--set " + assignment + ": expected section.key=value (e.g. plant.payload=10)");
+  const std::string section = assignment.substr(0, dot);
+  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  std::string value = assignment.substr(eq + 1);
+  // A bare word (pid, C, voltage) is a string; numbers, booleans, arrays and
+  // quoted strings are TOML as written.
+  auto is_toml_literal = [](const std::string& v) {
+    if (v.empty()) return false;
+    if (v == "true" || v == "false" || v.front() == '[' || v.front() == '"' || v.front() == '\'') return true;
+    return v.find_first_not_of("0123456789+-.eE_") == std::string::npos;
+  };
+  if (!is_toml_literal(value)) value = "\"" + value + "\"";
+  const std::string text = "[" + section + "]\n" + key + " = " + value + "\n";
+  const toml::table t = parse_table(text, "--set " + assignment);
+  read(t, "--set " + assignment, config);
+  validate(config);
+}
+
+void validate(const ExperimentConfig& c) {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw std::runtime_error("invalid experiment: " + what);
+  };
+  need(c.duration > 0 && c.duration <= 3600, "experiment.duration must be in (0, 3600] s");
+  need(!c.controllers.empty(), "experiment.controllers must name at least one controller");
+  need(c.payload >= 0 && c.payload <= 50, "plant.payload must be in [0, 50] kg");
+  need(c.link_scale >= 0.5 && c.link_scale <= 2.0, "plant.link_scale must be in [0.5, 2]");
+  need(c.pulses_per_rev >= 1, "sensor.pulses_per_rev must be >= 1");
+  for (int j = 0; j < 4; ++j)
+    need(c.position_noise[j] >= 0 && c.velocity_noise[j] >= 0, "sensor noise must be >= 0");
+  need(c.sample_period >= 1e-5 && c.sample_period <= 0.1, "loop.sample_period must be in [10 us, 100 ms]");
+  need(c.substep > 0 && c.substep <= c.sample_period, "loop.substep must be in (0, sample_period]");
+  need(c.delay_samples == 0 || c.delay_samples == 1, "loop.delay_samples must be 0 or 1");
+  need(c.clkin_hz >= 1e6 && c.clkin_hz <= 100e6, "dsp.clkin_hz must be in [1, 100] MHz");
+  need(c.budget_limit > 0 && c.budget_limit <= 1, "dsp.budget_limit must be in (0, 1]");
+  need(c.chrome_trace_samples >= 0, "report.chrome_trace_samples must be >= 0");
+  need(c.pid.bandwidth > 0, "pid.bandwidth must be > 0");
+  need(c.pid.clamp >= 0, "pid.clamp must be >= 0");
+}
+
+std::string to_toml(const ExperimentConfig& c) {
+  toml::table root{
+      {"experiment", toml::table{{"name", c.name}, {"trajectory", c.trajectory}, {"duration", c.duration},
+                                 {"controllers", array_of(c.controllers)}}},
+      {"plant", toml::table{{"payload", c.payload}, {"link_scale", c.link_scale}, {"drive", c.drive}}},
+      {"sensor", toml::table{{"quantisation", c.quantisation}, {"pulses_per_rev", c.pulses_per_rev},
+                             {"velocity", c.velocity}, {"position_noise", array_of(c.position_noise)},
+                             {"velocity_noise", array_of(c.velocity_noise)},
+                             {"seed", static_cast<int64_t>(c.seed)}}},
+      {"loop", toml::table{{"sample_period", c.sample_period}, {"substep", c.substep},
+                           {"delay_samples", c.delay_samples}}},
+      {"dsp", toml::table{{"link", c.link}, {"mode", c.mode}, {"clkin_hz", c.clkin_hz}, {"firmware", c.firmware},
+                          {"budget_limit", c.budget_limit}}},
+      {"report", toml::table{{"plots", c.plots}, {"profile", c.profile},
+                             {"chrome_trace_samples", c.chrome_trace_samples}}},
+      {"adaptive", toml::table{{"preset", c.adaptive.preset}, {"form", c.adaptive.form},
+                               {"freeze", array_of(c.adaptive.freeze)}}},
+      {"pid", toml::table{{"bandwidth", c.pid.bandwidth}, {"clamp", c.pid.clamp}}},
+  };
+  std::ostringstream out;
+  out << "# c30lab experiment, resolved (every key, defaults included)\n" << root << "\n";
+  return out.str();
+}
+
+}  // namespace c30::lab

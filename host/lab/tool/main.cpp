@@ -1,0 +1,109 @@
+// c30lab: runs SCARA DSP-in-the-loop experiments (docs/experiments.md).
+//   c30lab run EXPERIMENT.toml [--set section.key=value]... [--out DIR]
+//   c30lab budget EXPERIMENT.toml   (cycle budget of the firmware, per function)
+//   c30lab params EXPERIMENT.toml   (the parameter blocks the firmware is sent)
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include "host/lab/config.hpp"
+#include "host/lab/gains.hpp"
+#include "host/lab/runner.hpp"
+
+namespace {
+
+using namespace c30::lab;
+
+ExperimentConfig resolve(const std::string& path, const std::vector<std::string>& sets) {
+  ExperimentConfig config = path.empty() ? ExperimentConfig{} : load_config(path);
+  for (const std::string& s : sets) apply_override(config, s);
+  return config;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"c30lab: the SCARA robot DSP-in-the-loop lab on an emulated TMS320C30 (docs/experiments.md)"};
+  app.require_subcommand(1);
+  std::string config_path, out_dir, firmware, python;
+  std::vector<std::string> sets;
+  bool quiet = false, no_plots = false;
+
+  auto add_common = [&](CLI::App* sub) {
+    sub->add_option("experiment", config_path, "experiment file (TOML, e.g. host/experiments/scara_adaptive_5kg.toml); "
+                                               "omitted: the defaults (adaptive, 5 kg, trajectory A)");
+    sub->add_option("--set", sets, "override a setting: section.key=value (e.g. plant.payload=10, "
+                                   "experiment.controllers=[\"adaptive\",\"pid\"])")
+        ->allow_extra_args(false);
+    sub->add_option("--firmware", firmware, "DSP firmware image (default: the one c30lab builds)");
+  };
+  CLI::App* run = app.add_subcommand("run", "run an experiment and write its run folder");
+  add_common(run);
+  run->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>)");
+  run->add_option("--python", python, "Python for the plots (default: the project's .venv)");
+  run->add_flag("--no-plots", no_plots, "skip the PNG plots");
+  run->add_flag("-q,--quiet", quiet, "no progress bar and no summary table");
+  CLI::App* budget = app.add_subcommand("budget", "run an experiment with the profiler and print the DSP cycle budget");
+  add_common(budget);
+  budget->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>-budget)");
+  CLI::App* params = app.add_subcommand("params", "print the controller parameter blocks sent to the firmware");
+  add_common(params);
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    ExperimentConfig config = resolve(config_path, sets);
+    if (params->parsed()) {
+      for (const std::string& controller : config.controllers) {
+        const auto blocks = controller_parameters(config, controller);
+        std::printf("%s (kind per joint, then the parameter words):\n", controller.c_str());
+        for (int j = 0; j < 4; ++j) {
+          std::printf("  joint %d kind %u:", j + 1, blocks[j].kind);
+          for (double v : blocks[j].values) std::printf(" %.6g", v);
+          std::printf("\n");
+        }
+      }
+      return 0;
+    }
+    RunnerOptions options;
+    options.firmware = firmware;
+    options.python = python;
+    if (budget->parsed()) {
+      config.profile = true;
+      config.plots = false;
+      if (config.link != "emulator") throw std::runtime_error("budget needs dsp.link = emulator");
+      options.out_dir = out_dir.empty() ? "runs/" + config.name + "-budget" : out_dir;
+      options.progress = isatty(2);
+      const ExperimentOutcome outcome = run_experiment_to_folder(config, options);
+      for (const std::string& controller : config.controllers) {
+        std::ifstream b(std::filesystem::path(options.out_dir) / controller / "budget.txt");
+        std::cout << controller << ":\n" << b.rdbuf() << "\n";
+      }
+      std::cout << "Chrome/Perfetto trace and folded stacks: " << options.out_dir << "/<controller>/trace.json, stacks.folded\n";
+      return 0;
+    }
+    if (no_plots) config.plots = false;
+    options.out_dir = out_dir.empty() ? "runs/" + config.name : out_dir;
+    options.progress = !quiet && isatty(2);
+    if (!quiet) options.log = &std::cout;
+    const ExperimentOutcome outcome = run_experiment_to_folder(config, options);
+    bool ok = true;
+    for (const ControllerRun& r : outcome.runs) {
+      ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0;
+      if (r.summary.cycles_per_sample && r.summary.budget_used_max > config.budget_limit) {
+        std::fprintf(stderr, "c30lab: %s used %.2f %% of the sample period (limit %.0f %%, dsp.budget_limit)\n",
+                     r.summary.controller.c_str(), 100 * r.summary.budget_used_max, 100 * config.budget_limit);
+        ok = false;
+      }
+    }
+    if (!outcome.plots_ok) std::fprintf(stderr, "c30lab: %s\n", outcome.plot_error.c_str());
+    std::cout << "run folder: " << options.out_dir << "/ (summary.txt, summary.json, <controller>/samples.csv"
+              << (config.plots && outcome.plots_ok ? ", plots/*.png" : "") << ")\n";
+    return ok && outcome.plots_ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "c30lab: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,135 @@
+#include "host/link/dsp_link.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "arith/formats.hpp"
+
+namespace c30::link {
+
+uint32_t to_c30_word(double v) { return encode_single(v).word; }
+double from_c30_word(uint32_t word) { return single_to_double(word); }
+
+DspLink::DspLink(const coff::File& firmware, DspLinkConfig config)
+    : config_(std::move(config)), machine_(std::make_unique<sim::Machine>(config_.machine)) {
+  const double cycles = config_.sample_period / machine_->cycle_seconds();
+  cycles_per_sample_ = static_cast<uint64_t>(std::llround(cycles));
+  if (cycles_per_sample_ == 0 || std::fabs(cycles - static_cast<double>(cycles_per_sample_)) > 1e-6 * cycles) {
+    std::ostringstream m;
+    m << "the sample period " << config_.sample_period << " s is not a whole number of DSP cycles ("
+      << cycles << " cycles at CLKIN " << config_.machine.clkin_hz / 1e6 << " MHz)";
+    throw std::runtime_error(m.str());
+  }
+  std::string error;
+  if (!machine_->load(firmware, error)) throw std::runtime_error("cannot load the firmware: " + error);
+  check(run_until_idle(config_.boot_cycle_limit), "boot");
+  if (!machine_->cpu().idle()) {
+    std::ostringstream m;
+    m << "the firmware did not reach IDLE within " << config_.boot_cycle_limit << " cycles (PC 0x" << std::hex
+      << machine_->cpu().state().pc << ")";
+    throw std::runtime_error(m.str());
+  }
+}
+
+sim::RunEnd DspLink::run_until_idle(uint64_t limit) {
+  sim::Machine& m = *machine_;
+  while (m.cycle() < limit) {
+    // Done when the DSP sleeps with nothing to wake it: no interrupt pending
+    // and no message left in the inbound FIFO (a post's pulse reaches the
+    // CPU's IF only at its next step).
+    if (m.cpu().idle() && !m.cpu().interrupt_pending() && m.mailbox().inbound_pending() == 0)
+      return sim::RunEnd::kCycleLimit;
+    const sim::RunEnd e = m.step();
+    if (e != sim::RunEnd::kCycleLimit) return e;
+  }
+  return sim::RunEnd::kCycleLimit;
+}
+
+void DspLink::check(sim::RunEnd end, const char* during) {
+  if (end == sim::RunEnd::kCycleLimit) return;
+  const core::Fault& f = machine_->cpu().fault();
+  std::ostringstream m;
+  m << "the DSP stopped during " << during << ": " << sim::run_end_name(end) << " at PC 0x" << std::hex
+    << machine_->cpu().state().pc << std::dec << ", cycle " << machine_->cycle();
+  if (!f.message.empty()) m << " (" << f.message << ")";
+  throw std::runtime_error(m.str());
+}
+
+std::vector<sim::MailboxMessage> DspLink::take() {
+  std::vector<sim::MailboxMessage> replies = machine_->take_replies();
+  if (tap_)
+    for (const sim::MailboxMessage& r : replies) tap_({false, r.type, r.sequence, r.cycle, r.words});
+  return replies;
+}
+
+void DspLink::post(uint32_t type, const std::vector<uint32_t>& words, bool* overrun) {
+  if (before_post_) before_post_(machine_->cycle());
+  // The mailbox numbers every post, rejected ones too.
+  const auto& overruns = machine_->mailbox().overruns();
+  const auto rejected = std::count_if(overruns.begin(), overruns.end(), [](const sim::Overrun& o) { return o.inbound; });
+  const auto sequence = static_cast<uint32_t>(machine_->mailbox().posted() + static_cast<uint64_t>(rejected));
+  const auto result = machine_->post(type, words);
+  if (result == sim::Mailbox::PostResult::kTooLong) throw std::logic_error("DspLink: message over 64 words");
+  if (overrun) *overrun = result == sim::Mailbox::PostResult::kOverrun;
+  if (result == sim::Mailbox::PostResult::kAccepted && tap_) tap_({true, type, sequence, machine_->cycle(), words});
+}
+
+uint32_t DspLink::request(uint32_t type, const std::vector<uint32_t>& words) {
+  bool overrun = false;
+  post(type, words, &overrun);
+  if (overrun) throw std::runtime_error("the DSP's inbound mailbox was full during configuration");
+  const uint64_t limit = machine_->cycle() + config_.config_cycle_limit;
+  check(run_until_idle(limit), "configuration");
+  for (const sim::MailboxMessage& r : take()) {
+    if (r.type == SCARA_MSG_ACK && r.words.size() == SCARA_ACK_WORDS && r.words[0] == type) return r.words[2];
+  }
+  std::ostringstream m;
+  m << "no acknowledgement of message type 0x" << std::hex << type << std::dec << " within "
+    << config_.config_cycle_limit << " cycles (DSP at PC 0x" << std::hex << machine_->cpu().state().pc << ")";
+  throw std::runtime_error(m.str());
+}
+
+void DspLink::configure(const ControllerParameters& parameters) {
+  for (int j = 0; j < kJoints; ++j) {
+    std::vector<uint32_t> words{static_cast<uint32_t>(j), parameters[j].kind};
+    for (double v : parameters[j].values) words.push_back(to_c30_word(v));
+    const uint32_t code = request(SCARA_MSG_CONFIG, words);
+    if (code != SCARA_ACK_OK)
+      throw std::runtime_error("the firmware refused joint " + std::to_string(j + 1) + "'s parameters (code " +
+                               std::to_string(code) + ")");
+  }
+  if (const uint32_t code = request(SCARA_MSG_RESET, {}); code != SCARA_ACK_OK)
+    throw std::runtime_error("the firmware refused RESET (code " + std::to_string(code) + ")");
+  // Sample 0 is posted on the next whole sample period of DSP time.
+  start_cycle_ = (machine_->cycle() / cycles_per_sample_ + 1) * cycles_per_sample_;
+}
+
+SampleReply DspLink::exchange(const SampleInput& input) {
+  SampleReply reply;
+  const uint64_t post_cycle = start_cycle_ + uint64_t{input.index} * cycles_per_sample_;
+  const uint64_t deadline = post_cycle + cycles_per_sample_;
+  // Finish whatever the DSP still does (an overdue sample), then idle to the post.
+  check(machine_->run_until(post_cycle), "the wait for a sample");
+  for (const sim::MailboxMessage& r : take())
+    if (r.type == SCARA_MSG_TORQUE) ++late_replies_;
+  std::vector<uint32_t> words(SCARA_SAMPLE_WORDS);
+  words[SCARA_SAMPLE_INDEX] = input.index;
+  for (size_t i = 0; i < input.joints.size(); ++i) words[SCARA_SAMPLE_JOINT0 + i] = to_c30_word(input.joints[i]);
+  reply.post_cycle = post_cycle;
+  post(SCARA_MSG_SAMPLE, words, &reply.overrun);
+  check(run_until_idle(deadline), "a sample");
+  reply.busy_cycles = machine_->cycle() - post_cycle;
+  for (const sim::MailboxMessage& r : take()) {
+    if (r.type != SCARA_MSG_TORQUE || r.words.size() != SCARA_TORQUE_WORDS || r.words[SCARA_TORQUE_INDEX] != input.index)
+      continue;
+    reply.replied = true;
+    reply.reply_cycle = r.cycle;
+    reply.status = r.words[SCARA_TORQUE_STATUS];
+    for (int j = 0; j < kJoints; ++j) reply.tau[j] = from_c30_word(r.words[SCARA_TORQUE_TAU0 + j]);
+  }
+  return reply;
+}
+
+}  // namespace c30::link
