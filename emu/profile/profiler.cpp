@@ -30,19 +30,23 @@ Profiler::Profiler(const coff::File& program, const sim::Machine& machine, bool 
     for (const coff::Symbol& s : program.symbols) {
       if (s.section != static_cast<int16_t>(i + 1) || s.storage_class == coff::kClassFile) continue;
       if (s.name == program.sections[i].name) continue;
-      // Prefer global names (functions) over local labels at the same address.
+      // At one address prefer a global (a function) over a local label, and a
+      // function's own name over the vector alias c30cc adds (__c30_vector_N).
       auto [it, fresh] = symbols_.emplace(static_cast<uint32_t>(s.value) & 0xFFFFFFu, s.name);
-      if (!fresh && s.storage_class == coff::kClassExternal) it->second = s.name;
+      if (!fresh && s.storage_class == coff::kClassExternal && s.name.rfind("__c30_vector_", 0) != 0) it->second = s.name;
     }
   }
-  // Local labels inside a function (loop:, done:) would split it: keep only
-  // globals where the file has any.
+  // Local labels inside a function (loop:, done:) would split it: where the
+  // file has globals, keep only globals and C static functions (a local "_name"
+  // with one underscore; runtime labels are "__c30_..." and compiler labels "L1").
   bool has_globals = false;
   for (const coff::Symbol& s : program.symbols) has_globals |= s.storage_class == coff::kClassExternal && s.section > 0;
+  auto is_c_static = [](const std::string& name) { return name.size() > 1 && name[0] == '_' && name[1] != '_'; };
   if (has_globals) {
     for (auto it = symbols_.begin(); it != symbols_.end();) {
       const coff::Symbol* s = program.find_symbol(it->second);
-      it = (s && s->storage_class != coff::kClassExternal) ? symbols_.erase(it) : std::next(it);
+      const bool keep = !s || s->storage_class == coff::kClassExternal || is_c_static(it->second);
+      it = keep ? std::next(it) : symbols_.erase(it);
     }
   }
 }
@@ -104,6 +108,19 @@ void Profiler::step(const core::Cpu& cpu) {
     current_ = stack_.back();
     stack_.pop_back();
   }
+}
+
+void Profiler::start_chrome_events() {
+  if (chrome_) return;
+  chrome_ = true;
+  chrome_end_ = UINT64_MAX;
+  events_.push_back({true, started_ ? current_ : unknown_, last_cycle_, false});
+}
+
+void Profiler::book_idle(uint64_t cycle) {
+  if (cycle <= last_cycle_) return;
+  functions_["(idle)"].cycles += cycle - last_cycle_;
+  last_cycle_ = cycle;
 }
 
 void Profiler::write_profile(std::ostream& out) const {

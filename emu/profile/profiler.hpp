@@ -38,10 +38,20 @@ class Profiler {
 
   const std::map<std::string, FunctionStats>& functions() const { return functions_; }
   const std::map<std::string, uint64_t>& folded() const { return folded_; }
-  // Stops recording Chrome events (a long run keeps only its first spans).
+  // Chrome events for a window of a long run: start (the current function
+  // opens a span) and stop (open spans end there).
+  void start_chrome_events();
   void stop_chrome_events() {
     chrome_ = false;
     chrome_end_ = last_cycle_;
+  }
+  // The CPU waited in IDLE until `cycle` (fast-forwarded): book the time to
+  // "(idle)" so that the next instruction is not charged for it.
+  void book_idle(uint64_t cycle);
+  // Forgets the counts so far (e.g. boot and configuration), keeps the call stack.
+  void reset_counts() {
+    functions_.clear();
+    folded_.clear();
   }
   size_t chrome_event_count() const { return events_.size(); }
 
