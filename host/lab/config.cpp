@@ -22,13 +22,13 @@ const char* controller_kind_name(ControllerKind k) {
 
 namespace {
 
-std::string where(const toml::node& n, const std::string& origin) {
-  const auto& s = n.source();
-  return origin + ":" + std::to_string(s.begin.line) + ":" + std::to_string(s.begin.column);
+[[noreturn]] void fail_at(const toml::source_region& s, const std::string& origin, const std::string& message) {
+  throw std::runtime_error(origin + ":" + std::to_string(s.begin.line) + ":" + std::to_string(s.begin.column) + ": " +
+                           message);
 }
 
 [[noreturn]] void fail(const toml::node& n, const std::string& origin, const std::string& message) {
-  throw std::runtime_error(where(n, origin) + ": " + message);
+  fail_at(n.source(), origin, message);
 }
 
 // Reads one table's keys into fields; every key must be known.
@@ -45,7 +45,7 @@ class TableReader {
     if (!table_ || std::uncaught_exceptions()) return;
     for (const auto& [key, node] : *table_) {
       if (!used_.count(std::string(key.str())))
-        fail(node, origin_, "unknown key '" + std::string(key.str()) + "' in [" + name_ + "]");
+        fail_at(key.source(), origin_, "unknown key '" + std::string(key.str()) + "' in [" + name_ + "]");
     }
   }
   void number(const char* key, double& out) {
@@ -134,7 +134,7 @@ void read(const toml::table& root, const std::string& origin, ExperimentConfig& 
   static const std::set<std::string> kSections{"experiment", "plant", "sensor", "loop", "dsp", "report", "adaptive", "pid"};
   for (const auto& [key, node] : root)
     if (!kSections.count(std::string(key.str())))
-      fail(node, origin, "unknown section or key '" + std::string(key.str()) +
+      fail_at(key.source(), origin, "unknown section or key '" + std::string(key.str()) +
                              "' (expected [experiment], [plant], [sensor], [loop], [dsp], [report], [adaptive] or [pid])");
   {
     TableReader t(root, "experiment", origin);

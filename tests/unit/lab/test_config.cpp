@@ -1,0 +1,129 @@
+// Experiment files: parsing, errors with file:line:column, overrides, round trip.
+#include <catch2/catch.hpp>
+
+#include <stdexcept>
+#include <string>
+
+#include "host/lab/config.hpp"
+
+using namespace c30::lab;
+
+namespace {
+std::string error_of(const std::string& text) {
+  try {
+    parse_config(text, "exp.toml");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("an empty file is the default experiment: adaptive, 5 kg, trajectory A, 3 s", "[lab][config]") {
+  const ExperimentConfig c = parse_config("", "empty.toml");
+  CHECK(c.controllers == std::vector<std::string>{"adaptive"});
+  CHECK(c.payload == 5.0);
+  CHECK(c.trajectory == "A");
+  CHECK(c.duration == 3.0);
+  CHECK(c.delay_samples == 1);
+  CHECK(c.link == "emulator");
+  CHECK(c.adaptive.preset == "rec2");
+  CHECK(c.clkin_hz == 40e6);
+}
+
+TEST_CASE("every section and key is read", "[lab][config]") {
+  const ExperimentConfig c = parse_config(R"(
+[experiment]
+name = "x"
+trajectory = "C"
+duration = 1.5
+controllers = ["pid", "adaptive"]
+[plant]
+payload = 10
+link_scale = 1.1
+drive = "voltage"
+[sensor]
+quantisation = "floor"
+pulses_per_rev = 8192
+velocity = "backward_difference"
+position_noise = [1e-6, 1e-6, 0, 0]
+seed = 7
+[loop]
+delay_samples = 0
+substep = 5e-5
+[dsp]
+mode = "functional"
+budget_limit = 0.2
+[report]
+plots = false
+chrome_trace_samples = 0
+[adaptive]
+preset = "han1996_literal"
+form = "central"
+freeze = ["a", "b", "c"]
+[pid]
+bandwidth = 10
+)",
+                                        "full.toml");
+  CHECK(c.name == "x");
+  CHECK(c.trajectory == "C");
+  CHECK(c.duration == 1.5);
+  CHECK(c.controllers == std::vector<std::string>{"pid", "adaptive"});
+  CHECK(c.payload == 10.0);
+  CHECK(c.link_scale == 1.1);
+  CHECK(c.drive == "voltage");
+  CHECK(c.quantisation == "floor");
+  CHECK(c.pulses_per_rev == 8192.0);
+  CHECK(c.velocity == "backward_difference");
+  CHECK(c.position_noise[0] == 1e-6);
+  CHECK(c.seed == 7);
+  CHECK(c.delay_samples == 0);
+  CHECK(c.substep == 5e-5);
+  CHECK(c.mode == "functional");
+  CHECK(c.budget_limit == 0.2);
+  CHECK_FALSE(c.plots);
+  CHECK(c.chrome_trace_samples == 0);
+  CHECK(c.adaptive.preset == "han1996_literal");
+  CHECK(c.adaptive.form == "central");
+  CHECK(c.adaptive.freeze == std::vector<std::string>{"a", "b", "c"});
+  CHECK(c.pid.bandwidth == 10.0);
+}
+
+TEST_CASE("errors name the file, line and column and what was expected", "[lab][config]") {
+  CHECK(error_of("[plant]\npayload = \"heavy\"\n") == "exp.toml:2:11: plant.payload must be a number");
+  CHECK(error_of("[plant]\npayloda = 5\n") == "exp.toml:2:1: unknown key 'payloda' in [plant]");
+  CHECK(error_of("[experiment]\ntrajectory = \"E\"\n") ==
+        "exp.toml:2:14: experiment.trajectory = \"E\": expected one of A, B, C, D");
+  CHECK(error_of("[robot]\nx = 1\n").rfind("exp.toml:1:2: unknown section or key 'robot'", 0) == 0);
+  CHECK(error_of("[plant\n").rfind("exp.toml:1:", 0) == 0);  // a TOML syntax error
+  CHECK(error_of("[plant]\npayload = -1\n") == "invalid experiment: plant.payload must be in [0, 50] kg");
+  CHECK(error_of("[sensor]\nposition_noise = [1, 2]\n") ==
+        "exp.toml:2:18: sensor.position_noise must be an array of 4 numbers (joints 1-4)");
+  CHECK(error_of("[loop]\ndelay_samples = 2\n") == "invalid experiment: loop.delay_samples must be 0 or 1");
+}
+
+TEST_CASE("command-line overrides: bare words are strings, TOML values as written", "[lab][config]") {
+  ExperimentConfig c;
+  apply_override(c, "plant.payload=10");
+  apply_override(c, "experiment.trajectory=B");
+  apply_override(c, "experiment.controllers=[\"adaptive\",\"pid\"]");
+  apply_override(c, "report.plots=false");
+  CHECK(c.payload == 10.0);
+  CHECK(c.trajectory == "B");
+  CHECK(c.controllers.size() == 2);
+  CHECK_FALSE(c.plots);
+  CHECK_THROWS_WITH(apply_override(c, "payload=10"), Catch::Contains("expected section.key=value"));
+  CHECK_THROWS_WITH(apply_override(c, "plant.mass=3"), Catch::Contains("unknown key 'mass' in [plant]"));
+}
+
+TEST_CASE("the resolved config reads back to the same settings", "[lab][config]") {
+  ExperimentConfig c;
+  apply_override(c, "plant.payload=3");
+  apply_override(c, "adaptive.freeze=[\"a\"]");
+  apply_override(c, "sensor.velocity_noise=[0.1, 0.2, 0.3, 0.4]");
+  const ExperimentConfig back = parse_config(to_toml(c), "resolved.toml");
+  CHECK(to_toml(back) == to_toml(c));
+  CHECK(back.payload == 3.0);
+  CHECK(back.adaptive.freeze == std::vector<std::string>{"a"});
+  CHECK(back.velocity_noise[3] == 0.4);
+}
