@@ -1,6 +1,6 @@
 # Thin wrapper: the two commands of the README, plus the benchmark.
 # Everything real lives in CMake (CMakeLists.txt) and .ci/setup.sh.
-.PHONY: run test build bench setup clean
+.PHONY: run test build bench setup clean demo
 
 BUILD ?= build
 ASAN_BUILD ?= build-asan
@@ -14,8 +14,13 @@ build: setup
 	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DC30_WERROR=ON > /dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job. Until the SCARA lab lands: c30float and a FIR filter on the emulator.
+# The main job: the default SCARA DSP-in-the-loop experiment (adaptive, 5 kg, trajectory A).
+EXPERIMENT ?= host/experiments/scara_adaptive_5kg.toml
 run: build
+	@$(BUILD)/bin/c30lab run $(EXPERIMENT) -o runs/$(basename $(notdir $(EXPERIMENT)))
+
+# The toolchain tour: c30float and a FIR filter assembled, run and profiled.
+demo: build
 	@bash .ci/demo.sh $(BUILD)/bin $(BUILD)/demo
 
 # Every test: unit and property tests (ctest), the same under ASan+UBSan, then pytest.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job (`make run`) until the SCARA DSP-in-the-loop experiment exists:
+# `make demo`: the toolchain tour:
 # the C30 arithmetic with c30float, then a 16-tap FIR filter assembled,
 # linked and run on the cycle-level emulator with its cycle budget.
 set -euo pipefail

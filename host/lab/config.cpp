@@ -248,7 +248,6 @@ void apply_override(ExperimentConfig& config, const std::string& assignment) {
   const std::string text = "[" + section + "]\n" + key + " = " + value + "\n";
   const toml::table t = parse_table(text, "--set " + assignment);
   read(t, "--set " + assignment, config);
-  validate(config);
 }
 
 void validate(const ExperimentConfig& c) {

@@ -66,6 +66,7 @@ struct ExperimentConfig {
 ExperimentConfig parse_config(const std::string& text, const std::string& origin);
 ExperimentConfig load_config(const std::string& path);
 // Applies "section.key=value" (value in TOML syntax; a bare word is a string).
+// Checks the key and the value's type; call validate() after the last one.
 void apply_override(ExperimentConfig& config, const std::string& assignment);
 // Throws std::runtime_error naming the key if a value is out of range.
 void validate(const ExperimentConfig& config);

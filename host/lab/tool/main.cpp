@@ -20,6 +20,7 @@ using namespace c30::lab;
 ExperimentConfig resolve(const std::string& path, const std::vector<std::string>& sets) {
   ExperimentConfig config = path.empty() ? ExperimentConfig{} : load_config(path);
   for (const std::string& s : sets) apply_override(config, s);
+  validate(config);
   return config;
 }
 

@@ -1,0 +1,90 @@
+"""c30lab as a user runs it: the run folder, plots, errors, every shipped experiment file."""
+import csv
+import json
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+EXPERIMENTS = sorted((ROOT / "host" / "experiments").glob("*.toml"))
+
+
+def test_help_names_the_subcommands(run_tool):
+    r = run_tool("c30lab", "--help")
+    assert r.returncode == 0
+    for sub in ("run", "budget", "params"):
+        assert sub in r.stdout
+    r = run_tool("c30lab", "run", "--help")
+    assert r.returncode == 0 and "--set" in r.stdout and "--out" in r.stdout
+
+
+@pytest.mark.parametrize("path", EXPERIMENTS, ids=lambda p: p.name)
+def test_every_shipped_experiment_file_is_valid(run_tool, path):
+    r = run_tool("c30lab", "params", path)
+    assert r.returncode == 0, r.stderr
+    assert "joint 1 kind" in r.stdout
+
+
+def test_default_experiment_writes_the_run_folder_with_plots(run_tool, tmp_path):
+    out = tmp_path / "run"
+    r = run_tool("c30lab", "run", ROOT / "host/experiments/scara_pid_vs_adaptive_5kg.toml",
+                 "--set", "experiment.duration=0.5", "-o", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "run folder:" in r.stdout
+    for f in ("config.toml", "summary.json", "summary.txt", "adaptive/samples.csv", "adaptive/summary.json",
+              "adaptive/budget.txt", "adaptive/budget.json", "adaptive/trace.json", "adaptive/stacks.folded",
+              "pid/samples.csv", "plots/position_tracking.png", "plots/velocity_tracking.png",
+              "plots/tracking_error.png", "plots/torque.png", "plots/dsp_cycles.png"):
+        assert (out / f).is_file(), f
+    assert (out / "plots/position_tracking.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    summary = json.loads((out / "summary.json").read_text())
+    assert [run["controller"] for run in summary["runs"]] == ["adaptive", "pid"]
+    adaptive = summary["runs"][0]
+    assert adaptive["samples"] == 500
+    assert adaptive["deadline_misses"] == 0 and adaptive["mailbox_overruns"] == 0
+    assert 0 < adaptive["dsp"]["budget_used_max"] < 0.10
+    with open(out / "adaptive/samples.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 500
+    assert float(rows[0]["t"]) == 0.0 and float(rows[-1]["t"]) == pytest.approx(0.499)
+    assert {"q1", "qr4", "e2", "tau3", "busy_cycles", "missed"} <= set(rows[0])
+    trace = json.loads((out / "adaptive/trace.json").read_text())
+    names = {e["name"] for e in trace["traceEvents"]}
+    assert {"_host_isr", "_scara_compute", "_adaptive_step"} <= names
+    budget = json.loads((out / "adaptive/budget.json").read_text())
+    assert budget["cycles_per_sample_budget"] == 20000
+    assert budget["functions"][0]["function"] == "_adaptive_step"
+    # The resolved config reproduces the run: a second run gives the same samples, byte for byte.
+    out2 = tmp_path / "again"
+    r = run_tool("c30lab", "run", out / "config.toml", "-o", out2, "--no-plots", "-q")
+    assert r.returncode == 0, r.stderr
+    assert (out2 / "adaptive/samples.csv").read_bytes() == (out / "adaptive/samples.csv").read_bytes()
+
+
+def test_budget_prints_functions_and_stalls(run_tool, tmp_path):
+    r = run_tool("c30lab", "budget", "--set", "experiment.duration=0.05", "-o", tmp_path / "b")
+    assert r.returncode == 0, r.stderr
+    assert "_adaptive_step" in r.stdout and "stalls per sample" in r.stdout and "headroom" in r.stdout
+
+
+def test_bad_experiment_file_is_an_error_with_its_position(run_tool, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[plant]\npayload = \"heavy\"\n")
+    r = run_tool("c30lab", "run", bad, "-o", tmp_path / "x")
+    assert r.returncode == 2
+    assert f"{bad}:2:11: plant.payload must be a number" in r.stderr
+    r = run_tool("c30lab", "run", "--set", "plant.payload", "-o", tmp_path / "x")
+    assert r.returncode == 2 and "expected section.key=value" in r.stderr
+    r = run_tool("c30lab", "run", "--firmware", tmp_path / "missing.out", "-o", tmp_path / "x")
+    assert r.returncode == 2 and "no such firmware image" in r.stderr
+
+
+def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
+    r = run_tool("c30lab", "run", "--set", "loop.sample_period=5e-5", "--set", "loop.substep=5e-5",
+                 "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")
+    assert r.returncode == 1
+    summary = json.loads((tmp_path / "slow/adaptive/summary.json").read_text())
+    assert summary["deadline_misses"] > 0
+    assert summary["first_deadline_miss_s"] is not None
+    incidents = (tmp_path / "slow/adaptive/incidents.csv").read_text()
+    assert "deadline miss" in incidents
