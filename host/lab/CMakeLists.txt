@@ -11,3 +11,4 @@ target_compile_definitions(c30_lab PRIVATE
   C30LAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(c30_lab scara_firmware)
 add_subdirectory(tool)
+add_subdirectory(bench)
