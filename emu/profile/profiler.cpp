@@ -52,9 +52,18 @@ Profiler::Profiler(const coff::File& program, const sim::Machine& machine, bool 
 }
 
 const std::string& Profiler::function_at(uint32_t pc) const {
+  // Most steps stay in the function of the step before: check its range first.
+  if (pc >= range_lo_ && pc < range_hi_) return *range_name_;
   auto it = symbols_.upper_bound(pc);
-  if (it == symbols_.begin()) return unknown_;
-  return std::prev(it)->second;
+  range_hi_ = it == symbols_.end() ? UINT32_MAX : it->first;
+  if (it == symbols_.begin()) {
+    range_lo_ = 0;
+    range_name_ = &unknown_;
+  } else {
+    range_lo_ = std::prev(it)->first;
+    range_name_ = &std::prev(it)->second;
+  }
+  return *range_name_;
 }
 
 void Profiler::observe(void* self, const core::Cpu& cpu) { static_cast<Profiler*>(self)->step(cpu); }
@@ -65,11 +74,13 @@ void Profiler::step(const core::Cpu& cpu) {
   if (!started_) {
     started_ = true;
     current_ = fn;
+    ++frame_version_;
     if (chrome_) events_.push_back({true, fn, 0, false});
   }
   if (info.interrupt_taken) {  // the ISR's first instruction: a new frame
     stack_.push_back(current_);
     current_ = fn;
+    ++frame_version_;
     if (chrome_) events_.push_back({true, fn, last_cycle_, true});
   } else if (fn != current_ && stack_.empty()) {
     // Straight-line flow into another symbol (no call): a new top-level span.
@@ -78,12 +89,21 @@ void Profiler::step(const core::Cpu& cpu) {
       events_.push_back({true, fn, last_cycle_, false});
     }
     current_ = fn;
+    ++frame_version_;
   } else if (fn != current_) {
     current_ = fn;  // a jump between labels inside a callee: keep the stack
+    ++frame_version_;
   }
   const uint64_t cycles = cpu.cycle() - last_cycle_;
   last_cycle_ = cpu.cycle();
-  FunctionStats& f = functions_[current_];
+  if (slot_version_ != frame_version_) {  // the frame changed: find its counters once
+    slot_version_ = frame_version_;
+    stats_slot_ = &functions_[current_];
+    std::string key;
+    for (const std::string& frame : stack_) key += frame + ";";
+    folded_slot_ = &folded_[key + current_];
+  }
+  FunctionStats& f = *stats_slot_;
   f.cycles += cycles;
   f.instructions += 1;
   if (machine_.config().mode == sim::Mode::kCycle) {
@@ -93,20 +113,20 @@ void Profiler::step(const core::Cpu& cpu) {
       f.stalls_by_cause[c] += stalls[c];
     }
   }
-  std::string key;
-  for (const std::string& frame : stack_) key += frame + ";";
-  folded_[key + current_] += cycles;
+  *folded_slot_ += cycles;
 
   if (!info.row) return;
   const S k = info.row->semantics;
   if (is_call(k) && info.took_branch) {
     stack_.push_back(current_);
     current_ = function_at(cpu.state().pc);
+    ++frame_version_;
     if (chrome_) events_.push_back({true, current_, last_cycle_, false});
   } else if (is_return(k) && info.took_branch && !stack_.empty()) {
     if (chrome_) events_.push_back({false, current_, last_cycle_, k == S::kRetICond});
     current_ = stack_.back();
     stack_.pop_back();
+    ++frame_version_;
   }
 }
 
@@ -119,7 +139,7 @@ void Profiler::start_chrome_events() {
 
 void Profiler::book_idle(uint64_t cycle) {
   if (cycle <= last_cycle_) return;
-  functions_["(idle)"].cycles += cycle - last_cycle_;
+  functions_["(idle)"].cycles += cycle - last_cycle_;  // a map insert keeps the slots valid
   last_cycle_ = cycle;
 }
 

@@ -52,6 +52,7 @@ class Profiler {
   void reset_counts() {
     functions_.clear();
     folded_.clear();
+    ++frame_version_;  // the cached counter slots pointed into the maps
   }
   size_t chrome_event_count() const { return events_.size(); }
 
@@ -77,6 +78,12 @@ class Profiler {
   uint64_t last_cycle_ = 0;
   bool started_ = false;
   uint64_t chrome_end_ = UINT64_MAX;  // spans still open then end here
+  // Caches (hot path: one step per retired instruction).
+  mutable uint32_t range_lo_ = 1, range_hi_ = 0;  // [lo, hi): the symbol range of range_name_
+  mutable const std::string* range_name_ = nullptr;
+  uint64_t frame_version_ = 0, slot_version_ = UINT64_MAX;  // current_/stack_ changes
+  FunctionStats* stats_slot_ = nullptr;
+  uint64_t* folded_slot_ = nullptr;
   std::vector<Event> events_;
 };
 

@@ -1,6 +1,7 @@
 #include "host/lab/summary.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -124,10 +125,13 @@ void write_samples_csv(std::ostream& out, const RunResult& run) {
   for (const char* name : series)
     for (int j = 1; j <= 4; ++j) out << "," << name << j;
   out << ",busy_cycles,reply_cycles,missed,overrun,status\n";
-  char buf[32];
+  // Shortest representation that reads back to the same double (std::to_chars):
+  // exact, and far cheaper than printf's %.17g.
+  char buf[40];
   auto put = [&](double v) {
-    std::snprintf(buf, sizeof buf, ",%.17g", v);
-    out << buf;
+    buf[0] = ',';
+    const auto r = std::to_chars(buf + 1, buf + sizeof buf, v);
+    out.write(buf, r.ptr - buf);
   };
   for (const SampleRow& r : run.rows) {
     std::snprintf(buf, sizeof buf, "%.6f", r.t);
