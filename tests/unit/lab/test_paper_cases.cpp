@@ -168,3 +168,11 @@ TEST_CASE("the centralized form runs DSP-in-the-loop and tracks", "[lab][paper][
   CHECK(r.summary.deadline_misses == 0);
   check_max_error(r, 20e-3, 20e-3, 10e-3, 20e-3);
 }
+
+TEST_CASE("voltage-driven drives (armature dynamics, ±150 V): the loop still tracks", "[lab][paper][drive]") {
+  ExperimentConfig c = base_config("A", 5.0);
+  c.drive = "voltage";
+  const auto r = run_case(c);
+  require_clean(r);
+  check_max_error(r, 10e-3, 10e-3, 5e-3, 10e-3);
+}
