@@ -2,3 +2,4 @@
 # and sensors (plant/), integrators and trajectories (sim/). See docs/experiments.md.
 add_subdirectory(plant)
 add_subdirectory(sim)
+add_subdirectory(trace)

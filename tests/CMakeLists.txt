@@ -14,6 +14,7 @@ add_subdirectory(unit/core)
 add_subdirectory(unit/periph)
 add_subdirectory(unit/sim)
 add_subdirectory(unit/host)
+add_subdirectory(unit/trace)
 if(TARGET c30_cc)  # the compiler (firmware/) is built before the tests
   add_subdirectory(unit/cc)
 endif()

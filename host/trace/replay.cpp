@@ -1,0 +1,224 @@
+#include "host/trace/replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "arith/formats.hpp"
+#include "host/trace/capture.hpp"
+#include "host/trace/scara_fields.hpp"
+#include "sim/machine.hpp"
+
+namespace c30::trace {
+namespace {
+
+std::string seconds_text(uint64_t cycle, uint64_t clkin_hz) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.9f s", static_cast<double>(cycle) * 2.0 / static_cast<double>(clkin_hz));
+  return buf;
+}
+
+std::string describe(const Trace& t, size_t index, const Message& m) {
+  std::ostringstream s;
+  s << "message " << index << " (line " << (index < t.first_line.size() ? t.first_line[index] : 0) << "), "
+    << (m.direction == Direction::kDspToHost ? "DSP->host " : "host->DSP ") << message_type_name(m.direction, m.type)
+    << " seq " << m.sequence << ", t = " << seconds_text(m.cycle, t.info.clkin_hz) << ", cycle " << m.cycle;
+  return s.str();
+}
+
+class Comparer {
+ public:
+  Comparer(const Trace& t, const ReplayOptions& o, ReplayResult& r) : t_(t), o_(o), r_(r) {
+    for (size_t i = 0; i < t.messages.size(); ++i) {
+      if (t.messages[i].direction == Direction::kDspToHost) expected_.push_back(i);
+    }
+    r_.replies_expected = expected_.size();
+  }
+
+  void diverge(size_t index, const std::string& text) {
+    if (!r_.diverged || index < r_.first_message) {  // the earliest in the trace
+      r_.diverged = true;
+      r_.first_divergence = text;
+      r_.first_message = index;
+    }
+  }
+
+  void actual(const Message& a) {
+    if (next_ >= expected_.size()) {
+      ++r_.replies_extra;
+      std::ostringstream s;
+      s << "an extra DSP->host " << message_type_name(a.direction, a.type) << " (seq " << a.sequence << ", cycle "
+        << a.cycle << ") after the last recorded reply";
+      diverge(t_.messages.size(), s.str());
+      return;
+    }
+    const size_t index = expected_[next_++];
+    const Message& e = t_.messages[index];
+    ++r_.replies_compared;
+    if (a.cycle != e.cycle) {
+      ++r_.reply_cycles_differing;
+      const int64_t shift = static_cast<int64_t>(a.cycle) - static_cast<int64_t>(e.cycle);
+      if (std::llabs(shift) > std::llabs(r_.max_cycle_shift)) r_.max_cycle_shift = shift;
+    }
+    std::ostringstream s;
+    bool differs = false;
+    if (a.type != e.type || a.rejected != e.rejected || a.words.size() != e.words.size()) {
+      differs = true;
+      s << "\n  expected " << message_type_name(e.direction, e.type) << (e.rejected ? " (rejected)" : "") << " of "
+        << e.words.size() << " words, actual " << message_type_name(a.direction, a.type)
+        << (a.rejected ? " (rejected)" : "") << " of " << a.words.size() << " words";
+    } else {
+      for (size_t k = 0; k < e.words.size(); ++k) {
+        const Field f = message_field(e.direction, e.type, e.words, k);
+        if (o_.tolerance_mode && f.kind == FieldKind::kFloat) {
+          const double x = single_to_double(e.words[k]), y = single_to_double(a.words[k]);
+          const double diff = std::fabs(y - x);
+          SignalStats& st = signal(message_type_name(e.direction, e.type) + "." + f.name);
+          ++st.count;
+          st.sum_squares += diff * diff;
+          if (diff > st.max_abs || st.count == 1) {
+            if (diff > st.max_abs) st.max_message = index;
+            st.max_abs = std::max(st.max_abs, diff);
+          }
+          if (!(diff <= o_.tolerance)) {
+            differs = true;
+            s << "\n  word " << k << " (" << f.name << "): expected " << format_field_value(f.kind, e.words[k])
+              << ", actual " << format_field_value(f.kind, a.words[k]) << ", |difference| " << diff << " > tolerance "
+              << o_.tolerance;
+          }
+        } else if (a.words[k] != e.words[k]) {
+          differs = true;
+          s << "\n  word " << k << " (" << f.name << "): expected " << format_field_value(f.kind, e.words[k])
+            << ", actual " << format_field_value(f.kind, a.words[k]);
+        }
+      }
+    }
+    if (!differs && o_.strict_timing && a.cycle != e.cycle) {
+      differs = true;
+      s << "\n  sent at cycle " << a.cycle << " (" << seconds_text(a.cycle, t_.info.clkin_hz) << "), recorded at cycle "
+        << e.cycle;
+    }
+    if (differs) {
+      ++r_.replies_differing;
+      diverge(index, describe(t_, index, e) + s.str());
+    } else {
+      ++r_.replies_identical;
+    }
+  }
+
+  void finish() {
+    while (next_ < expected_.size()) {
+      const size_t index = expected_[next_++];
+      ++r_.replies_missing;
+      diverge(index, describe(t_, index, t_.messages[index]) + "\n  missing: the firmware sent no such reply");
+    }
+    for (auto& [name, st] : signals_) r_.signals.push_back(st);
+  }
+
+ private:
+  SignalStats& signal(const std::string& name) {
+    auto it = signals_.find(name);
+    if (it == signals_.end()) {
+      it = signals_.emplace(name, SignalStats{}).first;
+      it->second.name = name;
+    }
+    return it->second;
+  }
+  const Trace& t_;
+  const ReplayOptions& o_;
+  ReplayResult& r_;
+  std::vector<size_t> expected_;
+  size_t next_ = 0;
+  std::map<std::string, SignalStats> signals_;
+};
+
+}  // namespace
+
+double SignalStats::rms() const { return count ? std::sqrt(sum_squares / static_cast<double>(count)) : 0.0; }
+
+std::string ReplayResult::totals() const {
+  std::ostringstream s;
+  s << "posts: " << posts << " fed";
+  if (posts_off_cycle) s << ", " << posts_off_cycle << " after their recorded cycle";
+  s << "\nreplies: " << replies_expected << " recorded, " << replies_compared << " compared, " << replies_identical
+    << " identical, " << replies_differing << " differing, " << replies_missing << " missing, " << replies_extra
+    << " extra\n";
+  s << "reply cycles: " << (replies_compared - reply_cycles_differing) << " as recorded, " << reply_cycles_differing
+    << " differ";
+  if (reply_cycles_differing) s << " (largest shift " << (max_cycle_shift > 0 ? "+" : "") << max_cycle_shift << " cycles)";
+  s << "\n";
+  return s.str();
+}
+
+ReplayResult replay(const Trace& trace, const coff::File& firmware, const ReplayOptions& options) {
+  ReplayResult result;
+  sim::MachineConfig config;
+  config.clkin_hz = static_cast<double>(trace.info.clkin_hz);
+  config.mode = trace.info.mode == "functional" ? sim::Mode::kFunctional : sim::Mode::kCycle;
+  config.mailbox.inbound_depth = trace.info.inbound_depth;
+  config.mailbox.outbound_depth = trace.info.outbound_depth;
+  config.mailbox.interrupt_pin = trace.info.interrupt_pin;
+  sim::Machine machine(config);
+  std::string error;
+  if (!machine.load(firmware, error)) {
+    result.fault = true;
+    result.diverged = true;
+    result.first_divergence = "cannot load the firmware: " + error;
+    return result;
+  }
+  Comparer cmp(trace, options, result);
+  MachineCapture cap(machine, options.record);
+  auto collect = [&]() {
+    for (const Message& m : cap.take_events()) cmp.actual(m);
+  };
+  auto run_to = [&](uint64_t cycle, size_t index) {
+    const sim::RunEnd end = machine.run_until(cycle);
+    if (end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault || end == sim::RunEnd::kSoftwareBreak) {
+      result.fault = true;
+      std::string what = end == sim::RunEnd::kSoftwareBreak ? "SWI" : machine.cpu().fault().message;
+      cmp.diverge(index, "the firmware stopped at cycle " + std::to_string(machine.cycle()) + " before " +
+                             (index < trace.messages.size() ? describe(trace, index, trace.messages[index])
+                                                            : std::string("the end")) +
+                             ": " + run_end_name(end) + " " + what);
+      return false;
+    }
+    return true;
+  };
+  uint64_t last_cycle = 0;
+  for (size_t i = 0; i < trace.messages.size() && !result.fault; ++i) {
+    const Message& m = trace.messages[i];
+    last_cycle = std::max(last_cycle, m.cycle);
+    if (m.direction != Direction::kHostToDsp) continue;
+    if (machine.cycle() < m.cycle && !run_to(m.cycle, i)) break;
+    collect();
+    ++result.posts;
+    if (machine.cycle() != m.cycle) {
+      ++result.posts_off_cycle;
+      if (options.strict_timing) {
+        cmp.diverge(i, describe(trace, i, m) + "\n  posted at cycle " + std::to_string(machine.cycle()) +
+                           ": the DSP was already past the recorded cycle");
+      }
+    }
+    const auto r = cap.post(m.type, m.words);
+    const bool rejected = r != sim::Mailbox::PostResult::kAccepted;
+    if (rejected != m.rejected) {
+      cmp.diverge(i, describe(trace, i, m) + (rejected ? "\n  the mailbox rejected the post (inbound FIFO full), the recording has it accepted"
+                                                       : "\n  the mailbox accepted the post, the recording has it rejected"));
+    }
+  }
+  if (!result.fault) {
+    if (run_to(std::max(last_cycle, machine.cycle()), trace.messages.size())) {
+      collect();
+      if (result.replies_compared < result.replies_expected &&
+          run_to(machine.cycle() + options.tail_cycles, trace.messages.size())) {
+        collect();
+      }
+    }
+  }
+  cmp.finish();
+  return result;
+}
+
+}  // namespace c30::trace

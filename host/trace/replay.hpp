@@ -1,0 +1,49 @@
+// Replay: feeds a trace's host->DSP messages into an emulated DSP at their
+// recorded cycles (no plant) and compares every DSP->host message with the
+// recording. docs/traces.md "Replay".
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "coff/coff.hpp"
+#include "host/trace/trace.hpp"
+#include "host/trace/writer.hpp"
+
+namespace c30::trace {
+
+struct ReplayOptions {
+  bool tolerance_mode = false;  // compare float fields numerically instead of bit for bit
+  double tolerance = 0.0;       // largest |actual - expected| a float field may differ by
+  bool strict_timing = false;   // a reply at another cycle, or a post that cannot go in at its cycle, diverges
+  uint64_t tail_cycles = 1'000'000;  // after the last message: how long to wait for missing replies
+  TraceWriter* record = nullptr;     // if set: records the replayed run (posts and actual replies) as a new trace
+};
+
+struct SignalStats {
+  std::string name;      // "TORQUE.tau[0]"
+  size_t count = 0;
+  double sum_squares = 0;
+  double max_abs = 0;
+  size_t max_message = 0;  // trace index of the message with the largest difference
+  double rms() const;
+};
+
+struct ReplayResult {
+  bool diverged = false;
+  bool fault = false;             // the firmware stopped with an illegal instruction, bus fault or SWI
+  std::string first_divergence;   // the report of the first one (several lines), "" if none
+  size_t first_message = 0;       // its trace index
+  size_t posts = 0, posts_off_cycle = 0;  // posts fed; posts the DSP reached only after the recorded cycle
+  size_t replies_expected = 0, replies_compared = 0, replies_identical = 0, replies_differing = 0;
+  size_t replies_missing = 0, replies_extra = 0;
+  size_t reply_cycles_differing = 0;
+  int64_t max_cycle_shift = 0;    // actual - expected, largest in magnitude
+  std::vector<SignalStats> signals;  // tolerance mode: per float field
+  std::string totals() const;     // several lines
+};
+
+ReplayResult replay(const Trace& trace, const coff::File& firmware, const ReplayOptions& options = {});
+
+}  // namespace c30::trace

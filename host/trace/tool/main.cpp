@@ -1,0 +1,124 @@
+// c30replay: replays a trace's host->DSP messages into a firmware on the
+// emulator and compares its replies with the recording. docs/traces.md.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "coff/coff.hpp"
+#include "host/trace/reader.hpp"
+#include "host/trace/replay.hpp"
+#include "host/trace/sha256.hpp"
+
+namespace {
+constexpr int kIdentical = 0;
+constexpr int kDiverged = 1;
+constexpr int kBadInput = 2;
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"c30replay: replay a c30lab trace against a firmware and compare every DSP->host message"};
+  std::string trace_path, firmware_path;
+  double tolerance = -1;
+  bool strict_timing = false, no_sidecar = false, quiet = false;
+  uint64_t tail = 1'000'000;
+  double clock_mhz = 40.0;
+  std::string record_path;
+  app.add_option("TRACE", trace_path, "candump .log written by the capture (its .json sidecar is read too)")->required();
+  app.add_option("--firmware", firmware_path, "COFF executable to run (.out)")->required();
+  app.add_option("--tolerance", tolerance,
+                 "compare float fields numerically: pass when |actual - expected| <= this; prints RMS/max per signal");
+  app.add_flag("--strict-timing", strict_timing, "a reply at another cycle than recorded is a divergence too");
+  app.add_option("--tail-cycles", tail, "after the last message, cycles to wait for missing replies (default 1000000)");
+  app.add_flag("--no-sidecar", no_sidecar, "ignore the sidecar: cycles from the 1 us timestamps (inexact)");
+  app.add_option("--clock-mhz", clock_mhz, "CLKIN in MHz when there is no sidecar (default 40)");
+  app.add_option("--record", record_path,
+                 "also write the replayed run (the posts and the firmware's actual replies) as a new trace: "
+                 "re-records a golden trace for a changed firmware");
+  app.add_flag("-q,--quiet", quiet, "print only the divergence, not the totals");
+  app.footer(
+      "Feeds each recorded host->DSP message at its recorded cycle (run_until, then post) and compares\n"
+      "the DSP's replies bit for bit (type, word count, words) in order.\n"
+      "Exit status: 0 identical, 1 divergence (the first is reported), 2 bad input.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "c30replay: error: " << e.what() << " (see c30replay --help)\n";
+    return kBadInput;
+  }
+  c30::trace::Trace trace;
+  try {
+    c30::trace::ReadOptions ro;
+    ro.use_sidecar = !no_sidecar;
+    ro.clkin_hz = static_cast<uint64_t>(clock_mhz * 1e6 + 0.5);
+    trace = c30::trace::read_trace(trace_path, ro);
+  } catch (const c30::trace::TraceError& e) {
+    std::cerr << "c30replay: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  auto file = c30::coff::read_file(firmware_path);
+  if (!file.file) {
+    std::cerr << "c30replay: error: " << firmware_path << ": " << file.error.message << " (at byte offset "
+              << file.error.offset << ")\n";
+    return kBadInput;
+  }
+  if (!trace.has_sidecar) {
+    std::cerr << "c30replay: warning: no sidecar: cycles come from 1 us timestamps, replies may shift\n";
+  } else if (!trace.info.firmware_sha256.empty()) {
+    try {
+      if (c30::trace::sha256_file(firmware_path) != trace.info.firmware_sha256) {
+        std::cout << "firmware: differs from the recorded image (sha256 " << trace.info.firmware_sha256.substr(0, 12)
+                  << "...)\n";
+      } else {
+        std::cout << "firmware: the recorded image\n";
+      }
+    } catch (const c30::trace::TraceError&) {
+    }
+  }
+  c30::trace::ReplayOptions options;
+  options.tolerance_mode = tolerance >= 0;
+  options.tolerance = tolerance >= 0 ? tolerance : 0;
+  options.strict_timing = strict_timing;
+  options.tail_cycles = tail;
+  std::unique_ptr<c30::trace::TraceWriter> recorder;
+  try {
+    if (!record_path.empty()) {
+      c30::trace::TraceInfo info = trace.info;
+      info.firmware_path = firmware_path;
+      info.firmware_sha256 = c30::trace::sha256_file(firmware_path);
+      recorder = std::make_unique<c30::trace::TraceWriter>(record_path, info);
+      options.record = recorder.get();
+    }
+  } catch (const c30::trace::TraceError& e) {
+    std::cerr << "c30replay: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  const auto r = c30::trace::replay(trace, *file.file, options);
+  if (recorder) {
+    try {
+      recorder->close();
+      if (!quiet) std::cout << "recorded: " << record_path << " (" << recorder->messages() << " messages)\n";
+    } catch (const c30::trace::TraceError& e) {
+      std::cerr << "c30replay: error: " << e.what() << "\n";
+      return kBadInput;
+    }
+  }
+  if (r.diverged) {
+    std::cout << "first divergence: " << r.first_divergence << "\n";
+  }
+  if (!quiet) {
+    std::cout << r.totals();
+    if (options.tolerance_mode) {
+      std::cout << "signal                    count        rms          max  (at message)\n";
+      for (const auto& s : r.signals) {
+        std::printf("%-22s %8zu %12.6g %12.6g  (%zu)\n", s.name.c_str(), s.count, s.rms(), s.max_abs, s.max_message);
+      }
+      std::fflush(stdout);
+    }
+  }
+  std::cout << "result: " << (r.diverged ? "DIVERGED" : options.tolerance_mode ? "within tolerance" : "identical") << "\n";
+  if (r.fault && r.replies_compared == 0 && r.first_divergence.rfind("cannot load", 0) == 0) return kBadInput;
+  return r.diverged ? kDiverged : kIdentical;
+}

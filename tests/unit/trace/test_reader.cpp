@@ -1,0 +1,126 @@
+// The reader is strict: every bad line is an error with its line number, and
+// a sidecar that does not match its log is an error too. Nothing is skipped.
+#include <nlohmann/json.hpp>
+
+#include "trace_test_util.hpp"
+
+using namespace c30::trace;
+using c30::test::parse_error;
+
+namespace {
+
+// TORQUE seq 0 at 1 us and seq 1 at 2 us (6 words each).
+const std::string kGood =
+    "(0000000000.000001) c30mbx 11006000##0000000000100000001000000010000000100000000000000\n"
+    "(0000000000.000002) c30mbx 11006001##0010000000100000001000000010000000100000000000000\n";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("a well-formed log parses", "[trace][reader]") {
+  CHECK(parse_error(kGood).empty());
+  const Trace t = parse_trace(kGood, nullptr, "t.log", "t.json");
+  REQUIRE(t.messages.size() == 2u);
+  CHECK(t.messages[1].sequence == 1u);
+  CHECK(t.messages[1].cycle == 40u);  // 2 us at 40 MHz
+  CHECK(t.messages[1].words[0] == 1u);
+  CHECK(parse_error("").empty());  // an empty trace is a trace
+}
+
+TEST_CASE("bad lines are errors naming their line", "[trace][reader]") {
+  const std::string line2 = kGood.substr(kGood.find('\n') + 1);
+  const std::string line1 = kGood.substr(0, kGood.find('\n') + 1);
+  CHECK(parse_error(kGood.substr(0, kGood.size() - 1)) == "t.log:2: truncated line (the file ends without an end of line)");
+  CHECK(parse_error(kGood.substr(0, kGood.size() - 4) + "\n") ==
+        "t.log:2: odd number of data hex digits (truncated or corrupt frame)");
+  CHECK(parse_error(kGood.substr(0, kGood.size() - 9) + "\n").find("t.log:2: frame 0 of a 6-word message needs 24 data bytes") == 0);
+  CHECK(parse_error(line1 + "\n" + line2) == "t.log:2: empty line");
+  CHECK(parse_error(replace(kGood, "(0000000000.000002)", "(0000000000.00002)")).find("t.log:2: the timestamp needs exactly 6") == 0);
+  CHECK(parse_error(replace(kGood, "(0000000000.000002)", "0000000000.000002")).find("t.log:2: expected '('") == 0);
+  CHECK(parse_error(replace(kGood, "11006001##0", "123##0")).find("t.log:2: unknown ID 123") == 0);
+  CHECK(parse_error(replace(kGood, "11006001##0", "11006001#")).find("t.log:2: classic CAN frame") == 0);
+  CHECK(parse_error(replace(kGood, "11006001##0", "21006001##0")).find("t.log:2: unknown ID 21006001: more than 29 bits") == 0);
+  CHECK(parse_error(replace(kGood, "11006001##0", "11046001##0")).find("t.log:2: unknown ID 11046001: word count 70 over 64") == 0);
+  CHECK(parse_error(replace(kGood, "11006001##0", "11006401##0")).find("t.log:2: unknown ID 11006401: frame 1 of a 6-word message") == 0);
+  CHECK(parse_error(replace(kGood, "11006001##0", "1100600G##0")).find("t.log:2: expected a hexadecimal CAN ID") == 0);
+  CHECK(parse_error(replace(kGood, "0000000000000\n(", "00000000000Z0\n(")).find("t.log:1: bad hex digit") == 0);
+  CHECK(parse_error(replace(kGood, "c30mbx 11006001", "can0 11006001")).find("t.log:2: interface 'can0' differs") == 0);
+  CHECK(parse_error(line2 + line1).find("t.log:2: out-of-order timestamp 0.000001 (the line before has 0.000002)") == 0);
+  CHECK(parse_error(replace(kGood, "\n", "\r\n")).find("t.log:1: carriage return") == 0);
+}
+
+TEST_CASE("multi-frame messages must be whole and in order", "[trace][reader]") {
+  std::string sample;
+  c30::trace::append_log_lines(sample, c30::test::msg(Direction::kHostToDsp, 0x10, 0, 0, std::vector<uint32_t>(21, 5)),
+                               "c30mbx", 40'000'000);
+  CHECK(parse_error(sample).empty());
+  const std::string f0 = sample.substr(0, sample.find('\n') + 1), f1 = sample.substr(sample.find('\n') + 1);
+  CHECK(parse_error(f0) == "t.log:1: truncated: the message lacks frame 1 of 2 at the end of the file");
+  CHECK(parse_error(f1).find("t.log:1: frame 1 without the frames before it") == 0);
+  CHECK(parse_error(f0 + f0).find("t.log:2: a new message starts, but the message at line 1 lacks frame 1 of 2") == 0);
+  CHECK(parse_error(f0 + replace(f1, "(0000000000.000000)", "(0000000000.000001)")).find("t.log:2: frame 1 has another timestamp") == 0);
+  CHECK(parse_error(replace(sample, "05000000\n", "05000001\n")).find("t.log:2: padding byte") == std::string::npos);  // word, not padding
+  std::string padded;  // 7 words = 28 bytes, padded to 32
+  c30::trace::append_log_lines(padded, c30::test::msg(Direction::kHostToDsp, 0x30, 0, 0, std::vector<uint32_t>(7, 1)), "c30mbx", 40'000'000);
+  CHECK(parse_error(padded).empty());
+  CHECK(parse_error(padded.substr(0, padded.size() - 3) + "01\n").find("t.log:1: padding byte 31 is not zero") == 0);
+}
+
+TEST_CASE("a sidecar that does not match its log is an error", "[trace][reader][sidecar]") {
+  c30::test::TempDir dir;
+  {
+    TraceWriter w(dir / "run.log", {});
+    w.add(c30::test::msg(Direction::kHostToDsp, 0x10, 0, 100, std::vector<uint32_t>(21, 1)));
+    w.add(c30::test::msg(Direction::kDspToHost, 0x20, 0, 900, {0, 0, 0, 0, 0, 0}));
+    w.add(c30::test::msg(Direction::kHostToDsp, 0x10, 1, 20'000, std::vector<uint32_t>(21, 2)));
+  }
+  const std::string log = c30::test::slurp(dir / "run.log");
+  const std::string side = c30::test::slurp(dir / "run.json");
+  auto error = [&](const std::string& l, const std::string& s) {
+    try {
+      parse_trace(l, &s, "run.log", "run.json");
+    } catch (const TraceError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  using nlohmann::json;
+  auto edit = [&](auto change) {
+    json j = json::parse(side);
+    change(j);
+    return j.dump(1);
+  };
+  CHECK(error(log, side).empty());
+  CHECK(error(log, edit([](json& j) { j["messages"]["cycle"][1] = 960; })) ==
+        "run.log:3: timestamp 0.000045 does not match the sidecar's cycle 960 (= 0.000048 s at 40000000 Hz)");
+  CHECK(error(log, edit([](json& j) { j["messages"]["count"] = 4; })) ==
+        "run.json: sidecar messages.cycle and messages.sequence must be arrays of messages.count entries");
+  CHECK(error(log, edit([](json& j) {
+          j["messages"] = {{"count", 2}, {"cycle", {100, 900}}, {"sequence", {0, 0}}};
+        })) == "run.json: sidecar has 2 messages, run.log has 3");
+  CHECK(error(log, edit([](json& j) { j["messages"]["sequence"][2] = 2; })) ==
+        "run.log:4: sequence bits 1 of the ID do not match the sidecar's sequence 2");
+  // A gap the ID's 10 sequence bits cannot show: the sidecar has the full number.
+  CHECK(error(log, edit([](json& j) { j["messages"]["sequence"][2] = 1025; })).empty());
+  CHECK(parse_trace(log, nullptr, "run.log", "").messages[2].sequence == 1u);
+  CHECK(error(log, edit([](json& j) { j["clock"]["clkin_hz"] = 30000000; })).find("run.log:1: timestamp 0.000005 does not match") == 0);
+  CHECK(error(log, edit([](json& j) { j["format"] = "other"; })) == "run.json: sidecar 'format' is not \"c30lab-trace\"");
+  CHECK(error(log, side.substr(0, side.size() / 2)).find("run.json: sidecar is not valid JSON") == 0);
+  CHECK(error(log, edit([](json& j) { j["machine"]["mode"] = 3; })) == "run.json: sidecar 'machine.mode' is not a string");
+  CHECK(error(log, edit([](json& j) { j.erase("machine"); })) == "run.json: sidecar lacks 'machine'");
+  CHECK(error(log, edit([](json& j) { j["messages"]["cycle"][2] = -5; })) ==
+        "run.json: sidecar messages entry 2 is not an unsigned integer");
+  // A word changed in the log (timestamps and IDs still agree): the log's hash catches it.
+  CHECK(error(replace(log, "01000000", "01000001"), side) ==
+        "run.json: sidecar log_sha256 does not match run.log (the log was changed after capture)");
+  // read_trace: a missing sidecar is an error only when required.
+  std::filesystem::remove(dir / "run.json");
+  CHECK(read_trace(dir / "run.log").messages.size() == 3u);
+  CHECK_THROWS_WITH(read_trace(dir / "run.log", {.require_sidecar = true}), Catch::Contains("the sidecar is missing"));
+  CHECK_THROWS_WITH(read_trace(dir / "absent.log"), Catch::Contains("cannot read the file"));
+}

@@ -1,0 +1,198 @@
+// Capture from a running Machine and replay against the same and a changed
+// firmware (tests/unit/trace/scale_echo.asm: tau_j = gain * q_j).
+#include <cmath>
+
+#include "../core/run_program.hpp"
+#include "arith/formats.hpp"
+#include "firmware/include/scara_protocol.h"
+#include "host/trace/capture.hpp"
+#include "host/trace/replay.hpp"
+#include "trace_test_util.hpp"
+
+using namespace c30::trace;
+
+namespace {
+
+std::string firmware_source(const std::string& gain = "2.0") {
+  std::string src = c30::test::slurp(std::string(C30_TRACE_TEST_DIR) + "/scale_echo.asm");
+  const size_t at = src.rfind(".float 2.0");
+  REQUIRE(at != std::string::npos);
+  return src.replace(at, 10, ".float " + gain);
+}
+
+// A short experiment: a CONFIG, then 8 samples every 2000 cycles; joint 0's q
+// is 0 for samples 0-2 and 0.5 * k from sample 3 on.
+void run_experiment(c30::sim::Machine& m, MachineCapture& cap, std::vector<std::vector<uint32_t>>* torques = nullptr) {
+  m.run_until(1000);
+  const uint32_t config[] = {0, SCARA_CTRL_PID, c30::encode_single(1.0).word, 0, 0, 0};
+  REQUIRE(cap.post(SCARA_MSG_CONFIG, config) == c30::sim::Mailbox::PostResult::kAccepted);
+  for (uint32_t k = 0; k < 8; ++k) {
+    m.run_until(3000 + 2000 * uint64_t{k});
+    for (auto& r : cap.take_replies()) {
+      if (torques && r.type == SCARA_MSG_TORQUE) torques->push_back(r.words);
+    }
+    std::vector<uint32_t> sample(SCARA_SAMPLE_WORDS, 0);
+    sample[0] = k;
+    for (uint32_t j = 0; j < 4; ++j) {
+      const double q = j == 0 ? (k >= 3 ? 0.5 * k : 0.0) : 0.25 * j;
+      sample[SCARA_SAMPLE_JOINT0 + SCARA_SAMPLE_STRIDE * j] = c30::encode_single(q).word;
+    }
+    REQUIRE(cap.post(SCARA_MSG_SAMPLE, sample) == c30::sim::Mailbox::PostResult::kAccepted);
+  }
+  m.run_until(m.cycle() + 2000);
+  for (auto& r : cap.take_replies()) {
+    if (torques && r.type == SCARA_MSG_TORQUE) torques->push_back(r.words);
+  }
+}
+
+Trace capture_trace(const c30::test::TempDir& dir, const c30::coff::File& fw) {
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(fw, error));
+  {
+    TraceWriter w(dir / "run.log", info_for(m.config(), "", "[experiment]\n"));
+    MachineCapture cap(m, &w);
+    std::vector<std::vector<uint32_t>> torques;
+    run_experiment(m, cap, &torques);
+    REQUIRE(torques.size() == 8u);
+    CHECK(c30::single_to_double(torques[4][1]) == 4.0);  // 2.0 * 0.5 * 4
+    w.close();
+  }
+  return read_trace(dir / "run.log", {.require_sidecar = true});
+}
+
+}  // namespace
+
+TEST_CASE("capture records every message with its cycle and sequence", "[trace][capture]") {
+  c30::test::TempDir dir;
+  const auto fw = c30::test::build(firmware_source());
+  const Trace t = capture_trace(dir, fw);
+  REQUIRE(t.messages.size() == 18u);  // CONFIG + ACK, 8 x (SAMPLE + TORQUE)
+  CHECK(t.messages[0].type == SCARA_MSG_CONFIG);
+  CHECK(t.messages[0].cycle == 1000u);
+  CHECK(t.messages[1].type == SCARA_MSG_ACK);
+  CHECK(t.messages[1].direction == Direction::kDspToHost);
+  CHECK(t.messages[1].cycle > 1000u);
+  CHECK(t.messages[1].words == std::vector<uint32_t>{SCARA_MSG_CONFIG, 0, 0});
+  CHECK(t.messages[17].sequence == 8u);
+  CHECK(t.messages[2].words.size() == 21u);
+  // Capture off: the same run, nothing written, the same replies.
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(fw, error));
+  MachineCapture off(m, nullptr);
+  std::vector<std::vector<uint32_t>> torques;
+  run_experiment(m, off, &torques);
+  CHECK(torques.size() == 8u);
+  CHECK_FALSE(off.capturing());
+}
+
+TEST_CASE("replay against the recorded firmware is identical, cycles included", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const auto fw = c30::test::build(firmware_source());
+  const Trace t = capture_trace(dir, fw);
+  const ReplayResult r = replay(t, fw, {.strict_timing = true});
+  INFO(r.first_divergence);
+  CHECK_FALSE(r.diverged);
+  CHECK(r.posts == 9u);
+  CHECK(r.posts_off_cycle == 0u);
+  CHECK(r.replies_expected == 9u);
+  CHECK(r.replies_identical == 9u);
+  CHECK(r.reply_cycles_differing == 0u);
+  // Re-recording the replay gives the same log, byte for byte.
+  {
+    TraceWriter w(dir / "again.log", t.info);
+    ReplayOptions o;
+    o.record = &w;
+    CHECK_FALSE(replay(t, fw, o).diverged);
+  }
+  CHECK(c30::test::slurp(dir / "again.log") == c30::test::slurp(dir / "run.log"));
+}
+
+TEST_CASE("a changed gain is caught at the first reply it changes", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const Trace t = capture_trace(dir, c30::test::build(firmware_source()));
+  const auto changed = c30::test::build(firmware_source("2.5"));
+  const ReplayResult r = replay(t, changed);
+  REQUIRE(r.diverged);
+  // Samples 0-2 have q_0 = 0, and q_1..3 give tau_1..3 that also change... so
+  // the first TORQUE already differs in tau[1]: message 3 (CONFIG, ACK, SAMPLE 0, TORQUE 0).
+  CHECK(r.first_message == 3u);
+  CHECK_THAT(r.first_divergence, Catch::Contains("DSP->host TORQUE seq 1"));
+  CHECK_THAT(r.first_divergence, Catch::Contains("word 2 (tau[1]): expected 0xFF000000 (0.5), actual 0xFF200000 (0.625)"));
+  CHECK(r.replies_differing == 8u);
+  CHECK(r.replies_identical == 1u);  // the ACK
+  // Tolerance mode: per-signal RMS and max of the differences.
+  const ReplayResult tol = replay(t, changed, {.tolerance_mode = true, .tolerance = 2.0});
+  CHECK_FALSE(tol.diverged);
+  bool seen = false;
+  for (const auto& s : tol.signals) {
+    if (s.name == "TORQUE.tau[0]") {
+      seen = true;
+      CHECK(s.count == 8u);
+      CHECK(s.max_abs == Approx(0.5 * 0.5 * 7));  // q = 3.5 at sample 7
+      CHECK(s.rms() > 0);
+    }
+  }
+  CHECK(seen);
+  CHECK(replay(t, changed, {.tolerance_mode = true, .tolerance = 0.1}).diverged);
+}
+
+TEST_CASE("a divergence only in joint 0 is caught at the sample where q_0 leaves 0", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const Trace t = capture_trace(dir, c30::test::build(firmware_source()));
+  // Joint 0 multiplied by 2.0 but the others too: make a firmware whose
+  // difference shows only for q_0 != 0 by recording a trace where only joint 0 moves.
+  Trace moving = t;
+  for (auto& m : moving.messages) {
+    if (m.direction == Direction::kHostToDsp && m.type == SCARA_MSG_SAMPLE) {
+      for (uint32_t j = 1; j < 4; ++j) m.words[SCARA_SAMPLE_JOINT0 + SCARA_SAMPLE_STRIDE * j] = c30::encode_single(0.0).word;
+    }
+  }
+  const auto fw = c30::test::build(firmware_source());
+  TraceWriter w(dir / "moving.log", t.info);
+  ReplayOptions o;
+  o.record = &w;
+  replay(moving, fw, o);  // diverges (the recorded replies are for the other q): re-record
+  w.close();
+  const Trace golden = read_trace(dir / "moving.log");
+  CHECK_FALSE(replay(golden, fw).diverged);
+  const ReplayResult r = replay(golden, c30::test::build(firmware_source("2.5")));
+  REQUIRE(r.diverged);
+  // Message 9 = the TORQUE answering sample 3 (CONFIG, ACK, then SAMPLE/TORQUE pairs).
+  CHECK(r.first_message == 9u);
+  CHECK_THAT(r.first_divergence, Catch::Contains("TORQUE seq 4"));
+  CHECK_THAT(r.first_divergence, Catch::Contains("word 1 (tau[0])"));
+  CHECK(r.replies_differing == 5u);  // samples 3-7
+}
+
+TEST_CASE("missing replies, a firmware that faults", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const Trace t = capture_trace(dir, c30::test::build(firmware_source()));
+  // A firmware that never answers.
+  const auto silent = c30::test::build(R"(
+        .sect ".vectors"
+        .word start
+        .text
+start:  br    start
+)");
+  const ReplayResult r = replay(t, silent, {.tail_cycles = 10'000});
+  REQUIRE(r.diverged);
+  CHECK(r.first_message == 1u);
+  CHECK_THAT(r.first_divergence, Catch::Contains("missing: the firmware sent no such reply"));
+  CHECK(r.replies_missing == 9u);
+  CHECK_FALSE(r.fault);
+  // A firmware that runs into an illegal instruction.
+  const auto bad = c30::test::build(R"(
+        .sect ".vectors"
+        .word start
+        .text
+start:  ldi   0, r0
+        .word 0FFFFFFFFh
+)");
+  const ReplayResult f = replay(t, bad);
+  CHECK(f.fault);
+  REQUIRE(f.diverged);
+  CHECK(f.first_message == 0u);
+  CHECK_THAT(f.first_divergence, Catch::Contains("the firmware stopped at cycle"));
+}
