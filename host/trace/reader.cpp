@@ -57,7 +57,7 @@ class LogParser {
     const size_t sec_start = i;
     uint64_t sec = 0;
     while (i < l.size() && is_digit(l[i])) {
-      if (i - sec_start >= 12) fail("timestamp seconds too long");
+      if (i - sec_start >= 10) fail("timestamp seconds longer than 10 digits");
       sec = sec * 10 + static_cast<uint64_t>(l[i] - '0');
       ++i;
     }

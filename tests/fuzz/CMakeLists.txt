@@ -41,4 +41,11 @@ else()
   message(STATUS "c30 fuzz: no c30_asm library with asm/fuzz.hpp yet; fuzz_asm is not built")
 endif()
 
+# (4) The strict trace reader (host/trace).
+if(TARGET c30_trace_io)
+  c30_fuzz_target(fuzz_trace fuzz_trace.cpp)
+  target_link_libraries(fuzz_trace PRIVATE c30_trace_io)
+  list(APPEND c30_fuzz_targets fuzz_trace)
+endif()
+
 add_custom_target(fuzz DEPENDS ${c30_fuzz_targets})

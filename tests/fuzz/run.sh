@@ -3,7 +3,7 @@
 #
 #   tests/fuzz/run.sh [-m] [seconds per target (default 60; 0 = do not fuzz)] [target ...]
 #
-#   targets   fuzz_coff fuzz_decode fuzz_encode fuzz_asm (default: every one that was built)
+#   targets   fuzz_coff fuzz_decode fuzz_encode fuzz_asm fuzz_trace (default: every one that was built)
 #   -m        afterwards merge-minimise what was found into tests/fuzz/corpus/<target>
 #   env       FUZZ_BUILD  build directory (default /tmp/fuzz-build)
 #             FUZZ_WORK   scratch directory for new corpus units and logs (default /tmp/fuzz-work)
@@ -39,7 +39,7 @@ cmake --build "$build" --target fuzz -j "${FUZZ_BUILD_JOBS:-2}"
 
 if [[ $# -eq 0 ]]; then
   set --
-  for t in fuzz_coff fuzz_decode fuzz_encode fuzz_asm; do
+  for t in fuzz_coff fuzz_decode fuzz_encode fuzz_asm fuzz_trace; do
     [[ -x $build/bin/$t ]] && set -- "$@" "$t"
   done
 fi
