@@ -35,6 +35,7 @@ class Comparer {
       if (t.messages[i].direction == Direction::kDspToHost) expected_.push_back(i);
     }
     r_.replies_expected = expected_.size();
+    for (const Message& m : t.messages) end_cycle_ = std::max(end_cycle_, m.cycle);
   }
 
   void diverge(size_t index, const std::string& text) {
@@ -46,6 +47,10 @@ class Comparer {
   }
 
   void actual(const Message& a) {
+    if (next_ >= expected_.size() && a.cycle > end_cycle_) {
+      ++r_.replies_after_end;  // the recording had stopped by then
+      return;
+    }
     if (next_ >= expected_.size()) {
       ++r_.replies_extra;
       std::ostringstream s;
@@ -131,6 +136,7 @@ class Comparer {
   ReplayResult& r_;
   std::vector<size_t> expected_;
   size_t next_ = 0;
+  uint64_t end_cycle_ = 0;
   std::map<std::string, SignalStats> signals_;
 };
 
@@ -144,7 +150,9 @@ std::string ReplayResult::totals() const {
   if (posts_off_cycle) s << ", " << posts_off_cycle << " after their recorded cycle";
   s << "\nreplies: " << replies_expected << " recorded, " << replies_compared << " compared, " << replies_identical
     << " identical, " << replies_differing << " differing, " << replies_missing << " missing, " << replies_extra
-    << " extra\n";
+    << " extra";
+  if (replies_after_end) s << ", " << replies_after_end << " after the end of the recording (not compared)";
+  s << "\n";
   s << "reply cycles: " << (replies_compared - reply_cycles_differing) << " as recorded, " << reply_cycles_differing
     << " differ";
   if (reply_cycles_differing) s << " (largest shift " << (max_cycle_shift > 0 ? "+" : "") << max_cycle_shift << " cycles)";
@@ -211,7 +219,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
   if (!result.fault) {
     if (run_to(std::max(last_cycle, machine.cycle()), trace.messages.size())) {
       collect();
-      if (result.replies_compared < result.replies_expected &&
+      if ((result.replies_compared < result.replies_expected || options.record) &&
           run_to(machine.cycle() + options.tail_cycles, trace.messages.size())) {
         collect();
       }
