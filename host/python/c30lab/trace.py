@@ -134,7 +134,8 @@ def _python_can_frames(path, name):
             raise TraceError(name, n, f"unknown ID {msg.arbitration_id:03X}: an 11-bit ID")
         if not msg.is_fd:
             raise TraceError(name, n, "classic CAN frame (c30lab frames are CAN FD)")
-        yield _Frame(int(round(msg.timestamp * 1e6)), str(msg.channel), msg.arbitration_id, bytes(msg.data), n)
+        # ASC/BLF number their channels: the candump interface name is not kept there.
+        yield _Frame(int(round(msg.timestamp * 1e6)), "c30mbx", msg.arbitration_id, bytes(msg.data), n)
 
 
 def _assemble(frames, name, clkin_hz, where="line"):
@@ -355,6 +356,18 @@ def read_trace(path, use_sidecar=True, require_sidecar=False, clkin_hz=40_000_00
                 clk = clkin_hz
         except (ValueError, KeyError, TypeError):
             clk = clkin_hz  # _apply_sidecar reports it
+    if where == "frame":
+        frames = list(frames)
+        # python-can's ASC writer stores times relative to the first frame: with a sidecar,
+        # shift them so the first message is at its recorded time (the sidecar checks the rest).
+        if side_text is not None and frames:
+            try:
+                first = json.loads(side_text)["messages"]["cycle"][0]
+                offset = cycle_to_us(first, clk) - frames[0].us
+                for f in frames:
+                    f.us += offset
+            except (ValueError, KeyError, TypeError, IndexError):
+                pass  # _apply_sidecar reports a bad sidecar
     msgs, channel = _assemble(frames, name, clk, where)
     sidecar = None
     if side_text is not None:

@@ -1,0 +1,235 @@
+"""c30trace: look at, convert, compare and replay c30lab traces (docs/traces.md).
+
+    c30trace info TRACE
+    c30trace export TRACE -o OUT.csv|.parquet|.asc|.blf|.log|.log.gz [--message NAME] [--bus-view]
+    c30trace plot TRACE -o OUT.png SIGNAL...        (SIGNAL = MESSAGE.FIELD, e.g. TORQUE.tau0)
+    c30trace diff A B
+    c30trace replay TRACE --firmware PROG.out [c30replay options]
+
+Exit status: 0 success (diff: identical), 1 diff found differences, 2 bad input.
+"""
+import argparse
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+from . import protocol
+from .trace import TraceError, read_trace, sidecar_path, write_candump, write_python_can
+
+PROG = "c30trace"
+
+
+def _read(args, path):
+    return read_trace(path, use_sidecar=not args.no_sidecar, require_sidecar=args.require_sidecar)
+
+
+def cmd_info(args):
+    t = _read(args, args.trace)
+    m = t.messages
+    out = [f"trace: {args.trace}", f"sidecar: {'yes' if t.has_sidecar else 'no (cycles from 1 us timestamps)'}"]
+    if t.has_sidecar:
+        s = t.sidecar
+        out.append(f"clock: {s['clock']['clkin_hz']} Hz CLKIN ({t.cycle_seconds * 1e9:g} ns per cycle)")
+        out.append(f"firmware: {s['firmware']['path'] or '-'} sha256 {s['firmware']['sha256'] or '-'}")
+        out.append(f"c30lab: {s['c30lab_version']}")
+    out.append(f"messages: {len(m)}")
+    if len(m):
+        times = t.times()
+        out.append(f"duration: {times[-1] - times[0]:.6f} s (from {times[0]:.6f} s to {times[-1]:.6f} s)")
+    keys = sorted({(int(d), int(ty)) for d, ty in zip(m["direction"], m["type"])})
+    for d, ty in keys:
+        sel = (m["direction"] == d) & (m["type"] == ty)
+        rej = int(np.count_nonzero(sel & m["rejected"]))
+        arrow = "host->DSP" if d == protocol.H2D else "DSP->host"
+        out.append(f"  {arrow} {protocol.type_name(d, ty)}: {int(np.count_nonzero(sel))}" +
+                   (f" ({rej} rejected)" if rej else ""))
+    samples = np.nonzero((m["direction"] == protocol.H2D) & (m["type"] == protocol.MSG_SAMPLE))[0]
+    if len(samples) > 1:
+        ts = t.times()[samples]
+        gaps = np.diff(ts)
+        k = int(np.argmax(gaps))
+        out.append(f"sample gaps: mean {gaps.mean() * 1e6:.3f} us, min {gaps.min() * 1e6:.3f} us, "
+                   f"max {gaps.max() * 1e6:.3f} us (before sample at line {int(m['line'][samples[k + 1]])})")
+    # Deadline misses: a sample with no TORQUE answering it before the next sample.
+    misses = []
+    replies = np.nonzero((m["direction"] == protocol.D2H) & (m["type"] == protocol.MSG_TORQUE) & ~m["rejected"])[0]
+    reply_idx = m["words"][replies, 0]
+    for i, s in enumerate(samples):
+        end = samples[i + 1] if i + 1 < len(samples) else len(m)
+        window = replies[(replies > s) & (replies < end)]
+        if not np.any(m["words"][window, 0] == m["words"][s, 0]):
+            misses.append(s)
+    del reply_idx
+    out.append(f"deadline misses: {len(misses)} of {len(samples)} samples"
+               + (f" (first: sample at line {int(m['line'][misses[0]])})" if misses else ""))
+    print("\n".join(out))
+    return 0
+
+
+def _export_table(t, name, path):
+    table = t.signals(name)
+    if str(path).endswith(".parquet"):
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        pq.write_table(pa.table({n: table[n] for n in table.dtype.names}), str(path))
+    else:
+        _, sig = protocol.layout(name)
+        fmt = ["%.9f", "%d", "%d"] + ["%.9g" if kind == "f" else "%d" for _, kind, _ in sig]
+        np.savetxt(str(path), table, delimiter=",", header=",".join(table.dtype.names), comments="", fmt=fmt)
+    return len(table)
+
+
+def cmd_export(args):
+    t = _read(args, args.trace)
+    out = pathlib.Path(args.output)
+    name = out.name
+    if name.endswith((".log", ".log.gz")):
+        write_candump(t, out, bus_view=args.bus_view)
+    elif name.endswith((".asc", ".blf")):
+        write_python_can(t, out, bus_view=args.bus_view)
+    elif name.endswith((".csv", ".parquet")):
+        present = []
+        for (d, ty, nw), (mname, _) in protocol.LAYOUTS.items():
+            if len(t.select(mname)):
+                present.append(mname)
+        names = [args.message] if args.message else present
+        if args.message and args.message not in [n for n, _ in protocol.LAYOUTS.values()]:
+            raise TraceError(args.message, 0, "unknown message name (one of: " +
+                             ", ".join(n for n, _ in protocol.LAYOUTS.values()) + ")")
+        for mname in names:
+            path = out if len(names) == 1 else out.with_name(f"{out.stem}.{mname}{out.suffix}")
+            n = _export_table(t, mname, path)
+            print(f"{path}: {n} {mname} messages")
+        return 0
+    else:
+        raise TraceError(str(out), 0, "unknown output format (.csv .parquet .asc .blf .log .log.gz)")
+    if not args.bus_view and t.has_sidecar:
+        import json
+
+        side = sidecar_path(out)
+        if side.resolve() != sidecar_path(t.path).resolve():
+            side.write_text(json.dumps(t.sidecar, indent=1) + "\n")
+    if args.bus_view:
+        print(f"{out}: bus view (IEEE floats, sequence bits 0): decode with host/trace/c30lab_mailbox.dbc")
+    else:
+        print(f"{out}: {len(t.messages)} messages" + (f", sidecar {sidecar_path(out)}" if t.has_sidecar else ""))
+    return 0
+
+
+def cmd_plot(args):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = _read(args, args.trace)
+    fig, ax = plt.subplots(figsize=(10, 5))
+    for spec in args.signals:
+        mname, _, field = spec.partition(".")
+        try:
+            table = t.signals(mname)
+        except KeyError:
+            raise TraceError(spec, 0, "unknown message name") from None
+        if field not in table.dtype.names:
+            raise TraceError(spec, 0, f"{mname} has no field '{field}' (fields: {', '.join(table.dtype.names[3:])})")
+        ax.plot(table["time"], table[field], label=spec)
+    ax.set_xlabel("emulated time (s)")
+    ax.legend()
+    ax.grid(True)
+    fig.savefig(args.output, dpi=100)
+    print(f"{args.output}: {len(args.signals)} signals")
+    return 0
+
+
+def cmd_diff(args):
+    a, b = _read(args, args.a), _read(args, args.b)
+    ma, mb = a.messages, b.messages
+    n = min(len(ma), len(mb))
+    keys = ("direction", "rejected", "type", "nwords", "sequence")
+    first = None
+    differing = 0
+    cycles = 0
+    for i in range(n):
+        x, y = ma[i], mb[i]
+        same = all(x[k] == y[k] for k in keys) and np.array_equal(x["words"], y["words"])
+        cycles += int(x["cycle"] != y["cycle"])
+        if not same:
+            differing += 1
+            if first is None:
+                first = i
+    if first is not None:
+        x, y = ma[first], mb[first]
+        d = int(x["direction"])
+        print(f"first difference: message {first} ({args.a} line {int(x['line'])}, {args.b} line {int(y['line'])}), "
+              f"{protocol.type_name(d, int(x['type']))} seq {int(x['sequence'])}")
+        lay = protocol.LAYOUTS.get((d, int(x["type"]), int(x["nwords"])))
+        for k in range(max(int(x["nwords"]), int(y["nwords"]))):
+            if x["words"][k] != y["words"][k]:
+                fname = lay[1][k][0] if lay and k < len(lay[1]) else f"word {k}"
+                print(f"  word {k} ({fname}): 0x{int(x['words'][k]):08X} vs 0x{int(y['words'][k]):08X}")
+    print(f"messages: {len(ma)} vs {len(mb)}; {differing} of {n} compared differ; {cycles} at other cycles")
+    return 1 if differing or len(ma) != len(mb) or cycles else 0
+
+
+def _find_c30replay():
+    env = os.environ.get("C30_BIN")
+    cands = [pathlib.Path(env) / "c30replay"] if env else []
+    cands.append(pathlib.Path(__file__).resolve().parents[3] / "build" / "bin" / "c30replay")
+    for c in cands:
+        if c.is_file():
+            return str(c)
+    found = shutil.which("c30replay")
+    if not found:
+        raise TraceError("c30replay", 0, "not found (build it: ninja -C build c30replay; or set C30_BIN)")
+    return found
+
+
+def cmd_replay(args, rest):
+    return subprocess.call([_find_c30replay(), args.trace, "--firmware", args.firmware, *rest])
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--no-sidecar", action="store_true", help="ignore the sidecar (cycles from the 1 us timestamps)")
+    p.add_argument("--require-sidecar", action="store_true", help="a missing sidecar is an error")
+    sub = p.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("info", help="duration, message counts, sample gaps, deadline misses")
+    s.add_argument("trace")
+    s = sub.add_parser("export", help="CSV/Parquet of decoded signals, or ASC/BLF/candump via python-can")
+    s.add_argument("trace")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--message", help="CSV/Parquet: one message kind (SAMPLE, TORQUE, ACK, CONFIG_PID, ...)")
+    s.add_argument("--bus-view", action="store_true",
+                   help="ASC/BLF/log: IEEE floats and sequence bits 0, as c30lab_mailbox.dbc describes")
+    s = sub.add_parser("plot", help="PNG of signals over emulated time")
+    s.add_argument("trace")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("signals", nargs="+", metavar="SIGNAL", help="MESSAGE.FIELD, e.g. TORQUE.tau0 SAMPLE.q0")
+    s = sub.add_parser("diff", help="compare two traces message by message")
+    s.add_argument("a")
+    s.add_argument("b")
+    s = sub.add_parser("replay", help="run c30replay (further options are passed on)")
+    s.add_argument("trace")
+    s.add_argument("--firmware", required=True)
+    args, rest = p.parse_known_args(argv)
+    if rest and args.command != "replay":
+        p.error(f"unrecognized arguments: {' '.join(rest)}")
+    try:
+        if args.command == "replay":
+            return cmd_replay(args, rest)
+        return {"info": cmd_info, "export": cmd_export, "plot": cmd_plot, "diff": cmd_diff}[args.command](args)
+    except TraceError as e:
+        print(f"{PROG}: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"{PROG}: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
