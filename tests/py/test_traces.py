@@ -1,0 +1,231 @@
+"""Traces as a user handles them: c30replay, the c30trace CLI, the c30lab
+Python reader, the DBC (docs/traces.md)."""
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "host" / "python"))
+
+from c30lab import c30float, protocol  # noqa: E402
+from c30lab import trace as T  # noqa: E402
+
+FIRMWARE = ROOT / "tests" / "unit" / "trace" / "scale_echo.asm"
+
+
+def c30trace(*args, bin_dir=None):
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "host" / "python"))
+    if bin_dir:
+        env["C30_BIN"] = str(bin_dir)
+    return subprocess.run([sys.executable, "-m", "c30lab.trace_cli", *map(str, args)], capture_output=True,
+                          text=True, timeout=120, env=env)
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory, bin_dir):
+    """The echo firmware, a changed one (gain 2.5), and a golden trace recorded by c30replay --record."""
+    d = tmp_path_factory.mktemp("traces")
+    src = FIRMWARE.read_text()
+    (d / "alt.asm").write_text(src[: src.rfind(".float 2.0")] + ".float 2.5\n")
+    for name, path in (("echo.out", FIRMWARE), ("alt.out", d / "alt.asm")):
+        p = subprocess.run([str(bin_dir / "c30as"), "-o", str(d / name), str(path)], capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+    # Host-only input: a CONFIG, then 8 samples every 2000 cycles; q_0 = 0 for samples 0-2.
+    msgs = np.zeros(9, dtype=T.MESSAGE_DTYPE)
+    msgs[0]["type"], msgs[0]["nwords"], msgs[0]["cycle"] = protocol.MSG_CONFIG, 6, 1000
+    msgs[0]["words"][:6] = [0, protocol.CTRL_PID, 0, 0, 0, 0]
+    for k in range(8):
+        m = msgs[k + 1]
+        m["type"], m["nwords"], m["sequence"], m["cycle"] = protocol.MSG_SAMPLE, 21, k + 1, 3000 + 2000 * k
+        m["words"][0] = k
+        q = np.zeros(20)
+        q[0] = 0.5 * k if k >= 3 else 0.0
+        m["words"][1:21] = c30float.from_float64(q)
+    msgs["us"] = [T.cycle_to_us(c, 40_000_000) for c in msgs["cycle"]]
+    T.write_candump(T.Trace(msgs, None, 40_000_000, "c30mbx", None), d / "input.log")
+    p = subprocess.run([str(bin_dir / "c30replay"), str(d / "input.log"), "--firmware", str(d / "echo.out"),
+                        "--record", str(d / "golden.log")], capture_output=True, text=True)
+    assert p.returncode == 1  # the input has no replies: every reply is extra
+    assert (d / "golden.json").is_file()
+    return d
+
+
+def test_protocol_constants_match_the_header():
+    header = (ROOT / "firmware" / "include" / "scara_protocol.h").read_text()
+    defs = {m[0]: int(m[1], 0) for m in re.findall(r"#define (SCARA_\w+)\s+(0x[0-9a-fA-F]+|\d+)u?\b", header)}
+    assert defs["SCARA_MSG_SAMPLE"] == protocol.MSG_SAMPLE
+    assert defs["SCARA_MSG_CONFIG"] == protocol.MSG_CONFIG
+    assert defs["SCARA_MSG_RESET"] == protocol.MSG_RESET
+    assert defs["SCARA_MSG_TORQUE"] == protocol.MSG_TORQUE
+    assert defs["SCARA_MSG_ACK"] == protocol.MSG_ACK
+    assert defs["SCARA_CTRL_PID"] == protocol.CTRL_PID
+    assert defs["SCARA_CTRL_ADAPTIVE"] == protocol.CTRL_ADAPTIVE
+    assert defs["SCARA_ADAPTIVE_PARAMS"] == protocol.ADAPTIVE_PARAMS
+    assert defs["SCARA_PID_PARAMS"] == protocol.PID_PARAMS
+    assert 1 + 4 * defs["SCARA_SAMPLE_STRIDE"] == protocol.SAMPLE_WORDS
+    assert 2 + defs["SCARA_JOINTS"] == protocol.TORQUE_WORDS
+
+
+def test_c30_float_decoding():
+    words = np.array([0x00000000, 0xFF800000, 0xFC4CCCCD, 0x80000000, 0x08080000, 0x00C00000], dtype=np.uint32)
+    v = c30float.to_float64(words)
+    assert list(v[[0, 1, 3, 4, 5]]) == [1.0, -1.0, 0.0, 272.0, -1.5]
+    assert v[2] == pytest.approx(0.1, rel=1e-7)
+    assert np.array_equal(c30float.from_float64(v), words)
+
+
+def test_replay_identical_and_a_changed_gain_caught_at_the_right_message(lab, run_tool):
+    p = run_tool("c30replay", lab / "golden.log", "--firmware", lab / "echo.out", "--strict-timing")
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "result: identical" in p.stdout
+    assert "replies: 9 recorded, 9 compared, 9 identical" in p.stdout
+    p = run_tool("c30replay", lab / "golden.log", "--firmware", lab / "alt.out")
+    assert p.returncode == 1
+    # CONFIG, ACK, then SAMPLE/TORQUE pairs: sample 3 (q_0 = 1.5) is message 8, its TORQUE message 9.
+    first = p.stdout.split("first divergence: ", 1)[1].splitlines()
+    assert first[0].startswith("message 9 (line 14), DSP->host TORQUE seq 4, t = 0.000")
+    assert first[1] == "  word 1 (tau[0]): expected 0x01400000 (3), actual 0x01700000 (3.75)"
+    p = run_tool("c30replay", lab / "golden.log", "--firmware", lab / "alt.out", "--tolerance", "2")
+    assert p.returncode == 0, p.stdout
+    assert re.search(r"^TORQUE.tau\[0\]\s+8\s+\S+\s+1.75\s+\(17\)$", p.stdout, re.M)
+
+
+def test_replay_bad_input_exits_2(lab, run_tool, tmp_path):
+    bad = tmp_path / "bad.log"
+    lines = (lab / "golden.log").read_text().splitlines(keepends=True)
+    bad.write_text("".join(lines[:4]) + lines[4][:30] + "\n")
+    p = run_tool("c30replay", bad, "--firmware", lab / "echo.out")
+    assert p.returncode == 2
+    assert re.search(r"bad\.log:5: ", p.stderr), p.stderr
+    p = run_tool("c30replay", lab / "golden.log", "--firmware", tmp_path / "missing.out")
+    assert p.returncode == 2
+    p = run_tool("c30replay", "--help")
+    assert p.returncode == 0 and "--tolerance" in p.stdout
+
+
+def test_python_reader_matches_the_recording(lab):
+    t = T.read_trace(lab / "golden.log", require_sidecar=True)
+    assert t.has_sidecar and len(t.messages) == 18
+    tq = t.signals("TORQUE")
+    assert list(tq["index"]) == list(range(8))
+    assert tq["tau0"][7] == 2.0 * 3.5
+    assert tq["tau1"][0] == 0.0
+    assert np.all(np.diff(tq["time"]) > 0)
+    assert t.messages["cycle"][0] == 1000
+
+
+def test_python_reader_errors_name_the_line(lab, tmp_path):
+    text = (lab / "golden.log").read_text()
+    lines = text.splitlines(keepends=True)
+
+    def err(body, sidecar=None):
+        p = tmp_path / "x.log"
+        p.write_text(body)
+        side = tmp_path / "x.json"
+        if sidecar is None:
+            side.unlink(missing_ok=True)
+        else:
+            side.write_text(sidecar)
+        with pytest.raises(T.TraceError) as e:
+            T.read_trace(p)
+        return str(e.value)
+
+    assert err(text[:-1]).endswith("x.log:26: truncated line (the file ends without an end of line)")
+    assert err("".join(lines[:3])).endswith("x.log:3: truncated: the message lacks frame 1 of 2 at the end of the file")
+    assert re.search(r"x\.log:2: unknown ID 123", err(lines[0] + "(0000000000.000100) c30mbx 123##0\n"))
+    assert "x.log:2: out-of-order timestamp 0.000050 (the line before has 0.000057)" in err(lines[1] + lines[0])
+    assert "x.log:2: empty line" in err(lines[0] + "\n" + "".join(lines[1:]))
+    side = (lab / "golden.json").read_text()
+    changed = text.replace("c30mbx 11083000##011000000", "c30mbx 11083000##012000000", 1)
+    assert changed != text
+    assert "log_sha256 does not match" in err(changed, side)
+    assert "sidecar has 18 messages, " in err("".join(lines[:-1]), side)
+
+
+def test_exports_round_trip_with_the_sidecar(lab, tmp_path):
+    ref = T.read_trace(lab / "golden.log")
+    for name in ("copy.asc", "copy.blf", "copy.log.gz"):
+        p = c30trace("export", lab / "golden.log", "-o", tmp_path / name)
+        assert p.returncode == 0, p.stderr
+        t = T.read_trace(tmp_path / name, require_sidecar=True)
+        for field in ("direction", "type", "nwords", "sequence", "cycle", "words"):
+            assert np.array_equal(t.messages[field], ref.messages[field]), (name, field)
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "t.csv", "--message", "TORQUE")
+    assert p.returncode == 0, p.stderr
+    rows = (tmp_path / "t.csv").read_text().splitlines()
+    assert rows[0] == "time,cycle,sequence,index,tau0,tau1,tau2,tau3,status"
+    assert len(rows) == 9
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "t.parquet", "--message", "TORQUE")
+    assert p.returncode == 0, p.stderr
+    import pyarrow.parquet as pq
+
+    assert pq.read_table(tmp_path / "t.parquet").num_rows == 8
+
+
+def test_dbc_is_generated_and_decodes_the_bus_view(lab, tmp_path):
+    import can
+    import cantools
+
+    from c30lab import dbc
+
+    path = ROOT / "host" / "trace" / "c30lab_mailbox.dbc"
+    assert path.read_bytes().decode() == dbc.dbc_text(), "regenerate: python -m c30lab.dbc > host/trace/c30lab_mailbox.dbc"
+    db = cantools.database.load_file(str(path))
+    torque = db.get_message_by_name("TORQUE")
+    assert torque.is_fd and torque.is_extended_frame and torque.frame_id == 0x11006000
+    assert torque.get_signal_by_name("tau0").unit == "N*m"
+    assert db.get_message_by_name("SAMPLE_F0").get_signal_by_name("q0").unit == "rad"
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "bus.blf", "--bus-view")
+    assert p.returncode == 0, p.stderr
+    decoded = []
+    for msg in can.BLFReader(str(tmp_path / "bus.blf")):
+        if msg.arbitration_id == torque.frame_id:
+            decoded.append(db.decode_message(msg.arbitration_id, msg.data))
+    ref = T.read_trace(lab / "golden.log").signals("TORQUE")
+    assert len(decoded) == len(ref)
+    for row, d in zip(ref, decoded):
+        assert d["index"] == row["index"]
+        for j in range(4):
+            assert d[f"tau{j}"] == pytest.approx(row[f"tau{j}"], rel=1e-7)
+
+
+def test_info_counts_and_deadline_misses(lab, tmp_path):
+    p = c30trace("info", lab / "golden.log")
+    assert p.returncode == 0, p.stderr
+    assert "host->DSP SAMPLE: 8" in p.stdout and "DSP->host TORQUE: 8" in p.stdout
+    assert "deadline misses: 0 of 8 samples" in p.stdout
+    assert "sample gaps: mean 100.000 us" in p.stdout
+    lines = (lab / "golden.log").read_text().splitlines(keepends=True)
+    drop = [i for i, l in enumerate(lines) if " 11006004##" in l]  # the TORQUE answering sample 3
+    (tmp_path / "m.log").write_text("".join(l for i, l in enumerate(lines) if i not in drop))
+    p = c30trace("info", tmp_path / "m.log")
+    assert p.returncode == 0, p.stderr
+    assert "deadline misses: 1 of 8 samples (first: sample at line 12)" in p.stdout
+    p = c30trace("info", tmp_path / "absent.log")
+    assert p.returncode == 2 and "cannot read the file" in p.stderr
+
+
+def test_diff_plot_and_replay_subcommands(lab, tmp_path, bin_dir):
+    p = c30trace("diff", lab / "golden.log", lab / "golden.log")
+    assert p.returncode == 0, p.stdout
+    p = subprocess.run([str(bin_dir / "c30replay"), str(lab / "golden.log"), "--firmware", str(lab / "alt.out"),
+                        "--record", str(tmp_path / "alt.log")], capture_output=True, text=True)
+    assert p.returncode == 1
+    p = c30trace("diff", lab / "golden.log", tmp_path / "alt.log")
+    assert p.returncode == 1
+    assert p.stdout.startswith("first difference: message 9 ")
+    assert "word 1 (tau0): 0x01400000 vs 0x01700000" in p.stdout
+    p = c30trace("plot", lab / "golden.log", "-o", tmp_path / "p.png", "TORQUE.tau0", "SAMPLE.q0")
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
+    p = c30trace("plot", lab / "golden.log", "-o", tmp_path / "p.png", "TORQUE.nope")
+    assert p.returncode == 2 and "has no field 'nope'" in p.stderr
+    p = c30trace("replay", lab / "golden.log", "--firmware", lab / "alt.out", "-q", bin_dir=bin_dir)
+    assert p.returncode == 1 and "first divergence: message 9" in p.stdout
+    script = subprocess.run([str(ROOT / "host" / "python" / "c30trace"), "--help"], capture_output=True, text=True)
+    assert script.returncode == 0 and "info" in script.stdout
