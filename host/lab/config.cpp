@@ -177,6 +177,7 @@ void read(const toml::table& root, const std::string& origin, ExperimentConfig& 
     t.boolean("plots", c.plots);
     t.boolean("profile", c.profile);
     t.integer("chrome_trace_samples", c.chrome_trace_samples);
+    t.boolean("capture", c.capture);
   }
   {
     TableReader t(root, "adaptive", origin);
@@ -285,7 +286,7 @@ std::string to_toml(const ExperimentConfig& c) {
       {"dsp", toml::table{{"link", c.link}, {"mode", c.mode}, {"clkin_hz", c.clkin_hz}, {"firmware", c.firmware},
                           {"budget_limit", c.budget_limit}}},
       {"report", toml::table{{"plots", c.plots}, {"profile", c.profile},
-                             {"chrome_trace_samples", c.chrome_trace_samples}}},
+                             {"chrome_trace_samples", c.chrome_trace_samples}, {"capture", c.capture}}},
       {"adaptive", toml::table{{"preset", c.adaptive.preset}, {"form", c.adaptive.form},
                                {"freeze", array_of(c.adaptive.freeze)}}},
       {"pid", toml::table{{"bandwidth", c.pid.bandwidth}, {"clamp", c.pid.clamp}}},

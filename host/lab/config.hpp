@@ -56,6 +56,7 @@ struct ExperimentConfig {
   bool plots = true;
   bool profile = true;                // per-function cycle budget (slower: observes every instruction)
   int chrome_trace_samples = 3;       // samples recorded into the Chrome trace; 0 = none
+  bool capture = true;                // mailbox traffic as a CAN log + sidecar (docs/traces.md)
   // [adaptive], [pid]
   AdaptiveSettings adaptive;
   PidSettings pid;

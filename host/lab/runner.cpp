@@ -128,7 +128,14 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
     ControllerRun run;
     std::unique_ptr<BudgetRecorder> budget;
     if (firmware) {
-      link::DspLink dsp(*firmware, dsp_config(config));
+      // The capture: every mailbox message with its exact cycle (docs/traces.md).
+      std::unique_ptr<trace::TraceWriter> capture;
+      if (config.capture) {
+        capture = std::make_unique<trace::TraceWriter>(
+            dir / "mailbox.log",
+            trace::info_for(dsp_config(config).machine, firmware_for(config, options.firmware), to_toml(config)));
+      }
+      link::DspLink dsp(*firmware, dsp_config(config), capture.get());
       if (config.profile) budget = std::make_unique<BudgetRecorder>(*firmware, dsp, config.chrome_trace_samples);
       // configure() runs inside run_experiment; the budget starts with sample 0.
       struct StartOnFirstPost : link::ControllerLink {
@@ -145,6 +152,11 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
       run.result = run_experiment(config, controller, wrapped, std::ref(bar));
       run.result.cycles_per_sample = dsp.cycles_per_sample();
       run.result.late_replies = dsp.late_replies();
+      if (capture) {
+        dsp.drain();
+        capture->close();
+        outcome.files.insert(outcome.files.end(), {controller + "/mailbox.log", controller + "/mailbox.json"});
+      }
       run.summary = summarise(config, run.result);
       if (budget) {
         const auto n = static_cast<uint32_t>(run.result.rows.size());

@@ -1,6 +1,5 @@
 #include "host/link/dsp_link.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -12,8 +11,10 @@ namespace c30::link {
 uint32_t to_c30_word(double v) { return encode_single(v).word; }
 double from_c30_word(uint32_t word) { return single_to_double(word); }
 
-DspLink::DspLink(const coff::File& firmware, DspLinkConfig config)
-    : config_(std::move(config)), machine_(std::make_unique<sim::Machine>(config_.machine)) {
+DspLink::DspLink(const coff::File& firmware, DspLinkConfig config, trace::TraceWriter* capture)
+    : config_(std::move(config)),
+      machine_(std::make_unique<sim::Machine>(config_.machine)),
+      capture_(*machine_, capture) {
   const double cycles = config_.sample_period / machine_->cycle_seconds();
   cycles_per_sample_ = static_cast<uint64_t>(std::llround(cycles));
   if (cycles_per_sample_ == 0 || std::fabs(cycles - static_cast<double>(cycles_per_sample_)) > 1e-6 * cycles) {
@@ -57,23 +58,15 @@ void DspLink::check(sim::RunEnd end, const char* during) {
   throw std::runtime_error(m.str());
 }
 
-std::vector<sim::MailboxMessage> DspLink::take() {
-  std::vector<sim::MailboxMessage> replies = machine_->take_replies();
-  if (tap_)
-    for (const sim::MailboxMessage& r : replies) tap_({false, r.type, r.sequence, r.cycle, r.words});
-  return replies;
-}
+std::vector<sim::MailboxMessage> DspLink::take() { return capture_.take_replies(); }
+
+void DspLink::drain() { take(); }
 
 void DspLink::post(uint32_t type, const std::vector<uint32_t>& words, bool* overrun) {
   if (before_post_) before_post_(machine_->cycle());
-  // The mailbox numbers every post, rejected ones too.
-  const auto& overruns = machine_->mailbox().overruns();
-  const auto rejected = std::count_if(overruns.begin(), overruns.end(), [](const sim::Overrun& o) { return o.inbound; });
-  const auto sequence = static_cast<uint32_t>(machine_->mailbox().posted() + static_cast<uint64_t>(rejected));
-  const auto result = machine_->post(type, words);
+  const auto result = capture_.post(type, words);
   if (result == sim::Mailbox::PostResult::kTooLong) throw std::logic_error("DspLink: message over 64 words");
   if (overrun) *overrun = result == sim::Mailbox::PostResult::kOverrun;
-  if (result == sim::Mailbox::PostResult::kAccepted && tap_) tap_({true, type, sequence, machine_->cycle(), words});
 }
 
 uint32_t DspLink::request(uint32_t type, const std::vector<uint32_t>& words) {

@@ -12,18 +12,10 @@
 
 #include "coff/coff.hpp"
 #include "host/link/controller_link.hpp"
+#include "host/trace/capture.hpp"
 #include "sim/machine.hpp"
 
 namespace c30::link {
-
-// One mailbox message as the host saw it: for traces and captures.
-struct MessageRecord {
-  bool to_dsp = true;
-  uint32_t type = 0;
-  uint32_t sequence = 0;
-  uint64_t cycle = 0;
-  std::vector<uint32_t> words;
-};
 
 struct DspLinkConfig {
   sim::MachineConfig machine;
@@ -36,7 +28,9 @@ class DspLink : public ControllerLink {
  public:
   // Loads the firmware and runs it until it waits in IDLE; throws
   // std::runtime_error (with PC and cycle) if it faults or never idles.
-  DspLink(const coff::File& firmware, DspLinkConfig config);
+  // With `capture`, every mailbox message (CONFIG and RESET included) is
+  // recorded there (docs/traces.md); the writer must outlive the link.
+  DspLink(const coff::File& firmware, DspLinkConfig config, trace::TraceWriter* capture = nullptr);
 
   void configure(const ControllerParameters& parameters) override;
   SampleReply exchange(const SampleInput& input) override;
@@ -46,8 +40,8 @@ class DspLink : public ControllerLink {
   uint64_t cycles_per_sample() const { return cycles_per_sample_; }
   // The DSP cycle of sample 0's post (fixed by configure()).
   uint64_t start_cycle() const { return start_cycle_; }
-  // Called with every message, both directions, as it is posted / taken.
-  void set_message_tap(std::function<void(const MessageRecord&)> tap) { tap_ = std::move(tap); }
+  // Takes the replies still in the mailbox (so that a capture ends complete).
+  void drain();
   // Called once the DSP has been advanced to a post's cycle (before the post):
   // a profiler uses it to book the idle time.
   void set_before_post(std::function<void(uint64_t cycle)> hook) { before_post_ = std::move(hook); }
@@ -67,7 +61,7 @@ class DspLink : public ControllerLink {
   uint64_t cycles_per_sample_ = 0;
   uint64_t start_cycle_ = 0;
   uint64_t late_replies_ = 0;
-  std::function<void(const MessageRecord&)> tap_;
+  trace::MachineCapture capture_;
   std::function<void(uint64_t)> before_post_;
 };
 

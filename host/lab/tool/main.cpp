@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string config_path, out_dir, firmware, python;
   std::vector<std::string> sets;
-  bool quiet = false, no_plots = false;
+  bool quiet = false, no_plots = false, no_capture = false;
 
   auto add_common = [&](CLI::App* sub) {
     sub->add_option("experiment", config_path, "experiment file (TOML, e.g. host/experiments/scara_adaptive_5kg.toml); "
@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   run->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>)");
   run->add_option("--python", python, "Python for the plots (default: the project's .venv)");
   run->add_flag("--no-plots", no_plots, "skip the PNG plots");
+  run->add_flag("--no-capture", no_capture, "do not record the mailbox traffic (mailbox.log, docs/traces.md)");
   run->add_flag("-q,--quiet", quiet, "no progress bar and no summary table");
   CLI::App* budget = app.add_subcommand("budget", "run an experiment with the profiler and print the DSP cycle budget");
   add_common(budget);
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (no_plots) config.plots = false;
+    if (no_capture) config.capture = false;
     options.out_dir = out_dir.empty() ? "runs/" + config.name : out_dir;
     options.progress = !quiet && isatty(2);
     if (!quiet) options.log = &std::cout;
