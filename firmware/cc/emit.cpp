@@ -213,12 +213,29 @@ class Emitter {
     return "@" + pool(hex32(c30::encode_single(v).word));
   }
 
-  // A G-format source: register, immediate, direct or indirect.
-  std::string src(const Opnd& o, ImmKind k, Cls c) {
+  // A spilled float holds 40 bits in two words: the single (exponent, sign,
+  // 23 fraction bits) and the mantissa word; LDF then LDI brings all back.
+  bool spilled_float(const Opnd& o) const {
+    return o.kind == Opnd::kReg && phys(o) < 0 && f_->vregs[static_cast<size_t>(o.reg)].cls == Cls::kFloat;
+  }
+  std::string reload(const Opnd& o, int r) {
+    const int obj = spill_obj(o.reg);
+    const std::string w0 = slot(obj, 0);
+    ins("LDF", w0 + "," + reg_name(r));
+    const std::string w1 = slot(obj, 1);
+    ins("LDI", w1 + "," + reg_name(r));
+    return reg_name(r);
+  }
+
+  // A G-format source: register, immediate, direct or indirect. A spilled
+  // float is no memory operand (STF kept only 32 of its 40 bits): it is
+  // reloaded into `scratch`.
+  std::string src(const Opnd& o, ImmKind k, Cls c, int scratch = kR1) {
     switch (o.kind) {
       case Opnd::kReg: {
         const int r = phys(o);
         if (r >= 0) return reg_name(r);
+        if (spilled_float(o)) return reload(o, scratch);
         return slot(spill_obj(o.reg));
       }
       case Opnd::kImm:
@@ -233,6 +250,7 @@ class Emitter {
   std::string in_reg(const Opnd& o, Cls c, int scratch, ImmKind k = ImmKind::kSigned) {
     const int r = phys(o);
     if (r >= 0) return reg_name(r);
+    if (spilled_float(o)) return reload(o, scratch);
     ins(c == Cls::kFloat ? "LDF" : "LDI", src(o, k, c) + "," + reg_name(scratch));
     return reg_name(scratch);
   }
@@ -243,7 +261,15 @@ class Emitter {
   }
   void commit(const Opnd& d, const std::string& reg_text, Cls c) {
     if (phys(d) >= 0) return;
-    ins(c == Cls::kFloat ? "STF" : "STI", reg_text + "," + slot(spill_obj(d.reg)));
+    const int obj = spill_obj(d.reg);
+    if (c == Cls::kFloat && f_->vregs[static_cast<size_t>(d.reg)].cls == Cls::kFloat) {
+      const std::string w0 = slot(obj, 0);
+      ins("STF", reg_text + "," + w0);
+      const std::string w1 = slot(obj, 1);
+      ins("STI", reg_text + "," + w1);
+      return;
+    }
+    ins(c == Cls::kFloat ? "STF" : "STI", reg_text + "," + slot(obj));
   }
   Cls cls(const Opnd& d) const { return d.kind == Opnd::kReg ? f_->vregs[static_cast<size_t>(d.reg)].cls : Cls::kInt; }
 
@@ -326,7 +352,10 @@ class Emitter {
       case Op::kRet: {
         if (i.a.kind != Opnd::kNone) {
           const int r = phys(i.a);
-          if (r != kR0) ins(i.cls == Cls::kFloat ? "LDF" : "LDI", src(i.a, ImmKind::kSigned, i.cls) + ",R0");
+          if (r != kR0) {
+            const std::string a = src(i.a, ImmKind::kSigned, i.cls, kR0);
+            if (a != "R0") ins(i.cls == Cls::kFloat ? "LDF" : "LDI", a + ",R0");
+          }
         }
         if (last) epilogue();
         return;
@@ -352,7 +381,8 @@ class Emitter {
     const int r = phys(i.d);
     if (r >= 0) {
       if (i.a.kind == Opnd::kReg && phys(i.a) == r) return;
-      ins(c == Cls::kFloat ? "LDF" : "LDI", src(i.a, ImmKind::kSigned, c) + "," + reg_name(r));
+      const std::string a = src(i.a, ImmKind::kSigned, c, r);
+      if (a != reg_name(r)) ins(c == Cls::kFloat ? "LDF" : "LDI", a + "," + reg_name(r));
       return;
     }
     const std::string a = in_reg(i.a, c, kR0);

@@ -116,7 +116,10 @@ Allocation allocate(IrFunc& f, int opt_level) {
   };
 
   auto spill = [&](size_t v) {
+    // a float spills all 40 bits (STF + STI of the mantissa word): where the
+    // allocator puts a value must not change what it is
     FrameObj o;
+    if (f.vregs[v].cls == Cls::kFloat) o.size = 2;
     f.frame.push_back(o);
     al.spill[v] = static_cast<int>(f.frame.size() - 1);
     al.reg[v] = -1;
