@@ -13,7 +13,8 @@
 namespace c30::cc::diff {
 
 // ---------------------------------------------------------------- the tree
-enum class Ty : uint8_t { kInt, kFloat };
+enum class Ty : uint8_t { kInt, kFloat, kUns };
+inline bool is_int(Ty t) { return t != Ty::kFloat; }
 
 struct Expr {
   enum K : uint8_t { kConst, kLocal, kGlobal, kElem, kBin, kUn, kCmp, kLAnd, kLOr, kLNot, kCast, kCall, kCond } k = kConst;
@@ -100,17 +101,19 @@ class Generator {
   Tree run() {
     for (int i = 0; i < 3; ++i) tree_.scalars.push_back({"gi" + std::to_string(i), Ty::kInt, {int_const_word()}});
     for (int i = 0; i < 3; ++i) tree_.scalars.push_back({"gf" + std::to_string(i), Ty::kFloat, {single_of(float_const_value())}});
+    tree_.scalars.push_back({"gu0", Ty::kUns, {int_const_word()}});
     tree_.arrays.push_back(array("ga", Ty::kInt));
     tree_.arrays.push_back(array("gb", Ty::kFloat));
     tree_.arrays.push_back(array("gc", Ty::kInt));
+    tree_.arrays.push_back(array("gd", Ty::kUns));
     const int n = o_.functions;
     for (int i = 0; i < n; ++i) {
       Func f;
       f.name = "f" + std::to_string(i);
       f.is_void = r_.chance(35);
-      f.ret = r_.chance(50) ? Ty::kInt : Ty::kFloat;
+      f.ret = any_type();
       f.nparams = r_.range(0, 4);
-      for (int p = 0; p < f.nparams; ++p) add_slot(f, r_.chance(55) ? Ty::kInt : Ty::kFloat, 0, false);
+      for (int p = 0; p < f.nparams; ++p) add_slot(f, any_type(), 0, false);
       body(f, i);
       tree_.funcs.push_back(std::move(f));
     }
@@ -125,7 +128,7 @@ class Generator {
  private:
   Array array(const std::string& name, Ty t) {
     Array a{name, t, {}};
-    for (int k = 0; k < kArrayLen; ++k) a.init.push_back(t == Ty::kInt ? int_const_word() : single_of(float_const_value()));
+    for (int k = 0; k < kArrayLen; ++k) a.init.push_back(is_int(t) ? int_const_word() : single_of(float_const_value()));
     return a;
   }
   int add_slot(Func& f, Ty t, uint32_t init, bool loop) {
@@ -135,6 +138,10 @@ class Generator {
     return static_cast<int>(f.slots.size() - 1);
   }
 
+  Ty any_type() {
+    const int k = r_.below(100);
+    return k < 45 ? Ty::kInt : k < 85 ? Ty::kFloat : Ty::kUns;
+  }
   uint32_t int_const_word() {
     const int k = r_.below(10);
     if (k < 6) return static_cast<uint32_t>(r_.range(-20, 20));
@@ -152,10 +159,11 @@ class Generator {
   void body(Func& f, int index) {
     fi_ = index;
     f_ = &f;
-    const int nlocals = r_.range(1, 5);
+    // now and then many locals: register pressure, spills
+    const int nlocals = r_.chance(15) ? r_.range(8, 14) : r_.range(1, 5);
     for (int i = 0; i < nlocals; ++i) {
-      const Ty t = r_.chance(50) ? Ty::kInt : Ty::kFloat;
-      add_slot(f, t, t == Ty::kInt ? int_const_word() : single_of(float_const_value()), false);
+      const Ty t = any_type();
+      add_slot(f, t, is_int(t) ? int_const_word() : single_of(float_const_value()), false);
     }
     if (r_.chance(30)) f.arrays.push_back(array("la", Ty::kInt));
     if (r_.chance(30)) f.arrays.push_back(array("lb", Ty::kFloat));
@@ -243,9 +251,9 @@ class Generator {
     if (s.k == Stmt::kCompound) {
       static const char* const kIntOps[] = {"+", "-", "*", "&", "|", "^", "<<", ">>"};
       static const char* const kFloatOps[] = {"+", "-", "*"};
-      if (s.lv.t == Ty::kInt) {
+      if (is_int(s.lv.t)) {
         s.op = kIntOps[r_.below(8)];
-        s.e = (s.op == "<<" || s.op == ">>") ? shift_count(1) : expr(Ty::kInt, o_.max_depth - 1);
+        s.e = (s.op == "<<" || s.op == ">>") ? shift_count(1) : expr(s.lv.t, o_.max_depth - 1);
       } else {
         s.op = kFloatOps[r_.below(3)];
         s.e = expr(Ty::kFloat, o_.max_depth - 1);
@@ -327,6 +335,7 @@ class Generator {
     e.a.push_back(std::move(y));
     return e;
   }
+  static Expr typed(Expr e, Ty t) { e.t = t; return e; }
   Expr shift_count(int depth) {
     if (r_.chance(60)) return int_const(static_cast<uint32_t>(r_.below(32)));
     return bin("&", expr(Ty::kInt, depth), int_const(31));
@@ -382,7 +391,12 @@ class Generator {
 
   Expr expr(Ty t, int depth) {
     if (depth <= 0 || r_.chance(25)) {
-      if (r_.chance(30)) return t == Ty::kInt ? int_const(int_const_word()) : float_const(float_const_value());
+      if (r_.chance(30)) {
+        if (t == Ty::kFloat) return float_const(float_const_value());
+        Expr c = int_const(int_const_word());
+        c.t = t;
+        return c;
+      }
       return variable(t);
     }
     const int k = r_.below(100);
@@ -408,39 +422,41 @@ class Generator {
       Expr e;
       e.k = Expr::kCast;
       e.t = t;
-      e.a.push_back(unfolded(expr(t == Ty::kInt ? Ty::kFloat : Ty::kInt, depth - 1), t == Ty::kInt ? Ty::kFloat : Ty::kInt));
+      // float <-> int, float <-> unsigned, int <-> unsigned
+      Ty from = t == Ty::kFloat ? (r_.chance(70) ? Ty::kInt : Ty::kUns) : r_.chance(75) ? Ty::kFloat : (t == Ty::kInt ? Ty::kUns : Ty::kInt);
+      e.a.push_back(unfolded(expr(from, depth - 1), from));
       return e;
     }
-    if (t == Ty::kInt) {
-      if (k < 30) return cmp(r_.chance(50) ? Ty::kInt : Ty::kFloat, depth - 1);
+    if (is_int(t)) {
+      if (k < 30 && t == Ty::kInt) return cmp(any_type(), depth - 1);
       if (k < 34) {
         Expr e;
         e.k = r_.chance(50) ? Expr::kLAnd : Expr::kLOr;
-        e.t = Ty::kInt;
-        e.a.push_back(expr(Ty::kInt, depth - 1));
-        e.a.push_back(expr(Ty::kInt, depth - 1));
+        e.t = t;
+        e.a.push_back(expr(any_type(), depth - 1));
+        e.a.push_back(expr(any_type(), depth - 1));
         return e;
       }
       if (k < 40) {
         Expr e;
         e.k = r_.chance(33) ? Expr::kLNot : Expr::kUn;
-        e.t = Ty::kInt;
+        e.t = t;
         e.op = r_.chance(50) ? "-" : "~";
-        e.a.push_back(expr(Ty::kInt, depth - 1));
+        e.a.push_back(expr(e.k == Expr::kLNot ? any_type() : t, depth - 1));
         e.constant = e.a[0].constant;
         return e;
       }
       static const char* const kOps[] = {"+", "-", "*", "&", "|", "^", "<<", ">>", "/", "%", "+", "-"};
       const std::string op = kOps[r_.below(12)];
-      Expr x = expr(Ty::kInt, depth - 1);
+      Expr x = expr(t, depth - 1);
       if (op == "<<" || op == ">>") return bin(op, std::move(x), shift_count(depth - 1));
       if (op == "/" || op == "%") {
         // a positive divisor: a constant 1..40 or (e & 15) + 1
-        Expr d = r_.chance(40) ? int_const(static_cast<uint32_t>(r_.range(1, 40)))
-                               : bin("+", bin("&", expr(Ty::kInt, depth - 1), int_const(15)), int_const(1));
+        Expr d = r_.chance(40) ? typed(int_const(static_cast<uint32_t>(r_.range(1, 40))), t)
+                               : bin("+", bin("&", expr(t, depth - 1), typed(int_const(15), t)), typed(int_const(1), t));
         return bin(op, std::move(x), std::move(d));
       }
-      return bin(op, std::move(x), expr(Ty::kInt, depth - 1));
+      return bin(op, std::move(x), expr(t, depth - 1));
     }
     if (k < 30) {
       Expr e;
@@ -484,7 +500,7 @@ class Printer {
   }
 
  private:
-  static std::string type(Ty t) { return t == Ty::kInt ? "int" : "float"; }
+  static std::string type(Ty t) { return t == Ty::kInt ? "int" : t == Ty::kUns ? "unsigned" : "float"; }
   static std::string int_text(uint32_t w) {
     const auto v = static_cast<int32_t>(w);
     if (v == INT32_MIN) return "(-2147483647 - 1)";
@@ -498,7 +514,9 @@ class Printer {
     if (s.find('.') == std::string::npos && s.find('e') == std::string::npos) s += ".0";
     return v < 0 ? "(-" + s + ")" : s;
   }
-  static std::string word_text(Ty t, uint32_t w) { return t == Ty::kInt ? int_text(w) : float_text(c30::single_to_double(w)); }
+  static std::string word_text(Ty t, uint32_t w) {
+    return t == Ty::kInt ? int_text(w) : t == Ty::kUns ? std::to_string(w) + "u" : float_text(c30::single_to_double(w));
+  }
   static std::string array_decl(const Array& a) {
     std::string s = type(a.t) + " " + a.name + "[" + std::to_string(kArrayLen) + "] = {";
     for (size_t i = 0; i < a.init.size(); ++i) s += (i ? ", " : "") + word_text(a.t, a.init[i]);
@@ -575,7 +593,7 @@ class Printer {
 
   std::string expr(const Expr& e) {
     switch (e.k) {
-      case Expr::kConst: return e.t == Ty::kInt ? int_text(e.ival) : float_text(e.fval);
+      case Expr::kConst: return e.t == Ty::kFloat ? float_text(e.fval) : word_text(e.t, e.ival);
       case Expr::kLocal: return slot_name(e.idx);
       case Expr::kGlobal: return t_.scalars[static_cast<size_t>(e.idx)].name;
       case Expr::kElem:
@@ -690,7 +708,7 @@ class Oracle {
         // the same result here: nothing in an expression writes a variable)
         const Val old = eval(s.lv);
         const Val r = eval(s.e);
-        store(s.lv, s.lv.t == Ty::kInt ? Val{int_op(s.op, old.i, r.i), kZero} : Val{0, float_op(s.op, old.f, r.f)});
+        store(s.lv, is_int(s.lv.t) ? Val{int_op(s.op, old.i, r.i, s.lv.t == Ty::kUns), kZero} : Val{0, float_op(s.op, old.f, r.f)});
         return Flow::kNext;
       }
       case Stmt::kCall: (void)eval(s.e); return Flow::kNext;
@@ -734,25 +752,25 @@ class Oracle {
   }
 
   bool truth(const Val& v, Ty t) {
-    if (t == Ty::kInt) return v.i != 0;
+    if (is_int(t)) return v.i != 0;
     return !c30::is_zero(v.f);
   }
 
   void store(const Expr& lv, Val v) {
     if (lv.k == Expr::kLocal) {
       Val& s = fr_->slots[static_cast<size_t>(lv.idx)];
-      if (lv.t == Ty::kInt) s.i = v.i;
+      if (is_int(lv.t)) s.i = v.i;
       else s.f = m_.locals_in_memory ? through_memory(v.f) : v.f;
       return;
     }
-    const uint32_t w = lv.t == Ty::kInt ? v.i : c30::to_single(v.f);
+    const uint32_t w = is_int(lv.t) ? v.i : c30::to_single(v.f);
     if (lv.k == Expr::kGlobal) { scalars_[static_cast<size_t>(lv.idx)] = w; return; }
     const uint32_t k = eval(lv.a[0]).i;
     auto& arr = lv.local_array ? fr_->arrays[static_cast<size_t>(lv.idx)] : arrays_[static_cast<size_t>(lv.idx)];
     arr.at(k) = w;
   }
 
-  static uint32_t int_op(const std::string& op, uint32_t a, uint32_t b) {
+  static uint32_t int_op(const std::string& op, uint32_t a, uint32_t b, bool uns) {
     const auto sa = static_cast<int32_t>(a), sb = static_cast<int32_t>(b);
     if (op == "+") return a + b;
     if (op == "-") return a - b;
@@ -761,9 +779,9 @@ class Oracle {
     if (op == "|") return a | b;
     if (op == "^") return a ^ b;
     if (op == "<<") return a << (b & 31);
-    if (op == ">>") return static_cast<uint32_t>(sa >> (b & 31));
-    if (op == "/") return static_cast<uint32_t>(sa / sb);
-    if (op == "%") return static_cast<uint32_t>(sa % sb);
+    if (op == ">>") return uns ? a >> (b & 31) : static_cast<uint32_t>(sa >> (b & 31));
+    if (op == "/") return uns ? a / b : static_cast<uint32_t>(sa / sb);
+    if (op == "%") return uns ? a % b : static_cast<uint32_t>(sa % sb);
     throw std::logic_error("int op " + op);
   }
   static Extended float_op(const std::string& op, Extended a, Extended b) {
@@ -787,24 +805,24 @@ class Oracle {
     Val v;
     switch (e.k) {
       case Expr::kConst:
-        if (e.t == Ty::kInt) v.i = e.ival; else v.f = constant(e.fval);
+        if (is_int(e.t)) v.i = e.ival; else v.f = constant(e.fval);
         return v;
       case Expr::kLocal: return fr_->slots[static_cast<size_t>(e.idx)];
       case Expr::kGlobal: {
         const uint32_t w = scalars_[static_cast<size_t>(e.idx)];
-        if (e.t == Ty::kInt) v.i = w; else v.f = load_single(w);
+        if (is_int(e.t)) v.i = w; else v.f = load_single(w);
         return v;
       }
       case Expr::kElem: {
         const uint32_t k = eval(e.a[0]).i;
         const auto& arr = e.local_array ? fr_->arrays[static_cast<size_t>(e.idx)] : arrays_[static_cast<size_t>(e.idx)];
         const uint32_t w = arr.at(k);
-        if (e.t == Ty::kInt) v.i = w; else v.f = load_single(w);
+        if (is_int(e.t)) v.i = w; else v.f = load_single(w);
         return v;
       }
       case Expr::kBin: {
         const Val a = eval(e.a[0]), b = eval(e.a[1]);
-        if (e.t == Ty::kInt) { v.i = int_op(e.op, a.i, b.i); return v; }
+        if (is_int(e.t)) { v.i = int_op(e.op, a.i, b.i, e.t == Ty::kUns); return v; }
         if (e.op == "/") {  // by a power of two: times the exact reciprocal
           uint32_t st = 0;
           v.f = c30::mpyf(a.f, constant(1.0 / e.a[1].fval), st);
@@ -820,11 +838,14 @@ class Oracle {
         else v.i = e.op == "-" ? 0u - a.i : ~a.i;
         return v;
       }
-      case Expr::kLNot: v.i = eval(e.a[0]).i == 0; return v;
+      case Expr::kLNot: v.i = !truth(eval(e.a[0]), e.a[0].t); return v;
       case Expr::kCmp: {
         const Val a = eval(e.a[0]), b = eval(e.a[1]);
         bool lt, eq;
-        if (e.a[0].t == Ty::kInt) {
+        if (e.a[0].t == Ty::kUns) {
+          lt = a.i < b.i;
+          eq = a.i == b.i;
+        } else if (e.a[0].t == Ty::kInt) {
           lt = static_cast<int32_t>(a.i) < static_cast<int32_t>(b.i);
           eq = a.i == b.i;
         } else {
@@ -843,13 +864,24 @@ class Oracle {
         v.i = r;
         return v;
       }
-      case Expr::kLAnd: v.i = eval(e.a[0]).i != 0 && eval(e.a[1]).i != 0; return v;
-      case Expr::kLOr: v.i = eval(e.a[0]).i != 0 || eval(e.a[1]).i != 0; return v;
+      case Expr::kLAnd: v.i = truth(eval(e.a[0]), e.a[0].t) && truth(eval(e.a[1]), e.a[1].t); return v;
+      case Expr::kLOr: v.i = truth(eval(e.a[0]), e.a[0].t) || truth(eval(e.a[1]), e.a[1].t); return v;
       case Expr::kCast: {
         const Val a = eval(e.a[0]);
         uint32_t st = 0;
-        if (e.t == Ty::kFloat) v.f = c30::float_(a.i, st);
-        else v.i = fix_trunc(a.f);
+        const Ty from = e.a[0].t;
+        if (e.t == Ty::kFloat) {
+          v.f = c30::float_(a.i, st);
+          if (from == Ty::kUns) {
+            // FLOAT reads the word as signed; c30cc adds 2^32 when the result is negative
+            const bool neg = static_cast<int32_t>(a.i) < 0;
+            v.f = c30::addf(v.f, neg ? constant(4294967296.0) : kZero, st);
+          }
+        } else if (from == Ty::kFloat) {
+          v.i = fix_trunc(a.f);
+        } else {
+          v.i = a.i;  // int <-> unsigned: the same word
+        }
         return v;
       }
       case Expr::kCond: return truth(eval(e.a[0]), Ty::kInt) ? eval(e.a[1]) : eval(e.a[2]);
