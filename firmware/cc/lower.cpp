@@ -2,6 +2,7 @@
 // parameter whose address is never taken lives in a virtual register; at -O0
 // every variable lives in its frame slot. Conditions are lowered as jumps
 // (lcc style); a small peephole removes jumps to the next instruction.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -389,7 +390,7 @@ class Lowerer {
       }
       for (int i = 0; i < t->len; ++i) {
         if (i < static_cast<int>(in.list.size())) init_mem(in.list[static_cast<size_t>(i)], t->base, offset(m, i * es));
-        else zero_mem(offset(m, i * es), es);
+        else zero_mem(offset(m, i * es), t->base);
       }
       return;
     }
@@ -398,17 +399,24 @@ class Lowerer {
       for (size_t i = 0; i < t->sdef->members.size(); ++i) {
         const Member& mb = t->sdef->members[i];
         if (i < in.list.size()) init_mem(in.list[i], mb.type, offset(m, mb.offset));
-        else zero_mem(offset(m, mb.offset), size_words(*mb.type));
+        else zero_mem(offset(m, mb.offset), mb.type);
       }
       return;
     }
     Opnd x = value(in.expr);
     store(m, in_reg(x, cls_of(*t)), cls_of(*t));
   }
-  void zero_mem(Opnd m, int n) {
-    if (n <= 0) return;
-    Opnd z = in_reg(imm(0), Cls::kInt);
-    for (int i = 0; i < n; ++i) store(offset(m, i), z, Cls::kInt);
+  // Zero of type t: integer words 0, float words 0.0 (the C30's zero is 0x80000000,
+  // word 0 is 1.0), so a zero-filled object is never what C calls zero for floats.
+  void zero_mem(Opnd m, const TypeP& t) {
+    std::vector<bool> fl;
+    float_words(*t, fl);
+    Opnd zi, zf;
+    for (size_t i = 0; i < fl.size(); ++i) {
+      Opnd& z = fl[i] ? zf : zi;
+      if (z.kind == Opnd::kNone) z = in_reg(fl[i] ? fimm(0.0) : imm(0), fl[i] ? Cls::kFloat : Cls::kInt);
+      store(offset(m, static_cast<int64_t>(i)), z, fl[i] ? Cls::kFloat : Cls::kInt);
+    }
   }
   void copy_words(Opnd dst, Opnd src, int n) {
     for (int i = 0; i < n; ++i) {
@@ -787,10 +795,15 @@ class Lowerer {
       if (!v.defined) continue;
       const int size = std::max(1, size_words(*v.type));
       if (!v.is_static) out.push_back("\t.global\t" + v.asm_name);
-      if (!v.has_init) {
+      std::vector<bool> fl;
+      float_words(*v.type, fl);
+      const bool has_float = std::find(fl.begin(), fl.end(), true) != fl.end();
+      if (!v.has_init && !has_float) {
         out.push_back("\t.bss\t" + v.asm_name + "," + std::to_string(size));
         continue;
       }
+      // an object with float words and no initialiser goes to .data with explicit
+      // 0.0 words: .bss is zero-filled, and the word 0 is 1.0 in the C30's format
       out.push_back("\t.data");
       out.push_back(v.asm_name + ":");
       std::vector<std::string> words;
@@ -809,7 +822,6 @@ class Lowerer {
 
   void data_init(const Init& in, const TypeP& t, std::vector<std::string>& w) {
     if (t->kind == TK::kArray) {
-      const int es = size_words(*t->base);
       if (!in.is_list && in.expr && in.expr->kind == NK::kStr) {
         const std::string& s = in.expr->str;
         for (int i = 0; i < t->len; ++i)
@@ -818,7 +830,7 @@ class Lowerer {
       }
       for (int i = 0; i < t->len; ++i) {
         if (i < static_cast<int>(in.list.size())) data_init(in.list[static_cast<size_t>(i)], t->base, w);
-        else for (int k = 0; k < es; ++k) w.push_back(".word\t0");
+        else zero_words(*t->base, w);
       }
       return;
     }
@@ -826,14 +838,14 @@ class Lowerer {
       for (size_t i = 0; i < t->sdef->members.size(); ++i) {
         const Member& m = t->sdef->members[i];
         if (i < in.list.size()) data_init(in.list[i], m.type, w);
-        else for (int k = 0; k < size_words(*m.type); ++k) w.push_back(".word\t0");
+        else zero_words(*m.type, w);
       }
       return;
     }
     ConstVal c;
     if (!in.expr || !const_value(*in.expr, c)) {
       if (in.expr) ctx_.error(in.expr->loc, "initializer element is not constant");
-      w.push_back(".word\t0");
+      zero_words(*t, w);
       return;
     }
     if (is_float(*t)) {
@@ -845,6 +857,28 @@ class Lowerer {
       const int64_t i = c.is_float ? static_cast<int64_t>(std::trunc(c.f)) : c.i;
       w.push_back(".word\t" + hex32(static_cast<uint32_t>(i)));
     }
+  }
+  // Per word of an object of type t: does it hold a float?
+  static void float_words(const Type& t, std::vector<bool>& out) {
+    if (t.kind == TK::kArray) {
+      for (int i = 0; i < std::max(0, t.len); ++i) float_words(*t.base, out);
+    } else if (t.kind == TK::kStruct && t.sdef) {
+      const size_t base = out.size();
+      out.resize(base + static_cast<size_t>(std::max(0, t.sdef->size)), false);
+      for (const Member& m : t.sdef->members) {
+        std::vector<bool> sub;
+        float_words(*m.type, sub);
+        for (size_t k = 0; k < sub.size(); ++k)
+          if (base + static_cast<size_t>(m.offset) + k < out.size()) out[base + static_cast<size_t>(m.offset) + k] = sub[k];
+      }
+    } else {
+      out.push_back(is_float(t));
+    }
+  }
+  void zero_words(const Type& t, std::vector<std::string>& w) {
+    std::vector<bool> fl;
+    float_words(t, fl);
+    for (bool f : fl) w.push_back(f ? ".word\t" + hex32(c30::encode_single(0.0).word) : std::string(".word\t0"));
   }
   static std::string hex32(uint32_t v) {
     char b[16];

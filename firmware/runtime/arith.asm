@@ -75,10 +75,14 @@ __modi:
 __modi_done:
         rets
 
-* __divf: R0 = R0 / R1 (float) by Newton-Raphson on the reciprocal of |R1|:
-* x0 = 1.5 * 2^(-e-1) for |R1| = m * 2^e, then x = x * (2 - |R1| * x), five times
-* (relative error 1/2 -> 2^-32); the quotient is rounded by the final MPYF.
+* __divf: R0 = R0 / R1 (float), within 1 ulp of single precision and exact
+* when the quotient is a single (1/0.5 = 2). Newton-Raphson on x ~ 1/|b|:
+* x0 = 1.5 * 2^(-e-1) for |b| = m * 2^e, then x = x * (2 - |b| * x) five
+* times (MPYF reads 24-bit mantissas: x converges to ~2^-23). Then one
+* correction with the remainder: q = rnd(a * x), r = a - q * |b|, q + r * x,
+* rounded to single by RND. About 45 cycles (docs/performance.md).
 __divf:
+        push    R1                      ; bit 31 = the sign of b
         pushf   R0                      ; the dividend
         absf    R1,R2                   ; R2 = |b|
         pushf   R2
@@ -98,9 +102,16 @@ __divf_loop:
         subrf   2.0,R0                  ; 2 - |b| * x
         mpyf    R0,R3                   ; x = x * (2 - |b| * x)
         db      AR0,__divf_loop
-        popf    R0
-        mpyf    R3,R0                   ; a * (1/|b|)
-        cmpf    0.0,R1
+        popf    R0                      ; a
+        mpyf3   R3,R0,R1                ; q = a * x
+        rnd     R1                      ; q with a 24-bit mantissa: what MPYF reads of it
+        mpyf    R1,R2                   ; q * |b|
+        subrf   R0,R2                   ; r = a - q * |b|
+        mpyf    R3,R2                   ; r * x
+        addf    R2,R1                   ; q + r * x
+        rnd     R1,R0                   ; to the nearest single
+        pop     R1                      ; the sign word of b
+        cmpi    0,R1
         bge     __divf_done
         negf    R0
 __divf_done:

@@ -118,7 +118,7 @@ class Generator {
       tree_.funcs.push_back(std::move(f));
     }
     Func m;
-    m.name = "main";
+    m.name = o_.main_name;
     m.ret = Ty::kInt;
     body(m, n);
     tree_.funcs.push_back(std::move(m));
@@ -917,5 +917,23 @@ Generated generate(uint64_t seed, const GenOptions& options) {
 }
 
 Expected evaluate(const Generated& program, const Model& model) { return Oracle(*program.tree, model).run(); }
+
+std::string frozen_test(const Generated& g, const Expected& want) {
+  std::string s = "/* A frozen differential-test program (seed " + std::to_string(g.seed) +
+                  "): tests/unit/cc/diffgen.cpp generated it and its oracle computed\n"
+                  "   the words main checks; they are the same at -O0 and -O1. */\n" + g.source;
+  s += "\nint main(void) {\n  unsigned *p;\n  if (gen_main() != " + std::to_string(want.exit_code) + ") return 1;\n";
+  int check = 1;
+  for (size_t i = 0; i < g.watched.size(); ++i) {
+    const std::string name = g.watched[i].first.substr(1);
+    s += "  p = (unsigned *)&" + name + (g.watched[i].second > 1 ? "[0]" : "") + ";\n";
+    for (int k = 0; k < g.watched[i].second; ++k) {
+      char line[96];
+      std::snprintf(line, sizeof line, "  if (p[%d] != 0x%08Xu) return %d;\n", k, want.words[i][static_cast<size_t>(k)], ++check);
+      s += line;
+    }
+  }
+  return s + "  return 0;\n}\n";
+}
 
 }  // namespace c30::cc::diff

@@ -49,9 +49,15 @@ struct GenOptions {
   int functions = 4;     // helper functions besides main
   int max_stmts = 7;     // per block
   int max_depth = 4;     // expression depth
+  std::string main_name = "main";  // another name when the program is wrapped (frozen tests)
 };
 
 Generated generate(uint64_t seed, const GenOptions& options = {});
 Expected evaluate(const Generated& program, const Model& model);
+
+// A self-checking tests/cc program: `g` (generated with main_name "gen_main")
+// followed by a main that compares every watched word and gen_main's value
+// with `want` and returns the number of the first mismatch.
+std::string frozen_test(const Generated& g, const Expected& want);
 
 }  // namespace c30::cc::diff

@@ -62,3 +62,12 @@ TEST_CASE("codegen: interrupt functions save what they use and return with RETI"
   CHECK(has(a, "RETI"));
   CHECK_FALSE(has(a, "RETS"));
 }
+
+TEST_CASE("codegen: uninitialised floats are 0.0 words in .data, not .bss zero-fill (1.0)", "[codegen]") {
+  const std::string a = assembly_of("float g; int n; float v[2] = {1.0}; int main(void) { return n + (int)(g + v[1]); }");
+  INFO(a);
+  CHECK(has(a, "\t.bss\t_n,1"));
+  CHECK_FALSE(has(a, ".bss\t_g"));
+  CHECK(has(a, "_g:\n\t.word\t080000000h"));
+  CHECK(has(a, "_v:\n\t.word\t000000000h\n\t.word\t080000000h"));
+}

@@ -1,0 +1,104 @@
+// The runtime's arithmetic (firmware/runtime/arith.asm) on the emulator:
+// float division within 1 ulp of the exact quotient and exact when the
+// quotient is a single; integer division and modulo over the full range.
+#include <cmath>
+#include <cstdio>
+
+#include "arith/formats.hpp"
+#include "cc_test.hpp"
+
+using namespace c30::cc::test;
+
+namespace {
+
+struct Lcg {
+  uint64_t s;
+  uint32_t next() { s = s * 6364136223846793005ull + 1442695040888963407ull; return static_cast<uint32_t>(s >> 32); }
+};
+
+// A random single with an exponent in [-lo, lo].
+uint32_t random_single(Lcg& r, int lo) {
+  const int e = static_cast<int>(r.next() % static_cast<uint32_t>(2 * lo + 1)) - lo;
+  const uint32_t mant = r.next() & 0xFFFFFFu;  // sign + 23 fraction bits
+  return (static_cast<uint32_t>(e & 0xFF) << 24) | mant;
+}
+
+// Runs `body` (which fills the global float array q from a and b) and returns q.
+std::vector<uint32_t> run_pairs(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b, const std::string& body,
+                                int opt = 1) {
+  const size_t n = a.size();
+  std::string src = "unsigned a[" + std::to_string(n) + "] = {";
+  for (size_t i = 0; i < n; ++i) src += (i ? "," : "") + std::to_string(a[i]) + "u";
+  src += "};\nunsigned b[" + std::to_string(n) + "] = {";
+  for (size_t i = 0; i < n; ++i) src += (i ? "," : "") + std::to_string(b[i]) + "u";
+  src += "};\nfloat q[" + std::to_string(n) + "];\nint main(void) {\n  int i;\n  float *fa = (float *)a, *fb = (float *)b;\n"
+         "  for (i = 0; i < " + std::to_string(n) + "; i++) " + body + "\n  return 0;\n}\n";
+  c30::cc::Options o;
+  o.opt_level = opt;
+  o.preprocess = false;
+  auto bp = c30::cc::build_program({{"div.c", src}}, o);
+  for (const auto& d : bp.diagnostics.all()) UNSCOPED_INFO(c30::format_diagnostic(d));
+  REQUIRE(bp.executable);
+  c30::sim::MachineConfig cfg;
+  cfg.mode = c30::sim::Mode::kFunctional;
+  c30::sim::Machine m(cfg);
+  std::string err;
+  REQUIRE(m.load(*bp.executable, err));
+  REQUIRE(m.run_until(200'000'000) == c30::sim::RunEnd::kHalted);
+  const uint32_t base = symbol_address(*bp.executable, "_q");
+  std::vector<uint32_t> out;
+  for (size_t i = 0; i < n; ++i) out.push_back(m.bus().peek(base + static_cast<uint32_t>(i)));
+  return out;
+}
+
+double ulps(double got, double exact) {
+  if (exact == 0) return got == 0 ? 0 : 1e9;
+  int e = 0;
+  std::frexp(exact, &e);  // exact = f * 2^e, 0.5 <= |f| < 1
+  return std::fabs(got - exact) / std::ldexp(1.0, e - 24);
+}
+
+}  // namespace
+
+TEST_CASE("runtime: float division is within 1 ulp of the exact quotient", "[runtime]") {
+  double worst = 0;
+  int exact_rounded = 0, total = 0;
+  for (uint64_t seed : {12345u, 999u, 4242u}) {
+  Lcg r{seed};
+  std::vector<uint32_t> a, b;
+  for (int i = 0; i < 300; ++i) {
+    a.push_back(random_single(r, 30));
+    b.push_back(random_single(r, 30));
+  }
+  const auto q = run_pairs(a, b, "q[i] = fa[i] / fb[i];");
+  for (size_t i = 0; i < a.size(); ++i, ++total) {
+    const double x = c30::single_to_double(a[i]), y = c30::single_to_double(b[i]);
+    const double e = x / y, got = c30::single_to_double(q[i]);
+    const double u = ulps(got, e);
+    INFO("a = " << x << " b = " << y << " exact " << e << " got " << got << " (" << u << " ulp)");
+    CHECK(u <= 1.0);
+    worst = std::max(worst, u);
+    if (q[i] == c30::encode_single(e).word) ++exact_rounded;
+  }
+  }
+  std::printf("__divf: worst error %.3f ulp over %d quotients, %d correctly rounded\n", worst, total, exact_rounded);
+}
+
+TEST_CASE("runtime: float division is exact when the quotient is a single", "[runtime]") {
+  Lcg r{777};
+  std::vector<uint32_t> a, b;
+  for (int i = 0; i < 300; ++i) {
+    // b and k with 12-bit mantissas: a = b * k is exact, and so is a / b = k
+    const double y = std::ldexp(static_cast<double>((r.next() & 0xFFF) | 0x800), static_cast<int>(r.next() % 40) - 20 - 11);
+    const double k = std::ldexp(static_cast<double>((r.next() & 0xFFF) | 0x800), static_cast<int>(r.next() % 20) - 10 - 11) *
+                     ((r.next() & 1) ? -1 : 1);
+    a.push_back(c30::encode_single(y * k).word);
+    b.push_back(c30::encode_single(i % 3 == 0 ? -y : y).word);
+  }
+  const auto q = run_pairs(a, b, "q[i] = fa[i] / fb[i];");
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double x = c30::single_to_double(a[i]), y = c30::single_to_double(b[i]);
+    INFO(x << " / " << y);
+    CHECK(c30::single_to_double(q[i]) == x / y);
+  }
+}
