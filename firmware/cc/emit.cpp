@@ -63,9 +63,12 @@ class Emitter {
     line(f.name + ":");
     prologue(isr);
     for (size_t i = 0; i < f.code.size(); ++i) inst(f.code[i], i + 1 == f.code.size());
+    for (const auto& l : buf_) out_ << l << "\n";
+    buf_.clear();
   }
 
   void finish(const IrUnit& u) {
+    f_ = nullptr;
     for (const auto& d : u.data) line(d);
     std::string text = out_.str();
     for (const auto& r : refs_)
@@ -78,11 +81,26 @@ class Emitter {
 
  private:
   // ------------------------------------------------------------ output
-  void line(const std::string& s) { out_ << s << "\n"; }
+  // A function's lines are buffered (buf_) so later steps can edit them (RPTB's end label);
+  // finish() writes the unit's data straight to out_.
+  void line(const std::string& s) {
+    if (f_) buf_.push_back(s);
+    else out_ << s << "\n";
+  }
   void ins(const std::string& mnemonic, const std::string& ops = "") {
-    out_ << "\t" << mnemonic;
-    if (!ops.empty()) out_ << "\t" << ops;
-    out_ << "\n";
+    std::string l = "\t" + mnemonic;
+    if (!ops.empty()) l += "\t" + ops;
+    line(l);
+  }
+  // Labels the last instruction emitted so far (RPTB's RE is the block's last instruction).
+  void label_last_instruction(const std::string& label) {
+    for (size_t k = buf_.size(); k-- > 0;) {
+      const std::string& l = buf_[k];
+      if (l.size() > 1 && l[0] == '\t' && l[1] != '.') {
+        buf_.insert(buf_.begin() + static_cast<std::ptrdiff_t>(k), label + ":");
+        return;
+      }
+    }
   }
   std::string pool(const std::string& value) {
     auto it = pool_.find(value);
@@ -280,6 +298,12 @@ class Emitter {
       case Op::kLine: line("; " + i.text); return;
       case Op::kAsm: line(i.text); return;
       case Op::kJmp: ins("B", label_name(i.label)); return;
+      case Op::kRptb:
+        // RC = count - 1; RPTB sets RS to the next instruction and RE to the end label
+        ins("LDI", imm_text(i.a.imm - 1, ImmKind::kSigned) + ",RC");
+        ins("RPTB", label_name(i.label));
+        return;
+      case Op::kRptbEnd: label_last_instruction(label_name(i.nargs)); return;
       case Op::kMov: mov(i); return;
       case Op::kStore: {
         const std::string a = in_reg(i.a, i.cls, kR0);
@@ -479,6 +503,7 @@ class Emitter {
   int locals_ = 0;
   bool need_fp_ = false;
   std::vector<int> saved_;
+  std::vector<std::string> buf_;
   std::map<std::string, std::string> pool_;
   std::set<std::string> refs_;
   std::vector<std::pair<std::string, std::string>> pool_order_;

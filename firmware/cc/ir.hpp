@@ -39,6 +39,9 @@ enum class Op : uint8_t {
   kCall,   // d = call sym / call a;  nargs words popped after
   kRet,    // return a (optional)
   kAsm,    // text verbatim
+  kRptb,   // -O2: repeat the block up to the matching kRptbEnd a times (imm > 0); label = end label
+  kRptbEnd,// the block's last IR instruction was the one before; label = the block's first label
+           // (the back edge, for liveness), nargs = the end label
   kLine,   // source line comment (text)
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <set>
 
 #include "cc/ir.hpp"
 #include "arith/formats.hpp"
@@ -311,6 +312,7 @@ class Lowerer {
         return;
       }
       case NK::kFor: {
+        if (opt_.opt_level >= 2 && repeat_block_loop(s)) return;
         const int top = new_label(), body = new_label(), next = new_label(), end = new_label();
         stmt(s->init);
         // rotated loop: test once before, then at the bottom
@@ -364,6 +366,101 @@ class Lowerer {
       default: return;
     }
   }
+  // -O2: `for (i = c0; i < c1; i++) body` with c1 > c0 constants, i an integer
+  // in a register that the body does not assign, and a body that calls nothing
+  // and jumps nowhere outside itself, becomes RPTB (docs/c-subset.md): RC =
+  // c1 - c0 - 1, the block is the body and the increment, no compare and no
+  // branch per iteration. Returns false (having emitted nothing) otherwise.
+  bool repeat_block_loop(const NodeP& s) {
+    if (fn_->is_interrupt || !s->cond || !s->inc || !s->init) return false;
+    // the loop variable and its start value
+    const Var* v = nullptr;
+    int64_t c0 = 0;
+    if (s->init->kind == NK::kExprStmt && s->init->lhs->kind == NK::kAssign && s->init->lhs->lhs->kind == NK::kVar &&
+        s->init->lhs->rhs->kind == NK::kNum) {
+      v = s->init->lhs->lhs->var.get();
+      c0 = s->init->lhs->rhs->ival;
+    } else if (s->init->kind == NK::kBlock && s->init->list.size() == 1 && s->init->list[0]->kind == NK::kDecl) {
+      v = s->init->list[0]->var.get();
+      if (!v->has_init || v->init.is_list || !v->init.expr || v->init.expr->kind != NK::kNum) return false;
+      c0 = v->init.expr->ival;
+    }
+    if (!v || !promoted(*v) || !is_integer(*v->type)) return false;
+    const NodeP& c = s->cond;
+    if (c->kind != NK::kBinary || c->op != "<" || c->lhs->kind != NK::kVar || c->lhs->var.get() != v || c->rhs->kind != NK::kNum)
+      return false;
+    const int64_t c1 = c->rhs->ival;
+    const NodeP& inc = s->inc;
+    const bool step1 = ((inc->kind == NK::kPostInc || inc->kind == NK::kPreInc) && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v) ||
+                       (inc->kind == NK::kCompound && inc->op == "+" && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v &&
+                        inc->rhs->kind == NK::kNum && inc->rhs->ival == 1);
+    const int64_t n = c1 - c0;
+    if (!step1 || n <= 0 || n > 0x7FFFFFFF || (v->type->is_unsigned && (c0 < 0 || c1 < 0))) return false;
+    if (assigns(s->body, v)) return false;
+    // lower the body first; keep the result only if the block is self-contained
+    const size_t mark = f_->code.size();
+    const int saved_labels = label_count_;
+    const uint32_t saved_line = last_line_;
+    stmt(s->init);
+    const size_t rpt_at = f_->code.size();
+    const int body = new_label(), next = new_label(), end = new_label();
+    label(body);
+    loop_push(end, next);
+    stmt(s->body);
+    loop_pop();
+    label(next);
+    expr(s->inc);
+    bool ok = f_->code.size() > rpt_at + 3;  // something besides the labels
+    std::set<int> inside;
+    for (size_t k = rpt_at; k < f_->code.size(); ++k) if (f_->code[k].op == Op::kLabel) inside.insert(f_->code[k].label);
+    for (size_t k = rpt_at; ok && k < f_->code.size(); ++k) {
+      const Inst& i = f_->code[k];
+      if (i.op == Op::kCall || i.op == Op::kRet || i.op == Op::kAsm || i.op == Op::kRptb) ok = false;
+      if (i.op == Op::kBin && is_helper(static_cast<Bin>(i.sub))) ok = false;
+      if ((i.op == Op::kBr || i.op == Op::kJmp) && !inside.count(i.label)) ok = false;
+    }
+    if (!ok) {
+      f_->code.resize(mark);
+      label_count_ = saved_labels;
+      last_line_ = saved_line;
+      return false;
+    }
+    Inst r;
+    r.op = Op::kRptb;
+    r.a = imm(n);
+    r.label = end;
+    f_->code.insert(f_->code.begin() + static_cast<std::ptrdiff_t>(rpt_at), r);
+    Inst e;
+    e.op = Op::kRptbEnd;
+    e.label = body;
+    e.nargs = end;
+    add(e);
+    return true;
+  }
+  // Does statement/expression `n` assign (or increment) the variable v?
+  static bool assigns(const NodeP& n, const Var* v) {
+    if (!n) return false;
+    switch (n->kind) {
+      case NK::kAssign: case NK::kCompound: case NK::kPreInc: case NK::kPreDec: case NK::kPostInc: case NK::kPostDec:
+        if (n->lhs && n->lhs->kind == NK::kVar && n->lhs->var.get() == v) return true;
+        break;
+      case NK::kDecl:
+        if (n->var.get() == v) return true;
+        if (n->var && n->var->has_init && init_assigns(n->var->init, v)) return true;
+        break;
+      default: break;
+    }
+    for (const NodeP* k : {&n->lhs, &n->rhs, &n->cond, &n->then, &n->els, &n->init, &n->inc, &n->body})
+      if (assigns(*k, v)) return true;
+    for (const auto& k : n->list) if (assigns(k, v)) return true;
+    return false;
+  }
+  static bool init_assigns(const Init& in, const Var* v) {
+    if (in.expr && assigns(in.expr, v)) return true;
+    for (const auto& k : in.list) if (init_assigns(k, v)) return true;
+    return false;
+  }
+
   void loop_push(int brk, int cont) { breaks_.push_back(brk); continues_.push_back(cont); }
   void loop_pop() { breaks_.pop_back(); continues_.pop_back(); }
 

@@ -42,7 +42,7 @@ Allocation allocate(IrFunc& f, int opt_level) {
     if (i == 0 || f.code[i].op == Op::kLabel) starts.push_back(i);
     else {
       const Op p = f.code[i - 1].op;
-      if (p == Op::kBr || p == Op::kJmp || p == Op::kRet) starts.push_back(i);
+      if (p == Op::kBr || p == Op::kJmp || p == Op::kRet || p == Op::kRptbEnd) starts.push_back(i);
     }
   }
   starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
@@ -66,7 +66,7 @@ Allocation allocate(IrFunc& f, int opt_level) {
       // a kRet inside the body is followed by a jump to the epilogue
       succ[b].push_back(b + 1);
     } else {
-      if (last.op == Op::kBr) to_label(last.label);
+      if (last.op == Op::kBr || last.op == Op::kRptbEnd) to_label(last.label);  // RPTB: the back edge
       if (b + 1 < nb) succ[b].push_back(b + 1);
     }
   }

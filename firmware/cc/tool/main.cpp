@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
   app.add_flag("-S", asm_only, "write assembly (FILE.asm) with C source lines as comments");
   app.add_flag("-c", object_only, "write objects (FILE.obj), do not link");
   int level = 1;
-  app.add_option("-O", level, "optimisation level: -O0 every variable and temporary in memory, -O1 (default) register allocation")
-      ->check(CLI::Range(0, 1));
+  app.add_option("-O", level, "optimisation level: -O0 every variable and temporary in memory, -O1 (default) register allocation, -O2 also RPTB loops")
+      ->check(CLI::Range(0, 2));
   app.add_option("-I", includes, "include directory (after firmware/include)");
   app.add_option("-D", defines, "define a macro (NAME or NAME=VALUE)");
   app.add_option("-T", command_file, "linker command file (default: the C30 map, see c30ld)");

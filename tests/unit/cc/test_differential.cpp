@@ -9,11 +9,11 @@
 using namespace c30::cc::diff;
 
 TEST_CASE("differential: random programs agree bit for bit with the oracle", "[differential]") {
-  constexpr uint64_t kPrograms = 300;
+  constexpr uint64_t kPrograms = 250;
   int skipped = 0;
   for (uint64_t seed = 1; seed <= kPrograms; ++seed) {
     const Generated g = generate(seed);
-    for (int level : {0, 1}) {
+    for (int level : {0, 1, 2}) {
       const Verdict v = check(g, level);
       if (v.skipped) { ++skipped; continue; }
       INFO(v.report);

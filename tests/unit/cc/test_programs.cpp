@@ -1,4 +1,4 @@
-// Every tests/cc/*.c program: compiled at -O0 and -O1, run on the emulator;
+// Every tests/cc/*.c program: compiled at -O0, -O1 and -O2, run on the emulator;
 // main returns 0 when all its own checks pass (a nonzero value names the check).
 #include <filesystem>
 #include <fstream>
@@ -18,14 +18,14 @@ std::vector<std::filesystem::path> programs() {
 }
 }  // namespace
 
-TEST_CASE("tests/cc programs return 0 at -O1 and -O0", "[programs]") {
+TEST_CASE("tests/cc programs return 0 at -O2, -O1 and -O0", "[programs]") {
   const auto files = programs();
   REQUIRE(files.size() >= 1);
   for (const auto& f : files) {
     std::ifstream in(f);
     std::stringstream s;
     s << in.rdbuf();
-    for (int level : {1, 0}) {
+    for (int level : {2, 1, 0}) {
       DYNAMIC_SECTION(f.filename().string() << " -O" << level) {
         Outcome o = run_c(s.str(), level, c30::sim::Mode::kFunctional, 50'000'000, f.string());
         INFO(o.log);
