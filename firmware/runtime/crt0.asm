@@ -11,6 +11,7 @@ __c30_stack .usect ".stack",512         ; grows upward: *++SP
         .text
 _c_int00:
         ldp     __c30_exit_code         ; DP = the data page for the whole program (small model)
+        or      0800h,ST                ; CE: enable the instruction cache (code is usually in wait-stated memory)
         ldi     @__c30_k_stack,SP
         ldi     @__c30_k_bss,AR0        ; zero .bss
         ldi     @__c30_k_bss_end,R1
