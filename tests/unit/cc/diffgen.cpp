@@ -344,6 +344,16 @@ class Generator {
     return e;
   }
   static Expr typed(Expr e, Ty t) { e.t = t; return e; }
+  // An int expression where type t is wanted: an explicit (unsigned) conversion.
+  static Expr as_type(Expr e, Ty t) {
+    if (e.t == t) return e;
+    Expr c;
+    c.k = Expr::kCast;
+    c.t = t;
+    c.constant = e.constant;
+    c.a.push_back(std::move(e));
+    return c;
+  }
   Expr shift_count(int depth) {
     if (r_.chance(60)) return int_const(static_cast<uint32_t>(r_.below(32)));
     return bin("&", expr(Ty::kInt, depth), int_const(31));
@@ -440,19 +450,19 @@ class Generator {
       if (k < 34) {
         Expr e;
         e.k = r_.chance(50) ? Expr::kLAnd : Expr::kLOr;
-        e.t = t;
+        e.t = Ty::kInt;  // C: && and || are int; in an unsigned context, converted
         e.a.push_back(expr(any_type(), depth - 1));
         e.a.push_back(expr(any_type(), depth - 1));
-        return e;
+        return as_type(std::move(e), t);
       }
       if (k < 40) {
         Expr e;
         e.k = r_.chance(33) ? Expr::kLNot : Expr::kUn;
-        e.t = t;
+        e.t = e.k == Expr::kLNot ? Ty::kInt : t;  // C: !x is int
         e.op = r_.chance(50) ? "-" : "~";
         e.a.push_back(expr(e.k == Expr::kLNot ? any_type() : t, depth - 1));
         e.constant = e.a[0].constant;
-        return e;
+        return as_type(std::move(e), t);
       }
       static const char* const kOps[] = {"+", "-", "*", "&", "|", "^", "<<", ">>", "/", "%", "+", "-"};
       const std::string op = kOps[r_.below(12)];

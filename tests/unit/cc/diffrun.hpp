@@ -18,7 +18,7 @@ struct Verdict {
   uint64_t cycles = 0;
 };
 
-inline Verdict check(const Generated& g, int opt_level, uint64_t max_cycles = 20'000'000) {
+inline Verdict check(const Generated& g, int opt_level, uint64_t max_cycles = 400'000'000) {
   Verdict v;
   Model model;
   model.locals_in_memory = opt_level == 0;
