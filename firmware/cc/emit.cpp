@@ -63,9 +63,12 @@ class Emitter {
     line(f.name + ":");
     prologue(isr);
     for (size_t i = 0; i < f.code.size(); ++i) inst(f.code[i], i + 1 == f.code.size());
+    for (const auto& l : buf_) out_ << l << "\n";
+    buf_.clear();
   }
 
   void finish(const IrUnit& u) {
+    f_ = nullptr;
     for (const auto& d : u.data) line(d);
     std::string text = out_.str();
     for (const auto& r : refs_)
@@ -78,11 +81,26 @@ class Emitter {
 
  private:
   // ------------------------------------------------------------ output
-  void line(const std::string& s) { out_ << s << "\n"; }
+  // A function's lines are buffered (buf_) so later steps can edit them (RPTB's end label);
+  // finish() writes the unit's data straight to out_.
+  void line(const std::string& s) {
+    if (f_) buf_.push_back(s);
+    else out_ << s << "\n";
+  }
   void ins(const std::string& mnemonic, const std::string& ops = "") {
-    out_ << "\t" << mnemonic;
-    if (!ops.empty()) out_ << "\t" << ops;
-    out_ << "\n";
+    std::string l = "\t" + mnemonic;
+    if (!ops.empty()) l += "\t" + ops;
+    line(l);
+  }
+  // Labels the last instruction emitted so far (RPTB's RE is the block's last instruction).
+  void label_last_instruction(const std::string& label) {
+    for (size_t k = buf_.size(); k-- > 0;) {
+      const std::string& l = buf_[k];
+      if (l.size() > 1 && l[0] == '\t' && l[1] != '.') {
+        buf_.insert(buf_.begin() + static_cast<std::ptrdiff_t>(k), label + ":");
+        return;
+      }
+    }
   }
   std::string pool(const std::string& value) {
     auto it = pool_.find(value);
@@ -213,12 +231,29 @@ class Emitter {
     return "@" + pool(hex32(c30::encode_single(v).word));
   }
 
-  // A G-format source: register, immediate, direct or indirect.
-  std::string src(const Opnd& o, ImmKind k, Cls c) {
+  // A spilled float holds 40 bits in two words: the single (exponent, sign,
+  // 23 fraction bits) and the mantissa word; LDF then LDI brings all back.
+  bool spilled_float(const Opnd& o) const {
+    return o.kind == Opnd::kReg && phys(o) < 0 && f_->vregs[static_cast<size_t>(o.reg)].cls == Cls::kFloat;
+  }
+  std::string reload(const Opnd& o, int r) {
+    const int obj = spill_obj(o.reg);
+    const std::string w0 = slot(obj, 0);
+    ins("LDF", w0 + "," + reg_name(r));
+    const std::string w1 = slot(obj, 1);
+    ins("LDI", w1 + "," + reg_name(r));
+    return reg_name(r);
+  }
+
+  // A G-format source: register, immediate, direct or indirect. A spilled
+  // float is no memory operand (STF kept only 32 of its 40 bits): it is
+  // reloaded into `scratch`.
+  std::string src(const Opnd& o, ImmKind k, Cls c, int scratch = kR1) {
     switch (o.kind) {
       case Opnd::kReg: {
         const int r = phys(o);
         if (r >= 0) return reg_name(r);
+        if (spilled_float(o)) return reload(o, scratch);
         return slot(spill_obj(o.reg));
       }
       case Opnd::kImm:
@@ -233,6 +268,7 @@ class Emitter {
   std::string in_reg(const Opnd& o, Cls c, int scratch, ImmKind k = ImmKind::kSigned) {
     const int r = phys(o);
     if (r >= 0) return reg_name(r);
+    if (spilled_float(o)) return reload(o, scratch);
     ins(c == Cls::kFloat ? "LDF" : "LDI", src(o, k, c) + "," + reg_name(scratch));
     return reg_name(scratch);
   }
@@ -243,7 +279,15 @@ class Emitter {
   }
   void commit(const Opnd& d, const std::string& reg_text, Cls c) {
     if (phys(d) >= 0) return;
-    ins(c == Cls::kFloat ? "STF" : "STI", reg_text + "," + slot(spill_obj(d.reg)));
+    const int obj = spill_obj(d.reg);
+    if (c == Cls::kFloat && f_->vregs[static_cast<size_t>(d.reg)].cls == Cls::kFloat) {
+      const std::string w0 = slot(obj, 0);
+      ins("STF", reg_text + "," + w0);
+      const std::string w1 = slot(obj, 1);
+      ins("STI", reg_text + "," + w1);
+      return;
+    }
+    ins(c == Cls::kFloat ? "STF" : "STI", reg_text + "," + slot(obj));
   }
   Cls cls(const Opnd& d) const { return d.kind == Opnd::kReg ? f_->vregs[static_cast<size_t>(d.reg)].cls : Cls::kInt; }
 
@@ -254,6 +298,12 @@ class Emitter {
       case Op::kLine: line("; " + i.text); return;
       case Op::kAsm: line(i.text); return;
       case Op::kJmp: ins("B", label_name(i.label)); return;
+      case Op::kRptb:
+        // RC = count - 1; RPTB sets RS to the next instruction and RE to the end label
+        ins("LDI", imm_text(i.a.imm - 1, ImmKind::kSigned) + ",RC");
+        ins("RPTB", label_name(i.label));
+        return;
+      case Op::kRptbEnd: label_last_instruction(label_name(i.nargs)); return;
       case Op::kMov: mov(i); return;
       case Op::kStore: {
         const std::string a = in_reg(i.a, i.cls, kR0);
@@ -326,7 +376,10 @@ class Emitter {
       case Op::kRet: {
         if (i.a.kind != Opnd::kNone) {
           const int r = phys(i.a);
-          if (r != kR0) ins(i.cls == Cls::kFloat ? "LDF" : "LDI", src(i.a, ImmKind::kSigned, i.cls) + ",R0");
+          if (r != kR0) {
+            const std::string a = src(i.a, ImmKind::kSigned, i.cls, kR0);
+            if (a != "R0") ins(i.cls == Cls::kFloat ? "LDF" : "LDI", a + ",R0");
+          }
         }
         if (last) epilogue();
         return;
@@ -352,7 +405,8 @@ class Emitter {
     const int r = phys(i.d);
     if (r >= 0) {
       if (i.a.kind == Opnd::kReg && phys(i.a) == r) return;
-      ins(c == Cls::kFloat ? "LDF" : "LDI", src(i.a, ImmKind::kSigned, c) + "," + reg_name(r));
+      const std::string a = src(i.a, ImmKind::kSigned, c, r);
+      if (a != reg_name(r)) ins(c == Cls::kFloat ? "LDF" : "LDI", a + "," + reg_name(r));
       return;
     }
     const std::string a = in_reg(i.a, c, kR0);
@@ -449,6 +503,7 @@ class Emitter {
   int locals_ = 0;
   bool need_fp_ = false;
   std::vector<int> saved_;
+  std::vector<std::string> buf_;
   std::map<std::string, std::string> pool_;
   std::set<std::string> refs_;
   std::vector<std::pair<std::string, std::string>> pool_order_;

@@ -2,9 +2,11 @@
 // parameter whose address is never taken lives in a virtual register; at -O0
 // every variable lives in its frame slot. Conditions are lowered as jumps
 // (lcc style); a small peephole removes jumps to the next instruction.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <set>
 
 #include "cc/ir.hpp"
 #include "arith/formats.hpp"
@@ -310,6 +312,7 @@ class Lowerer {
         return;
       }
       case NK::kFor: {
+        if (opt_.opt_level >= 2 && repeat_block_loop(s)) return;
         const int top = new_label(), body = new_label(), next = new_label(), end = new_label();
         stmt(s->init);
         // rotated loop: test once before, then at the bottom
@@ -363,6 +366,101 @@ class Lowerer {
       default: return;
     }
   }
+  // -O2: `for (i = c0; i < c1; i++) body` with c1 > c0 constants, i an integer
+  // in a register that the body does not assign, and a body that calls nothing
+  // and jumps nowhere outside itself, becomes RPTB (docs/c-subset.md): RC =
+  // c1 - c0 - 1, the block is the body and the increment, no compare and no
+  // branch per iteration. Returns false (having emitted nothing) otherwise.
+  bool repeat_block_loop(const NodeP& s) {
+    if (fn_->is_interrupt || !s->cond || !s->inc || !s->init) return false;
+    // the loop variable and its start value
+    const Var* v = nullptr;
+    int64_t c0 = 0;
+    if (s->init->kind == NK::kExprStmt && s->init->lhs->kind == NK::kAssign && s->init->lhs->lhs->kind == NK::kVar &&
+        s->init->lhs->rhs->kind == NK::kNum) {
+      v = s->init->lhs->lhs->var.get();
+      c0 = s->init->lhs->rhs->ival;
+    } else if (s->init->kind == NK::kBlock && s->init->list.size() == 1 && s->init->list[0]->kind == NK::kDecl) {
+      v = s->init->list[0]->var.get();
+      if (!v->has_init || v->init.is_list || !v->init.expr || v->init.expr->kind != NK::kNum) return false;
+      c0 = v->init.expr->ival;
+    }
+    if (!v || !promoted(*v) || !is_integer(*v->type)) return false;
+    const NodeP& c = s->cond;
+    if (c->kind != NK::kBinary || c->op != "<" || c->lhs->kind != NK::kVar || c->lhs->var.get() != v || c->rhs->kind != NK::kNum)
+      return false;
+    const int64_t c1 = c->rhs->ival;
+    const NodeP& inc = s->inc;
+    const bool step1 = ((inc->kind == NK::kPostInc || inc->kind == NK::kPreInc) && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v) ||
+                       (inc->kind == NK::kCompound && inc->op == "+" && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v &&
+                        inc->rhs->kind == NK::kNum && inc->rhs->ival == 1);
+    const int64_t n = c1 - c0;
+    if (!step1 || n <= 0 || n > 0x7FFFFFFF || (v->type->is_unsigned && (c0 < 0 || c1 < 0))) return false;
+    if (assigns(s->body, v)) return false;
+    // lower the body first; keep the result only if the block is self-contained
+    const size_t mark = f_->code.size();
+    const int saved_labels = label_count_;
+    const uint32_t saved_line = last_line_;
+    stmt(s->init);
+    const size_t rpt_at = f_->code.size();
+    const int body = new_label(), next = new_label(), end = new_label();
+    label(body);
+    loop_push(end, next);
+    stmt(s->body);
+    loop_pop();
+    label(next);
+    expr(s->inc);
+    bool ok = f_->code.size() > rpt_at + 3;  // something besides the labels
+    std::set<int> inside;
+    for (size_t k = rpt_at; k < f_->code.size(); ++k) if (f_->code[k].op == Op::kLabel) inside.insert(f_->code[k].label);
+    for (size_t k = rpt_at; ok && k < f_->code.size(); ++k) {
+      const Inst& i = f_->code[k];
+      if (i.op == Op::kCall || i.op == Op::kRet || i.op == Op::kAsm || i.op == Op::kRptb) ok = false;
+      if (i.op == Op::kBin && is_helper(static_cast<Bin>(i.sub))) ok = false;
+      if ((i.op == Op::kBr || i.op == Op::kJmp) && !inside.count(i.label)) ok = false;
+    }
+    if (!ok) {
+      f_->code.resize(mark);
+      label_count_ = saved_labels;
+      last_line_ = saved_line;
+      return false;
+    }
+    Inst r;
+    r.op = Op::kRptb;
+    r.a = imm(n);
+    r.label = end;
+    f_->code.insert(f_->code.begin() + static_cast<std::ptrdiff_t>(rpt_at), r);
+    Inst e;
+    e.op = Op::kRptbEnd;
+    e.label = body;
+    e.nargs = end;
+    add(e);
+    return true;
+  }
+  // Does statement/expression `n` assign (or increment) the variable v?
+  static bool assigns(const NodeP& n, const Var* v) {
+    if (!n) return false;
+    switch (n->kind) {
+      case NK::kAssign: case NK::kCompound: case NK::kPreInc: case NK::kPreDec: case NK::kPostInc: case NK::kPostDec:
+        if (n->lhs && n->lhs->kind == NK::kVar && n->lhs->var.get() == v) return true;
+        break;
+      case NK::kDecl:
+        if (n->var.get() == v) return true;
+        if (n->var && n->var->has_init && init_assigns(n->var->init, v)) return true;
+        break;
+      default: break;
+    }
+    for (const NodeP* k : {&n->lhs, &n->rhs, &n->cond, &n->then, &n->els, &n->init, &n->inc, &n->body})
+      if (assigns(*k, v)) return true;
+    for (const auto& k : n->list) if (assigns(k, v)) return true;
+    return false;
+  }
+  static bool init_assigns(const Init& in, const Var* v) {
+    if (in.expr && assigns(in.expr, v)) return true;
+    for (const auto& k : in.list) if (init_assigns(k, v)) return true;
+    return false;
+  }
+
   void loop_push(int brk, int cont) { breaks_.push_back(brk); continues_.push_back(cont); }
   void loop_pop() { breaks_.pop_back(); continues_.pop_back(); }
 
@@ -389,7 +487,7 @@ class Lowerer {
       }
       for (int i = 0; i < t->len; ++i) {
         if (i < static_cast<int>(in.list.size())) init_mem(in.list[static_cast<size_t>(i)], t->base, offset(m, i * es));
-        else zero_mem(offset(m, i * es), es);
+        else zero_mem(offset(m, i * es), t->base);
       }
       return;
     }
@@ -398,17 +496,24 @@ class Lowerer {
       for (size_t i = 0; i < t->sdef->members.size(); ++i) {
         const Member& mb = t->sdef->members[i];
         if (i < in.list.size()) init_mem(in.list[i], mb.type, offset(m, mb.offset));
-        else zero_mem(offset(m, mb.offset), size_words(*mb.type));
+        else zero_mem(offset(m, mb.offset), mb.type);
       }
       return;
     }
     Opnd x = value(in.expr);
     store(m, in_reg(x, cls_of(*t)), cls_of(*t));
   }
-  void zero_mem(Opnd m, int n) {
-    if (n <= 0) return;
-    Opnd z = in_reg(imm(0), Cls::kInt);
-    for (int i = 0; i < n; ++i) store(offset(m, i), z, Cls::kInt);
+  // Zero of type t: integer words 0, float words 0.0 (the C30's zero is 0x80000000,
+  // word 0 is 1.0), so a zero-filled object is never what C calls zero for floats.
+  void zero_mem(Opnd m, const TypeP& t) {
+    std::vector<bool> fl;
+    float_words(*t, fl);
+    Opnd zi, zf;
+    for (size_t i = 0; i < fl.size(); ++i) {
+      Opnd& z = fl[i] ? zf : zi;
+      if (z.kind == Opnd::kNone) z = in_reg(fl[i] ? fimm(0.0) : imm(0), fl[i] ? Cls::kFloat : Cls::kInt);
+      store(offset(m, static_cast<int64_t>(i)), z, fl[i] ? Cls::kFloat : Cls::kInt);
+    }
   }
   void copy_words(Opnd dst, Opnd src, int n) {
     for (int i = 0; i < n; ++i) {
@@ -787,10 +892,15 @@ class Lowerer {
       if (!v.defined) continue;
       const int size = std::max(1, size_words(*v.type));
       if (!v.is_static) out.push_back("\t.global\t" + v.asm_name);
-      if (!v.has_init) {
+      std::vector<bool> fl;
+      float_words(*v.type, fl);
+      const bool has_float = std::find(fl.begin(), fl.end(), true) != fl.end();
+      if (!v.has_init && !has_float) {
         out.push_back("\t.bss\t" + v.asm_name + "," + std::to_string(size));
         continue;
       }
+      // an object with float words and no initialiser goes to .data with explicit
+      // 0.0 words: .bss is zero-filled, and the word 0 is 1.0 in the C30's format
       out.push_back("\t.data");
       out.push_back(v.asm_name + ":");
       std::vector<std::string> words;
@@ -809,7 +919,6 @@ class Lowerer {
 
   void data_init(const Init& in, const TypeP& t, std::vector<std::string>& w) {
     if (t->kind == TK::kArray) {
-      const int es = size_words(*t->base);
       if (!in.is_list && in.expr && in.expr->kind == NK::kStr) {
         const std::string& s = in.expr->str;
         for (int i = 0; i < t->len; ++i)
@@ -818,7 +927,7 @@ class Lowerer {
       }
       for (int i = 0; i < t->len; ++i) {
         if (i < static_cast<int>(in.list.size())) data_init(in.list[static_cast<size_t>(i)], t->base, w);
-        else for (int k = 0; k < es; ++k) w.push_back(".word\t0");
+        else zero_words(*t->base, w);
       }
       return;
     }
@@ -826,14 +935,14 @@ class Lowerer {
       for (size_t i = 0; i < t->sdef->members.size(); ++i) {
         const Member& m = t->sdef->members[i];
         if (i < in.list.size()) data_init(in.list[i], m.type, w);
-        else for (int k = 0; k < size_words(*m.type); ++k) w.push_back(".word\t0");
+        else zero_words(*m.type, w);
       }
       return;
     }
     ConstVal c;
     if (!in.expr || !const_value(*in.expr, c)) {
       if (in.expr) ctx_.error(in.expr->loc, "initializer element is not constant");
-      w.push_back(".word\t0");
+      zero_words(*t, w);
       return;
     }
     if (is_float(*t)) {
@@ -845,6 +954,28 @@ class Lowerer {
       const int64_t i = c.is_float ? static_cast<int64_t>(std::trunc(c.f)) : c.i;
       w.push_back(".word\t" + hex32(static_cast<uint32_t>(i)));
     }
+  }
+  // Per word of an object of type t: does it hold a float?
+  static void float_words(const Type& t, std::vector<bool>& out) {
+    if (t.kind == TK::kArray) {
+      for (int i = 0; i < std::max(0, t.len); ++i) float_words(*t.base, out);
+    } else if (t.kind == TK::kStruct && t.sdef) {
+      const size_t base = out.size();
+      out.resize(base + static_cast<size_t>(std::max(0, t.sdef->size)), false);
+      for (const Member& m : t.sdef->members) {
+        std::vector<bool> sub;
+        float_words(*m.type, sub);
+        for (size_t k = 0; k < sub.size(); ++k)
+          if (base + static_cast<size_t>(m.offset) + k < out.size()) out[base + static_cast<size_t>(m.offset) + k] = sub[k];
+      }
+    } else {
+      out.push_back(is_float(t));
+    }
+  }
+  void zero_words(const Type& t, std::vector<std::string>& w) {
+    std::vector<bool> fl;
+    float_words(t, fl);
+    for (bool f : fl) w.push_back(f ? ".word\t" + hex32(c30::encode_single(0.0).word) : std::string(".word\t0"));
   }
   static std::string hex32(uint32_t v) {
     char b[16];
