@@ -26,46 +26,43 @@ void adaptive_reset(AdaptiveState *z) {
 
 /* One law x with signal s: u = r s, S += u, and its term P_x s of tau.
  * Written out per law (no arrays, no loop) so that every parameter is a
- * constant offset from p and the compiler can keep the values in registers. */
+ * constant offset from p; u and S are block-local so that their short lives
+ * let the register allocator keep everything in registers. */
 #define ADAPTIVE_LAW(x, r, s)                                     \
-  u = (r) * (s);                                                  \
-  S = z->S[x] + u;                                                \
-  z->S[x] = S;                                                    \
-  tau = tau + (p->P0[x] + p->k1[x] * u + p->k2T[x] * S) * (s);
+  {                                                               \
+    float u = (r) * (s);                                          \
+    float S = z->S[x] + u;                                        \
+    z->S[x] = S;                                                  \
+    tau = tau + (p->P0[x] + p->k1[x] * u + p->k2T[x] * S) * (s);  \
+  }
 
 float adaptive_step(const AdaptiveParams *p, AdaptiveState *z, const float *in) {
-  float qr = in[2];
-  float qrd = in[3];
-  float qrdd = in[4];
-  float E = qr - in[0];
-  float Ed = qrd - in[1];
+  /* q_r, q_r', q_r'' are read from `in` where they are used: fewer values
+   * live at once, so they all stay in the eight extended registers. */
+  float E = in[2] - in[0];
+  float Ed = in[3] - in[1];
   float r;
-  float u;
-  float S;
   float tau;
   /* law f (s = 1) first: its P_f is the constant term of tau */
   if (p->shared) {
     r = p->w1[0] * E + p->w2[0] * Ed;
-    u = r;
-    S = z->S[5] + u;
-    z->S[5] = S;
-    tau = p->P0[5] + p->k1[5] * u + p->k2T[5] * S;
+    z->S[5] = z->S[5] + r;
+    tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];
     ADAPTIVE_LAW(0, r, E)
     ADAPTIVE_LAW(1, r, Ed)
-    ADAPTIVE_LAW(2, r, qr)
-    ADAPTIVE_LAW(3, r, qrd)
-    ADAPTIVE_LAW(4, r, qrdd)
+    ADAPTIVE_LAW(2, r, in[2])
+    ADAPTIVE_LAW(3, r, in[3])
+    ADAPTIVE_LAW(4, r, in[4])
   } else {
     /* Han's literal form: every law has its own weighting r_x */
-    u = p->w1[5] * E + p->w2[5] * Ed;
-    S = z->S[5] + u;
-    z->S[5] = S;
-    tau = p->P0[5] + p->k1[5] * u + p->k2T[5] * S;
+    r = p->w1[5] * E + p->w2[5] * Ed;
+    z->S[5] = z->S[5] + r;
+    tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];
     ADAPTIVE_LAW(0, p->w1[0] * E + p->w2[0] * Ed, E)
     ADAPTIVE_LAW(1, p->w1[1] * E + p->w2[1] * Ed, Ed)
-    ADAPTIVE_LAW(2, p->w1[2] * E + p->w2[2] * Ed, qr)
-    ADAPTIVE_LAW(3, p->w1[3] * E + p->w2[3] * Ed, qrd)
-    ADAPTIVE_LAW(4, p->w1[4] * E + p->w2[4] * Ed, qrdd)
+    ADAPTIVE_LAW(2, p->w1[2] * E + p->w2[2] * Ed, in[2])
+    ADAPTIVE_LAW(3, p->w1[3] * E + p->w2[3] * Ed, in[3])
+    ADAPTIVE_LAW(4, p->w1[4] * E + p->w2[4] * Ed, in[4])
   }
   return tau;
 }
