@@ -173,6 +173,9 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
         budget.reset();
       }
     } else {
+      // No DSP, no mailbox: nothing to capture or profile.
+      if (options.log && (config.capture || config.profile) && controller == config.controllers.front())
+        *options.log << "(dsp.link = native: no mailbox capture and no cycle budget)\n";
       link::NativeLink native;
       run.result = run_experiment(config, controller, native, std::ref(bar));
       run.summary = summarise(config, run.result);
