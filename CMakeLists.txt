@@ -13,6 +13,12 @@ endif()
 
 option(C30_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(C30_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The c30lab._emu Python extension (pyproject.toml sets it; docs/python.md): builds
+# the libraries position-independent and adds host/python, without the tests.
+option(C30_PYTHON "Build the c30lab._emu Python extension (for pip install .)" OFF)
+if(C30_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # Every tool lands in build/bin (or <build dir>/bin).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -51,4 +57,8 @@ enable_testing()
 add_subdirectory(emu)
 add_subdirectory(firmware)
 add_subdirectory(host)
-add_subdirectory(tests)
+if(C30_PYTHON)
+  add_subdirectory(host/python)
+else()
+  add_subdirectory(tests)
+endif()

@@ -31,3 +31,17 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   .venv/bin/python -m pip install -q --disable-pip-version-check -r "$req"
   echo "$want" > "$stamp"
 fi
+
+# The c30lab Python package with its compiled c30lab._emu (pyproject.toml, docs/python.md),
+# rebuilt in build/python only when a source it is built from changed.
+pkg_stamp=.venv/.c30lab-package.sha
+pkg_want=$( { find pyproject.toml CMakeLists.txt emu host firmware/include firmware/controllers firmware/CMakeLists.txt \
+  -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.c' -o -name '*.py' -o -name CMakeLists.txt \
+  -o -name pyproject.toml -o -name '*.dbc' \) -not -path '*/__pycache__/*' -print0 | sort -z | xargs -0 sha256sum;
+  .venv/bin/python --version; } | sha256sum | cut -d' ' -f1)
+if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$pkg_want" ]; then
+  echo "setup: building and installing the c30lab Python package (pip install .)"
+  CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
+    .venv/bin/python -m pip install -q --disable-pip-version-check --no-build-isolation .
+  echo "$pkg_want" > "$pkg_stamp"
+fi

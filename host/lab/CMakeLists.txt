@@ -9,6 +9,8 @@ target_link_libraries(c30_lab PUBLIC c30_hostlink c30_hostsim c30_profile nlohma
 target_compile_definitions(c30_lab PRIVATE
   C30LAB_FIRMWARE="${C30LAB_FIRMWARE_IMAGE}"
   C30LAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(c30_lab scara_firmware)
+if(NOT C30_PYTHON)  # the Python module takes the firmware path at run time
+  add_dependencies(c30_lab scara_firmware)
+endif()
 add_subdirectory(tool)
 add_subdirectory(bench)

@@ -1,0 +1,299 @@
+"""The emulated DSP on a python-can bus (docs/python.md "The bridge").
+
+Host->DSP mailbox messages arrive as CAN FD frames in the trace mapping of
+docs/traces.md (29-bit IDs, 16 little-endian C30 words per frame); the bridge
+posts each one into the emulated C30's mailbox, runs the DSP, and sends its
+replies back as frames with the direction bit set. Another program on the bus
+(a plant in Python, c30lab.bus_host) is the host; can.viewer / can.logger can
+watch.
+
+Time: the DSP runs as fast as it can between messages. Emulated time only moves
+when a message arrives: it is posted at the DSP's current cycle, or with
+`period_cycles` P at the previous post's cycle + P (a sample grid, as
+c30lab's own loop posts); then the DSP runs until it sleeps (at most P cycles,
+or `max_cycles`). `realtime` additionally waits for wall-clock time to catch up
+with emulated time before each post. Frame timestamps are the bus's (wall clock);
+the exact cycles are in the bridge's capture (`capture=`), a c30lab trace.
+
+    python -m c30lab.bridge --firmware build/firmware/scara.out --interface virtual --channel c30
+"""
+import argparse
+import hashlib
+import json
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+from . import protocol
+from . import trace as T
+
+H2D, D2H = protocol.H2D, protocol.D2H
+
+
+class BridgeError(Exception):
+    """A frame that breaks the mapping, or a DSP that stopped."""
+
+
+def frames_for(direction, rejected, mtype, words, sequence, timestamp=0.0, channel=None):
+    """The CAN FD frames (python-can Messages) of one mailbox message."""
+    import can
+
+    words = np.asarray(words, dtype=np.uint32)
+    nwords = len(words)
+    out = []
+    for fr in range(T.frame_count(nwords)):
+        nw = T.words_in_frame(nwords, fr)
+        data = words[fr * T.WORDS_PER_FRAME: fr * T.WORDS_PER_FRAME + nw].astype("<u4").tobytes()
+        data += bytes(T.fd_length(len(data)) - len(data))
+        out.append(can.Message(timestamp=timestamp, arbitration_id=T.encode_id(direction, rejected, mtype, nwords,
+                                                                                fr, sequence),
+                               is_extended_id=True, is_fd=True, bitrate_switch=True, data=data, channel=channel))
+    return out
+
+
+class Assembler:
+    """Joins the frames of one direction's messages; feed() returns
+    (rejected, type, words, sequence_low) when a message is complete, else None.
+    Frames that break the mapping raise BridgeError."""
+
+    def __init__(self, direction):
+        self.direction = direction
+        self._partial = None  # (can_id fields, words so far)
+
+    def feed(self, msg):
+        if not msg.is_extended_id or msg.is_remote_frame:
+            raise BridgeError(f"frame 0x{msg.arbitration_id:X}: not an extended data frame")
+        d, rej, mtype, nwords, frame, seq = T.decode_id(msg.arbitration_id)
+        if d != self.direction:
+            return None
+        if nwords > 64 or frame >= T.frame_count(nwords):
+            raise BridgeError(f"frame 0x{msg.arbitration_id:08X}: frame {frame} of a {nwords}-word message")
+        nw = T.words_in_frame(nwords, frame)
+        data = bytes(msg.data)
+        if len(data) != T.fd_length(4 * nw) or any(data[4 * nw:]):
+            raise BridgeError(f"frame 0x{msg.arbitration_id:08X}: {len(data)} data bytes do not carry "
+                              f"{nw} words with zero padding")
+        words = list(np.frombuffer(data[: 4 * nw], dtype="<u4"))
+        key = (rej, mtype, nwords, seq)
+        if frame == 0:
+            if self._partial is not None:
+                raise BridgeError(f"frame 0x{msg.arbitration_id:08X}: a message starts before the previous one "
+                                  "is complete")
+            self._partial = (key, words)
+        else:
+            if self._partial is None or self._partial[0] != key or \
+                    len(self._partial[1]) != frame * T.WORDS_PER_FRAME:
+                self._partial = None
+                raise BridgeError(f"frame 0x{msg.arbitration_id:08X}: does not continue a message")
+            self._partial[1].extend(words)
+        if len(self._partial[1]) == nwords:
+            (rej, mtype, nwords, seq), w = self._partial
+            self._partial = None
+            return rej, mtype, np.array(w, dtype=np.uint32), seq
+        return None
+
+
+class Bridge:
+    """The emulated C30 (a c30lab.Machine, loaded) behind a python-can bus."""
+
+    def __init__(self, machine, bus, period_cycles=0, max_cycles=1_000_000, boot_cycles=1_000_000, realtime=False,
+                 capture=None, firmware_path=""):
+        self.machine, self.bus = machine, bus
+        self.period_cycles, self.max_cycles, self.realtime = int(period_cycles), int(max_cycles), realtime
+        self.assembler = Assembler(H2D)
+        self.posts = self.replies = self.rejected_posts = self.frames_in = self.frames_ignored = 0
+        self.last_post_cycle = None
+        self.firmware_path = firmware_path
+        self._capture_path = pathlib.Path(capture) if capture else None
+        self._log = []  # (direction, rejected, type, words, sequence, cycle) for the capture
+        self._next_in_sequence = 0
+        self._overruns_seen = 0
+        self._check(machine.run_until_idle(machine.cycle + int(boot_cycles)), "boot")
+        self._wall0, self._cycle0 = time.monotonic(), machine.cycle
+
+    def _check(self, end, during):
+        if end != "cycle_limit":
+            msg, pc, cycle = self.machine.fault
+            raise BridgeError(f"the DSP stopped during {during}: {end} at PC 0x{self.machine.pc:06X}, cycle "
+                              f"{self.machine.cycle}" + (f" ({msg})" if msg else ""))
+
+    def _send_replies(self):
+        m = self.machine
+        events = [(r.sequence, False, r.type, r.words, r.cycle) for r in m.take_replies()]
+        overruns = m.overruns()
+        for direction, cycle, mtype, seq in overruns[self._overruns_seen:]:
+            if direction == "outbound":
+                events.append((seq, True, mtype, [], cycle))
+        self._overruns_seen = len(overruns)
+        for seq, rej, mtype, words, cycle in sorted(events, key=lambda e: e[0]):
+            for f in frames_for(D2H, rej, mtype, words, seq, timestamp=cycle * m.cycle_seconds):
+                self.bus.send(f)
+            self.replies += 1
+            self._log.append((D2H, rej, mtype, list(words), seq, cycle))
+
+    def handle(self, msg):
+        """Takes one received frame; posts the message when it is complete.
+        Returns True when a message was posted."""
+        self.frames_in += 1
+        got = self.assembler.feed(msg)
+        if got is None:
+            if T.decode_id(msg.arbitration_id)[0] != H2D:
+                self.frames_ignored += 1
+            return False
+        _, mtype, words, _ = got
+        m = self.machine
+        target = m.cycle
+        if self.period_cycles and self.last_post_cycle is not None:
+            target = max(target, self.last_post_cycle + self.period_cycles)
+        if self.realtime:
+            delay = self._wall0 + (target - self._cycle0) * m.cycle_seconds - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+        self._check(m.run_until(target), "the run to a post")
+        self._send_replies()
+        result = m.post(mtype, words)
+        if result == "too_long":
+            raise BridgeError(f"a {len(words)}-word message is longer than the mailbox takes")
+        seq = self._next_in_sequence
+        self._next_in_sequence += 1
+        self.posts += 1
+        self.last_post_cycle = m.cycle
+        self._log.append((H2D, result == "overrun", mtype, list(words), seq, m.cycle))
+        if result == "overrun":
+            # Tell the host: its post is echoed with the rejected bit (docs/traces.md ID layout).
+            self.rejected_posts += 1
+            for f in frames_for(H2D, True, mtype, words, seq, timestamp=m.cycle * m.cycle_seconds):
+                self.bus.send(f)
+        limit = m.cycle + (self.period_cycles if self.period_cycles else self.max_cycles)
+        self._check(m.run_until_idle(limit), f"message type 0x{mtype:02X}")
+        self._send_replies()
+        return True
+
+    def serve(self, max_messages=None, idle_timeout=None, duration=None):
+        """Handles frames until `max_messages` posts, `idle_timeout` seconds
+        without a frame, or `duration` seconds (None: no such bound)."""
+        start = time.monotonic()
+        while max_messages is None or self.posts < max_messages:
+            wait = 0.5 if idle_timeout is None else idle_timeout
+            if duration is not None:
+                left = start + duration - time.monotonic()
+                if left <= 0:
+                    break
+                wait = min(wait, left)
+            msg = self.bus.recv(timeout=wait)
+            if msg is None:
+                if idle_timeout is not None:
+                    break
+                continue
+            self.handle(msg)
+        return self.posts
+
+    # ---- capture: the bridge's traffic as a c30lab trace (docs/traces.md) ----
+    def write_capture(self, path=None):
+        """Writes what crossed the bridge as a candump log + sidecar, exact cycles included."""
+        path = pathlib.Path(path or self._capture_path)
+        m = self.machine
+        msgs = np.zeros(len(self._log), dtype=T.MESSAGE_DTYPE)
+        clk = int(round(m.clkin_hz))
+        for i, (d, rej, mtype, words, seq, cycle) in enumerate(self._log):
+            e = msgs[i]
+            e["direction"], e["rejected"], e["type"], e["nwords"] = d, rej, mtype, len(words)
+            e["sequence"], e["cycle"], e["us"] = seq, cycle, T.cycle_to_us(cycle, clk)
+            e["words"][: len(words)] = words
+        tr = T.Trace(msgs, None, clk, "c30mbx", path)
+        T.write_candump(tr, path)
+        raw = path.read_bytes()
+        fw = pathlib.Path(self.firmware_path) if self.firmware_path else None
+        side = {
+            "format": "c30lab-trace", "format_version": 1, "c30lab_version": _version(),
+            "log": path.name, "log_sha256": hashlib.sha256(raw).hexdigest(), "channel": "c30mbx",
+            "clock": {"clkin_hz": clk, "cycle_seconds": 2.0 / clk,
+                      "timestamps": "emulated time since reset, cycle*2/clkin_hz s, rounded to 1 us (ties up)"},
+            "machine": {"mode": m.mode, "inbound_depth": 1, "outbound_depth": 4, "interrupt_pin": 0},
+            "firmware": {"path": str(fw or ""), "sha256": hashlib.sha256(fw.read_bytes()).hexdigest()
+                         if fw and fw.is_file() else ""},
+            "experiment": {"config": f"# recorded by c30lab.bridge (period_cycles = {self.period_cycles})\n"},
+            "messages": {"count": len(msgs), "cycle": [int(c) for c in msgs["cycle"]],
+                         "sequence": [int(s) for s in msgs["sequence"]]},
+        }
+        T.sidecar_path(path).write_text(json.dumps(side, indent=1) + "\n")
+        return path
+
+
+def _version():
+    try:
+        from . import _emu
+        return _emu.version
+    except ImportError:
+        return "0.1.0"
+
+
+def open_bus(interface, channel, **kwargs):
+    """A python-can bus for CAN FD: `virtual` (in-process) or `udp_multicast`
+    (across processes on one host; the channel is a multicast group)."""
+    import can
+
+    if interface == "udp_multicast":
+        return can.Bus(interface="udp_multicast", channel=channel or "239.74.163.2", fd=True, **kwargs)
+    return can.Bus(interface=interface, channel=channel or "c30lab", fd=True, **kwargs)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="c30bridge", description="The emulated C30 running a firmware, its mailbox "
+                                "on a python-can bus (frame mapping: docs/traces.md).")
+    p.add_argument("--firmware", required=True, help="the C30 COFF executable (e.g. build/firmware/scara.out)")
+    p.add_argument("--interface", default="virtual", help="python-can interface: virtual or udp_multicast")
+    p.add_argument("--channel", default=None,
+                   help="bus channel (virtual: a name, default c30lab; udp_multicast: a group, default 239.74.163.2)")
+    p.add_argument("--port", type=int, default=None, help="udp_multicast UDP port")
+    p.add_argument("--mode", choices=("cycle", "functional"), default="cycle")
+    p.add_argument("--clkin", type=float, default=40e6, help="CLKIN in Hz (a cycle is two periods)")
+    p.add_argument("--period", type=float, default=0.0,
+                   help="post host messages at least this many emulated seconds apart (e.g. 1e-3); 0: as soon "
+                        "as the DSP sleeps")
+    p.add_argument("--max-cycles", type=int, default=1_000_000, help="DSP cycles one message may take (period 0)")
+    p.add_argument("--realtime", action="store_true", help="pace emulated time to the wall clock")
+    p.add_argument("--max-messages", type=int, default=None, help="stop after this many host messages")
+    p.add_argument("--idle-timeout", type=float, default=None, help="stop after this many seconds without a frame")
+    p.add_argument("--duration", type=float, default=None, help="stop after this many wall-clock seconds")
+    p.add_argument("--capture", default=None, help="write the traffic as a c30lab trace (X.log + X.json)")
+    args = p.parse_args(argv)
+
+    from . import _emu
+
+    m = _emu.Machine(mode=args.mode, clkin_hz=args.clkin)
+    try:
+        m.load(args.firmware)
+    except RuntimeError as e:
+        print(f"c30bridge: error: {e}", file=sys.stderr)
+        return 2
+    kwargs = {"port": args.port} if args.port and args.interface == "udp_multicast" else {}
+    bus = open_bus(args.interface, args.channel, **kwargs)
+    period = int(round(args.period / m.cycle_seconds))
+    if args.period and abs(period * m.cycle_seconds - args.period) > 1e-12:
+        print(f"c30bridge: error: --period {args.period} is not a whole number of DSP cycles", file=sys.stderr)
+        return 2
+    try:
+        b = Bridge(m, bus, period_cycles=period, max_cycles=args.max_cycles, realtime=args.realtime,
+                   capture=args.capture, firmware_path=args.firmware)
+        print(f"c30bridge: {args.firmware} on {args.interface}:{bus.channel_info}, DSP asleep at cycle {m.cycle}",
+              file=sys.stderr, flush=True)
+        b.serve(max_messages=args.max_messages, idle_timeout=args.idle_timeout, duration=args.duration)
+    except BridgeError as e:
+        print(f"c30bridge: error: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        pass
+    finally:
+        bus.shutdown()
+    if args.capture:
+        b.write_capture()
+    print(f"c30bridge: {b.posts} messages posted ({b.rejected_posts} rejected), {b.replies} replies, "
+          f"DSP at cycle {m.cycle} ({m.cycle * m.cycle_seconds:.6f} s emulated)", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

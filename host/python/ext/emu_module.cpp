@@ -1,0 +1,383 @@
+// c30lab._emu: the emulated C30 (sim::Machine), its mailbox host API and the
+// SCARA experiment runner, for Python. Thin: every rule lives in the C++
+// libraries; this file only converts. The Python face is c30lab.emu and
+// c30lab.lab (host/python/c30lab), documented in docs/python.md.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+#include <nanobind/stl/vector.h>
+
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arith/formats.hpp"
+#include "coff/coff.hpp"
+#include "host/lab/config.hpp"
+#include "host/lab/runner.hpp"
+#include "host/lab/summary.hpp"
+#include "isa/registers.hpp"
+#include "sim/machine.hpp"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace {
+
+using c30::sim::Machine;
+using c30::sim::RunEnd;
+
+const char* run_end_key(RunEnd e) {
+  switch (e) {
+    case RunEnd::kHalted: return "halted";
+    case RunEnd::kCycleLimit: return "cycle_limit";
+    case RunEnd::kIllegal: return "illegal";
+    case RunEnd::kBusFault: return "bus_fault";
+    case RunEnd::kSoftwareBreak: return "software_break";
+    case RunEnd::kBreakpoint: return "breakpoint";
+  }
+  return "unknown";
+}
+
+// Register names in the order of their numbers (c30::isa::reg); PC apart.
+constexpr std::array<std::string_view, c30::isa::reg::kCount> kRegisterNames = {
+    "R0",  "R1",  "R2",  "R3",  "R4",  "R5",  "R6",  "R7",  "AR0", "AR1", "AR2", "AR3", "AR4", "AR5",
+    "AR6", "AR7", "DP",  "IR0", "IR1", "BK",  "SP",  "ST",  "IE",  "IF",  "IOF", "RS",  "RE",  "RC"};
+
+int register_number(std::string_view name) {
+  std::string upper(name);
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (upper == "PC") return -1;
+  for (size_t i = 0; i < kRegisterNames.size(); ++i)
+    if (kRegisterNames[i] == upper) return static_cast<int>(i);
+  throw nb::key_error(("no C30 register named '" + std::string(name) + "'").c_str());
+}
+
+unsigned extended_index(int n) {
+  if (n < 0 || n > 7) throw nb::index_error("extended registers are R0-R7");
+  return static_cast<unsigned>(n);
+}
+
+template <class T>
+nb::object owned_array(std::vector<T>&& values, std::initializer_list<size_t> shape) {
+  auto* held = new std::vector<T>(std::move(values));
+  nb::capsule owner(held, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
+  return nb::ndarray<nb::numpy, T>(held->data(), shape, owner).cast();
+}
+
+struct Reply {
+  uint32_t type = 0;
+  std::vector<uint32_t> words;
+  uint64_t cycle = 0;
+  uint32_t sequence = 0;
+};
+
+// A Machine plus what the loader knew (symbols), owned by Python.
+class PyMachine {
+ public:
+  PyMachine(const std::string& mode, double clkin_hz, size_t inbound_depth, size_t outbound_depth,
+            unsigned interrupt_pin) {
+    c30::sim::MachineConfig c;
+    if (mode == "cycle") c.mode = c30::sim::Mode::kCycle;
+    else if (mode == "functional") c.mode = c30::sim::Mode::kFunctional;
+    else throw nb::value_error("mode must be 'cycle' or 'functional'");
+    if (!(clkin_hz > 0)) throw nb::value_error("clkin_hz must be positive");
+    if (inbound_depth < 1 || outbound_depth < 1) throw nb::value_error("mailbox depths must be at least 1");
+    if (interrupt_pin > 3) throw nb::value_error("interrupt_pin is 0-3 (INT0-INT3)");
+    c.clkin_hz = clkin_hz;
+    c.mailbox.inbound_depth = inbound_depth;
+    c.mailbox.outbound_depth = outbound_depth;
+    c.mailbox.interrupt_pin = interrupt_pin;
+    machine_ = std::make_unique<Machine>(c);
+  }
+
+  void load(const std::string& path) {
+    c30::coff::ReadResult r = c30::coff::read_file(path);
+    if (!r.file)
+      throw std::runtime_error(path + ": not a valid C30 COFF image: " + r.error.message + " (at byte " +
+                               std::to_string(r.error.offset) + ")");
+    std::string error;
+    if (!machine_->load(*r.file, error)) throw std::runtime_error(path + ": " + error);
+    symbols_ = r.file->symbols;
+    path_ = path;
+  }
+
+  Machine& m() { return *machine_; }
+
+  // Runs until the DSP sleeps in IDLE with nothing to wake it (no interrupt
+  // pending, inbound FIFO empty), or `limit` cycles, or a stop.
+  RunEnd run_until_idle(uint64_t limit) {
+    while (machine_->cycle() < limit) {
+      if (sleeping()) return RunEnd::kCycleLimit;
+      const RunEnd e = machine_->step();
+      if (e != RunEnd::kCycleLimit) return e;
+    }
+    return RunEnd::kCycleLimit;
+  }
+  bool sleeping() const {
+    const Machine& mc = *machine_;
+    return mc.cpu().idle() && !mc.cpu().interrupt_pending() && machine_->mailbox().inbound_pending() == 0;
+  }
+
+  int64_t symbol(const std::string& name) const {
+    for (const c30::coff::Symbol& s : symbols_)
+      if (s.name == name) return static_cast<uint32_t>(s.value) & 0xFFFFFFu;
+    throw nb::key_error(("no symbol '" + name + "' in " + (path_.empty() ? "the loaded image" : path_)).c_str());
+  }
+  nb::dict symbols() const {
+    nb::dict d;
+    for (const c30::coff::Symbol& s : symbols_)
+      if (!s.name.empty()) d[nb::str(s.name.c_str())] = static_cast<uint32_t>(s.value) & 0xFFFFFFu;
+    return d;
+  }
+
+ private:
+  std::unique_ptr<Machine> machine_;
+  std::vector<c30::coff::Symbol> symbols_;
+  std::string path_;
+};
+
+// ---- the experiment runner ----
+
+nb::dict run_columns(const c30::lab::RunResult& r) {
+  const size_t n = r.rows.size();
+  nb::dict cols;
+  std::vector<double> t(n);
+  for (size_t i = 0; i < n; ++i) t[i] = r.rows[i].t;
+  cols["t"] = owned_array(std::move(t), {n});
+  auto joint = [&](const char* name, auto member) {
+    std::vector<double> v(n * 4);
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < 4; ++j) v[i * 4 + j] = (r.rows[i].*member)[j];
+    cols[name] = owned_array(std::move(v), {n, 4});
+  };
+  using Row = c30::lab::SampleRow;
+  joint("q", &Row::q);
+  joint("qd", &Row::qd);
+  joint("qr", &Row::qr);
+  joint("qrd", &Row::qrd);
+  joint("qrdd", &Row::qrdd);
+  joint("e", &Row::e);
+  joint("ed", &Row::ed);
+  joint("tau", &Row::tau);
+  joint("q_meas", &Row::q_meas);
+  joint("qd_meas", &Row::qd_meas);
+  std::vector<uint64_t> busy(n), reply(n);
+  std::vector<uint8_t> missed(n), overrun(n);
+  std::vector<uint32_t> status(n);
+  for (size_t i = 0; i < n; ++i) {
+    busy[i] = r.rows[i].busy_cycles;
+    reply[i] = r.rows[i].reply_cycles;
+    missed[i] = r.rows[i].missed;
+    overrun[i] = r.rows[i].overrun;
+    status[i] = r.rows[i].status;
+  }
+  cols["busy_cycles"] = owned_array(std::move(busy), {n});
+  cols["reply_cycles"] = owned_array(std::move(reply), {n});
+  cols["missed"] = owned_array(std::move(missed), {n});
+  cols["overrun"] = owned_array(std::move(overrun), {n});
+  cols["status"] = owned_array(std::move(status), {n});
+  return cols;
+}
+
+nb::dict run_record(const c30::lab::RunResult& r, const c30::lab::RunSummary& s) {
+  nb::dict d;
+  d["controller"] = r.controller;
+  d["link"] = r.link;
+  d["columns"] = run_columns(r);
+  nb::list incidents;
+  for (const c30::lab::Incident& i : r.incidents)
+    incidents.append(nb::make_tuple(i.t, i.sample, i.cycle, i.what));
+  d["incidents"] = incidents;
+  d["diverged"] = r.diverged;
+  d["cycles_per_sample"] = r.cycles_per_sample;
+  d["late_replies"] = r.late_replies;
+  d["wall_seconds"] = r.wall_seconds;
+  d["summary_json"] = c30::lab::to_json(s).dump();
+  return d;
+}
+
+nb::dict run_experiment(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides,
+                        const std::string& out_dir, std::string firmware, const std::string& python,
+                        const std::string& fallback_firmware) {
+  c30::lab::ExperimentConfig config = c30::lab::parse_config(text, origin);
+  for (const std::string& o : overrides) c30::lab::apply_override(config, o);
+  c30::lab::validate(config);
+  // The firmware: the argument, else the config's dsp.firmware, else the fallback
+  // (the module has no firmware of its own: c30lab.lab finds the built one).
+  if (firmware.empty()) firmware = config.firmware.empty() ? fallback_firmware : config.firmware;
+  nb::dict out;
+  nb::list runs;
+  out["config"] = c30::lab::to_toml(config);
+  if (!out_dir.empty()) {
+    c30::lab::RunnerOptions options;
+    options.out_dir = out_dir;
+    options.firmware = firmware;
+    options.python = python;
+    c30::lab::ExperimentOutcome outcome;
+    {
+      nb::gil_scoped_release unlocked;
+      outcome = c30::lab::run_experiment_to_folder(config, options);
+    }
+    for (const c30::lab::ControllerRun& run : outcome.runs) runs.append(run_record(run.result, run.summary));
+    nb::list files;
+    for (const std::string& f : outcome.files) files.append(f);
+    out["files"] = files;
+    out["plots_ok"] = outcome.plots_ok;
+    out["plot_error"] = outcome.plot_error;
+  } else {
+    for (const std::string& controller : config.controllers) {
+      c30::lab::RunResult r;
+      {
+        nb::gil_scoped_release unlocked;
+        r = c30::lab::run_controller(config, controller, firmware);
+      }
+      runs.append(run_record(r, c30::lab::summarise(config, r)));
+    }
+  }
+  out["runs"] = runs;
+  return out;
+}
+
+}  // namespace
+
+NB_MODULE(_emu, mod) {
+  mod.doc() = "The emulated TMS320C30, its host mailbox and the SCARA experiment runner (docs/python.md).";
+  mod.attr("version") = C30LAB_VERSION;
+  mod.attr("source_dir") = C30LAB_SOURCE_DIR;
+  nb::list names;
+  for (std::string_view n : kRegisterNames) names.append(nb::str(n.data(), n.size()));
+  names.append("PC");
+  mod.attr("REGISTER_NAMES") = names;
+
+  nb::class_<Reply>(mod, "Reply", "A DSP->host mailbox message: type, words, doorbell cycle, sequence number.")
+      .def_ro("type", &Reply::type)
+      .def_ro("words", &Reply::words)
+      .def_ro("cycle", &Reply::cycle)
+      .def_ro("sequence", &Reply::sequence)
+      .def("__repr__", [](const Reply& r) {
+        std::ostringstream s;
+        s << "Reply(type=0x" << std::hex << r.type << std::dec << ", words=" << r.words.size()
+          << ", cycle=" << r.cycle << ", sequence=" << r.sequence << ")";
+        return s.str();
+      });
+
+  nb::class_<PyMachine>(mod, "Machine", "A whole emulated C30 system (emu/sim/machine.hpp).")
+      .def(nb::init<const std::string&, double, size_t, size_t, unsigned>(), "mode"_a = "cycle",
+           "clkin_hz"_a = 40e6, "inbound_depth"_a = 1, "outbound_depth"_a = 4, "interrupt_pin"_a = 0)
+      .def("load", &PyMachine::load, "path"_a, "Loads a COFF executable and resets; PC = its entry point.")
+      .def("reset", [](PyMachine& p) { p.m().reset(); })
+      .def("run_until", [](PyMachine& p, uint64_t cycle) { return run_end_key(p.m().run_until(cycle)); },
+           "cycle"_a, "Runs until the cycle count reaches `cycle` or the program stops; returns why it ended.")
+      .def("step", [](PyMachine& p) { return run_end_key(p.m().step()); }, "Executes one instruction.")
+      .def("run_until_idle", [](PyMachine& p, uint64_t limit) { return run_end_key(p.run_until_idle(limit)); },
+           "limit"_a, "Runs until the DSP sleeps in IDLE with nothing pending, or cycle `limit`.")
+      .def_prop_ro("sleeping", &PyMachine::sleeping)
+      .def_prop_ro("idle", [](PyMachine& p) { return p.m().cpu().idle(); })
+      .def_prop_ro("cycle", [](PyMachine& p) { return p.m().cycle(); })
+      .def_prop_ro("instructions", [](PyMachine& p) { return p.m().cpu().instructions(); })
+      .def_prop_ro("cycle_seconds", [](PyMachine& p) { return p.m().cycle_seconds(); })
+      .def_prop_ro("clkin_hz", [](PyMachine& p) { return p.m().config().clkin_hz; })
+      .def_prop_ro("mode", [](PyMachine& p) {
+        return std::string(p.m().config().mode == c30::sim::Mode::kCycle ? "cycle" : "functional");
+      })
+      .def_prop_ro("fault", [](PyMachine& p) {
+        const c30::core::Fault& f = p.m().cpu().fault();
+        return std::make_tuple(f.message, f.pc, f.cycle);
+      }, "(message, pc, cycle) of the last fault; message empty if none.")
+      .def("take_warnings", [](PyMachine& p) { return p.m().cpu().take_warnings(); })
+      // registers
+      .def_prop_rw("pc", [](PyMachine& p) { return p.m().cpu().state().pc; },
+                   [](PyMachine& p, uint32_t v) { p.m().cpu().state().pc = v & 0xFFFFFFu; })
+      .def("get", [](PyMachine& p, const std::string& name) -> uint32_t {
+        const int n = register_number(name);
+        return n < 0 ? p.m().cpu().state().pc : p.m().cpu().state().get(static_cast<unsigned>(n));
+      }, "name"_a, "A register's 32-bit integer view (R0-R7: bits 31-0).")
+      .def("set", [](PyMachine& p, const std::string& name, uint32_t value) {
+        const int n = register_number(name);
+        if (n < 0) p.m().cpu().state().pc = value & 0xFFFFFFu;
+        else p.m().cpu().state().set(static_cast<unsigned>(n), value);
+      }, "name"_a, "value"_a, "Writes a register raw (R0-R7 keep their exponent byte), no side effects.")
+      .def("registers", [](PyMachine& p) {
+        nb::dict d;
+        const c30::core::CpuState& s = p.m().cpu().state();
+        for (unsigned i = 0; i < kRegisterNames.size(); ++i)
+          d[nb::str(kRegisterNames[i].data(), kRegisterNames[i].size())] = s.get(i);
+        d["PC"] = s.pc;
+        return d;
+      }, "Every register's integer view by name.")
+      .def("get_float", [](PyMachine& p, int n) { return c30::to_double(p.m().cpu().state().r[extended_index(n)]); },
+           "n"_a, "The exact value of Rn as a 40-bit extended float.")
+      .def("set_float", [](PyMachine& p, int n, double v) {
+        p.m().cpu().state().r[extended_index(n)] = c30::encode_extended(v).value;
+      }, "n"_a, "value"_a, "Rn = the extended float nearest to value.")
+      .def("get_extended", [](PyMachine& p, int n) {
+        const c30::Extended x = p.m().cpu().state().r[extended_index(n)];
+        return std::make_tuple(static_cast<int>(x.exponent), x.mantissa);
+      }, "n"_a, "(exponent, mantissa) of Rn.")
+      .def("set_extended", [](PyMachine& p, int n, int exponent, uint32_t mantissa) {
+        if (exponent < -128 || exponent > 127) throw nb::value_error("exponent is -128..127");
+        p.m().cpu().state().r[extended_index(n)] = c30::Extended{static_cast<int8_t>(exponent), mantissa};
+      }, "n"_a, "exponent"_a, "mantissa"_a)
+      // memory (the loader's / debugger's view: no wait states, no device side effects)
+      .def("read", [](PyMachine& p, uint32_t address, size_t count) {
+        std::vector<uint32_t> w(count);
+        for (size_t i = 0; i < count; ++i) w[i] = p.m().bus().peek((address + static_cast<uint32_t>(i)) & 0xFFFFFFu);
+        return owned_array(std::move(w), {count});
+      }, "address"_a, "count"_a = 1, "Words of memory as a uint32 array (devices read as 0).")
+      .def("write", [](PyMachine& p, uint32_t address, const std::vector<uint32_t>& words) {
+        for (size_t i = 0; i < words.size(); ++i) {
+          const uint32_t a = (address + static_cast<uint32_t>(i)) & 0xFFFFFFu;
+          if (!p.m().bus().poke(a, words[i])) {
+            std::ostringstream s;
+            s << "address 0x" << std::hex << a << " holds no memory";
+            throw nb::value_error(s.str().c_str());
+          }
+        }
+      }, "address"_a, "words"_a, "Writes words of memory (not devices).")
+      .def("symbol", &PyMachine::symbol, "name"_a, "A symbol's address in the loaded image.")
+      .def("symbols", &PyMachine::symbols)
+      .def("add_breakpoint", [](PyMachine& p, uint32_t a) { p.m().add_breakpoint(a); }, "address"_a)
+      .def("clear_breakpoints", [](PyMachine& p) { p.m().clear_breakpoints(); })
+      // the mailbox host API (docs/mailbox.md)
+      .def("post", [](PyMachine& p, uint32_t type, const std::vector<uint32_t>& words) {
+        switch (p.m().post(type, words)) {
+          case c30::sim::Mailbox::PostResult::kAccepted: return "accepted";
+          case c30::sim::Mailbox::PostResult::kOverrun: return "overrun";
+          case c30::sim::Mailbox::PostResult::kTooLong: return "too_long";
+        }
+        return "unknown";
+      }, "type"_a, "words"_a, "Posts a message stamped with the current cycle: 'accepted', 'overrun' or 'too_long'.")
+      .def("take_replies", [](PyMachine& p) {
+        std::vector<Reply> out;
+        for (c30::sim::MailboxMessage& r : p.m().take_replies())
+          out.push_back(Reply{r.type, std::move(r.words), r.cycle, r.sequence});
+        return out;
+      }, "The DSP's replies since the last call, in order.")
+      .def("overruns", [](PyMachine& p) {
+        nb::list l;
+        for (const c30::sim::Overrun& o : p.m().mailbox().overruns())
+          l.append(nb::make_tuple(o.inbound ? "inbound" : "outbound", o.cycle, o.type, o.sequence));
+        return l;
+      }, "Every rejected message: (direction 'inbound'/'outbound', cycle, type, sequence).")
+      .def_prop_ro("inbound_pending", [](PyMachine& p) { return p.m().mailbox().inbound_pending(); });
+
+  mod.def("run_experiment", &run_experiment, "text"_a, "origin"_a = "<config>",
+          "overrides"_a = std::vector<std::string>{}, "out_dir"_a = "", "firmware"_a = "", "python"_a = "", "fallback_firmware"_a = "",
+          "Runs an experiment (TOML text); with out_dir, writes the run folder as c30lab run does.");
+  mod.def("resolve_config", [](const std::string& text, const std::string& origin,
+                               const std::vector<std::string>& overrides) {
+    c30::lab::ExperimentConfig c = c30::lab::parse_config(text, origin);
+    for (const std::string& o : overrides) c30::lab::apply_override(c, o);
+    c30::lab::validate(c);
+    return c30::lab::to_toml(c);
+  }, "text"_a, "origin"_a = "<config>", "overrides"_a = std::vector<std::string>{},
+     "The resolved config as TOML (every key), or an error naming file:line:column.");
+}
