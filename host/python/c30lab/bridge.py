@@ -278,7 +278,8 @@ def main(argv=None):
     try:
         b = Bridge(m, bus, period_cycles=period, max_cycles=args.max_cycles, realtime=args.realtime,
                    capture=args.capture, firmware_path=args.firmware)
-        print(f"c30bridge: {args.firmware} on {args.interface}:{bus.channel_info}, DSP asleep at cycle {m.cycle}",
+        where = args.channel or ("239.74.163.2" if args.interface == "udp_multicast" else "c30lab")
+        print(f"c30bridge: {args.firmware} on {args.interface} {where}, DSP asleep at cycle {m.cycle}",
               file=sys.stderr, flush=True)
         b.serve(max_messages=args.max_messages, idle_timeout=args.idle_timeout, duration=args.duration)
     except BridgeError as e:

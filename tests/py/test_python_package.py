@@ -1,0 +1,356 @@
+"""The installed c30lab package (pip install ., docs/python.md): the compiled
+c30lab._emu (Machine, mailbox, experiment runner), trace reading from the
+package, and the python-can bridge, in-process (virtual) and across processes
+(udp_multicast inside a network namespace the test makes)."""
+import csv
+import os
+import pathlib
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+import uuid
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "host" / "python"))
+
+import c30lab  # noqa: E402
+from c30lab import c30float, protocol  # noqa: E402
+
+if not c30lab.have_emulator():
+    pytest.fail("c30lab._emu is not installed: run `bash .ci/setup.sh` (it does `pip install .`)",
+                pytrace=False)
+
+from c30lab import _emu, bridge, bus_host  # noqa: E402
+from c30lab import lab as L  # noqa: E402
+
+PY = sys.executable
+ENV = dict(os.environ, PYTHONPATH=str(ROOT / "host" / "python"))
+
+
+@pytest.fixture(scope="module")
+def firmware(bin_dir):
+    fw = bin_dir.parent / "firmware" / "scara.out"
+    if not fw.is_file():
+        pytest.fail(f"{fw} is missing: build first (make build)")
+    return fw
+
+
+@pytest.fixture(scope="module")
+def echo(bin_dir, tmp_path_factory):
+    d = tmp_path_factory.mktemp("echo")
+    out = d / "echo.out"
+    p = subprocess.run([str(bin_dir / "c30as"), "-o", str(out), str(ROOT / "tests/unit/trace/scale_echo.asm")],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
+PROGRAM = """\
+        .global start, result
+        .text
+start:  ldp   a
+        ldf   @a, r0
+        addf  @b, r0
+        stf   r0, @result
+        ldi   7, ar3
+        addi  1, ar3
+        br    $
+        .data
+a:      .float 1.5
+b:      .float 2.25
+result: .word 0
+"""
+
+
+def test_machine_runs_a_program_and_shows_registers_and_memory(bin_dir, tmp_path):
+    (tmp_path / "p.asm").write_text(PROGRAM)
+    p = subprocess.run([str(bin_dir / "c30as"), "-o", str(tmp_path / "p.out"), str(tmp_path / "p.asm")],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    m = c30lab.Machine(mode="functional")
+    m.load(str(tmp_path / "p.out"))
+    start, result = m.symbol("start"), m.symbol("result")
+    assert m.pc == start and m.cycle == 0 and "result" in m.symbols()
+    assert m.step() == "cycle_limit" and m.pc != start and m.cycle > 0 and m.instructions == 1
+    assert m.run_until(10_000) == "halted"
+    assert m.get_float(0) == 3.75 and m.get("R0") == m.get_extended(0)[1]
+    assert m.get("ar3") == 8 and m.registers()["AR3"] == 8 and set(_emu.REGISTER_NAMES) == set(m.registers())
+    assert c30float.to_float64(m.read(result, 1))[0] == 3.75
+    assert m.read(result, 1).dtype == np.uint32
+    m.write(result, [0x12345678])
+    assert int(m.read(result)[0]) == 0x12345678
+    m.set_float(5, -0.1)
+    assert abs(m.get_float(5) + 0.1) < 1e-10
+    m.set_extended(6, 1, 0x40000000)
+    assert m.get_float(6) == 3.0  # 1.5 * 2^1
+    m.set("AR0", 0xABC)
+    assert m.get("AR0") == 0xABC
+    m.reset()
+    assert m.pc == start and m.cycle == 0
+    with pytest.raises(KeyError):
+        m.get("R9")
+    with pytest.raises(IndexError):
+        m.get_float(8)
+    with pytest.raises(ValueError):
+        m.write(0x804000, [1])  # the mailbox: a device, not memory
+    with pytest.raises(RuntimeError, match="no-such.out"):
+        m.load(str(tmp_path / "no-such.out"))
+    with pytest.raises(ValueError):
+        c30lab.Machine(mode="fast")
+
+
+def test_mailbox_host_api_posts_and_takes_replies_with_cycles(echo):
+    m = c30lab.Machine()
+    m.load(str(echo))
+    assert m.run_until_idle(100_000) == "cycle_limit" and m.sleeping
+    assert m.run_until(5000) == "cycle_limit" and m.cycle == 5000  # IDLE fast-forward lands on the cycle
+    q = np.zeros(20)
+    q[0], q[15] = 0.75, -2.0
+    words = np.concatenate([[7], c30float.from_float64(q)]).astype(np.uint32)
+    assert m.post(protocol.MSG_SAMPLE, words) == "accepted"
+    assert m.post(protocol.MSG_SAMPLE, words) == "overrun"  # inbound depth 1, the DSP has not run
+    assert m.overruns() == [("inbound", 5000, protocol.MSG_SAMPLE, 1)]
+    assert m.post(1, list(range(65))) == "too_long"
+    m.run_until_idle(m.cycle + 100_000)
+    (r,) = m.take_replies()
+    assert (r.type, r.sequence, len(r.words), r.words[0]) == (protocol.MSG_TORQUE, 0, 6, 7)
+    assert 5000 < r.cycle <= m.cycle
+    assert list(c30float.to_float64(np.array(r.words[1:5], dtype=np.uint32))) == [1.5, 0.0, 0.0, -4.0]
+    assert m.take_replies() == []
+
+
+def test_run_experiment_gives_numpy_rows_equal_to_the_run_folder(firmware, tmp_path):
+    cfg = ROOT / "host" / "experiments" / "scara_adaptive_5kg.toml"
+    sets = ["experiment.duration=0.05", "report.plots=false", "report.profile=false", "report.capture=false"]
+    ex = c30lab.run_experiment(cfg, overrides=sets, out_dir=tmp_path / "run", firmware=firmware)
+    run = ex.runs["adaptive"]
+    s = run.samples
+    assert s.dtype == L.SAMPLE_DTYPE and len(s) == 50 and s["q"].shape == (50, 4)
+    assert run.summary["samples"] == 50 and run.cycles_per_sample == 20000 and not run.diverged
+    assert "duration = 0.05" in ex.config and "samples.csv" in " ".join(ex.files)
+    with open(tmp_path / "run" / "adaptive" / "samples.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 50
+    assert np.allclose([float(r["t"]) for r in rows], s["t"], rtol=0, atol=1e-15)
+    tau_col = next(k for k in rows[0] if k.startswith("tau"))
+    assert np.allclose([float(r[tau_col]) for r in rows], s["tau"][:, 0], rtol=1e-15, atol=0)
+    # No folder: the same numbers (the loop is deterministic).
+    again = L.run_experiment(cfg, overrides=sets, firmware=firmware).runs["adaptive"].samples
+    assert np.array_equal(again, s)
+
+
+def test_run_experiment_takes_a_dict_and_reports_bad_configs(tmp_path):
+    cfg = {"experiment": {"duration": 0.02, "controllers": ["pid"]}, "dsp": {"link": "native"},
+           "report": {"plots": False, "profile": False}}
+    ex = L.run_experiment(cfg)
+    assert list(ex.runs) == ["pid"] and ex.runs["pid"].link == "native" and len(ex.runs["pid"].samples) == 20
+    assert 'link = "native"' in L.resolve_config(cfg) or "link = 'native'" in L.resolve_config(cfg)
+    with pytest.raises(RuntimeError, match=r"<dict>:\d+:\d+"):
+        L.run_experiment({"experiment": {"duraton": 1.0}})
+    with pytest.raises(RuntimeError, match="no such firmware"):
+        L.run_experiment({"experiment": {"duration": 0.01}}, firmware=tmp_path / "none.out")
+
+
+def test_traces_read_into_structured_arrays_from_the_package():
+    t = c30lab.read_trace(ROOT / "traces" / "scara_pid_5kg_A.log")
+    assert t.has_sidecar and t.messages.dtype.names[:3] == ("direction", "rejected", "type")
+    torque = t.signals("TORQUE")
+    assert len(torque) == 3000 and torque["tau0"].dtype == np.float64
+    assert isinstance(t, c30lab.Trace)
+
+
+# ---- the bridge ----
+
+class Served:
+    """A Bridge on a virtual bus, served by a thread for the test's host."""
+
+    def __init__(self, firmware, channel, **kw):
+        self.machine = c30lab.Machine()
+        self.machine.load(str(firmware))
+        self.dsp_bus = bridge.open_bus("virtual", channel)
+        self.host_bus = bridge.open_bus("virtual", channel)
+        self.bridge = bridge.Bridge(self.machine, self.dsp_bus, firmware_path=str(firmware), **kw)
+        self._stop = False
+        self.error = None
+        self._thread = threading.Thread(target=self._serve, daemon=True)
+        self._thread.start()
+
+    def _serve(self):
+        try:
+            while not self._stop:
+                msg = self.dsp_bus.recv(0.05)
+                if msg is not None:
+                    self.bridge.handle(msg)
+        except Exception as e:  # reported by close()
+            self.error = e
+
+    def close(self):
+        self._stop = True
+        self._thread.join(10)
+        self.dsp_bus.shutdown()
+        self.host_bus.shutdown()
+        if self.error:
+            raise self.error
+
+
+def test_bridge_a_python_plant_closes_the_loop_over_a_virtual_bus(firmware, tmp_path, bin_dir):
+    s = Served(firmware, f"c30-{uuid.uuid4().hex[:8]}", period_cycles=20000)
+    try:
+        r = bus_host.run_plant(bus_host.BusHost(s.host_bus, timeout=10), samples=300)
+    finally:
+        s.close()
+    assert r["status"].max() == 0 and np.all(r["rms_error"] < [0.02, 0.05, 0.1, 0.005])
+    # The DSP's torques are the PID law on the posted values (C30 single precision).
+    sums = np.cumsum(r["qr"] - r["q"], axis=0)
+    kp, kit, kd = r["gains"].T
+    expect = kp * (r["qr"] - r["q"]) + kit * sums + kd * (r["qrd"] - r["qd"])
+    assert np.allclose(r["tau"], expect, rtol=1e-4, atol=1e-3)
+    # Its capture is a c30lab trace with exact cycles, which replays identically.
+    cap = s.bridge.write_capture(tmp_path / "bridge.log")
+    t = c30lab.read_trace(cap, require_sidecar=True)
+    samples = t.signals("SAMPLE")
+    assert len(samples) == 300 and np.all(np.diff(samples["cycle"].astype(np.int64)) == 20000)
+    p = subprocess.run([str(bin_dir / "c30replay"), str(cap), "--firmware", str(firmware)], capture_output=True,
+                       text=True, timeout=120)
+    assert p.returncode == 0 and "result: identical" in p.stdout, p.stdout + p.stderr
+
+
+def test_bridge_fed_recorded_scara_samples_answers_the_recorded_torques(firmware):
+    t = c30lab.read_trace(ROOT / "traces" / "scara_adaptive_5kg_A.log")
+    m = t.messages
+    h2d = m[m["direction"] == protocol.H2D][:200]
+    recorded = [w["words"][:6] for w in m[(m["direction"] == protocol.D2H) & (m["type"] == protocol.MSG_TORQUE)]]
+    s = Served(firmware, f"c30-{uuid.uuid4().hex[:8]}", period_cycles=20000)
+    try:
+        host = bus_host.BusHost(s.host_bus, timeout=10)
+        got = []
+        for msg in h2d:
+            reply = protocol.MSG_TORQUE if msg["type"] == protocol.MSG_SAMPLE else protocol.MSG_ACK
+            got.append((reply, host.request(int(msg["type"]), msg["words"][: msg["nwords"]], reply)))
+    finally:
+        s.close()
+    torques = [w for kind, w in got if kind == protocol.MSG_TORQUE]
+    assert len(torques) > 150
+    for k, w in enumerate(torques):
+        assert np.array_equal(w, recorded[k]), f"TORQUE {k} differs"
+    assert s.bridge.rejected_posts == 0
+
+
+def test_bridge_realtime_paces_emulated_time_to_the_wall_clock(firmware):
+    s = Served(firmware, f"c30-{uuid.uuid4().hex[:8]}", period_cycles=20000, realtime=True)
+    try:
+        start = time.monotonic()
+        host = bus_host.BusHost(s.host_bus, timeout=10)
+        for k in range(60):
+            host.request(protocol.MSG_RESET, [], protocol.MSG_ACK)
+        wall = time.monotonic() - start
+    finally:
+        s.close()
+    assert wall >= 0.059 * 0.95  # 60 posts 1 ms of emulated time apart
+
+
+def test_bridge_frame_mapping_and_bad_frames():
+    import can
+
+    frames = bridge.frames_for(protocol.H2D, False, protocol.MSG_SAMPLE, np.arange(21, dtype=np.uint32), 1029)
+    assert [f.arbitration_id for f in frames] == [0x00815000 + 5, 0x00815400 + 5]
+    assert [len(f.data) for f in frames] == [64, 20] and all(f.is_fd and f.is_extended_id for f in frames)
+    a = bridge.Assembler(protocol.H2D)
+    assert a.feed(frames[0]) is None
+    rej, mtype, words, seq = a.feed(frames[1])
+    assert (rej, mtype, seq) == (False, protocol.MSG_SAMPLE, 5) and list(words) == list(range(21))
+    with pytest.raises(bridge.BridgeError, match="continue"):
+        bridge.Assembler(protocol.H2D).feed(frames[1])
+    bad = can.Message(arbitration_id=0x00815000, is_extended_id=True, is_fd=True, data=bytes(12))
+    with pytest.raises(bridge.BridgeError, match="data bytes"):
+        bridge.Assembler(protocol.H2D).feed(bad)
+    with pytest.raises(bridge.BridgeError, match="extended"):
+        bridge.Assembler(protocol.H2D).feed(can.Message(arbitration_id=0x10, is_extended_id=False))
+    assert bridge.Assembler(protocol.H2D).feed(bridge.frames_for(protocol.D2H, False, 0x20, [1] * 6, 0)[0]) is None
+
+
+def test_bridge_cli_help_and_bad_firmware(tmp_path):
+    p = subprocess.run([PY, "-m", "c30lab.bridge", "--help"], capture_output=True, text=True, env=ENV, timeout=60)
+    assert p.returncode == 0 and "--interface" in p.stdout and "--realtime" in p.stdout
+    (tmp_path / "x.out").write_bytes(b"not coff")
+    p = subprocess.run([PY, "-m", "c30lab.bridge", "--firmware", str(tmp_path / "x.out")], capture_output=True,
+                       text=True, env=ENV, timeout=60)
+    assert p.returncode == 2 and "c30bridge: error:" in p.stderr
+
+
+# ---- across processes: udp_multicast in a private network namespace ----
+
+@pytest.fixture
+def netns():
+    if shutil.which("ip") is None:
+        pytest.skip("no `ip` command (iproute2) to make a network namespace")
+    name = f"c30lab-{os.getpid()}-{uuid.uuid4().hex[:6]}"
+    p = subprocess.run(["ip", "netns", "add", name], capture_output=True, text=True)
+    if p.returncode != 0:
+        pytest.skip(f"`ip netns add` is not permitted here ({p.stderr.strip()}): the cross-process bridge test "
+                    "needs a private network namespace")
+    try:
+        for cmd in (["ip", "link", "set", "lo", "up"], ["ip", "link", "set", "lo", "multicast", "on"],
+                    ["ip", "route", "add", "224.0.0.0/4", "dev", "lo"]):
+            subprocess.run(["ip", "netns", "exec", name, *cmd], check=True, capture_output=True)
+        yield name
+    finally:
+        subprocess.run(["ip", "netns", "del", name], capture_output=True)
+
+
+def _wait_for(proc, pattern, timeout):
+    end = time.monotonic() + timeout
+    seen = ""
+    while time.monotonic() < end:
+        line = proc.stderr.readline()
+        if not line:
+            if proc.poll() is not None:
+                break
+            continue
+        seen += line
+        if re.search(pattern, line):
+            return seen
+    raise AssertionError(f"no '{pattern}' within {timeout} s: {seen}")
+
+
+def test_bridge_across_processes_over_udp_multicast(netns, firmware, tmp_path):
+    inns = ["ip", "netns", "exec", netns]
+    bridge_p = subprocess.Popen([*inns, PY, "-m", "c30lab.bridge", "--firmware", str(firmware), "--interface",
+                                 "udp_multicast", "--period", "1e-3", "--idle-timeout", "20", "--duration", "90",
+                                 "--capture", str(tmp_path / "udp.log")],
+                                stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, env=ENV)
+    watch = subprocess.Popen([*inns, PY, "-m", "can.logger", "-i", "udp_multicast", "-c", "239.74.163.2", "--fd",
+                              "-f", str(tmp_path / "watch.log")], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=ENV)
+    try:
+        _wait_for(bridge_p, "DSP asleep", 60)
+        time.sleep(1.0)  # can.logger joins the group
+        host = subprocess.run([*inns, PY, "-m", "c30lab.bus_host", "--interface", "udp_multicast", "--samples",
+                               "150"], capture_output=True, text=True, env=ENV, timeout=120)
+        assert host.returncode == 0, host.stderr
+        assert '"status_bits": 0' in host.stdout
+        bridge_p.send_signal(signal.SIGINT)
+        bridge_p.wait(30)
+        assert bridge_p.returncode == 0
+    finally:
+        for p in (bridge_p, watch):
+            if p.poll() is None:
+                p.send_signal(signal.SIGINT)
+                try:
+                    p.wait(15)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait()
+    t = c30lab.read_trace(tmp_path / "udp.log", require_sidecar=True)
+    assert len(t.signals("SAMPLE")) == 150 and len(t.signals("TORQUE")) == 150
+    # can.logger saw both directions: 5 CONFIG/RESET + 150 SAMPLE (2 frames each) and their replies.
+    ids = re.findall(r"\s([0-9A-F]{8})#", (tmp_path / "watch.log").read_text())
+    d2h = sum(1 for i in ids if int(i, 16) >> 28 & 1)
+    assert d2h == 155 and len(ids) - d2h == 305
