@@ -1,7 +1,7 @@
 # c30lab._emu: the emulator, the mailbox host API and the experiment runner for
 # Python (nanobind). Configured only with C30_PYTHON=ON, which pyproject.toml
 # sets for `pip install .` (scikit-build-core); docs/python.md.
-find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(Python 3.11 COMPONENTS Interpreter Development.Module REQUIRED)
 execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
                 OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT COMMAND_ERROR_IS_FATAL ANY)
 find_package(nanobind CONFIG REQUIRED)

@@ -354,3 +354,115 @@ def test_bridge_across_processes_over_udp_multicast(netns, firmware, tmp_path):
     ids = re.findall(r"\s([0-9A-F]{8})#", (tmp_path / "watch.log").read_text())
     d2h = sum(1 for i in ids if int(i, 16) >> 28 & 1)
     assert d2h == 155 and len(ids) - d2h == 305
+
+
+# ---- a foreign CAN log through a mapping file (c30trace map) ----
+
+DRIVE_DBC = """VERSION ""
+
+NS_ :
+
+BS_:
+
+BU_: DRIVE
+
+BO_ 257 JointState: 8 DRIVE
+ SG_ pos1 : 0|16@1- (0.001,0) [-32|32] "rad" Vector__XXX
+ SG_ pos2 : 16|16@1- (0.001,0) [-32|32] "rad" Vector__XXX
+ SG_ pos3 : 32|16@1- (0.001,0) [-32|32] "rad" Vector__XXX
+ SG_ pos4 : 48|16@1- (0.0001,0) [-3|3] "m" Vector__XXX
+
+BO_ 258 JointVel: 8 DRIVE
+ SG_ vel1 : 0|16@1- (0.01,0) [-300|300] "rad/s" Vector__XXX
+ SG_ vel2 : 16|16@1- (0.01,0) [-300|300] "rad/s" Vector__XXX
+ SG_ vel3 : 32|16@1- (0.01,0) [-300|300] "rad/s" Vector__XXX
+ SG_ vel4 : 48|16@1- (0.001,0) [-30|30] "m/s" Vector__XXX
+"""
+
+GAINS = (100.0, 0.25, 10.0)
+
+
+def _mapping_text():
+    words = "\n".join(f'q{j} = "JointState.pos{j + 1}"\nqd{j} = {{ signal = "JointVel.vel{j + 1}", scale = 1.0 }}'
+                      for j in range(4))
+    prelude = "".join(f"""
+[[prelude]]
+message = "CONFIG_PID"
+words = {{ joint = {j}, kind = 2, Kp = {GAINS[0]}, KiT = {GAINS[1]}, Kd = {GAINS[2]}, clamp = 0.0 }}
+""" for j in range(4))
+    return f'dbc = "drive.dbc"\nmessage = "SAMPLE"\ntrigger = "JointState"\n[words]\n{words}\nqr0 = 0.0\n' + \
+        prelude + '\n[[prelude]]\nmessage = "RESET"\n'
+
+
+@pytest.fixture
+def drive_log(tmp_path):
+    (tmp_path / "drive.dbc").write_text(DRIVE_DBC)
+    (tmp_path / "map.toml").write_text(_mapping_text())
+    rng = np.random.default_rng(7)
+    pos = rng.integers(-2000, 2000, size=(40, 4))
+    vel = rng.integers(-500, 500, size=(40, 4))
+    lines = []
+    for k in range(40):
+        t = 1_765_000_000_000_000 + k * 1000
+        def put(us, can_id, vals):
+            lines.append(f"({us // 10**6}.{us % 10**6:06d}) can0 {can_id}#"
+                         f"{np.asarray(vals, dtype='<i2').tobytes().hex().upper()}")
+        put(t, "102", vel[k])
+        if k % 10 == 3:
+            lines.append(f"({(t + 50) // 10**6}.{(t + 50) % 10**6:06d}) can0 7FF#0102")  # not in the DBC
+        put(t + 100, "101", pos[k])
+    (tmp_path / "drive.log").write_text("\n".join(lines) + "\n")
+    q = pos * np.array([1e-3, 1e-3, 1e-3, 1e-4])
+    qd = vel * np.array([1e-2, 1e-2, 1e-2, 1e-3])
+    return tmp_path, q, qd
+
+
+def c30trace(*args):
+    return subprocess.run([PY, "-m", "c30lab.trace_cli", *map(str, args)], capture_output=True, text=True,
+                          env=ENV, timeout=120)
+
+
+def test_map_turns_a_foreign_candump_log_into_samples_the_firmware_answers(drive_log, firmware, bin_dir):
+    d, q, qd = drive_log
+    p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", d / "run.log", "--firmware", firmware)
+    assert p.returncode == 0, p.stderr
+    assert "4 with IDs not in drive.dbc" in p.stdout and "SAMPLE: 40 written" in p.stdout
+    t = c30lab.read_trace(d / "run.log", require_sidecar=True)
+    s, tq = t.signals("SAMPLE"), t.signals("TORQUE")
+    assert len(s) == 40 and len(tq) == 40 and len(t.signals("ACK")) == 5
+    assert list(s["index"]) == list(range(40)) and np.all(np.diff(s["cycle"].astype(np.int64)) == 20000)
+    assert np.allclose(s["q0"], q[:, 0], atol=1e-6) and np.allclose(s["qd3"], qd[:, 3], atol=1e-6)
+    kp, kit, kd = GAINS
+    expect = -kp * q - kit * np.cumsum(q, axis=0) - kd * qd
+    got = np.stack([tq[f"tau{j}"] for j in range(4)], axis=1)
+    assert np.allclose(got, expect, rtol=1e-5, atol=1e-5) and np.all(tq["status"] == 0)
+    # The recorded run replays identically; the host-only conversion gives the same host messages.
+    r = subprocess.run([str(bin_dir / "c30replay"), str(d / "run.log"), "--firmware", str(firmware)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", d / "host.log")
+    assert p.returncode == 0, p.stderr
+    h = c30lab.read_trace(d / "host.log").messages
+    full = t.messages[t.messages["direction"] == 0]
+    assert np.array_equal(h["words"], full["words"]) and np.array_equal(h["cycle"], full["cycle"])
+
+
+def test_map_reports_bad_input_with_lines_and_keys(drive_log):
+    d, _, _ = drive_log
+    p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", d / "x.log", "--strict")
+    assert p.returncode == 2 and "drive.log:" in p.stderr and "0x7FF is not in drive.dbc" in p.stderr
+    text = (d / "drive.log").read_text().splitlines()
+    text[5] = "(1765000000.000000) can0 101#00"
+    (d / "bad.log").write_text("\n".join(text) + "\n")
+    p = c30trace("map", d / "bad.log", "--mapping", d / "map.toml", "-o", d / "x.log")
+    assert p.returncode == 2 and re.search(r"bad\.log:6: timestamp before", p.stderr), p.stderr
+    text[5] = "garbage"
+    (d / "bad.log").write_text("\n".join(text) + "\n")
+    p = c30trace("map", d / "bad.log", "--mapping", d / "map.toml", "-o", d / "x.log")
+    assert p.returncode == 2 and "bad.log:6: not a candump line" in p.stderr
+    (d / "m2.toml").write_text(_mapping_text().replace("q0 =", "q9 ="))
+    p = c30trace("map", d / "drive.log", "--mapping", d / "m2.toml", "-o", d / "x.log")
+    assert p.returncode == 2 and "words.q9: SAMPLE has no word 'q9'" in p.stderr
+    (d / "m3.toml").write_text(_mapping_text().replace("JointState.pos2", "JointState.pos7"))
+    p = c30trace("map", d / "drive.log", "--mapping", d / "m3.toml", "-o", d / "x.log")
+    assert p.returncode == 2 and "has no signal 'pos7'" in p.stderr

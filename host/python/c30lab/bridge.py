@@ -18,15 +18,13 @@ the exact cycles are in the bridge's capture (`capture=`), a c30lab trace.
     python -m c30lab.bridge --firmware build/firmware/scara.out --interface virtual --channel c30
 """
 import argparse
-import hashlib
-import json
 import pathlib
 import sys
 import time
 
 import numpy as np
 
-from . import protocol
+from . import capture, protocol
 from . import trace as T
 
 H2D, D2H = protocol.H2D, protocol.D2H
@@ -190,44 +188,11 @@ class Bridge:
             self.handle(msg)
         return self.posts
 
-    # ---- capture: the bridge's traffic as a c30lab trace (docs/traces.md) ----
     def write_capture(self, path=None):
-        """Writes what crossed the bridge as a candump log + sidecar, exact cycles included."""
-        path = pathlib.Path(path or self._capture_path)
+        """Writes what crossed the bridge as a c30lab trace (candump log + sidecar, exact cycles)."""
         m = self.machine
-        msgs = np.zeros(len(self._log), dtype=T.MESSAGE_DTYPE)
-        clk = int(round(m.clkin_hz))
-        for i, (d, rej, mtype, words, seq, cycle) in enumerate(self._log):
-            e = msgs[i]
-            e["direction"], e["rejected"], e["type"], e["nwords"] = d, rej, mtype, len(words)
-            e["sequence"], e["cycle"], e["us"] = seq, cycle, T.cycle_to_us(cycle, clk)
-            e["words"][: len(words)] = words
-        tr = T.Trace(msgs, None, clk, "c30mbx", path)
-        T.write_candump(tr, path)
-        raw = path.read_bytes()
-        fw = pathlib.Path(self.firmware_path) if self.firmware_path else None
-        side = {
-            "format": "c30lab-trace", "format_version": 1, "c30lab_version": _version(),
-            "log": path.name, "log_sha256": hashlib.sha256(raw).hexdigest(), "channel": "c30mbx",
-            "clock": {"clkin_hz": clk, "cycle_seconds": 2.0 / clk,
-                      "timestamps": "emulated time since reset, cycle*2/clkin_hz s, rounded to 1 us (ties up)"},
-            "machine": {"mode": m.mode, "inbound_depth": 1, "outbound_depth": 4, "interrupt_pin": 0},
-            "firmware": {"path": str(fw or ""), "sha256": hashlib.sha256(fw.read_bytes()).hexdigest()
-                         if fw and fw.is_file() else ""},
-            "experiment": {"config": f"# recorded by c30lab.bridge (period_cycles = {self.period_cycles})\n"},
-            "messages": {"count": len(msgs), "cycle": [int(c) for c in msgs["cycle"]],
-                         "sequence": [int(s) for s in msgs["sequence"]]},
-        }
-        T.sidecar_path(path).write_text(json.dumps(side, indent=1) + "\n")
-        return path
-
-
-def _version():
-    try:
-        from . import _emu
-        return _emu.version
-    except ImportError:
-        return "0.1.0"
+        return capture.write_trace(path or self._capture_path, self._log, m.clkin_hz, m.mode, self.firmware_path,
+                                   f"# recorded by c30lab.bridge (period_cycles = {self.period_cycles})\n")
 
 
 def open_bus(interface, channel, **kwargs):

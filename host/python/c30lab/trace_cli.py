@@ -5,6 +5,7 @@
     c30trace plot TRACE -o OUT.png SIGNAL...        (SIGNAL = MESSAGE.FIELD, e.g. TORQUE.tau0)
     c30trace diff A B
     c30trace replay TRACE --firmware PROG.out [c30replay options]
+    c30trace map CANDUMP.log --mapping MAP.toml -o HOST.log [--firmware PROG.out] [--strict]
 
 Exit status: 0 success (diff: identical), 1 diff found differences, 2 bad input.
 """
@@ -193,6 +194,37 @@ def cmd_replay(args, rest):
     return subprocess.call([_find_c30replay(), args.trace, "--firmware", args.firmware, *rest])
 
 
+def cmd_map(args):
+    from . import capture, mapping
+
+    mp = mapping.Mapping(args.mapping)
+    msgs, stats = mapping.convert(mp, mapping.read_candump(args.log), args.log, strict=args.strict)
+    note = f"# c30trace map {args.log} --mapping {args.mapping}\n" + pathlib.Path(args.mapping).read_text()
+    if args.firmware:
+        from . import _emu
+
+        m = _emu.Machine(mode=args.mode, clkin_hz=mp.clkin_hz)
+        try:
+            m.load(args.firmware)
+            events = capture.run_host_messages(m, msgs)
+        except RuntimeError as e:
+            raise TraceError(args.firmware, 0, str(e)) from None
+        capture.write_trace(args.output, events, mp.clkin_hz, args.mode, args.firmware, note)
+        replies = sum(1 for e in events if e[0] == 1)
+        rejected = sum(1 for e in events if e[1])
+    else:
+        capture.write_trace(args.output, mapping.host_events(msgs), mp.clkin_hz, "cycle", "", note)
+        replies = rejected = 0
+    print(f"frames: {stats['frames']} read, {stats['decoded']} decoded, {stats['unknown_id']} with IDs not in "
+          f"{mp.dbc_path.name} (skipped, counted)")
+    print(f"{mp.message}: {stats['emitted']} written ({stats['triggers_before_all_signals']} {mp.trigger.name} "
+          f"frames came before every mapped signal was seen), prelude {len(mp.prelude)}")
+    if args.firmware:
+        print(f"ran on {args.firmware}: {replies} replies, {rejected} rejected messages")
+    print(f"wrote {args.output} and {sidecar_path(args.output).name}")
+    return 0
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--no-sidecar", action="store_true", help="ignore the sidecar (cycles from the 1 us timestamps)")
@@ -216,13 +248,21 @@ def main(argv=None):
     s = sub.add_parser("replay", help="run c30replay (further options are passed on)")
     s.add_argument("trace")
     s.add_argument("--firmware", required=True)
+    s = sub.add_parser("map", help="a foreign CAN log (DBC signals) -> host->DSP messages, via a mapping file")
+    s.add_argument("log", help="a candump -L log (.log or .log.gz)")
+    s.add_argument("--mapping", required=True, help="the mapping file (TOML; docs/python.md)")
+    s.add_argument("-o", "--output", required=True, help="the trace to write (X.log + X.json)")
+    s.add_argument("--firmware", help="also run the messages on this firmware and record its replies")
+    s.add_argument("--mode", choices=("cycle", "functional"), default="cycle")
+    s.add_argument("--strict", action="store_true", help="an ID not in the DBC is an error")
     args, rest = p.parse_known_args(argv)
     if rest and args.command != "replay":
         p.error(f"unrecognized arguments: {' '.join(rest)}")
     try:
         if args.command == "replay":
             return cmd_replay(args, rest)
-        return {"info": cmd_info, "export": cmd_export, "plot": cmd_plot, "diff": cmd_diff}[args.command](args)
+        return {"info": cmd_info, "export": cmd_export, "plot": cmd_plot, "diff": cmd_diff,
+                "map": cmd_map}[args.command](args)
     except TraceError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2
