@@ -28,8 +28,9 @@ int main(int argc, char** argv) {
   int level = 1;
   app.add_option("-O", level, "optimisation level: -O0 every variable and temporary in memory, -O1 (default) register allocation, -O2 also RPTB loops")
       ->check(CLI::Range(0, 2));
-  app.add_option("-I", includes, "include directory (after firmware/include)");
-  app.add_option("-D", defines, "define a macro (NAME or NAME=VALUE)");
+  // one value per -I/-D (repeatable), so `-I dir file.c` leaves file.c to FILES
+  app.add_option("-I", includes, "include directory (after firmware/include); repeatable")->allow_extra_args(false);
+  app.add_option("-D", defines, "define a macro (NAME or NAME=VALUE); repeatable")->allow_extra_args(false);
   app.add_option("-T", command_file, "linker command file (default: the C30 map, see c30ld)");
   app.add_flag("--fast-mpyi", fast_mpyi, "int * int with one MPYI (exact only for 24-bit operands)");
   app.add_flag("--no-source-comments", no_comments, "leave C source lines out of the assembly");
