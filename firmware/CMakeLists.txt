@@ -31,6 +31,7 @@ add_library(c30_cc STATIC
   cc/parser.cpp
   cc/checker.cpp
   cc/lower.cpp
+  cc/optimize.cpp
   cc/regalloc.cpp
   cc/emit.cpp
   cc/driver.cpp

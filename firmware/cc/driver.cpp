@@ -88,7 +88,10 @@ CompileResult compile_text(Context& ctx, const std::string& text, const std::str
     lo.fast_mpyi = opt.fast_mpyi;
     IrUnit unit = lower(ctx, prog, lo);
     std::vector<Allocation> allocs;
-    for (auto& f : unit.funcs) allocs.push_back(allocate(f, opt.opt_level));
+    for (auto& f : unit.funcs) {
+      optimize(f, opt.opt_level);
+      allocs.push_back(allocate(f, opt.opt_level));
+    }
     if (!ctx.diags.has_errors()) r.assembly = emit(unit, allocs);
   }
   r.diagnostics = ctx.diags;

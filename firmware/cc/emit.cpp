@@ -11,6 +11,7 @@
 // Hooks for later stages: parallel MPYF3||ADDF3 fusion, RPTS/RPTB loops and
 // delayed-branch filling belong in a pass over the emitted Line list before
 // print (see `Line` below); nothing here depends on instruction order beyond it.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -263,6 +264,16 @@ class Emitter {
       default: return mem(o);
     }
   }
+  // Does operand text s name register r (as a whole word: AR3 does not name R3)?
+  static bool mentions(const std::string& s, const std::string& r) {
+    for (size_t p = s.find(r); p != std::string::npos; p = s.find(r, p + 1)) {
+      const bool left = p == 0 || !std::isalnum(static_cast<unsigned char>(s[p - 1]));
+      const size_t e = p + r.size();
+      const bool right = e >= s.size() || !std::isalnum(static_cast<unsigned char>(s[e]));
+      if (left && right) return true;
+    }
+    return false;
+  }
   static bool is_register_text(const std::string& s) { return !s.empty() && s[0] != '*' && s[0] != '@' && (s[0] == 'R' || s[0] == 'A'); }
 
   std::string in_reg(const Opnd& o, Cls c, int scratch, ImmKind k = ImmKind::kSigned) {
@@ -472,6 +483,23 @@ class Emitter {
       case Bin::kMulF: mn = "MPYF"; k = ImmKind::kFloat; break;
       default: mn = "?"; break;
     }
+    const char* ld = c == Cls::kFloat ? "LDF" : "LDI";
+    if (i.a.is_mem() && (op == Bin::kSub || op == Bin::kSubF)) {
+      // d = mem - b: SUBRF mem,d when d holds b, else load d first (b must not read d)
+      const std::string d = dst(i.d, kR0);
+      const std::string b = src(i.b, k, c);
+      if (b == d) {
+        ins(op == Bin::kSub ? "SUBRI" : "SUBRF", mem(i.a) + "," + d);
+        commit(i.d, d, c);
+        return;
+      }
+      if (!mentions(b, d)) {
+        ins(ld, mem(i.a) + "," + d);
+        ins(mn, b + "," + d);
+        commit(i.d, d, c);
+        return;
+      }
+    }
     const std::string a = in_reg(i.a, c, kR0);
     std::string b;
     const bool right = op == Bin::kSar || op == Bin::kShr;
@@ -483,10 +511,9 @@ class Emitter {
       b = src(i.b, k, c);
     }
     const std::string d = dst(i.d, kR0);
-    const char* ld = c == Cls::kFloat ? "LDF" : "LDI";
     if (d == a) ins(mn, b + "," + d);
     else if (is_register_text(b)) ins(std::string(mn) + "3", b + "," + a + "," + d);
-    else if (b.find(d) != std::string::npos) {
+    else if (mentions(b, d)) {
       ins(ld, a + ",R0");
       ins(mn, b + ",R0");
       ins(ld, "R0," + d);

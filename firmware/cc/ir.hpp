@@ -64,6 +64,7 @@ struct Inst {
   std::string text;     // kCall symbol, kAsm, kLine
   int nargs = 0;        // kCall
   Cls cls = Cls::kInt;  // kStore/kArg/kRet value class, kCall result class
+  bool vol = false;     // kMov from memory: a volatile object (never moved or folded)
 };
 
 struct VReg {
@@ -100,6 +101,9 @@ struct LowerOptions {
 };
 
 IrUnit lower(Context& ctx, const Program& prog, const LowerOptions& opt);
+
+// IR optimisations before allocation (optimize.cpp): memory operands folded into their one use.
+void optimize(IrFunc& f, int opt_level);
 
 // Register allocation: for each virtual register, a physical register or a
 // spill frame object (the function gains frame objects for spills).

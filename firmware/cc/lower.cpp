@@ -627,6 +627,7 @@ class Lowerer {
     if (t.kind == TK::kArray || t.kind == TK::kStruct || t.kind == TK::kFunc) return reg(lea(m));
     int d = vreg(cls_of(t), is_pointer(t));
     mov(d, m);
+    if (t.is_volatile) f_->code.back().vol = true;
     return reg(d);
   }
 

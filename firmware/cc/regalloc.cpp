@@ -5,6 +5,8 @@
 // a frame slot (emit.cpp reloads through the scratch registers). At -O0
 // every virtual register is spilled.
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "cc/ir.hpp"
@@ -134,12 +136,36 @@ Allocation allocate(IrFunc& f, int opt_level) {
     return al;
   }
 
+  // ---- spill weights: each use or definition counts 10^depth (depth = loops around
+  // it, from back edges in the linear code), so a value used in a loop stays in a
+  // register before one used twice outside
+  std::vector<int> depth(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const Inst& ci = f.code[i];
+    if (ci.op != Op::kBr && ci.op != Op::kJmp && ci.op != Op::kRptbEnd) continue;
+    auto it = label_at.find(ci.label);
+    if (it == label_at.end() || it->second > i) continue;
+    for (size_t k = it->second; k <= i; ++k) ++depth[k];
+  }
+  std::vector<double> weight(nv, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<int> u, d;
+    uses_defs(f.code[i], u, d);
+    const double w = std::pow(10.0, std::min(depth[i], 4));
+    for (int v : u) weight[static_cast<size_t>(v)] += w;
+    for (int v : d) weight[static_cast<size_t>(v)] += w;
+  }
+  // cost of keeping v out of a register, per instruction of its interval: the
+  // cheapest to spill is the one used least often for the registers it blocks
+  auto spill_cost = [&](size_t v) { return weight[v] / static_cast<double>(end[v] - start[v] + 4); };
+
   std::vector<bool> busy(kNumRegs, false);
   std::vector<size_t> active;
   for (size_t v : order) {
-    // expire
+    // expire: an interval that ends where v starts gives v its register (the
+    // instruction reads its sources before it writes: `ADDF R2,R2` for d = a + b)
     for (auto it = active.begin(); it != active.end();) {
-      if (end[*it] < start[v]) {
+      if (end[*it] < start[v] || (end[*it] == start[v] && end[*it] > start[*it])) {
         busy[static_cast<size_t>(al.reg[*it])] = false;
         it = active.erase(it);
       } else {
@@ -154,8 +180,11 @@ Allocation allocate(IrFunc& f, int opt_level) {
       if (!across) append(Target::kCallerFloat);
       append(Target::kCalleeFloat);
     } else if (vr.ptr) {
-      if (!across) append(Target::kCallerPtr);
-      append(Target::kCalleePtr);
+      // an address belongs in an AR (*+ARn(d) needs no copy to AR0): every AR before any R
+      if (!across) append(Target::kCallerAr);
+      append(Target::kCalleeAr);
+      if (!across) append(Target::kCallerExt);
+      append(Target::kCalleeExt);
     } else {
       if (!across) append(Target::kCallerInt);
       append(Target::kCalleeInt);
@@ -163,12 +192,14 @@ Allocation allocate(IrFunc& f, int opt_level) {
     int chosen = -1;
     for (int r : pool) if (!busy[static_cast<size_t>(r)]) { chosen = r; break; }
     if (chosen < 0) {
-      // spill the active interval that ends last, if it ends after v and its register fits v
+      // spill the cheapest of v and the active intervals whose register fits v
       size_t victim = v;
-      long far = end[v];
+      double cheapest = spill_cost(v);
       for (size_t a : active) {
         const int r = al.reg[a];
-        if (end[a] > far && std::find(pool.begin(), pool.end(), r) != pool.end()) { far = end[a]; victim = a; }
+        if (std::find(pool.begin(), pool.end(), r) == pool.end()) continue;
+        const double c = spill_cost(a);
+        if (c < cheapest || (c == cheapest && end[a] > end[victim])) { cheapest = c; victim = a; }
       }
       if (victim == v) { spill(v); continue; }
       chosen = al.reg[victim];

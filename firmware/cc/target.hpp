@@ -26,10 +26,12 @@ struct Target {
   static constexpr std::array<int, 3> kScratch = {kR0, kR1, kAR0};
   // Allocation order. Caller-saved first (free across no call), then callee-saved.
   static constexpr std::array<int, 4> kCallerInt = {kR2, kR3, kAR1, kAR2};
-  static constexpr std::array<int, 4> kCallerPtr = {kAR1, kAR2, kR2, kR3};
+  static constexpr std::array<int, 2> kCallerAr = {kAR1, kAR2};   // pointers: ARs first
+  static constexpr std::array<int, 4> kCalleeAr = {kAR4, kAR5, kAR6, kAR7};
+  static constexpr std::array<int, 2> kCallerExt = {kR2, kR3};
+  static constexpr std::array<int, 4> kCalleeExt = {kR4, kR5, kR6, kR7};
   static constexpr std::array<int, 2> kCallerFloat = {kR2, kR3};
   static constexpr std::array<int, 8> kCalleeInt = {kR4, kR5, kR6, kR7, kAR4, kAR5, kAR6, kAR7};
-  static constexpr std::array<int, 8> kCalleePtr = {kAR4, kAR5, kAR6, kAR7, kR4, kR5, kR6, kR7};
   static constexpr std::array<int, 4> kCalleeFloat = {kR4, kR5, kR6, kR7};
   static constexpr bool is_callee_saved(int r) { return (r >= kR4 && r <= kR7) || (r >= kAR4 && r <= kAR7) || r == kAR3; }
   static constexpr int kMaxDisplacement = 255;   // *+ARn(d), G format

@@ -9,7 +9,7 @@ static bool has(const std::string& text, const std::string& part) { return text.
 TEST_CASE("codegen: leaf arithmetic stays in registers with 3-operand forms", "[codegen]") {
   const std::string a = assembly_of("int f(int a, int b) { return (a + b) - (a & 7); }");
   INFO(a);
-  CHECK(has(a, "ADDI3"));
+  CHECK(has(a, "ADDI\t*-AR3(3),"));  // b read in place (fold_loads), no load into a register
   CHECK(has(a, "AND\t7,"));
   CHECK(has(a, "SUBI3"));
   CHECK_FALSE(has(a, "STI"));

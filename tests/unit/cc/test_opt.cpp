@@ -82,3 +82,84 @@ TEST_CASE("opt: interrupt handlers keep ordinary loops (RS, RE, RC are not saved
   INFO(a);
   CHECK_FALSE(has(a, "RPTB"));
 }
+
+// ---- register allocation and memory operands (-O1 and up)
+
+// The adaptive law's shape: four long-lived floats (E, Ed, r, tau) and short
+// temporaries, all in a leaf. Everything must stay in R2-R7: no frame slot.
+static std::string law(int x, const std::string& sig) {
+  const std::string k = std::to_string(x);
+  return "{ float u = r * " + sig + "; float S = z->S[" + k + "] + u; z->S[" + k + "] = S; tau = tau + (p->P0[" + k +
+         "] + p->k1[" + k + "] * u + p->k2T[" + k + "] * S) * " + sig + "; }\n";
+}
+static const std::string kLaw =
+    "typedef struct { float w1[6], w2[6], k1[6], k2T[6], P0[6]; } P;\n"
+    "typedef struct { float S[6]; } Z;\n"
+    "float step(const P *p, Z *z, const float *in) {\n"
+    "  float E = in[2] - in[0], Ed = in[3] - in[1], r, tau;\n"
+    "  r = p->w1[0] * E + p->w2[0] * Ed; z->S[5] = z->S[5] + r; tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];\n" +
+    law(0, "E") + law(1, "Ed") + law(2, "in[2]") + law(3, "in[3]") + law(4, "in[4]") +
+    "  return tau; }\n"
+    "P p; Z z; float in[5] = {1.0f, 0.5f, 2.0f, 1.5f, 0.25f};\n"
+    "int main(void) { int x; float t;\n"
+    "  for (x = 0; x < 6; x++) { p.w1[x] = 1.0f; p.w2[x] = 0.5f; p.k1[x] = 0.25f; p.k2T[x] = 2.0f; p.P0[x] = 0.125f; z.S[x] = 0.0f; }\n"
+    "  t = step(&p, &z, in);\n"
+    // E = 1, Ed = 1, r = 1.5; law f: S5 = 1.5, tau = 0.125 + 0.375 + 3 = 3.5; law x with
+    // signal s: u = 1.5 s = S, term (0.125 + 2.25 u) s; all values dyadic, so exact
+    "  if (z.S[5] != 1.5f || z.S[0] != 1.5f || z.S[2] != 3.0f || z.S[4] != 0.375f) return 1;\n"
+    "  return t == 3.5f + (0.125f + 2.25f * 1.5f) * 1.0f + (0.125f + 2.25f * 1.5f) * 1.0f + (0.125f + 2.25f * 3.0f) * 2.0f\n"
+    "              + (0.125f + 2.25f * 2.25f) * 1.5f + (0.125f + 2.25f * 0.375f) * 0.25f ? 0 : 2; }\n";
+
+static std::string function_text(const std::string& a, const std::string& name) {
+  const size_t b = a.find("\n" + name + ":");
+  const size_t e = a.find("RETS", b);
+  return b == std::string::npos || e == std::string::npos ? "" : a.substr(b, e - b);
+}
+
+TEST_CASE("opt: long-lived floats of a leaf stay in registers (no frame spill)", "[opt][regalloc]") {
+  for (int level : {1, 2}) {
+    const std::string f = function_text(assembly_of(kLaw, level), "_step");
+    INFO(f);
+    REQUIRE(!f.empty());
+    CHECK_FALSE(has(f, "STF\tR0,*+AR3"));  // a spill writes the frame through AR3
+    CHECK_FALSE(has(f, "LDI\t*+AR3("));     // ... and reloads the mantissa word
+    CHECK_FALSE(has(f, ",AR0"));            // `in` lives in an AR, not copied to AR0 per access
+    Outcome o = run_c(kLaw, level);
+    INFO(o.log);
+    CHECK(o.exit_code == 0);
+  }
+}
+
+TEST_CASE("opt: a value loaded once is read in place by the instruction that uses it", "[opt][fold]") {
+  const char* src =
+      "float v[4] = {0.5f, 3.0f, 0.25f, 8.0f}; int n[3] = {5, 7, 100};\n"
+      "float f(const float *p) { return p[1] * p[2] + p[3]; }\n"
+      "float g(const float *p) { return p[3] - p[1]; }\n"
+      "int h(const int *q) { return q[2] - q[0] - q[1]; }\n"
+      "int main(void) { if (f(v) != 8.75f) return 1; if (g(v) != 5.0f) return 2; if (h(n) != 88) return 3; return 0; }\n";
+  const std::string a = assembly_of(src, 1);
+  const std::string f = function_text(a, "_f"), g = function_text(a, "_g"), h = function_text(a, "_h");
+  INFO(a);
+  CHECK(has(f, "MPYF\t*+AR"));
+  CHECK(has(f, "ADDF\t*+AR"));
+  CHECK(has(g, "SUBF\t*+AR"));  // mem - mem: LDF p[3],d; SUBF p[1],d
+  CHECK(has(h, "SUBI\t*AR"));
+  for (int level : {1, 2}) {
+    Outcome o = run_c(src, level);
+    INFO(o.log);
+    CHECK(o.exit_code == 0);
+  }
+}
+
+TEST_CASE("opt: a volatile read is not moved or folded", "[opt][fold]") {
+  const char* src =
+      "volatile int port; int m;\n"
+      "int f(int x) { int a = port; m = 1; return a + x; }\n"
+      "int main(void) { port = 4; return f(3) == 7 && m == 1 ? 0 : 1; }\n";
+  const std::string f = function_text(assembly_of(src, 1), "_f");
+  INFO(f);
+  CHECK(has(f, "LDI\t@_port,"));
+  CHECK(f.find("@_port") < f.find(",@_m"));
+  Outcome o = run_c(src, 1);
+  CHECK(o.exit_code == 0);
+}
