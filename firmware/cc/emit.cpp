@@ -152,6 +152,7 @@ class Emitter {
       ins("PUSH", "ST");
       ins("PUSH", "DP");
       ins("LDP", "__c30_exit_code");  // the data page (small model)
+      refs_.insert("__c30_exit_code");  // crt0 defines it: declared with .ref, no assembler warning
       if (f_->has_call) for (const char* r : {"IR0", "IR1", "BK", "RS", "RE", "RC"}) ins("PUSH", r);
     }
     if (need_fp_) {

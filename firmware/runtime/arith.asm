@@ -20,28 +20,69 @@ __mpyi:
         addi    R3,R0
         rets
 
-* __c30_udiv: R0 = R0 / R1, R2 = R0 % R1 (unsigned, 32 steps of shift-subtract).
-* ADDC catches the carry out of the partial remainder so the full 32-bit range works.
-* (Division by zero gives quotient 0xFFFFFFFF and remainder = the dividend.)
+* __c30_udiv: R0 = R0 / R1, R2 = R0 % R1 (unsigned, full 32-bit range), by SUBC.
+* Align the divisor's top bit with the dividend's (k = msb(n) - msb(d), the msb
+* read from FLOAT's exponent), then k + 1 SUBC steps leave the remainder above
+* bit k and the quotient in bits k..0. SUBC must not shift a bit out, so the
+* aligned divisor D stays below 2^31: for n >= 2^31 one step less is aligned and
+* a first subtraction of 2D (quotient bit k + 1) runs by hand.
+* Cost: 32 + k cycles (RPTS) plus the call; n < d: 8. Division by zero gives
+* quotient 0xFFFFFFFF and remainder = the dividend. Changes R0-R3, AR0, RC, RS, RE, ST.
+        .global __c30_udiv
 __c30_udiv:
-        ldi     0,R2
-        ldi     31,AR0
-__c30_udiv_loop:
-        lsh     1,R0                    ; C = next dividend bit
-        addc    R2,R2                   ; remainder = 2*remainder + bit; C = overflow
-        blo     __c30_udiv_sub          ; overflowed 32 bits: certainly >= divisor
-        cmpi    R1,R2
-        blo     __c30_udiv_next
-__c30_udiv_sub:
-        subi    R1,R2
-        or      1,R0
-__c30_udiv_next:
-        db      AR0,__c30_udiv_loop
+        ldi     R1,R1
+        beq     __c30_udiv_by0          ; d = 0
+        cmpi    R1,R0
+        blo     __c30_udiv_small        ; n < d: q = 0
+        ldi     R1,R1
+        blt     __c30_udiv_one          ; d >= 2^31 and n >= d: q = 1
+        float   R1,R2
+        pushf   R2
+        pop     R3
+        ash     -24,R3                  ; msb(d), 0..30
+        ldi     30,R2                   ; n >= 2^31: align one bit lower
+        ldi     R0,R0
+        blt     __c30_udiv_align
+        float   R0,R2
+        pushf   R2
+        pop     R2
+        ash     -24,R2                  ; msb(n)
+__c30_udiv_align:
+        subi    R3,R2                   ; k
+        lsh     R2,R1                   ; D = d << k < 2^31
+        ldi     R1,R3
+        lsh     1,R3                    ; 2D
+        ldi     0,AR0                   ; quotient bit k + 1
+        cmpi    R3,R0
+        blo     __c30_udiv_steps
+        subi    R3,R0
+        ldi     1,AR0
+__c30_udiv_steps:
+        rpts    R2
+        subc    R1,R0                   ; k + 1 steps
+        addi    1,R2                    ; s = k + 1
+        negi    R2,R3
+        lsh3    R3,R0,R3                ; remainder = R0 >> s
+        subi3   AR0,R3,R1
+        lsh     R2,R1                   ; (remainder - top) << s
+        subi    R1,R0                   ; quotient = low s bits + top << s
+        ldi     R3,R2
+        rets
+__c30_udiv_small:
+        ldi     R0,R2
+        ldi     0,R0
+        rets
+__c30_udiv_one:
+        subi3   R1,R0,R2
+        ldi     1,R0
+        rets
+__c30_udiv_by0:
+        ldi     R0,R2
+        ldi     -1,R0
         rets
 
 __divu:
-        call    __c30_udiv
-        rets
+        br      __c30_udiv              ; its RETS returns to our caller
 __modu:
         call    __c30_udiv
         ldi     R2,R0

@@ -61,6 +61,11 @@ TEST_CASE("codegen: interrupt functions save what they use and return with RETI"
   CHECK(has(a, "PUSH\tST"));
   CHECK(has(a, "RETI"));
   CHECK_FALSE(has(a, "RETS"));
+  // LDP __c30_exit_code (crt0's symbol) is declared: the assembler has nothing to warn about
+  CHECK(has(a, "\t.ref\t__c30_exit_code"));
+  const auto o = c30::cc::assemble(a, "isr.asm");
+  CHECK(o.object);
+  CHECK(o.diagnostics.all().empty());
 }
 
 TEST_CASE("codegen: uninitialised floats are 0.0 words in .data, not .bss zero-fill (1.0)", "[codegen]") {

@@ -102,3 +102,92 @@ TEST_CASE("runtime: float division is exact when the quotient is a single", "[ru
     CHECK(c30::single_to_double(q[i]) == x / y);
   }
 }
+
+namespace {
+
+// Runs `body` over the unsigned arrays a, b (each i) filling unsigned q[] and r[].
+std::pair<std::vector<uint32_t>, std::vector<uint32_t>> run_int_pairs(const std::vector<uint32_t>& a,
+                                                                      const std::vector<uint32_t>& b,
+                                                                      const std::string& body) {
+  const size_t n = a.size();
+  const std::string ns = std::to_string(n);
+  std::string src = "unsigned a[" + ns + "] = {";
+  for (size_t i = 0; i < n; ++i) src += (i ? "," : "") + std::to_string(a[i]) + "u";
+  src += "};\nunsigned b[" + ns + "] = {";
+  for (size_t i = 0; i < n; ++i) src += (i ? "," : "") + std::to_string(b[i]) + "u";
+  src += "};\nunsigned q[" + ns + "], r[" + ns + "];\nint main(void) {\n  int i;\n  int *sa = (int *)a, *sb = (int *)b;\n"
+         "  int *sq = (int *)q, *sr = (int *)r;\n  for (i = 0; i < " + ns + "; i++) { " + body + " }\n  return 0;\n}\n";
+  c30::cc::Options o;
+  o.preprocess = false;
+  auto bp = c30::cc::build_program({{"idiv.c", src}}, o);
+  for (const auto& d : bp.diagnostics.all()) UNSCOPED_INFO(c30::format_diagnostic(d));
+  REQUIRE(bp.executable);
+  c30::sim::MachineConfig cfg;
+  cfg.mode = c30::sim::Mode::kFunctional;
+  c30::sim::Machine m(cfg);
+  std::string err;
+  REQUIRE(m.load(*bp.executable, err));
+  REQUIRE(m.run_until(200'000'000) == c30::sim::RunEnd::kHalted);
+  std::pair<std::vector<uint32_t>, std::vector<uint32_t>> out;
+  const uint32_t qb = symbol_address(*bp.executable, "_q"), rb = symbol_address(*bp.executable, "_r");
+  for (size_t i = 0; i < n; ++i) {
+    out.first.push_back(m.bus().peek(qb + static_cast<uint32_t>(i)));
+    out.second.push_back(m.bus().peek(rb + static_cast<uint32_t>(i)));
+  }
+  return out;
+}
+
+// Operand pairs: every magnitude class (1..32 significant bits for both), the
+// edges (0x80000000, 0xFFFFFFFF, powers of two and their neighbours), random words.
+void int_operands(std::vector<uint32_t>& a, std::vector<uint32_t>& b, int batch) {
+  Lcg r{2024u + static_cast<uint64_t>(batch)};
+  const uint32_t edges[] = {0u, 1u, 2u, 3u, 7u, 0x7FFFFFFFu, 0x80000000u, 0x80000001u, 0xFFFFFFFFu, 0xFFFFFFFEu,
+                            0x40000000u, 0x3FFFFFFFu, 0x00FFFFFFu, 0x01000000u, 0x0000FFFFu, 0xC0000000u};
+  if (batch == 0) {
+    for (uint32_t x : edges)
+      for (uint32_t y : edges) if (y) { a.push_back(x); b.push_back(y); }
+    return;
+  }
+  for (int i = 0; i < 200; ++i) {
+    const int ba = static_cast<int>(r.next() % 33), bb = 1 + static_cast<int>(r.next() % 32);
+    const uint32_t x = ba == 0 ? 0 : (r.next() | 1u << (ba - 1)) & (ba == 32 ? 0xFFFFFFFFu : (1u << ba) - 1);
+    const uint32_t y = (r.next() | 1u << (bb - 1)) & (bb == 32 ? 0xFFFFFFFFu : (1u << bb) - 1);
+    a.push_back(x);
+    b.push_back(y);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("runtime: unsigned division and modulo (SUBC) are exact over the full range", "[runtime]") {
+  for (int batch : {0, 1, 2, 3, 4}) {
+  std::vector<uint32_t> a, b;
+  int_operands(a, b, batch);
+  const auto [q, r] = run_int_pairs(a, b, "q[i] = a[i] / b[i]; r[i] = a[i] % b[i];");
+  for (size_t i = 0; i < a.size(); ++i) {
+    INFO(a[i] << " / " << b[i]);
+    CHECK(q[i] == a[i] / b[i]);
+    CHECK(r[i] == a[i] % b[i]);
+  }
+  }
+}
+
+TEST_CASE("runtime: signed division and modulo truncate toward zero (C99)", "[runtime]") {
+  for (int batch : {0, 1, 2, 3, 4}) {
+  std::vector<uint32_t> a, b;
+  int_operands(a, b, batch);
+  Lcg g{77u + static_cast<uint64_t>(batch)};
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (g.next() & 1) a[i] = 0u - a[i];
+    if (g.next() & 1) b[i] = 0u - b[i];
+    if (a[i] == 0x80000000u && b[i] == 0xFFFFFFFFu) b[i] = 3;  // INT_MIN / -1 overflows: undefined in C
+  }
+  const auto [q, r] = run_int_pairs(a, b, "sq[i] = sa[i] / sb[i]; sr[i] = sa[i] % sb[i];");
+  for (size_t i = 0; i < a.size(); ++i) {
+    const int64_t x = static_cast<int32_t>(a[i]), y = static_cast<int32_t>(b[i]);
+    INFO(x << " / " << y);
+    CHECK(static_cast<int32_t>(q[i]) == x / y);
+    CHECK(static_cast<int32_t>(r[i]) == x % y);
+  }
+  }
+}
