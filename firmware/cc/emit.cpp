@@ -14,6 +14,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -102,6 +103,70 @@ class Emitter {
         return;
       }
     }
+  }
+  // The end of a RPTB block: label its last instruction (RE), unless the block is
+  //  - one instruction: RPTS n-1 repeats it (no RS/RE, no label);
+  //  - the multiply-accumulate LDF *ARa++,Rp; MPYF *ARb++,Rp; ADDF Rp,Rs (Rs = R2/R3):
+  //    software-pipelined into the C30's single-cycle MAC, the product in R0:
+  //      MPYF3 *ARa++,*ARb++,R0; RPTS n-2; MPYF3 *ARa++,*ARb++,R0 || ADDF3 R0,Rs,Rs; ADDF R0,Rs
+  //    (the sums are added in the same order, so the result is the same to the bit).
+  void finish_repeat(const std::string& end) {
+    size_t at = buf_.size();
+    while (at-- > 0) if (buf_[at] == "\tRPTB\t" + end) break;
+    if (at == static_cast<size_t>(-1) || at == 0 || buf_[at - 1].rfind("\tLDI\t", 0) != 0 || buf_[at - 1].find(",RC") == std::string::npos) {
+      label_last_instruction(end);
+      return;
+    }
+    const std::string count_text = buf_[at - 1].substr(5, buf_[at - 1].size() - 5 - 3);
+    char* e = nullptr;
+    const long rc = std::strtol(count_text.c_str(), &e, 10);
+    std::vector<std::string> body;
+    bool plain = e && *e == '\0';
+    for (size_t k = at + 1; k < buf_.size(); ++k) {
+      const std::string& l = buf_[k];
+      if (l.empty() || l[0] == ';') continue;
+      if (l[0] != '\t') continue;  // a label (no branch inside: nothing jumps to it)
+      if (l[1] == '.' || l.find("\tB") == 0 || l.find("\tDB") == 0 || l.find("CALL") != std::string::npos ||
+          l.find("RPT") != std::string::npos || l.find("RET") != std::string::npos)
+        plain = false;
+      body.push_back(l);
+    }
+    if (plain && body.size() == 1 && rc >= 0 && rc <= 65535) {
+      buf_[at - 1] = "\tRPTS\t" + std::to_string(rc);
+      buf_.erase(buf_.begin() + static_cast<std::ptrdiff_t>(at));
+      return;
+    }
+    std::string a, b, p, sum;
+    if (plain && body.size() == 3 && rc >= 1 && rc <= 65536 && mac_pattern(body, a, b, p, sum)) {
+      buf_.resize(at - 1);
+      ins("MPYF3", a + "," + b + ",R0");
+      ins("RPTS", std::to_string(rc - 1));
+      ins("MPYF3", a + "," + b + ",R0");
+      line("||\tADDF3\tR0," + sum + "," + sum);
+      ins("ADDF", "R0," + sum);
+      ins("LDF", "R0," + p);  // the product register as the loop left it
+      return;
+    }
+    label_last_instruction(end);
+  }
+  static bool mac_pattern(const std::vector<std::string>& body, std::string& a, std::string& b, std::string& p, std::string& sum) {
+    auto split = [](const std::string& l, const char* mn, std::string& x, std::string& y) {
+      const std::string head = std::string("\t") + mn + "\t";
+      if (l.rfind(head, 0) != 0) return false;
+      const std::string ops = l.substr(head.size());
+      const size_t c = ops.find(',');
+      if (c == std::string::npos || ops.find(',', c + 1) != std::string::npos) return false;
+      x = ops.substr(0, c);
+      y = ops.substr(c + 1);
+      return true;
+    };
+    auto post_ar = [](const std::string& o) { return o.size() == 6 && o.rfind("*AR", 0) == 0 && o.substr(4) == "++" && o[3] >= '1' && o[3] <= '7'; };
+    std::string p1, p2, s1;
+    if (!split(body[0], "LDF", a, p) || !split(body[1], "MPYF", b, p1) || !split(body[2], "ADDF", p2, s1)) return false;
+    if (!post_ar(a) || !post_ar(b) || a == b || p != p1 || p != p2 || (s1 != "R2" && s1 != "R3") || p == s1) return false;
+    if (p.size() != 2 || p[0] != 'R' || p[1] < '2' || p[1] > '7') return false;
+    sum = s1;
+    return true;
   }
   std::string pool(const std::string& value) {
     auto it = pool_.find(value);
@@ -213,6 +278,10 @@ class Emitter {
         base.kind = Opnd::kReg;
         base.reg = m.reg;
         const int r = phys(base);
+        if (m.post != 0) {
+          if (r >= kAR0 && r <= kAR7) return std::string("*") + reg_name(r) + "++" + (m.post == 1 ? "" : "(" + std::to_string(m.post) + ")");
+          post_.push_back(m);  // not in an AR: read through AR0, step the base after the instruction
+        }
         if (r >= kAR0 && r <= kAR7) return disp(r, m.imm);
         ins("LDI", src(base, ImmKind::kSigned, Cls::kInt) + ",AR0");
         return disp(kAR0, m.imm);
@@ -305,6 +374,23 @@ class Emitter {
 
   // ------------------------------------------------------------ instructions
   void inst(const Inst& i, bool last) {
+    inst_body(i, last);
+    for (const Opnd& m : post_) {
+      Opnd base;
+      base.kind = Opnd::kReg;
+      base.reg = m.reg;
+      const int r = phys(base);
+      if (r >= 0) ins("ADDI", std::to_string(m.post) + "," + reg_name(r));
+      else {
+        const std::string sl = slot(spill_obj(m.reg));
+        ins("LDI", sl + ",R0");
+        ins("ADDI", std::to_string(m.post) + ",R0");
+        ins("STI", "R0," + sl);
+      }
+    }
+    post_.clear();
+  }
+  void inst_body(const Inst& i, bool last) {
     switch (i.op) {
       case Op::kLabel: line(label_name(i.label) + ":"); return;
       case Op::kLine: line("; " + i.text); return;
@@ -315,7 +401,7 @@ class Emitter {
         ins("LDI", imm_text(i.a.imm - 1, ImmKind::kSigned) + ",RC");
         ins("RPTB", label_name(i.label));
         return;
-      case Op::kRptbEnd: label_last_instruction(label_name(i.nargs)); return;
+      case Op::kRptbEnd: finish_repeat(label_name(i.nargs)); return;
       case Op::kMov: mov(i); return;
       case Op::kStore: {
         const std::string a = in_reg(i.a, i.cls, kR0);
@@ -531,6 +617,7 @@ class Emitter {
   int locals_ = 0;
   bool need_fp_ = false;
   std::vector<int> saved_;
+  std::vector<Opnd> post_;  // post-increments still to emit after the current instruction
   std::vector<std::string> buf_;
   std::map<std::string, std::string> pool_;
   std::set<std::string> refs_;

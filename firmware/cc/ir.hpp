@@ -22,6 +22,7 @@ struct Opnd {
   double f = 0;      // kFImm
   std::string sym;   // kGlobal
   int obj = -1;      // kFrame: frame object index
+  int post = 0;      // kInd: after the access the base register steps by `post` (*ARn++(k)); imm is then 0
   bool is_mem() const { return kind == kGlobal || kind == kFrame || kind == kInd; }
 };
 

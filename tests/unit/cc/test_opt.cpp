@@ -14,9 +14,9 @@ static const char* const kDot =
 TEST_CASE("opt: a counted loop becomes RPTB at -O2 (no compare, no branch per iteration)", "[opt]") {
   const std::string a = assembly_of(kDot, 2);
   INFO(a);
-  CHECK(has(a, "LDI\t63,RC"));
+  // dot's loop is the pipelined MAC (below); main's initialisation loop stays a RPTB block
   CHECK(has(a, "RPTB\tL"));
-  CHECK_FALSE(has(a, "BLT"));
+  CHECK(has(a, "RPTS\t62"));
   const std::string a1 = assembly_of(kDot, 1);
   CHECK_FALSE(has(a1, "RPTB"));
   for (int level : {2, 1}) {
@@ -162,4 +162,51 @@ TEST_CASE("opt: a volatile read is not moved or folded", "[opt][fold]") {
   CHECK(f.find("@_port") < f.find(",@_m"));
   Outcome o = run_c(src, 1);
   CHECK(o.exit_code == 0);
+}
+
+// ---- -O2: strength reduction, post-increment, RPTS, the parallel MAC
+
+TEST_CASE("opt: -O2 turns the dot product into the pipelined MPYF3 || ADDF3 under RPTS", "[opt][mac]") {
+  const std::string f = function_text(assembly_of(kDot, 2), "_dot");
+  INFO(f);
+  CHECK(has(f, "MPYF3\t*AR2++,*AR1++,R0\n\tRPTS\t62\n\tMPYF3\t*AR2++,*AR1++,R0\n||\tADDF3\tR0,R2,R2\n\tADDF\tR0,R2"));
+  CHECK_FALSE(has(f, "RPTB"));
+  CHECK_FALSE(has(f, "ADDI3"));  // no address arithmetic per element
+  for (auto mode : {c30::sim::Mode::kFunctional, c30::sim::Mode::kCycle}) {
+    Outcome o = run_c(kDot, 2, mode);
+    INFO(o.log);
+    CHECK(o.exit_code == 0);
+  }
+  // the sum is bit-identical to -O1's (same additions in the same order)
+  const char* src =
+      "float x[16], y[16];\n"
+      "float dot(const float *a, const float *b) { float s = 0.1f; int i; for (i = 0; i < 16; i++) s += a[i] * b[i]; return s; }\n"
+      "float ref(const float *a, const float *b) { float s = 0.1f; int i = 0; while (i < 16) { s += a[i] * b[i]; i++; } return s; }\n"
+      "int main(void) { int i; for (i = 0; i < 16; i++) { x[i] = 1.0f / (float)(i + 3); y[i] = 0.7f * (float)(i - 5); }\n"
+      "  return dot(x, y) == ref(x, y) ? 0 : 1; }\n";
+  CHECK(has(function_text(assembly_of(src, 2), "_dot"), "||\tADDF3"));
+  CHECK(run_c(src, 2).exit_code == 0);
+}
+
+TEST_CASE("opt: -O2 strength reduction: strided addresses post-increment, a one-instruction body is RPTS", "[opt][sr]") {
+  const char* src =
+      "struct P { float a; float b; } st[8]; int v[10]; int w[10];\n"
+      "int main(void) { int i;\n"
+      "  for (i = 0; i < 8; i++) { st[i].a = (float)i; st[i].b = 0.0f; }\n"
+      "  for (i = 0; i < 8; i++) st[i].b = st[i].a;\n"
+      "  for (i = 0; i < 10; i++) w[i] = 7;\n"
+      "  for (i = 2; i < 10; i++) v[i] = w[i];\n"
+      "  if (i != 10) return 9;\n"
+      "  for (i = 0; i < 8; i++) if (st[i].b != (float)i) return 1 + i;\n"
+      "  if (v[1] != 0 || v[2] != 7 || v[9] != 7) return 20; return 0; }\n";
+  const std::string a = assembly_of(src, 2);
+  INFO(a);
+  CHECK(has(a, "*AR1++(2)"));  // struct stride 2
+  CHECK(has(a, "RPTS\t9"));    // w[i] = 7: one STI per element
+  CHECK(has(a, "++,"));
+  for (auto mode : {c30::sim::Mode::kFunctional, c30::sim::Mode::kCycle}) {
+    Outcome o = run_c(src, 2, mode);
+    INFO(o.log);
+    CHECK(o.exit_code == 0);
+  }
 }
