@@ -11,8 +11,10 @@
 // Hooks for later stages: parallel MPYF3||ADDF3 fusion, RPTS/RPTB loops and
 // delayed-branch filling belong in a pass over the emitted Line list before
 // print (see `Line` below); nothing here depends on instruction order beyond it.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -102,6 +104,70 @@ class Emitter {
       }
     }
   }
+  // The end of a RPTB block: label its last instruction (RE), unless the block is
+  //  - one instruction: RPTS n-1 repeats it (no RS/RE, no label);
+  //  - the multiply-accumulate LDF *ARa++,Rp; MPYF *ARb++,Rp; ADDF Rp,Rs (Rs = R2/R3):
+  //    software-pipelined into the C30's single-cycle MAC, the product in R0:
+  //      MPYF3 *ARa++,*ARb++,R0; RPTS n-2; MPYF3 *ARa++,*ARb++,R0 || ADDF3 R0,Rs,Rs; ADDF R0,Rs
+  //    (the sums are added in the same order, so the result is the same to the bit).
+  void finish_repeat(const std::string& end) {
+    size_t at = buf_.size();
+    while (at-- > 0) if (buf_[at] == "\tRPTB\t" + end) break;
+    if (at == static_cast<size_t>(-1) || at == 0 || buf_[at - 1].rfind("\tLDI\t", 0) != 0 || buf_[at - 1].find(",RC") == std::string::npos) {
+      label_last_instruction(end);
+      return;
+    }
+    const std::string count_text = buf_[at - 1].substr(5, buf_[at - 1].size() - 5 - 3);
+    char* e = nullptr;
+    const long rc = std::strtol(count_text.c_str(), &e, 10);
+    std::vector<std::string> body;
+    bool plain = e && *e == '\0';
+    for (size_t k = at + 1; k < buf_.size(); ++k) {
+      const std::string& l = buf_[k];
+      if (l.empty() || l[0] == ';') continue;
+      if (l[0] != '\t') continue;  // a label (no branch inside: nothing jumps to it)
+      if (l[1] == '.' || l.find("\tB") == 0 || l.find("\tDB") == 0 || l.find("CALL") != std::string::npos ||
+          l.find("RPT") != std::string::npos || l.find("RET") != std::string::npos)
+        plain = false;
+      body.push_back(l);
+    }
+    if (plain && body.size() == 1 && rc >= 0 && rc <= 65535) {
+      buf_[at - 1] = "\tRPTS\t" + std::to_string(rc);
+      buf_.erase(buf_.begin() + static_cast<std::ptrdiff_t>(at));
+      return;
+    }
+    std::string a, b, p, sum;
+    if (plain && body.size() == 3 && rc >= 1 && rc <= 65536 && mac_pattern(body, a, b, p, sum)) {
+      buf_.resize(at - 1);
+      ins("MPYF3", a + "," + b + ",R0");
+      ins("RPTS", std::to_string(rc - 1));
+      ins("MPYF3", a + "," + b + ",R0");
+      line("||\tADDF3\tR0," + sum + "," + sum);
+      ins("ADDF", "R0," + sum);
+      ins("LDF", "R0," + p);  // the product register as the loop left it
+      return;
+    }
+    label_last_instruction(end);
+  }
+  static bool mac_pattern(const std::vector<std::string>& body, std::string& a, std::string& b, std::string& p, std::string& sum) {
+    auto split = [](const std::string& l, const char* mn, std::string& x, std::string& y) {
+      const std::string head = std::string("\t") + mn + "\t";
+      if (l.rfind(head, 0) != 0) return false;
+      const std::string ops = l.substr(head.size());
+      const size_t c = ops.find(',');
+      if (c == std::string::npos || ops.find(',', c + 1) != std::string::npos) return false;
+      x = ops.substr(0, c);
+      y = ops.substr(c + 1);
+      return true;
+    };
+    auto post_ar = [](const std::string& o) { return o.size() == 6 && o.rfind("*AR", 0) == 0 && o.substr(4) == "++" && o[3] >= '1' && o[3] <= '7'; };
+    std::string p1, p2, s1;
+    if (!split(body[0], "LDF", a, p) || !split(body[1], "MPYF", b, p1) || !split(body[2], "ADDF", p2, s1)) return false;
+    if (!post_ar(a) || !post_ar(b) || a == b || p != p1 || p != p2 || (s1 != "R2" && s1 != "R3") || p == s1) return false;
+    if (p.size() != 2 || p[0] != 'R' || p[1] < '2' || p[1] > '7') return false;
+    sum = s1;
+    return true;
+  }
   std::string pool(const std::string& value) {
     auto it = pool_.find(value);
     if (it != pool_.end()) return it->second;
@@ -151,6 +217,7 @@ class Emitter {
       ins("PUSH", "ST");
       ins("PUSH", "DP");
       ins("LDP", "__c30_exit_code");  // the data page (small model)
+      refs_.insert("__c30_exit_code");  // crt0 defines it: declared with .ref, no assembler warning
       if (f_->has_call) for (const char* r : {"IR0", "IR1", "BK", "RS", "RE", "RC"}) ins("PUSH", r);
     }
     if (need_fp_) {
@@ -211,6 +278,10 @@ class Emitter {
         base.kind = Opnd::kReg;
         base.reg = m.reg;
         const int r = phys(base);
+        if (m.post != 0) {
+          if (r >= kAR0 && r <= kAR7) return std::string("*") + reg_name(r) + "++" + (m.post == 1 ? "" : "(" + std::to_string(m.post) + ")");
+          post_.push_back(m);  // not in an AR: read through AR0, step the base after the instruction
+        }
         if (r >= kAR0 && r <= kAR7) return disp(r, m.imm);
         ins("LDI", src(base, ImmKind::kSigned, Cls::kInt) + ",AR0");
         return disp(kAR0, m.imm);
@@ -263,6 +334,16 @@ class Emitter {
       default: return mem(o);
     }
   }
+  // Does operand text s name register r (as a whole word: AR3 does not name R3)?
+  static bool mentions(const std::string& s, const std::string& r) {
+    for (size_t p = s.find(r); p != std::string::npos; p = s.find(r, p + 1)) {
+      const bool left = p == 0 || !std::isalnum(static_cast<unsigned char>(s[p - 1]));
+      const size_t e = p + r.size();
+      const bool right = e >= s.size() || !std::isalnum(static_cast<unsigned char>(s[e]));
+      if (left && right) return true;
+    }
+    return false;
+  }
   static bool is_register_text(const std::string& s) { return !s.empty() && s[0] != '*' && s[0] != '@' && (s[0] == 'R' || s[0] == 'A'); }
 
   std::string in_reg(const Opnd& o, Cls c, int scratch, ImmKind k = ImmKind::kSigned) {
@@ -293,6 +374,23 @@ class Emitter {
 
   // ------------------------------------------------------------ instructions
   void inst(const Inst& i, bool last) {
+    inst_body(i, last);
+    for (const Opnd& m : post_) {
+      Opnd base;
+      base.kind = Opnd::kReg;
+      base.reg = m.reg;
+      const int r = phys(base);
+      if (r >= 0) ins("ADDI", std::to_string(m.post) + "," + reg_name(r));
+      else {
+        const std::string sl = slot(spill_obj(m.reg));
+        ins("LDI", sl + ",R0");
+        ins("ADDI", std::to_string(m.post) + ",R0");
+        ins("STI", "R0," + sl);
+      }
+    }
+    post_.clear();
+  }
+  void inst_body(const Inst& i, bool last) {
     switch (i.op) {
       case Op::kLabel: line(label_name(i.label) + ":"); return;
       case Op::kLine: line("; " + i.text); return;
@@ -303,7 +401,7 @@ class Emitter {
         ins("LDI", imm_text(i.a.imm - 1, ImmKind::kSigned) + ",RC");
         ins("RPTB", label_name(i.label));
         return;
-      case Op::kRptbEnd: label_last_instruction(label_name(i.nargs)); return;
+      case Op::kRptbEnd: finish_repeat(label_name(i.nargs)); return;
       case Op::kMov: mov(i); return;
       case Op::kStore: {
         const std::string a = in_reg(i.a, i.cls, kR0);
@@ -472,6 +570,23 @@ class Emitter {
       case Bin::kMulF: mn = "MPYF"; k = ImmKind::kFloat; break;
       default: mn = "?"; break;
     }
+    const char* ld = c == Cls::kFloat ? "LDF" : "LDI";
+    if (i.a.is_mem() && (op == Bin::kSub || op == Bin::kSubF)) {
+      // d = mem - b: SUBRF mem,d when d holds b, else load d first (b must not read d)
+      const std::string d = dst(i.d, kR0);
+      const std::string b = src(i.b, k, c);
+      if (b == d) {
+        ins(op == Bin::kSub ? "SUBRI" : "SUBRF", mem(i.a) + "," + d);
+        commit(i.d, d, c);
+        return;
+      }
+      if (!mentions(b, d)) {
+        ins(ld, mem(i.a) + "," + d);
+        ins(mn, b + "," + d);
+        commit(i.d, d, c);
+        return;
+      }
+    }
     const std::string a = in_reg(i.a, c, kR0);
     std::string b;
     const bool right = op == Bin::kSar || op == Bin::kShr;
@@ -483,10 +598,9 @@ class Emitter {
       b = src(i.b, k, c);
     }
     const std::string d = dst(i.d, kR0);
-    const char* ld = c == Cls::kFloat ? "LDF" : "LDI";
     if (d == a) ins(mn, b + "," + d);
     else if (is_register_text(b)) ins(std::string(mn) + "3", b + "," + a + "," + d);
-    else if (b.find(d) != std::string::npos) {
+    else if (mentions(b, d)) {
       ins(ld, a + ",R0");
       ins(mn, b + ",R0");
       ins(ld, "R0," + d);
@@ -503,6 +617,7 @@ class Emitter {
   int locals_ = 0;
   bool need_fp_ = false;
   std::vector<int> saved_;
+  std::vector<Opnd> post_;  // post-increments still to emit after the current instruction
   std::vector<std::string> buf_;
   std::map<std::string, std::string> pool_;
   std::set<std::string> refs_;

@@ -22,6 +22,7 @@ struct Opnd {
   double f = 0;      // kFImm
   std::string sym;   // kGlobal
   int obj = -1;      // kFrame: frame object index
+  int post = 0;      // kInd: after the access the base register steps by `post` (*ARn++(k)); imm is then 0
   bool is_mem() const { return kind == kGlobal || kind == kFrame || kind == kInd; }
 };
 
@@ -64,6 +65,7 @@ struct Inst {
   std::string text;     // kCall symbol, kAsm, kLine
   int nargs = 0;        // kCall
   Cls cls = Cls::kInt;  // kStore/kArg/kRet value class, kCall result class
+  bool vol = false;     // kMov from memory: a volatile object (never moved or folded)
 };
 
 struct VReg {
@@ -100,6 +102,9 @@ struct LowerOptions {
 };
 
 IrUnit lower(Context& ctx, const Program& prog, const LowerOptions& opt);
+
+// IR optimisations before allocation (optimize.cpp): memory operands folded into their one use.
+void optimize(IrFunc& f, int opt_level);
 
 // Register allocation: for each virtual register, a physical register or a
 // spill frame object (the function gains frame objects for spills).
