@@ -80,7 +80,7 @@ def test_bad_experiment_file_is_an_error_with_its_position(run_tool, tmp_path):
 
 
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
-    r = run_tool("c30lab", "run", "--set", "loop.sample_period=5e-5", "--set", "loop.substep=5e-5",
+    r = run_tool("c30lab", "run", "--set", "loop.sample_period=2.5e-5", "--set", "loop.substep=2.5e-5",
                  "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")
     assert r.returncode == 1
     summary = json.loads((tmp_path / "slow/adaptive/summary.json").read_text())

@@ -169,8 +169,8 @@ TEST_CASE("host-native cross-check: DSP-in-the-loop and host IEEE runs agree wit
 TEST_CASE("a controller slower than the sample period: deadline misses and overruns are counted with their times",
           "[lab][link][deadline]") {
   ExperimentConfig config = base_config("A", 5.0);
-  config.sample_period = 50e-6;  // 1000 DSP cycles: less than the adaptive law needs
-  config.substep = 50e-6;
+  config.sample_period = 25e-6;  // 500 DSP cycles: less than the adaptive law needs (~1000)
+  config.substep = 25e-6;
   config.duration = 0.01;
   const auto r = run_case(config);
   CHECK(r.summary.deadline_misses > 0);
