@@ -89,6 +89,25 @@ void Bus::attach(AddressRange range, Device* device) {
   devices_.push_back({range, device});
   devices_first_ = std::min(devices_first_, range.first);
   devices_last_ = std::max(devices_last_, range.last);
+  ++map_version_;
+}
+
+const uint32_t* Bus::word_storage(uint32_t address) const {
+  address &= kAddressMask;
+  switch (classify(address).resource) {
+    case Resource::kRam0:
+    case Resource::kRam1: return &ram_[address - kRam0];
+    case Resource::kRom: return &rom_[address];
+    case Resource::kExpansionBus:
+      if (device_at(address) || !external_populated(config_.expansion_memory, address)) return nullptr;
+      return external_word(address);
+    case Resource::kPrimaryBus:
+      if (device_at(address) || !external_populated(config_.primary_memory, address)) return nullptr;
+      return external_word(address);
+    case Resource::kPeripheralBus:
+    case Resource::kNone: return nullptr;
+  }
+  return nullptr;
 }
 
 bool Bus::external_populated(const std::vector<AddressRange>& ranges, uint32_t address) const {

@@ -99,6 +99,14 @@ class Bus {
   // Where an access would go, without doing it (the cycle model's question).
   Access classify(uint32_t address) const;
 
+  // The storage of the word at `address` when reading it is a plain memory
+  // read (internal RAM, ROM, allocated external memory with no device and no
+  // fault), else nullptr. The pointer stays valid for the bus's lifetime:
+  // the CPU's predecoded instructions compare against it.
+  const uint32_t* word_storage(uint32_t address) const;
+  // Changes whenever attach() changes what an address maps to.
+  uint32_t map_version() const { return map_version_; }
+
   void attach(AddressRange range, Device* device);
 
   // Faults recorded since the last take_faults().
@@ -128,6 +136,7 @@ class Bus {
   std::vector<std::unique_ptr<Page>> pages_;  // external memory, allocated on first write
   std::vector<Attached> devices_;
   uint32_t devices_first_ = 0xFFFFFFFF, devices_last_ = 0;  // the span of all attached ranges
+  uint32_t map_version_ = 0;
   uint32_t primary_control_ = kPrimaryControlReset;
   uint32_t expansion_control_ = kExpansionControlReset;
   std::vector<BusFault> faults_;

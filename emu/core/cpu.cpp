@@ -17,7 +17,8 @@ constexpr uint32_t kIeWritable = 0x07FF07FF;  // CPU enables 10-0, DMA enables 2
 constexpr uint32_t kIfWritable = 0x000007FF;  // INT0-3, XINT/RINT 0-1, TINT0-1, DINT
 constexpr uint32_t kIofOutputs = 0x66;        // I/OXF0, OUTXF0, I/OXF1, OUTXF1
 constexpr uint32_t kInterruptMask = 0x7FF;
-constexpr size_t kCacheSize = 1u << 12;
+constexpr uint32_t kZeroWord = 0;
+constexpr Extended kZeroValue = kZero;
 
 std::string hex6(uint32_t v) {
   char b[16];
@@ -27,7 +28,7 @@ std::string hex6(uint32_t v) {
 
 }  // namespace
 
-Cpu::Cpu(Bus& bus) : bus_(bus), cache_(kCacheSize) {}
+Cpu::Cpu(Bus& bus) : bus_(bus) {}
 
 void Cpu::reset() {
   s_ = CpuState{};
@@ -48,7 +49,8 @@ void Cpu::reset() {
 }
 
 void Cpu::invalidate_decode_cache() {
-  for (CacheEntry& e : cache_) e.address = 0xFFFFFFFF;
+  store_.clear();
+  store_map_version_ = bus_.map_version();
 }
 
 std::vector<std::string> Cpu::take_warnings() {
@@ -84,14 +86,102 @@ void Cpu::set_xf0(bool high) { s_.iof = high ? (s_.iof | 0x04u) : (s_.iof & ~0x0
 
 bool Cpu::interrupt_pending() const { return ((s_.if_ | pin_mask_) & s_.ie & kInterruptMask) != 0; }
 
-const isa::DecodedInstruction& Cpu::decode_at(uint32_t address, uint32_t word) {
-  CacheEntry& e = cache_[address & (kCacheSize - 1)];
-  if (e.address != address || e.word != word) {
-    e.address = address;
-    e.word = word;
-    e.decoded = isa::decode(word, decode_options_);
+// Where CpuState::get() finds each register's 32-bit value.
+const uint32_t* Cpu::register_value(unsigned reg) const {
+  using namespace isa::reg;
+  if (reg < kAR0) return &s_.r[reg].mantissa;
+  if (reg < kDP) return &s_.ar[reg - kAR0];
+  switch (reg) {
+    case kDP: return &s_.dp;
+    case kIR0: return &s_.ir0;
+    case kIR1: return &s_.ir1;
+    case kBK: return &s_.bk;
+    case kSP: return &s_.sp;
+    case kST: return &s_.st;
+    case kIE: return &s_.ie;
+    case kIF: return &s_.if_;
+    case kIOF: return &s_.iof;
+    case kRS: return &s_.rs;
+    case kRE: return &s_.re;
+    case kRC: return &s_.rc;
+    default: return &kZeroWord;
   }
-  return e.decoded;
+}
+
+// Decodes `word` into `p`: the handler and every operand value a handler can
+// read without the bus, exactly as ExecContext would find them.
+void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
+  using isa::OperandType;
+  p.source = source;
+  p.word = word;
+  p.filled = true;
+  p.decoded = isa::decode(word, decode_options_);
+  const isa::DecodedInstruction& d = p.decoded;
+  p.fast = false;
+  p.has_memory = false;
+  p.may_halt = false;
+  p.handler = nullptr;
+  p.address_registers = 0;
+  if (!d.legal()) return;
+  const isa::InstructionRow& row = *d.row;
+  p.handler = handler_for(row.semantics);
+  p.flag_rule = row.flag_rule;
+  p.condition = isa::find_condition(d.operands.condition);
+  p.base_cycles = static_cast<uint8_t>(isa::base_cycles(row.timing));
+  p.single_cycle = row.timing == isa::TimingClass::kSingleCycle;
+  using T = isa::TimingClass;
+  p.fast = row.timing != T::kInterlockedLoad && row.timing != T::kInterlockedSignal && row.timing != T::kIdle &&
+           row.timing != T::kSoftwareInterruptEntry;
+  p.may_halt = row.semantics == isa::Semantics::kBr ||
+               (row.semantics == isa::Semantics::kBCondRel && d.operands.condition == 0);
+  for (size_t i = 0; i < isa::kMaxOperands; ++i) {
+    const isa::Operand& o = d.operands.list[i];
+    p.int_source[i] = &o.value;  // what read_int gives for the other operand kinds
+    p.float_source[i] = &kZeroValue;
+    if (i >= d.operands.count) continue;
+    switch (o.type) {
+      case OperandType::kRegister:
+        p.int_source[i] = register_value(o.reg);
+        p.float_source[i] = &s_.r[o.reg & 7u];
+        break;
+      case OperandType::kDirect:
+      case OperandType::kIndirect:
+        p.has_memory = true;
+        p.int_source[i] = nullptr;
+        p.float_source[i] = nullptr;
+        p.address_registers |= address_registers_of(o);
+        break;
+      case OperandType::kImmediate:
+        p.immediate_int[i] = row.operands.slots[i].immediate == isa::ImmediateKind::kUnsigned
+                                 ? isa::immediate_unsigned(o)
+                                 : static_cast<uint32_t>(isa::immediate_signed(o));
+        p.immediate_float[i] = from_short(isa::immediate_short_float(o));
+        p.int_source[i] = &p.immediate_int[i];
+        p.float_source[i] = &p.immediate_float[i];
+        break;
+      default: break;
+    }
+  }
+}
+
+const Predecoded& Cpu::fetch_decoded(uint32_t pc) {
+  if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
+  Predecoded& p = store_.at(pc);
+  if (p.source && *p.source == p.word) return p;
+  const uint32_t* source = bus_.word_storage(pc);
+  const uint32_t word = source ? *source : bus_.read(pc, cycle_);
+  if (!p.filled || p.word != word || p.source != source) fill(p, word, source);
+  return p;
+}
+
+// The caller has checked the bus map version.
+const Predecoded* Cpu::fast_lookup(uint32_t pc) {
+  Predecoded& p = store_.at(pc);
+  if (p.source && *p.source == p.word) return &p;
+  const uint32_t* source = bus_.word_storage(pc);
+  if (!source) return nullptr;
+  fill(p, *source, source);
+  return &p;
 }
 
 uint32_t Cpu::read_data(uint32_t address) {
@@ -104,6 +194,7 @@ uint32_t Cpu::read_data(uint32_t address) {
   }
   Access a;
   const uint32_t v = bus_.read(address, cycle_, &a);
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus;
   if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address & kLow24, v, false, a};
   return v;
 }
@@ -119,6 +210,7 @@ void Cpu::write_data(uint32_t address, uint32_t value) {
   }
   Access a;
   bus_.write(address, value, cycle_, &a);
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus;
   if (info_.access_count < info_.accesses.size()) {
     info_.accesses[info_.access_count++] = {address & kLow24, value, true, a};
   }
@@ -180,9 +272,8 @@ void Cpu::trap(unsigned vector_address) {
   jump(read_data(vector_address));
 }
 
-void Cpu::write_register(unsigned reg, uint32_t value) {
+void Cpu::write_special_register(unsigned reg, uint32_t value) {
   using namespace isa::reg;
-  note_write(reg);
   switch (reg) {
     case kST: {
       if (value & st::kCC) cache_clear_requested_ = true;  // CC clears the cache and reads as 0
@@ -307,9 +398,10 @@ StopReason Cpu::step() {
 
   const uint32_t pc = s_.pc;
   info_.pc = pc;
-  const uint32_t word = bus_.read(pc, cycle_);
+  const Predecoded& p = fetch_decoded(pc);
+  const uint32_t word = p.word;
   info_.word = word;
-  const isa::DecodedInstruction& d = decode_at(pc, word);
+  const isa::DecodedInstruction& d = p.decoded;
   if (!d.legal()) {
     report_bus_faults();
     char buf[160];
@@ -344,10 +436,10 @@ StopReason Cpu::step() {
   held_ = false;
   delay_armed_ = false;
   {
-    ExecContext ctx(*this, d);
-    handler_for(d.row->semantics)(ctx);
+    ExecContext ctx(*this, p);
+    p.handler(ctx);
   }
-  cycle_ += isa::base_cycles(timing);
+  cycle_ += p.base_cycles;
   ++instructions_;
   info_.retired = true;
   report_bus_faults();
@@ -355,6 +447,58 @@ StopReason Cpu::step() {
   finish_instruction(next_pc_);
   if (stop_ != StopReason::kNone) return stop_;
   return halted ? StopReason::kHalted : StopReason::kNone;
+}
+
+// The same retirement as step() for the instructions it would run without
+// any special case (no interrupt to take, no interlock, not IDLE/SWI, not a
+// program-control instruction inside a delay slot or repeat block), minus the
+// StepInfo record; everything else goes through step() itself.
+StopReason Cpu::run_fast(uint64_t limit) {
+  constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
+  stop_ = StopReason::kNone;
+  if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
+  const Predecoded* next = nullptr;  // the record of s_.pc if known (sequential or repeated code)
+  do {
+    const uint32_t pc = s_.pc;
+    const Predecoded* p = nullptr;
+    const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
+    if (!idle_ && !may_interrupt) {
+      p = next && next->source && *next->source == next->word ? next : fast_lookup(pc);
+    }
+    if (!p || !p->fast || (!p->single_cycle && (delay_slots_ != 0 || (s_.st & st::kRM)))) {
+      next = nullptr;
+      const StopReason why = step();
+      if (why != StopReason::kNone) return why;
+      continue;
+    }
+    info_.pc = pc;
+    info_.row = p->decoded.row;
+    repeat_pending_ = false;
+    next_pc_ = (pc + 1) & kLow24;
+    jumped_ = false;
+    delay_armed_ = false;
+    {
+      ExecContext ctx(*this, *p);
+      p->handler(ctx);
+    }
+    cycle_ += p->base_cycles;
+    ++instructions_;
+    if (bus_.has_faults()) report_bus_faults();
+    const bool halted = p->may_halt && halts_here(p->decoded);
+    if (delay_slots_ != 0 || delay_armed_ || (s_.st & st::kRM)) {
+      finish_instruction(next_pc_);
+    } else {
+      s_.pc = next_pc_;  // what finish_instruction() does outside delay slots and repeats
+    }
+    if (stop_ != StopReason::kNone) return stop_;
+    if (halted) return StopReason::kHalted;
+    if (s_.pc == pc + 1 && (pc & kPageMask) != kPageMask) {
+      next = p + 1;
+    } else {
+      next = s_.pc == pc ? p : nullptr;
+    }
+  } while (cycle_ < limit && !peripheral_touched_);
+  return StopReason::kNone;
 }
 
 // Where execution goes next: a taken standard branch; the end of a delayed

@@ -2,10 +2,12 @@
 // delayed branches, repeat modes, interrupts and traps (c30-facts.md §3.7-3.8,
 // §4.7-4.9; TI-UG ch. 7, 13).
 //
-// step() retires one instruction at a time (the `functional` mode). The cycle
-// model reads what each step did (StepInfo: the memory accesses, registers
-// written, branch kind) and charges TI's pipeline rules on top; it never
-// changes architectural results.
+// step() retires one instruction at a time and records what it did
+// (StepInfo: the memory accesses, registers written, branch kind); the cycle
+// model reads that and charges TI's pipeline rules on top; it never changes
+// architectural results. run_fast() retires a batch of instructions without
+// the record, for runs nobody observes (functional mode): same handlers,
+// same results (tests/unit/core/test_fast_path.cpp).
 #pragma once
 
 #include <array>
@@ -15,6 +17,7 @@
 
 #include "core/bus.hpp"
 #include "core/cpu_state.hpp"
+#include "core/predecode.hpp"
 #include "isa/decoder.hpp"
 
 namespace c30::core {
@@ -72,6 +75,8 @@ struct Fault {
 class Cpu {
  public:
   explicit Cpu(Bus& bus);
+  Cpu(const Cpu&) = delete;  // the predecoded records point into this CPU's registers
+  Cpu& operator=(const Cpu&) = delete;
 
   // Hardware reset: ST = IE = IF = IOF = 0, bus control to reset values,
   // PC = the reset vector mem[0] (c30-facts.md §3.9).
@@ -80,6 +85,17 @@ class Cpu {
   // Retires one instruction (or takes an interrupt and then retires the first
   // handler instruction). Returns kNone normally.
   StopReason step();
+  // Retires instructions until cycle() >= `limit` (at least one), an
+  // instruction touched the peripheral bus (take_peripheral_touched()), or a
+  // step stops (the StopReason step() would return, kIdle included).
+  // last_step() keeps only pc, word and row of instructions run this way.
+  StopReason run_fast(uint64_t limit);
+  // An access to the peripheral bus happened since the last call.
+  bool take_peripheral_touched() {
+    const bool t = peripheral_touched_;
+    peripheral_touched_ = false;
+    return t;
+  }
 
   CpuState& state() { return s_; }
   const CpuState& state() const { return s_; }
@@ -107,9 +123,13 @@ class Cpu {
   bool interrupt_pending() const;
 
   void set_unmapped_policy(UnmappedPolicy p) { unmapped_policy_ = p; }
-  void set_silicon(isa::Silicon s) { decode_options_.silicon = s; }
+  void set_silicon(isa::Silicon s) {
+    decode_options_.silicon = s;
+    invalidate_decode_cache();
+  }
 
-  // Predecoded instruction cache (keyed by address, checked against the word).
+  // Predecoded instructions (keyed by address, checked against the word at
+  // every fetch, so writes to program memory need no call; core/predecode.hpp).
   void invalidate_decode_cache();
   // ST.CC was written with 1 since the last call (the instruction cache must be cleared).
   bool take_cache_clear() {
@@ -130,7 +150,14 @@ class Cpu {
   void enter_idle();
   void trap(unsigned vector_address);           // push PC+1, GIE = 0, PC = mem[vector]
   void software_break() { stop_ = StopReason::kSoftwareBreak; }
-  void write_register(unsigned reg, uint32_t value);  // integer write with side effects
+  void write_register(unsigned reg, uint32_t value) {  // integer write with side effects
+    note_write(reg);
+    if (reg < isa::reg::kDP) {  // R0-R7 (bits 31-0), AR0-AR7: no side effects
+      s_.set(reg, value);
+      return;
+    }
+    write_special_register(reg, value);
+  }
   void write_float_register(unsigned reg, Extended value) { s_.r[reg] = value; note_write(reg); }
   void note_write(unsigned reg) { info_.registers_written |= 1u << reg; }
   void note_address_registers(uint32_t regs) { info_.address_registers_used |= regs; }
@@ -142,13 +169,13 @@ class Cpu {
   uint32_t pc() const { return info_.pc; }
 
  private:
-  struct CacheEntry {
-    uint32_t address = 0xFFFFFFFF;
-    uint32_t word = 0;
-    isa::DecodedInstruction decoded{};
-  };
-
-  const isa::DecodedInstruction& decode_at(uint32_t address, uint32_t word);
+  // The record for `pc`, fetching the word as the fetch stage does.
+  const Predecoded& fetch_decoded(uint32_t pc);
+  // The record for `pc` if its word is plain memory (no bus access needed), else nullptr.
+  const Predecoded* fast_lookup(uint32_t pc);
+  void fill(Predecoded& p, uint32_t word, const uint32_t* source);
+  const uint32_t* register_value(unsigned reg) const;
+  void write_special_register(unsigned reg, uint32_t value);
   bool take_interrupt();
   void finish_instruction(uint32_t next_pc);
   void report_bus_faults();
@@ -183,7 +210,9 @@ class Cpu {
   uint32_t pin_mask_ = 0;  // INT0-3 pins asserted (bit n = INTn)
   std::array<bool, 2> xf_inputs_{};
 
-  std::vector<CacheEntry> cache_;
+  PredecodeStore store_;
+  uint32_t store_map_version_ = 0;  // the bus map the store was filled under
+  bool peripheral_touched_ = false;
   bool cache_clear_requested_ = false;  // ST.CC written: the cycle model clears the instruction cache
 };
 

@@ -77,6 +77,11 @@ RunEnd Machine::step() {
     observer_(observer_user_, cpu_);
   }
   sync_peripherals();
+  return finish_step(why);
+}
+
+// What the run loop does after a step (or a batch) ended with `why`.
+RunEnd Machine::finish_step(core::StopReason why) {
   switch (why) {
     case core::StopReason::kNone:
     case core::StopReason::kBreakpoint: return RunEnd::kCycleLimit;  // "keep going"
@@ -111,9 +116,7 @@ void Machine::sync_interrupt_pins() {
 // cost more than the instruction.
 void Machine::sync_peripherals() {
   const uint64_t now = cpu_.cycle();
-  bool touched = false;
-  const core::StepInfo& info = cpu_.last_step();
-  for (unsigned i = 0; i < info.access_count; ++i) touched |= info.accesses[i].where.resource == core::Resource::kPeripheralBus;
+  const bool touched = cpu_.take_peripheral_touched();
   if (!touched && now < next_peripheral_event_) return;
   periph_.advance_to(now);
   next_peripheral_event_ = periph_.next_event_cycle();
@@ -132,12 +135,21 @@ void Machine::fast_forward_idle(uint64_t limit) {
   }
 }
 
+// Steps nobody watches, up to the next peripheral event or `cycle`: the CPU
+// runs them as one batch and stops early when an instruction touched the
+// peripheral bus, exactly where step() by step() would have synchronised.
+RunEnd Machine::run_batch(uint64_t cycle) {
+  const core::StopReason why = cpu_.run_fast(std::min(cycle, next_peripheral_event_));
+  sync_peripherals();
+  return finish_step(why);
+}
+
 RunEnd Machine::run_until(uint64_t cycle) {
   while (cpu_.cycle() < cycle) {
     sync_interrupt_pins();
     fast_forward_idle(cycle);
     if (cpu_.cycle() >= cycle) break;
-    const RunEnd e = step();
+    const RunEnd e = observed() ? step() : run_batch(cycle);
     if (e != RunEnd::kCycleLimit) return e;
   }
   return RunEnd::kCycleLimit;

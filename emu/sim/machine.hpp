@@ -46,6 +46,12 @@ class Machine {
   void sync_interrupt_pins();
   void fast_forward_idle(uint64_t limit);
   void sync_peripherals();
+  RunEnd finish_step(core::StopReason why);
+  RunEnd run_batch(uint64_t cycle);
+  // Each step must be seen one at a time (observer, breakpoints, cycle model).
+  bool observed() const {
+    return observer_ || !breakpoints_.empty() || resume_from_breakpoint_ || config_.mode == Mode::kCycle;
+  }
 
  public:
   explicit Machine(MachineConfig config = {});

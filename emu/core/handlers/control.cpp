@@ -12,10 +12,7 @@ namespace {
 
 constexpr uint32_t kLow24 = 0x00FFFFFFu;
 
-bool condition_true(const ExecContext& x) {
-  const isa::ConditionRow* c = isa::find_condition(x.d.operands.condition);
-  return c && isa::condition_holds(*c, x.s.st);
-}
+bool condition_true(const ExecContext& x) { return x.condition_true(); }
 
 // The branch target of operand `i`: a register's low 24 bits, a PC-relative
 // displacement, or an absolute address.

@@ -10,10 +10,7 @@ namespace c30::core::handlers {
 
 namespace {
 
-bool condition_true(const ExecContext& x) {
-  const isa::ConditionRow* c = isa::find_condition(x.d.operands.condition);
-  return c && isa::condition_holds(*c, x.s.st);
-}
+bool condition_true(const ExecContext& x) { return x.condition_true(); }
 
 }  // namespace
 

@@ -22,23 +22,19 @@ constexpr std::array<uint32_t, 32> kModeRegisters = [] {
 
 }  // namespace
 
-ExecContext::ExecContext(Cpu& c, const isa::DecodedInstruction& decoded)
-    : cpu(c), s(c.state()), d(decoded) {
-  // Decode stage: every address from the old ARs, then the AR updates.
+// Decode stage: every address from the old ARs, then the AR updates.
+void ExecContext::decode_stage() {
   IndirectResult updates[2];
   size_t update_slot[2];
   unsigned n_updates = 0;
-  uint32_t used = 0;
   const size_t n = count();
   for (size_t i = 0; i < n; ++i) {
     const isa::Operand& o = op(i);
     if (o.type == OperandType::kDirect) {
       address_[i] = direct_address(s, o);
-      used |= 1u << isa::reg::kDP;
     } else if (o.type == OperandType::kIndirect) {
       const IndirectResult r = indirect_address(s, o);
       address_[i] = r.address;
-      used |= (1u << (isa::reg::kAR0 + r.ar)) | kModeRegisters[o.mod & 31u];
       if (r.updates && n_updates < 2) {
         updates[n_updates] = r;
         update_slot[n_updates++] = i;
@@ -60,7 +56,6 @@ ExecContext::ExecContext(Cpu& c, const isa::DecodedInstruction& decoded)
       cpu.note_decode_write(isa::reg::kAR0 + updates[k].ar);
     }
   }
-  cpu.note_address_registers(used);
 }
 
 bool ExecContext::is_memory(size_t i) const {
@@ -68,51 +63,10 @@ bool ExecContext::is_memory(size_t i) const {
   return t == OperandType::kDirect || t == OperandType::kIndirect;
 }
 
-uint32_t ExecContext::read_int(size_t i) {
-  const isa::Operand& o = op(i);
-  switch (o.type) {
-    case OperandType::kRegister: return s.get(o.reg);
-    case OperandType::kDirect:
-    case OperandType::kIndirect: return cpu.read_data(address_[i]);
-    case OperandType::kImmediate:
-      return slot(i).immediate == isa::ImmediateKind::kUnsigned ? isa::immediate_unsigned(o)
-                                                                 : static_cast<uint32_t>(isa::immediate_signed(o));
-    default: return o.value;
-  }
-}
-
-Extended ExecContext::read_float(size_t i) {
-  const isa::Operand& o = op(i);
-  switch (o.type) {
-    case OperandType::kRegister: return s.r[o.reg & 7u];
-    case OperandType::kDirect:
-    case OperandType::kIndirect: return from_single(cpu.read_data(address_[i]));
-    case OperandType::kImmediate: return from_short(isa::immediate_short_float(o));
-    default: return kZero;
-  }
-}
-
-void ExecContext::commit_flags(unsigned dst_reg, uint32_t st_after) {
-  switch (d.row->flag_rule) {
-    case isa::FlagRule::kNever: return;
-    case isa::FlagRule::kWhenDstExtended:
-      if (dst_reg > 7) return;
-      break;
-    case isa::FlagRule::kAlways: break;
-  }
-  s.st = st_after;
-}
-
-void ExecContext::write_int(size_t i, uint32_t value, uint32_t st_after) {
-  const unsigned r = reg(i);
-  commit_flags(r, st_after);
-  cpu.write_register(r, value);  // after the flags: a write to ST itself wins
-}
-
-void ExecContext::write_float(size_t i, Extended value, uint32_t st_after) {
-  const unsigned r = reg(i) & 7u;
-  commit_flags(r, st_after);
-  cpu.write_float_register(r, value);
+uint32_t address_registers_of(const isa::Operand& o) {
+  if (o.type == OperandType::kDirect) return 1u << isa::reg::kDP;
+  if (o.type == OperandType::kIndirect) return (1u << (isa::reg::kAR0 + (o.ar & 7u))) | kModeRegisters[o.mod & 31u];
+  return 0;
 }
 
 }  // namespace c30::core

@@ -1,5 +1,6 @@
-// What an instruction handler sees: the decoded instruction, the addresses the
-// decode stage generated for its memory operands, and typed operand access.
+// What an instruction handler sees: the decoded instruction (with its
+// predecoded record, core/predecode.hpp), the addresses the decode stage
+// generated for its memory operands, and typed operand access.
 //
 // Order of effects (TI-UG 8-2; c30-facts.md §4.6): the decode stage forms every
 // operand address from the ARs as they were and then writes the AR updates
@@ -19,11 +20,15 @@ namespace c30::core {
 
 class ExecContext {
  public:
-  ExecContext(Cpu& cpu, const isa::DecodedInstruction& d);
+  ExecContext(Cpu& c, const Predecoded& record) : cpu(c), s(c.state()), d(record.decoded), p(record) {
+    if (p.has_memory) decode_stage();
+    cpu.note_address_registers(p.address_registers);
+  }
 
   Cpu& cpu;
   CpuState& s;
   const isa::DecodedInstruction& d;
+  const Predecoded& p;
 
   const isa::Operand& op(size_t slot) const { return d.operands.list[slot]; }
   const isa::OperandSlot& slot(size_t i) const { return d.row->operands.slots[i]; }
@@ -33,22 +38,53 @@ class ExecContext {
   bool is_memory(size_t slot) const;
   uint32_t address(size_t slot) const { return address_[slot]; }
 
+  // The instruction's condition holds for ST as the previous instruction left it.
+  bool condition_true() const { return p.condition && isa::condition_holds(*p.condition, s.st); }
+
   // Source values: register, memory (direct/indirect), or immediate.
-  uint32_t read_int(size_t slot);
-  Extended read_float(size_t slot);  // memory words are singles; immediates short floats
+  uint32_t read_int(size_t slot) {
+    if (const uint32_t* v = p.int_source[slot]) return *v;
+    return cpu.read_data(address_[slot]);
+  }
+  // Memory words are singles; immediates short floats.
+  Extended read_float(size_t slot) {
+    if (const Extended* v = p.float_source[slot]) return *v;
+    return from_single(cpu.read_data(address_[slot]));
+  }
 
   // Destination writes with the row's flag rule (TI-UG 13-28: flags change only
   // for R0-R7 destinations and for compares). `st_after` is ST as the
   // arithmetic library left it.
-  void write_int(size_t slot, uint32_t value, uint32_t st_after);
-  void write_float(size_t slot, Extended value, uint32_t st_after);
-  void commit_flags(unsigned dst_reg, uint32_t st_after);
+  void write_int(size_t slot, uint32_t value, uint32_t st_after) {
+    const unsigned r = reg(slot);
+    commit_flags(r, st_after);
+    cpu.write_register(r, value);  // after the flags: a write to ST itself wins
+  }
+  void write_float(size_t slot, Extended value, uint32_t st_after) {
+    const unsigned r = reg(slot) & 7u;
+    commit_flags(r, st_after);
+    cpu.write_float_register(r, value);
+  }
+  void commit_flags(unsigned dst_reg, uint32_t st_after) {
+    switch (p.flag_rule) {
+      case isa::FlagRule::kNever: return;
+      case isa::FlagRule::kWhenDstExtended:
+        if (dst_reg > 7) return;
+        break;
+      case isa::FlagRule::kAlways: break;
+    }
+    s.st = st_after;
+  }
 
  private:
+  void decode_stage();
+
   std::array<uint32_t, isa::kMaxOperands> address_;  // valid for memory operands only
 };
 
-using Handler = void (*)(ExecContext&);
+// The registers the decode stage uses to form the address of operand `o`
+// (DP; ARn and the IR0/IR1/BK its mode reads), for the register-conflict rule.
+uint32_t address_registers_of(const isa::Operand& o);
 
 // One handler per semantics key (handler_table.cpp; a test checks coverage).
 Handler handler_for(isa::Semantics key);

@@ -1,0 +1,80 @@
+// The predecoded instruction store: each program word is decoded once into a
+// record that holds its handler, its condition, and every operand the
+// handler can read without the bus (registers, immediates) as a pointer to
+// the value, so executing it needs no table lookups.
+//
+// Validity: a record keeps the word it was decoded from and, for plain
+// memory (internal RAM, ROM, external memory without a device), a pointer to
+// the word's storage. A record is used only while that storage still holds
+// the same word, so a write by the CPU, the DMA, the loader or a debugger
+// (self-modifying code, overlays) is seen at the next fetch without any
+// invalidation hook. Words fetched through a device are read through the bus
+// at every fetch and compared. The store is cleared when the bus's device map
+// changes or the decode options do.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "arith/formats.hpp"
+#include "isa/conditions.hpp"
+#include "isa/decoder.hpp"
+
+namespace c30::core {
+
+class ExecContext;
+using Handler = void (*)(ExecContext&);
+
+struct Predecoded {
+  Predecoded() = default;
+  Predecoded(const Predecoded&) = delete;  // operand pointers may point into the record itself
+  Predecoded& operator=(const Predecoded&) = delete;
+
+  const uint32_t* source = nullptr;  // the word's storage; nullptr: fetched through the bus
+  uint32_t word = 0;                 // the word decoded
+  bool filled = false;
+  // Cpu::run_fast may execute it directly: legal, and not an instruction the
+  // full step treats specially (interlocked, IDLE, SWI).
+  bool fast = false;
+  bool has_memory = false;  // a direct or indirect operand: the decode stage forms addresses
+  bool may_halt = false;    // BR / unconditional Bcond: a branch to itself halts with GIE = 0
+  bool single_cycle = false;
+  uint8_t base_cycles = 1;
+  isa::FlagRule flag_rule = isa::FlagRule::kNever;
+  Handler handler = nullptr;
+  const isa::ConditionRow* condition = nullptr;  // nullptr for a reserved code
+  // Registers the decode stage addresses with (DP, ARn, IR0/IR1/BK): static per word.
+  uint32_t address_registers = 0;
+  // Integer / float source values of register and immediate operands
+  // (nullptr: a memory operand, read through the CPU).
+  std::array<const uint32_t*, isa::kMaxOperands> int_source{};
+  std::array<const Extended*, isa::kMaxOperands> float_source{};
+  std::array<uint32_t, isa::kMaxOperands> immediate_int{};
+  std::array<Extended, isa::kMaxOperands> immediate_float{};
+  isa::DecodedInstruction decoded{};
+};
+
+// Records by 24-bit address, in pages allocated on the first fetch.
+class PredecodeStore {
+ public:
+  static constexpr uint32_t kPageBits = 10;
+
+  PredecodeStore() : pages_(1u << (24 - kPageBits)) {}
+
+  Predecoded& at(uint32_t address) {
+    std::unique_ptr<Page>& page = pages_[(address & 0xFFFFFFu) >> kPageBits];
+    if (!page) page = std::make_unique<Page>();
+    return (*page)[address & ((1u << kPageBits) - 1)];
+  }
+  void clear() {
+    for (auto& p : pages_) p.reset();
+  }
+
+ private:
+  using Page = std::array<Predecoded, 1u << kPageBits>;
+  std::vector<std::unique_ptr<Page>> pages_;
+};
+
+}  // namespace c30::core
