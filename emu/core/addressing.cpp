@@ -37,44 +37,7 @@ uint32_t bit_reversed_add(uint32_t ar, uint32_t ir0) {
 }
 
 IndirectResult indirect_address(const CpuState& s, const isa::Operand& op) {
-  using isa::IndexSource;
-  using isa::Modify;
-  const uint32_t ar = s.ar[op.ar & 7u];
-  IndirectResult r{ar & kLow24, false, op.ar & 7u, ar};
-  const isa::IndirectModeRow* mode = isa::find_indirect_mode(op.mod);
-  if (!mode || mode->index == IndexSource::kNone) return r;  // *ARn (0x1A-0x1F never decode)
-  int64_t index = 0;
-  switch (mode->index) {
-    case IndexSource::kNone: break;
-    case IndexSource::kDisplacement: index = op.displacement; break;
-    case IndexSource::kIR0: index = static_cast<int32_t>(s.ir0); break;
-    case IndexSource::kIR1: index = static_cast<int32_t>(s.ir1); break;
-  }
-  if (mode->subtract) index = -index;
-  const uint32_t moved = with_low24(ar, static_cast<uint32_t>(static_cast<int64_t>(ar) + index));
-  switch (mode->modify) {
-    case Modify::kUnchanged:
-      r.address = moved & kLow24;
-      break;
-    case Modify::kPre:
-      r.address = moved & kLow24;
-      r.updates = true;
-      r.new_value = moved;
-      break;
-    case Modify::kPost:
-      r.updates = true;
-      r.new_value = moved;
-      break;
-    case Modify::kPostCircular:
-      r.updates = true;
-      r.new_value = circular_update(ar, index, s.bk);
-      break;
-    case Modify::kPostBitReversed:
-      r.updates = true;
-      r.new_value = bit_reversed_add(ar, s.ir0);
-      break;
-  }
-  return r;
+  return indirect_address(s, op, isa::find_indirect_mode(op.mod));
 }
 
 }  // namespace c30::core

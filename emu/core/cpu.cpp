@@ -122,6 +122,8 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   p.may_halt = false;
   p.handler = nullptr;
   p.address_registers = 0;
+  p.memory_count = 0;
+  p.update_count = 0;
   if (!d.legal()) return;
   const isa::InstructionRow& row = *d.row;
   p.handler = handler_for(row.semantics);
@@ -150,6 +152,7 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
         p.int_source[i] = nullptr;
         p.float_source[i] = nullptr;
         p.address_registers |= address_registers_of(o);
+        add_memory_operand(p, i);
         break;
       case OperandType::kImmediate:
         p.immediate_int[i] = row.operands.slots[i].immediate == isa::ImmediateKind::kUnsigned
@@ -160,6 +163,44 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
         p.float_source[i] = &p.immediate_float[i];
         break;
       default: break;
+    }
+  }
+  // When two operands modify one ARn the winner's update is written last
+  // (docs/fidelity.md G2): the field in bits 15-8 for MPY||ADD (TI-UG 13-26),
+  // LD||LD, ST||ST and the T format; the field in bits 7-0 for op||store
+  // (MAME's order; TI calls it undefined). A third update is never written.
+  for (uint8_t k = 0; k < p.memory_count && p.update_count < 2; ++k) {
+    const Predecoded::MemoryOperand& m = p.memory[k];
+    const bool updates = m.form == Predecoded::AddressForm::kPreModify ||
+                         m.form == Predecoded::AddressForm::kPostModify ||
+                         (m.form == Predecoded::AddressForm::kGeneral && m.mode &&
+                          m.mode->index != isa::IndexSource::kNone && m.mode->modify != isa::Modify::kUnchanged);
+    if (updates) p.update_order[p.update_count++] = k;
+  }
+  if (p.update_count == 2) {
+    const bool low_field_wins = row.klass == isa::InstructionClass::kParallelOpStore;
+    const bool first_is_high = row.operands.slots[p.memory[p.update_order[0]].slot].field.lsb >= 8;
+    if (first_is_high != low_field_wins) std::swap(p.update_order[0], p.update_order[1]);  // the winner goes second
+  }
+}
+
+void Cpu::add_memory_operand(Predecoded& p, size_t slot) {
+  using F = Predecoded::AddressForm;
+  const isa::Operand& o = p.decoded.operands.list[slot];
+  Predecoded::MemoryOperand& m = p.memory[p.memory_count++];
+  m = {static_cast<uint8_t>(slot), F::kDirect, static_cast<uint8_t>(o.ar & 7u), 0, nullptr};
+  if (o.type == isa::OperandType::kDirect) return;
+  m.mode = isa::find_indirect_mode(o.mod);
+  m.form = F::kGeneral;
+  if (!m.mode || m.mode->index == isa::IndexSource::kNone) {
+    m.form = F::kPlain;
+  } else if (m.mode->index == isa::IndexSource::kDisplacement) {
+    m.step = m.mode->subtract ? -static_cast<int32_t>(o.displacement) : o.displacement;
+    switch (m.mode->modify) {
+      case isa::Modify::kUnchanged: m.form = F::kOffset; break;
+      case isa::Modify::kPre: m.form = F::kPreModify; break;
+      case isa::Modify::kPost: m.form = F::kPostModify; break;
+      default: break;  // circular: the general computation
     }
   }
 }

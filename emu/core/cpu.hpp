@@ -90,7 +90,8 @@ class Cpu {
   // step stops (the StopReason step() would return, kIdle included).
   // last_step() keeps only pc, word and row of instructions run this way.
   StopReason run_fast(uint64_t limit);
-  // An access to the peripheral bus happened since the last call.
+  // An access to the peripheral bus happened since the last take.
+  bool peripheral_touched() const { return peripheral_touched_; }
   bool take_peripheral_touched() {
     const bool t = peripheral_touched_;
     peripheral_touched_ = false;
@@ -174,6 +175,7 @@ class Cpu {
   // The record for `pc` if its word is plain memory (no bus access needed), else nullptr.
   const Predecoded* fast_lookup(uint32_t pc);
   void fill(Predecoded& p, uint32_t word, const uint32_t* source);
+  static void add_memory_operand(Predecoded& p, size_t slot);
   const uint32_t* register_value(unsigned reg) const;
   void write_special_register(unsigned reg, uint32_t value);
   bool take_interrupt();

@@ -21,6 +21,7 @@
 #include "arith/formats.hpp"
 #include "isa/conditions.hpp"
 #include "isa/decoder.hpp"
+#include "isa/indirect_modes.hpp"
 
 namespace c30::core {
 
@@ -51,6 +52,23 @@ struct Predecoded {
   // (nullptr: a memory operand, read through the CPU).
   std::array<const uint32_t*, isa::kMaxOperands> int_source{};
   std::array<const Extended*, isa::kMaxOperands> float_source{};
+  // The memory operands in slot order. `form` picks the decode-stage address
+  // computation: the displacement modes with their signed step precomputed,
+  // everything else (IR0/IR1 index, circular, bit-reversed) the general one.
+  enum class AddressForm : uint8_t { kDirect, kPlain, kOffset, kPreModify, kPostModify, kGeneral };
+  struct MemoryOperand {
+    uint8_t slot = 0;
+    AddressForm form = AddressForm::kDirect;
+    uint8_t ar = 0;
+    int32_t step = 0;
+    const isa::IndirectModeRow* mode = nullptr;
+  };
+  std::array<MemoryOperand, isa::kMaxOperands> memory{};
+  uint8_t memory_count = 0;
+  // Indices into `memory` of the operands whose AR update is written, in the
+  // order written (the winner of two updates of one ARn last: docs/fidelity.md G2).
+  std::array<uint8_t, 2> update_order{};
+  uint8_t update_count = 0;
   std::array<uint32_t, isa::kMaxOperands> immediate_int{};
   std::array<Extended, isa::kMaxOperands> immediate_float{};
   isa::DecodedInstruction decoded{};

@@ -138,8 +138,28 @@ void Machine::fast_forward_idle(uint64_t limit) {
 // Steps nobody watches, up to the next peripheral event or `cycle`: the CPU
 // runs them as one batch and stops early when an instruction touched the
 // peripheral bus, exactly where step() by step() would have synchronised.
+// In cycle mode each step is recorded and timed by the pipeline model, as
+// step() does, without step()'s per-instruction checks for observers,
+// breakpoints and the mailbox (none can change inside a batch).
 RunEnd Machine::run_batch(uint64_t cycle) {
-  const core::StopReason why = cpu_.run_fast(std::min(cycle, next_peripheral_event_));
+  const uint64_t limit = std::min(cycle, next_peripheral_event_);
+  if (config_.mode == Mode::kFunctional) {
+    const core::StopReason why = cpu_.run_fast(limit);
+    sync_peripherals();
+    return finish_step(why);
+  }
+  core::StopReason why;
+  do {
+    const uint32_t st_at_fetch = cpu_.state().st;
+    why = cpu_.step();
+    if (cpu_.take_cache_clear()) pipeline_.clear_cache();
+    const core::StepInfo& info = cpu_.last_step();
+    if (info.retired) {
+      cpu_.set_cycle(pipeline_.retire(info, st_at_fetch));
+    } else if (why == core::StopReason::kNone) {
+      pipeline_.idle_until(cpu_.cycle());  // an interlocked instruction waited a cycle
+    }
+  } while (why == core::StopReason::kNone && cpu_.cycle() < limit && !cpu_.peripheral_touched());
   sync_peripherals();
   return finish_step(why);
 }

@@ -48,10 +48,8 @@ class Machine {
   void sync_peripherals();
   RunEnd finish_step(core::StopReason why);
   RunEnd run_batch(uint64_t cycle);
-  // Each step must be seen one at a time (observer, breakpoints, cycle model).
-  bool observed() const {
-    return observer_ || !breakpoints_.empty() || resume_from_breakpoint_ || config_.mode == Mode::kCycle;
-  }
+  // Each step must be seen one at a time (observer, breakpoints).
+  bool observed() const { return observer_ || !breakpoints_.empty() || resume_from_breakpoint_; }
 
  public:
   explicit Machine(MachineConfig config = {});

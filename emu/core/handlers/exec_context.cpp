@@ -22,39 +22,41 @@ constexpr std::array<uint32_t, 32> kModeRegisters = [] {
 
 }  // namespace
 
-// Decode stage: every address from the old ARs, then the AR updates.
+// Decode stage: every address from the old ARs, then the AR updates in the
+// order the record lists them (fidelity G2). AR arithmetic is 24-bit: bits
+// 31-24 of ARn are kept (docs/fidelity.md G1).
 void ExecContext::decode_stage() {
-  IndirectResult updates[2];
-  size_t update_slot[2];
-  unsigned n_updates = 0;
-  const size_t n = count();
-  for (size_t i = 0; i < n; ++i) {
-    const isa::Operand& o = op(i);
-    if (o.type == OperandType::kDirect) {
-      address_[i] = direct_address(s, o);
-    } else if (o.type == OperandType::kIndirect) {
-      const IndirectResult r = indirect_address(s, o);
-      address_[i] = r.address;
-      if (r.updates && n_updates < 2) {
-        updates[n_updates] = r;
-        update_slot[n_updates++] = i;
+  using F = Predecoded::AddressForm;
+  constexpr uint32_t kLow24 = 0x00FFFFFFu;
+  std::array<uint32_t, isa::kMaxOperands> new_ar;
+  for (unsigned k = 0; k < p.memory_count; ++k) {
+    const Predecoded::MemoryOperand& m = p.memory[k];
+    const uint32_t ar = s.ar[m.ar];
+    const uint32_t moved = (ar & ~kLow24) | ((ar + static_cast<uint32_t>(m.step)) & kLow24);
+    switch (m.form) {
+      case F::kDirect: address_[m.slot] = direct_address(s, op(m.slot)); break;
+      case F::kPlain: address_[m.slot] = ar & kLow24; break;
+      case F::kOffset: address_[m.slot] = moved & kLow24; break;
+      case F::kPreModify:
+        address_[m.slot] = moved & kLow24;
+        new_ar[k] = moved;
+        break;
+      case F::kPostModify:
+        address_[m.slot] = ar & kLow24;
+        new_ar[k] = moved;
+        break;
+      case F::kGeneral: {
+        const IndirectResult r = indirect_address(s, op(m.slot), m.mode);
+        address_[m.slot] = r.address;
+        new_ar[k] = r.new_value;
+        break;
       }
     }
   }
-  if (n_updates) {
-    // When two operands modify one ARn the winner's update is written last
-    // (docs/fidelity.md G2): the field in bits 15-8 for MPY||ADD (TI-UG 13-26),
-    // LD||LD, ST||ST and the T format; the field in bits 7-0 for op||store
-    // (MAME's order; TI calls it undefined).
-    if (n_updates == 2) {
-      const bool low_field_wins = d.row->klass == isa::InstructionClass::kParallelOpStore;
-      const bool first_is_high = slot(update_slot[0]).field.lsb >= 8;
-      if (first_is_high != low_field_wins) std::swap(updates[0], updates[1]);  // the winner goes second
-    }
-    for (unsigned k = 0; k < n_updates; ++k) {
-      s.ar[updates[k].ar] = updates[k].new_value;
-      cpu.note_decode_write(isa::reg::kAR0 + updates[k].ar);
-    }
+  for (unsigned u = 0; u < p.update_count; ++u) {
+    const unsigned k = p.update_order[u];
+    s.ar[p.memory[k].ar] = new_ar[k];
+    cpu.note_decode_write(isa::reg::kAR0 + p.memory[k].ar);
   }
 }
 
