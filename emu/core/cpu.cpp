@@ -49,6 +49,7 @@ void Cpu::reset() {
 }
 
 void Cpu::invalidate_decode_cache() {
+  hint_ = nullptr;
   store_.clear();
   store_map_version_ = bus_.map_version();
 }
@@ -207,6 +208,7 @@ void Cpu::add_memory_operand(Predecoded& p, size_t slot) {
 
 const Predecoded& Cpu::fetch_decoded(uint32_t pc) {
   if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
+  if (hint_ && hint_pc_ == pc && hint_->source && *hint_->source == hint_->word) return *hint_;
   Predecoded& p = store_.at(pc);
   if (p.source && *p.source == p.word) return p;
   const uint32_t* source = bus_.word_storage(pc);
@@ -217,6 +219,7 @@ const Predecoded& Cpu::fetch_decoded(uint32_t pc) {
 
 // The caller has checked the bus map version.
 const Predecoded* Cpu::fast_lookup(uint32_t pc) {
+  if (hint_ && hint_pc_ == pc && hint_->source && *hint_->source == hint_->word) return hint_;
   Predecoded& p = store_.at(pc);
   if (p.source && *p.source == p.word) return &p;
   const uint32_t* source = bus_.word_storage(pc);
@@ -483,9 +486,10 @@ StopReason Cpu::step() {
   cycle_ += p.base_cycles;
   ++instructions_;
   info_.retired = true;
-  report_bus_faults();
-  const bool halted = halts_here(d);
+  if (bus_.has_faults()) report_bus_faults();
+  const bool halted = p.may_halt && halts_here(d);
   finish_instruction(next_pc_);
+  set_hint(p, pc);
   if (stop_ != StopReason::kNone) return stop_;
   return halted ? StopReason::kHalted : StopReason::kNone;
 }
@@ -495,19 +499,16 @@ StopReason Cpu::step() {
 // program-control instruction inside a delay slot or repeat block), minus the
 // StepInfo record; everything else goes through step() itself.
 StopReason Cpu::run_fast(uint64_t limit) {
-  constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
   stop_ = StopReason::kNone;
   if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
-  const Predecoded* next = nullptr;  // the record of s_.pc if known (sequential or repeated code)
   do {
     const uint32_t pc = s_.pc;
     const Predecoded* p = nullptr;
     const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
     if (!idle_ && !may_interrupt) {
-      p = next && next->source && *next->source == next->word ? next : fast_lookup(pc);
+      p = fast_lookup(pc);
     }
     if (!p || !p->fast || (!p->single_cycle && (delay_slots_ != 0 || (s_.st & st::kRM)))) {
-      next = nullptr;
       const StopReason why = step();
       if (why != StopReason::kNone) return why;
       continue;
@@ -533,11 +534,7 @@ StopReason Cpu::run_fast(uint64_t limit) {
     }
     if (stop_ != StopReason::kNone) return stop_;
     if (halted) return StopReason::kHalted;
-    if (s_.pc == pc + 1 && (pc & kPageMask) != kPageMask) {
-      next = p + 1;
-    } else {
-      next = s_.pc == pc ? p : nullptr;
-    }
+    set_hint(*p, pc);
   } while (cycle_ < limit && !peripheral_touched_);
   return StopReason::kNone;
 }

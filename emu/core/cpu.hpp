@@ -213,6 +213,19 @@ class Cpu {
   std::array<bool, 2> xf_inputs_{};
 
   PredecodeStore store_;
+  // The record of the next PC when the last instruction went on sequentially
+  // or repeated itself (saves the page lookup); checked like any record.
+  const Predecoded* hint_ = nullptr;
+  uint32_t hint_pc_ = 0;
+  void set_hint(const Predecoded& p, uint32_t pc) {
+    constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
+    if (s_.pc == pc + 1 && (pc & kPageMask) != kPageMask) {
+      hint_ = &p + 1;
+    } else {
+      hint_ = s_.pc == pc ? &p : nullptr;
+    }
+    hint_pc_ = s_.pc;
+  }
   uint32_t store_map_version_ = 0;  // the bus map the store was filled under
   bool peripheral_touched_ = false;
   bool cache_clear_requested_ = false;  // ST.CC written: the cycle model clears the instruction cache

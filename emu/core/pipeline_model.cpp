@@ -50,40 +50,35 @@ void PipelineModel::reset() {
   fetch_barrier_ = 0;
   barrier_is_branch_ = false;
   group_ready_.fill(0);
-  for (auto& r : use_) r.fill(0);
-  use_cycle_.fill(UINT64_MAX);
+  slots_.fill(Slot{});
+  charged_ = false;
   stats_ = CycleStats{};
   previous_repeat_single_ = false;
   pending_.fill(0);
   retired_any_ = false;
 }
 
-uint8_t PipelineModel::capacity(Resource r) const {
-  // Internal RAM blocks are dual-access (c30-facts.md §3.1, TI C31 data sheet);
-  // the ROM, the peripheral bus and each external bus serve one access a cycle.
-  return (r == Resource::kRam0 || r == Resource::kRam1) ? 2 : 1;
-}
-
 uint64_t PipelineModel::reserve(Resource r, uint64_t t, uint32_t length) {
   if (r == Resource::kNone) return t;
   const auto ri = static_cast<size_t>(r);
+  const uint8_t cap = capacity(r);
   for (uint64_t start = t;; ++start) {
     bool free = true;
     for (uint64_t c = start; c < start + length; ++c) {
-      const size_t slot = c % kWindow;
-      if (use_cycle_[slot] == c && use_[ri][slot] >= capacity(r)) {
+      const Slot& slot = slots_[c % kWindow];
+      if (slot.cycle == c && slot.use[ri] >= cap) {
         free = false;
         break;
       }
     }
     if (!free) continue;
     for (uint64_t c = start; c < start + length; ++c) {
-      const size_t slot = c % kWindow;
-      if (use_cycle_[slot] != c) {
-        use_cycle_[slot] = c;
-        for (auto& res : use_) res[slot] = 0;
+      Slot& slot = slots_[c % kWindow];
+      if (slot.cycle != c) {
+        slot.cycle = c;
+        slot.use = {};
       }
-      ++use_[ri][slot];
+      ++slot.use[ri];
     }
     return start;
   }
@@ -93,10 +88,15 @@ uint64_t PipelineModel::reserve(Resource r, uint64_t t, uint32_t length) {
 // then gives the instruction's real stall cycles to them in that order, so
 // the stall counts always add up to the cycles actually lost.
 void PipelineModel::charge(StallCause c, uint64_t cycles) {
-  if (cycles) pending_[static_cast<size_t>(c)] += cycles;
+  if (cycles) {
+    pending_[static_cast<size_t>(c)] += cycles;
+    charged_ = true;
+  }
 }
 
 void PipelineModel::commit_charges(uint64_t stall_cycles) {
+  if (!charged_) return;  // nothing to give (and then no stall cycles either)
+  charged_ = false;
   for (size_t i = 0; i < pending_.size() && stall_cycles; ++i) {
     const uint64_t n = std::min(pending_[i], stall_cycles);
     stats_.stalls[i] += n;

@@ -67,7 +67,9 @@ class PipelineModel {
 
   // First cycle >= t at which `r` has room for an access lasting `length` cycles; reserves it.
   uint64_t reserve(Resource r, uint64_t t, uint32_t length);
-  uint8_t capacity(Resource r) const;
+  // Internal RAM blocks are dual-access (c30-facts.md §3.1, TI C31 data sheet);
+  // the ROM, the peripheral bus and each external bus serve one access a cycle.
+  static constexpr uint8_t capacity(Resource r) { return (r == Resource::kRam0 || r == Resource::kRam1) ? 2 : 1; }
   void charge(StallCause c, uint64_t cycles);
   void commit_charges(uint64_t stall_cycles);
   uint64_t account(const StepInfo& step, uint32_t st, bool pseudo_interrupt);
@@ -79,9 +81,14 @@ class PipelineModel {
   bool barrier_is_branch_ = false;
   // When the execute-stage write of each register group completes.
   std::array<uint64_t, 3> group_ready_{};
-  // Resource use per cycle: ring buffer indexed by cycle % kWindow.
-  std::array<std::array<uint8_t, kWindow>, 7> use_{};
-  std::array<uint64_t, kWindow> use_cycle_{};
+  // Resource use per cycle: ring buffer indexed by cycle % kWindow; a slot
+  // whose `cycle` is not the cycle asked about is empty.
+  struct Slot {
+    uint64_t cycle = UINT64_MAX;
+    std::array<uint8_t, 8> use{};  // by Resource
+  };
+  std::array<Slot, kWindow> slots_{};
+  bool charged_ = false;  // pending_ holds a charge
   CycleStats stats_;
   std::array<uint16_t, static_cast<size_t>(StallCause::kCount)> last_stalls_{};
   bool previous_repeat_single_ = false;
