@@ -218,8 +218,7 @@ const Predecoded& Cpu::fetch_decoded(uint32_t pc) {
 }
 
 // The caller has checked the bus map version.
-const Predecoded* Cpu::fast_lookup(uint32_t pc) {
-  if (hint_ && hint_pc_ == pc && hint_->source && *hint_->source == hint_->word) return hint_;
+const Predecoded* Cpu::fast_lookup_store(uint32_t pc) {
   Predecoded& p = store_.at(pc);
   if (p.source && *p.source == p.word) return &p;
   const uint32_t* source = bus_.word_storage(pc);
@@ -434,7 +433,10 @@ StopReason Cpu::step() {
     if (!interrupt_pending()) return (s_.ie & kInterruptMask) ? StopReason::kIdle : StopReason::kHalted;
     idle_ = false;
   }
-  if (delay_slots_ == 0 && !repeat_single_) info_.interrupt_taken = take_interrupt();
+  // (take_interrupt() does nothing unless a pin is asserted or GIE and a pending bit are set.)
+  if (delay_slots_ == 0 && !repeat_single_ && (pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask)))) {
+    info_.interrupt_taken = take_interrupt();
+  }
   info_.interrupt_accesses = info_.access_count;
   // An RPTS repetition runs the held word again without a fetch (UG 7-2).
   info_.fetched = !(repeat_single_ && repeat_pending_);
@@ -455,7 +457,7 @@ StopReason Cpu::step() {
     return StopReason::kIllegal;
   }
   info_.row = d.row;
-  if (const char* why = forbidden_here(d)) {
+  if (const char* why = (delay_slots_ == 0 && !(s_.st & st::kRM)) ? nullptr : forbidden_here(d)) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s at PC 0x%06X, cycle %llu: %s", d.row->mnemonic.data(), pc & kLow24,
                   static_cast<unsigned long long>(cycle_), why);
@@ -488,7 +490,12 @@ StopReason Cpu::step() {
   info_.retired = true;
   if (bus_.has_faults()) report_bus_faults();
   const bool halted = p.may_halt && halts_here(d);
-  finish_instruction(next_pc_);
+  if (delay_slots_ != 0 || delay_armed_ || (s_.st & st::kRM)) {
+    finish_instruction(next_pc_);
+  } else {  // what finish_instruction() does outside delay slots and repeats
+    info_.took_branch = jumped_;
+    s_.pc = next_pc_;
+  }
   set_hint(p, pc);
   if (stop_ != StopReason::kNone) return stop_;
   return halted ? StopReason::kHalted : StopReason::kNone;

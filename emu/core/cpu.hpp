@@ -173,7 +173,11 @@ class Cpu {
   // The record for `pc`, fetching the word as the fetch stage does.
   const Predecoded& fetch_decoded(uint32_t pc);
   // The record for `pc` if its word is plain memory (no bus access needed), else nullptr.
-  const Predecoded* fast_lookup(uint32_t pc);
+  const Predecoded* fast_lookup(uint32_t pc) {
+    if (hint_ && hint_pc_ == pc && hint_->source && *hint_->source == hint_->word) return hint_;
+    return fast_lookup_store(pc);
+  }
+  const Predecoded* fast_lookup_store(uint32_t pc);
   void fill(Predecoded& p, uint32_t word, const uint32_t* source);
   static void add_memory_operand(Predecoded& p, size_t slot);
   const uint32_t* register_value(unsigned reg) const;

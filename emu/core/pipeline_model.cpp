@@ -14,6 +14,7 @@ constexpr uint32_t kGroup1 = 0xFF00u | (1u << isa::reg::kIR0) | (1u << isa::reg:
 constexpr uint32_t kGroup2 = 1u << isa::reg::kDP;
 constexpr uint32_t kGroup3 = 1u << isa::reg::kSP;
 constexpr std::array<uint32_t, 3> kGroups = {kGroup1, kGroup2, kGroup3};
+constexpr uint32_t kAnyGroup = kGroup1 | kGroup2 | kGroup3;
 
 // Instructions that change the PC the standard way: the next fetch waits for
 // their execute stage (UG 7-9: branches, calls, returns, traps, repeats).
@@ -58,7 +59,7 @@ void PipelineModel::reset() {
   retired_any_ = false;
 }
 
-uint64_t PipelineModel::reserve(Resource r, uint64_t t, uint32_t length) {
+uint64_t PipelineModel::reserve_search(Resource r, uint64_t t, uint32_t length) {
   if (r == Resource::kNone) return t;
   const auto ri = static_cast<size_t>(r);
   const uint8_t cap = capacity(r);
@@ -116,13 +117,14 @@ void PipelineModel::idle_until(uint64_t cycle) {
 
 uint64_t PipelineModel::retire(const StepInfo& step, uint32_t st_at_fetch) {
   last_stalls_.fill(0);
-  if (step.interrupt_taken) account(step, st_at_fetch, true);
-  return account(step, st_at_fetch, false);
+  if (step.interrupt_taken) account<true>(step, st_at_fetch);
+  return account<false>(step, st_at_fetch);
 }
 
 // One instruction (or, with `pseudo_interrupt`, the interrupt entry before it,
 // timed like a TRAP: vector read, PC push, pipeline drained).
-uint64_t PipelineModel::account(const StepInfo& step, uint32_t st, bool pseudo_interrupt) {
+template <bool pseudo_interrupt>
+uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   const Timing prev = last_;
   Timing t;
   const TimingClass timing = pseudo_interrupt ? TimingClass::kTrap
@@ -137,7 +139,9 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st, bool pseudo_i
   if (fetch_barrier_ > stage_free && barrier_is_branch_) charge(StallCause::kBranch, fetch_barrier_ - stage_free);
   uint64_t fetched = t.fetch;
   if (!pseudo_interrupt && step.fetched) {
-    Access where = bus_.classify(step.pc);
+    // Internal RAM (most code) needs no classify(): no wait states, no devices.
+    const Access where = step.pc - Bus::kRam0 < 2 * Bus::kRamWords ? Access{Bus::ram_block(step.pc), 0}
+                                                                    : bus_.classify(step.pc);
     const bool external = where.resource == Resource::kPrimaryBus || where.resource == Resource::kExpansionBus;
     CacheOutcome c = CacheOutcome::kBypass;
     if (external) c = cache_.fetch(step.pc, st);
@@ -159,8 +163,10 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st, bool pseudo_i
   // read, and not before the registers it addresses with are written (UG 8-6).
   t.decode = std::max(fetched, prev.read);
   uint64_t registers_ready = 0;
-  for (size_t g = 0; g < kGroups.size(); ++g) {
-    if (step.address_registers_used & kGroups[g]) registers_ready = std::max(registers_ready, group_ready_[g]);
+  if (step.address_registers_used & kAnyGroup) {
+    for (size_t g = 0; g < kGroups.size(); ++g) {
+      if (step.address_registers_used & kGroups[g]) registers_ready = std::max(registers_ready, group_ready_[g]);
+    }
   }
   if (!pseudo_interrupt && registers_ready > t.decode) {
     charge(StallCause::kRegister, registers_ready - t.decode);
@@ -194,7 +200,7 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st, bool pseudo_i
     t.done = std::max(t.done, start + 1 + a.where.wait_states);
   }
 
-  if (!pseudo_interrupt) {
+  if (!pseudo_interrupt && (step.registers_written & kAnyGroup)) {
     for (size_t g = 0; g < kGroups.size(); ++g) {
       if (step.registers_written & kGroups[g]) group_ready_[g] = t.done;
     }

@@ -66,13 +66,31 @@ class PipelineModel {
   static constexpr size_t kWindow = 256;  // cycles of resource bookkeeping kept ahead
 
   // First cycle >= t at which `r` has room for an access lasting `length` cycles; reserves it.
-  uint64_t reserve(Resource r, uint64_t t, uint32_t length);
+  uint64_t reserve(Resource r, uint64_t t, uint32_t length) {
+    if (length == 1 && r != Resource::kNone) {  // the common case: free at t
+      Slot& slot = slots_[t % kWindow];
+      const auto ri = static_cast<size_t>(r);
+      if (slot.cycle != t) {
+        slot.cycle = t;
+        slot.use = {};
+        slot.use[ri] = 1;
+        return t;
+      }
+      if (slot.use[ri] < capacity(r)) {
+        ++slot.use[ri];
+        return t;
+      }
+    }
+    return reserve_search(r, t, length);
+  }
+  uint64_t reserve_search(Resource r, uint64_t t, uint32_t length);
   // Internal RAM blocks are dual-access (c30-facts.md §3.1, TI C31 data sheet);
   // the ROM, the peripheral bus and each external bus serve one access a cycle.
   static constexpr uint8_t capacity(Resource r) { return (r == Resource::kRam0 || r == Resource::kRam1) ? 2 : 1; }
   void charge(StallCause c, uint64_t cycles);
   void commit_charges(uint64_t stall_cycles);
-  uint64_t account(const StepInfo& step, uint32_t st, bool pseudo_interrupt);
+  template <bool pseudo_interrupt>
+  uint64_t account(const StepInfo& step, uint32_t st);
 
   const Bus& bus_;
   InstructionCache cache_;
