@@ -139,6 +139,16 @@ std::vector<BusFault> Bus::take_faults() {
   return out;
 }
 
+uint32_t Bus::device_read(Device* d, uint32_t address, uint64_t cycle, Access* access) {
+  if (access) access->device = true;
+  return d->read(address, cycle);
+}
+
+void Bus::device_write(Device* d, uint32_t address, uint32_t value, uint64_t cycle, Access* access) {
+  if (access) access->device = true;
+  d->write(address, value, cycle);
+}
+
 uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {
   address &= kAddressMask;
   const Access where = classify(address);
@@ -150,18 +160,18 @@ uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {
     case Resource::kPeripheralBus:
       if (address == kPrimaryBusControl) return primary_control_;
       if (address == kExpansionBusControl) return expansion_control_;
-      if (Device* d = device_at(address)) return d->read(address, cycle);
+      if (Device* d = device_at(address)) return device_read(d, address, cycle, access);
       fault(FaultKind::kReserved, address, false, 0);
       return 0;
     case Resource::kExpansionBus:
-      if (Device* d = device_at(address)) return d->read(address, cycle);
+      if (Device* d = device_at(address)) return device_read(d, address, cycle, access);
       if (!external_populated(config_.expansion_memory, address)) {
         fault(expansion_fault(address), address, false, 0);
         return 0;
       }
       break;
     case Resource::kPrimaryBus:
-      if (Device* d = device_at(address)) return d->read(address, cycle);
+      if (Device* d = device_at(address)) return device_read(d, address, cycle, access);
       if (!external_populated(config_.primary_memory, address)) {
         fault(FaultKind::kUnmapped, address, false, 0);
         return 0;
@@ -190,18 +200,18 @@ void Bus::write(uint32_t address, uint32_t value, uint64_t cycle, Access* access
         expansion_control_ = (expansion_control_ & ~kExpansionWritable) | (value & kExpansionWritable);
         return;
       }
-      if (Device* d = device_at(address)) return d->write(address, value, cycle);
+      if (Device* d = device_at(address)) return device_write(d, address, value, cycle, access);
       fault(FaultKind::kReserved, address, true, value);
       return;
     case Resource::kExpansionBus:
-      if (Device* d = device_at(address)) return d->write(address, value, cycle);
+      if (Device* d = device_at(address)) return device_write(d, address, value, cycle, access);
       if (!external_populated(config_.expansion_memory, address)) {
         fault(expansion_fault(address), address, true, value);
         return;
       }
       break;
     case Resource::kPrimaryBus:
-      if (Device* d = device_at(address)) return d->write(address, value, cycle);
+      if (Device* d = device_at(address)) return device_write(d, address, value, cycle, access);
       if (!external_populated(config_.primary_memory, address)) {
         fault(FaultKind::kUnmapped, address, true, value);
         return;

@@ -25,6 +25,7 @@ const char* resource_name(Resource r);
 struct Access {
   Resource resource = Resource::kNone;
   uint8_t wait_states = 0;
+  bool device = false;  // read()/write() served it from an attached Device
 };
 
 // A memory-mapped device: peripherals and the mailbox. `cycle` is the CPU
@@ -126,6 +127,8 @@ class Bus {
   uint32_t* external_word(uint32_t address, bool allocate);
   const uint32_t* external_word(uint32_t address) const;
   Device* device_at(uint32_t address) const;
+  static uint32_t device_read(Device* d, uint32_t address, uint64_t cycle, Access* access);
+  static void device_write(Device* d, uint32_t address, uint32_t value, uint64_t cycle, Access* access);
   bool external_populated(const std::vector<AddressRange>& ranges, uint32_t address) const;
   uint8_t wait_states(uint32_t control, uint8_t ready) const;
   void fault(FaultKind kind, uint32_t address, bool write, uint32_t value);

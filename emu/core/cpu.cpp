@@ -125,6 +125,8 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   p.address_registers = 0;
   p.memory_count = 0;
   p.update_count = 0;
+  p.independent_updates = true;
+  p.decode_write_mask = 0;
   if (!d.legal()) return;
   const isa::InstructionRow& row = *d.row;
   p.handler = handler_for(row.semantics);
@@ -171,18 +173,35 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   // LD||LD, ST||ST and the T format; the field in bits 7-0 for op||store
   // (MAME's order; TI calls it undefined). A third update is never written.
   for (uint8_t k = 0; k < p.memory_count && p.update_count < 2; ++k) {
-    const Predecoded::MemoryOperand& m = p.memory[k];
-    const bool updates = m.form == Predecoded::AddressForm::kPreModify ||
-                         m.form == Predecoded::AddressForm::kPostModify ||
-                         (m.form == Predecoded::AddressForm::kGeneral && m.mode &&
-                          m.mode->index != isa::IndexSource::kNone && m.mode->modify != isa::Modify::kUnchanged);
-    if (updates) p.update_order[p.update_count++] = k;
+    if (updates_ar(p.memory[k])) p.update_order[p.update_count++] = k;
   }
   if (p.update_count == 2) {
     const bool low_field_wins = row.klass == isa::InstructionClass::kParallelOpStore;
     const bool first_is_high = row.operands.slots[p.memory[p.update_order[0]].slot].field.lsb >= 8;
     if (first_is_high != low_field_wins) std::swap(p.update_order[0], p.update_order[1]);  // the winner goes second
   }
+  p.decode_write_mask = 0;
+  p.independent_updates = true;
+  unsigned updating = 0;
+  for (uint8_t k = 0; k < p.memory_count; ++k) updating += updates_ar(p.memory[k]);
+  if (updating != p.update_count) p.independent_updates = false;  // a third update is dropped: keep the order
+  for (uint8_t u = 0; u < p.update_count; ++u) {
+    const Predecoded::MemoryOperand& m = p.memory[p.update_order[u]];
+    p.decode_write_mask |= 1u << (isa::reg::kAR0 + m.ar);
+    for (uint8_t k = 0; k < p.memory_count; ++k) {
+      const Predecoded::MemoryOperand& other = p.memory[k];
+      if (&other != &m && other.form != Predecoded::AddressForm::kDirect && other.ar == m.ar) {
+        p.independent_updates = false;
+      }
+    }
+  }
+}
+
+bool Cpu::updates_ar(const Predecoded::MemoryOperand& m) {
+  using F = Predecoded::AddressForm;
+  return m.form == F::kPreModify || m.form == F::kPostModify ||
+         (m.form == F::kGeneral && m.mode && m.mode->index != isa::IndexSource::kNone &&
+          m.mode->modify != isa::Modify::kUnchanged);
 }
 
 void Cpu::add_memory_operand(Predecoded& p, size_t slot) {
@@ -227,36 +246,19 @@ const Predecoded* Cpu::fast_lookup_store(uint32_t pc) {
   return &p;
 }
 
-uint32_t Cpu::read_data(uint32_t address) {
-  address &= kLow24;
-  if (const uint32_t* ram = bus_.internal_ram(address)) {  // fast path: no wait states, no devices
-    if (info_.access_count < info_.accesses.size()) {
-      info_.accesses[info_.access_count++] = {address, *ram, false, {bus_.ram_block(address), 0}};
-    }
-    return *ram;
-  }
+uint32_t Cpu::read_bus(uint32_t address) {
   Access a;
   const uint32_t v = bus_.read(address, cycle_, &a);
-  peripheral_touched_ |= a.resource == Resource::kPeripheralBus;
-  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address & kLow24, v, false, a};
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
+  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, v, false, a};
   return v;
 }
 
-void Cpu::write_data(uint32_t address, uint32_t value) {
-  address &= kLow24;
-  if (uint32_t* ram = bus_.internal_ram(address)) {
-    *ram = value;
-    if (info_.access_count < info_.accesses.size()) {
-      info_.accesses[info_.access_count++] = {address, value, true, {bus_.ram_block(address), 0}};
-    }
-    return;
-  }
+void Cpu::write_bus(uint32_t address, uint32_t value) {
   Access a;
   bus_.write(address, value, cycle_, &a);
-  peripheral_touched_ |= a.resource == Resource::kPeripheralBus;
-  if (info_.access_count < info_.accesses.size()) {
-    info_.accesses[info_.access_count++] = {address & kLow24, value, true, a};
-  }
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
+  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, value, true, a};
 }
 
 // The SP update of PUSH/POP/CALL/RETS happens in the decode stage (UG 8-2).
@@ -520,7 +522,8 @@ StopReason Cpu::run_fast(uint64_t limit) {
       if (why != StopReason::kNone) return why;
       continue;
     }
-    info_.pc = pc;
+    info_.pc = pc;  // handlers read it (Cpu::pc())
+    info_.word = p->word;
     info_.row = p->decoded.row;
     repeat_pending_ = false;
     next_pc_ = (pc + 1) & kLow24;

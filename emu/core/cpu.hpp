@@ -86,11 +86,12 @@ class Cpu {
   // handler instruction). Returns kNone normally.
   StopReason step();
   // Retires instructions until cycle() >= `limit` (at least one), an
-  // instruction touched the peripheral bus (take_peripheral_touched()), or a
-  // step stops (the StopReason step() would return, kIdle included).
+  // instruction touched the peripheral bus or a device such as the mailbox
+  // (take_peripheral_touched()), or a step stops (the StopReason step() would
+  // return, kIdle included).
   // last_step() keeps only pc, word and row of instructions run this way.
   StopReason run_fast(uint64_t limit);
-  // An access to the peripheral bus happened since the last take.
+  // A data access to the peripheral bus or to a device happened since the last take.
   bool peripheral_touched() const { return peripheral_touched_; }
   bool take_peripheral_touched() {
     const bool t = peripheral_touched_;
@@ -140,8 +141,28 @@ class Cpu {
   }
 
   // ---- used by the instruction handlers (emu/core/handlers/) ----
-  uint32_t read_data(uint32_t address);
-  void write_data(uint32_t address, uint32_t value);
+  // Internal RAM inline (no wait states, no devices); the rest through the bus.
+  uint32_t read_data(uint32_t address) {
+    address &= 0x00FFFFFFu;
+    if (const uint32_t* ram = bus_.internal_ram(address)) {
+      if (info_.access_count < info_.accesses.size()) {
+        info_.accesses[info_.access_count++] = {address, *ram, false, {Bus::ram_block(address), 0}};
+      }
+      return *ram;
+    }
+    return read_bus(address);
+  }
+  void write_data(uint32_t address, uint32_t value) {
+    address &= 0x00FFFFFFu;
+    if (uint32_t* ram = bus_.internal_ram(address)) {
+      *ram = value;
+      if (info_.access_count < info_.accesses.size()) {
+        info_.accesses[info_.access_count++] = {address, value, true, {Bus::ram_block(address), 0}};
+      }
+      return;
+    }
+    write_bus(address, value);
+  }
   void push(uint32_t value);
   uint32_t pop();
   void jump(uint32_t target);                   // standard: next PC = target
@@ -163,6 +184,7 @@ class Cpu {
   void note_write(unsigned reg) { info_.registers_written |= 1u << reg; }
   void note_address_registers(uint32_t regs) { info_.address_registers_used |= regs; }
   void note_decode_write(unsigned reg) { info_.decode_writes |= 1u << reg; }
+  void note_decode_writes(uint32_t regs) { info_.decode_writes |= regs; }
   // Interlocked handshake (TI-UG 7-13): true while the instruction must wait.
   bool xf1_blocks() const;
   void set_xf0(bool high);
@@ -179,7 +201,10 @@ class Cpu {
   }
   const Predecoded* fast_lookup_store(uint32_t pc);
   void fill(Predecoded& p, uint32_t word, const uint32_t* source);
+  uint32_t read_bus(uint32_t address);
+  void write_bus(uint32_t address, uint32_t value);
   static void add_memory_operand(Predecoded& p, size_t slot);
+  static bool updates_ar(const Predecoded::MemoryOperand& m);
   const uint32_t* register_value(unsigned reg) const;
   void write_special_register(unsigned reg, uint32_t value);
   bool take_interrupt();

@@ -69,6 +69,10 @@ struct Predecoded {
   // order written (the winner of two updates of one ARn last: docs/fidelity.md G2).
   std::array<uint8_t, 2> update_order{};
   uint8_t update_count = 0;
+  // No ARn is both updated by one operand and used by another (the usual
+  // case): the updates may be written as each address is formed.
+  bool independent_updates = true;
+  uint32_t decode_write_mask = 0;  // the ARs the decode stage writes (StepInfo::decode_writes)
   std::array<uint32_t, isa::kMaxOperands> immediate_int{};
   std::array<Extended, isa::kMaxOperands> immediate_float{};
   isa::DecodedInstruction decoded{};

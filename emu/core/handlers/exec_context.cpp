@@ -22,10 +22,9 @@ constexpr std::array<uint32_t, 32> kModeRegisters = [] {
 
 }  // namespace
 
-// Decode stage: every address from the old ARs, then the AR updates in the
-// order the record lists them (fidelity G2). AR arithmetic is 24-bit: bits
-// 31-24 of ARn are kept (docs/fidelity.md G1).
-void ExecContext::decode_stage() {
+// Every address from the old ARs, then the AR updates in the order the
+// record lists them (the winner of two updates of one ARn last, fidelity G2).
+void ExecContext::decode_stage_ordered() {
   using F = Predecoded::AddressForm;
   constexpr uint32_t kLow24 = 0x00FFFFFFu;
   std::array<uint32_t, isa::kMaxOperands> new_ar;

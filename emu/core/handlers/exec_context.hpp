@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include "arith/formats.hpp"
+#include "core/addressing.hpp"
 #include "core/cpu.hpp"
 #include "isa/decoder.hpp"
 
@@ -77,7 +78,40 @@ class ExecContext {
   }
 
  private:
-  void decode_stage();
+  // Decode stage: every address from the old ARs, then the AR updates (in the
+  // record's order when one ARn is involved twice: decode_stage_ordered()).
+  // AR arithmetic is 24-bit: bits 31-24 of ARn are kept (docs/fidelity.md G1).
+  void decode_stage() {
+    if (!p.independent_updates) return decode_stage_ordered();
+    using F = Predecoded::AddressForm;
+    constexpr uint32_t kLow24 = 0x00FFFFFFu;
+    for (unsigned k = 0; k < p.memory_count; ++k) {
+      const Predecoded::MemoryOperand& m = p.memory[k];
+      uint32_t& ar = s.ar[m.ar];
+      const uint32_t moved = (ar & ~kLow24) | ((ar + static_cast<uint32_t>(m.step)) & kLow24);
+      switch (m.form) {
+        case F::kDirect: address_[m.slot] = direct_address(s, op(m.slot)); break;
+        case F::kPlain: address_[m.slot] = ar & kLow24; break;
+        case F::kOffset: address_[m.slot] = moved & kLow24; break;
+        case F::kPreModify:
+          address_[m.slot] = moved & kLow24;
+          ar = moved;
+          break;
+        case F::kPostModify:
+          address_[m.slot] = ar & kLow24;
+          ar = moved;
+          break;
+        case F::kGeneral: {
+          const IndirectResult r = indirect_address(s, op(m.slot), m.mode);
+          address_[m.slot] = r.address;
+          if (r.updates) ar = r.new_value;
+          break;
+        }
+      }
+    }
+    cpu.note_decode_writes(p.decode_write_mask);
+  }
+  void decode_stage_ordered();
 
   std::array<uint32_t, isa::kMaxOperands> address_;  // valid for memory operands only
 };
