@@ -62,6 +62,7 @@ std::vector<std::string> Cpu::take_warnings() {
 
 void Cpu::set_interrupt_pin(unsigned n, bool asserted) {
   if (n >= 4) return;
+  attention_ = true;
   pin_mask_ = asserted ? (pin_mask_ | (1u << n)) : (pin_mask_ & ~(1u << n));
 }
 
@@ -247,6 +248,7 @@ const Predecoded* Cpu::fast_lookup_store(uint32_t pc) {
 }
 
 uint32_t Cpu::read_bus(uint32_t address) {
+  attention_ = true;
   Access a;
   const uint32_t v = bus_.read(address, cycle_, &a);
   peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
@@ -255,6 +257,7 @@ uint32_t Cpu::read_bus(uint32_t address) {
 }
 
 void Cpu::write_bus(uint32_t address, uint32_t value) {
+  attention_ = true;
   Access a;
   bus_.write(address, value, cycle_, &a);
   peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
@@ -319,6 +322,7 @@ void Cpu::trap(unsigned vector_address) {
 
 void Cpu::write_special_register(unsigned reg, uint32_t value) {
   using namespace isa::reg;
+  if (reg == kST || reg == kIE || reg == kIF || reg >= kRS) attention_ = true;  // flow, interrupts, repeats
   switch (reg) {
     case kST: {
       if (value & st::kCC) cache_clear_requested_ = true;  // CC clears the cache and reads as 0
@@ -507,22 +511,106 @@ StopReason Cpu::step() {
 // any special case (no interrupt to take, no interlock, not IDLE/SWI, not a
 // program-control instruction inside a delay slot or repeat block), minus the
 // StepInfo record; everything else goes through step() itself.
+// The repetitions of an RPTS loop (no interrupt is taken inside one, UG 7-2):
+// the same single-cycle record again and again, RC counted down as
+// finish_instruction() does at RE. Returns the instructions retired.
+uint64_t Cpu::run_repeat_single(uint64_t limit) {
+  const uint32_t pc = s_.pc;
+  if (!repeat_single_ || idle_ || delay_slots_ != 0 || !(s_.st & st::kRM) || pc != s_.re || pc != s_.rs) return 0;
+  const Predecoded* p = fast_lookup(pc);
+  if (!p || !p->fast || !p->single_cycle) return 0;
+  attention_ = false;
+  uint64_t n = 0;
+  for (;;) {
+    if (*p->source != p->word) break;  // the body rewrote itself: the general path fetches the new word
+    info_.pc = pc;
+    info_.word = p->word;
+    info_.row = p->decoded.row;
+    repeat_pending_ = false;
+    next_pc_ = (pc + 1) & kLow24;
+    jumped_ = false;
+    delay_armed_ = false;
+    {
+      ExecContext ctx(*this, *p);
+      p->handler(ctx);
+    }
+    ++cycle_;
+    ++instructions_;
+    ++n;
+    if (attention_) {
+      finish_instruction(next_pc_);
+      break;
+    }
+    s_.rc -= 1;  // finish_instruction() at RE with RM set (RS = RE = this PC)
+    if (static_cast<int32_t>(s_.rc) < 0) {
+      s_.st &= ~st::kRM;
+      repeat_single_ = false;
+      s_.pc = next_pc_;
+      break;
+    }
+    repeat_pending_ = true;
+    if (cycle_ >= limit) break;
+  }
+  set_hint(*p, pc);
+  return n;
+}
+
 StopReason Cpu::run_fast(uint64_t limit) {
   stop_ = StopReason::kNone;
   if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
+  // `plain`: known not idle, no pin asserted, no interrupt GIE would take, no
+  // delay slots, RM clear. A single-cycle instruction cannot change that
+  // without setting attention_ (it neither branches nor repeats), so a run
+  // of them skips the checks below.
+  bool plain = false;
   do {
+    if (repeat_single_ && run_repeat_single(limit) != 0) {
+      if (bus_.has_faults()) report_bus_faults();  // as after each instruction below
+      if (stop_ != StopReason::kNone) return stop_;
+      if (cycle_ >= limit || peripheral_touched_) break;
+    }
     const uint32_t pc = s_.pc;
     const Predecoded* p = nullptr;
-    const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
-    if (!idle_ && !may_interrupt) {
+    if (!plain) {
+      const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
+      plain = !idle_ && !may_interrupt && delay_slots_ == 0 && !(s_.st & st::kRM);
+      attention_ = false;
+      if (!idle_ && !may_interrupt) p = fast_lookup(pc);
+    } else {
       p = fast_lookup(pc);
     }
+    if (plain && p && p->fast && p->single_cycle) {
+      info_.pc = pc;  // handlers read it (Cpu::pc())
+      info_.word = p->word;
+      info_.row = p->decoded.row;
+      repeat_pending_ = false;
+      next_pc_ = (pc + 1) & kLow24;
+      jumped_ = false;
+      delay_armed_ = false;
+      {
+        ExecContext ctx(*this, *p);
+        p->handler(ctx);
+      }
+      ++cycle_;  // base_cycles(kSingleCycle)
+      ++instructions_;
+      if (attention_) {  // the general finish: faults, and ST, RS, RE or RC may have changed
+        plain = false;
+        if (bus_.has_faults()) report_bus_faults();
+        finish_instruction(next_pc_);
+        if (stop_ != StopReason::kNone) return stop_;
+      } else {
+        s_.pc = next_pc_;
+      }
+      set_hint(*p, pc);
+      continue;
+    }
+    plain = false;
     if (!p || !p->fast || (!p->single_cycle && (delay_slots_ != 0 || (s_.st & st::kRM)))) {
       const StopReason why = step();
       if (why != StopReason::kNone) return why;
       continue;
     }
-    info_.pc = pc;  // handlers read it (Cpu::pc())
+    info_.pc = pc;
     info_.word = p->word;
     info_.row = p->decoded.row;
     repeat_pending_ = false;

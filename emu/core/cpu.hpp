@@ -115,7 +115,10 @@ class Cpu {
   // External INT0-3 pins, level-sensitive, active low (TI-UG 7-32).
   void set_interrupt_pin(unsigned n, bool asserted);
   // A peripheral event sets its IF bit.
-  void raise_interrupt(unsigned bit) { s_.if_ |= 1u << bit; }
+  void raise_interrupt(unsigned bit) {
+    s_.if_ |= 1u << bit;
+    attention_ = true;
+  }
   // XF0/XF1 input levels (IOF bits 3 and 7 when the pins are inputs).
   void set_xf_input(unsigned n, bool high);
   bool xf_output(unsigned n) const;  // level driven when the pin is an output
@@ -242,6 +245,10 @@ class Cpu {
   std::array<bool, 2> xf_inputs_{};
 
   PredecodeStore store_;
+  // Set by whatever may end a plain run in run_fast(): a write to ST, IE, IF,
+  // RS, RE or RC, a data access other than internal RAM, an interrupt request.
+  bool attention_ = false;
+  uint64_t run_repeat_single(uint64_t limit);
   // The record of the next PC when the last instruction went on sequentially
   // or repeated itself (saves the page lookup); checked like any record.
   const Predecoded* hint_ = nullptr;

@@ -176,6 +176,41 @@ loop:   addi  1, r0
 )", {10, 333, 100'000});
 }
 
+TEST_CASE("fast and observed runs agree on RPTS loops that write RC, their own word or take interrupts", "[core][fast]") {
+  compare_source(R"(
+        .sect ".vectors"
+        .word start
+        .word isr0
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   1, ie
+        ldi   @pbody, ar0
+        ldi   @newop, r1
+        rpts  9
+body:   sti   r1, *ar0           ; replaces itself with addi 5, r2 after the first pass
+        rpts  20
+        addi  1, r3
+        rpts  30
+        ldi   r3, rc             ; RC written inside its own loop
+        or    2000h, st
+        or    1, if              ; INT0 pending during the next loop: taken after it
+        rpts  40
+        mpyi  3, r4
+        andn  2000h, st
+        ldi   @buf, ar1
+        rpts  63
+        addf3 *ar1++(1), r5, r5
+        br    $
+isr0:   ldi   r4, r6
+        reti
+newop:  addi  5, r2
+pbody:  .word body
+stk:    .word 0809f00h
+buf:    .word 0809d00h
+)", {3, 25, 60, 111, 100'000});
+}
+
 TEST_CASE("fast and observed runs agree on random single-cycle instruction streams", "[core][fast]") {
   std::mt19937 rng(20261213);
   for (int program = 0; program < 24; ++program) {
