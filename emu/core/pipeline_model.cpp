@@ -59,6 +59,23 @@ void PipelineModel::reset() {
   retired_any_ = false;
 }
 
+uint64_t PipelineModel::first_free(Resource r, uint64_t t, uint32_t length) const {
+  if (r == Resource::kNone) return t;
+  const auto ri = static_cast<size_t>(r);
+  for (uint64_t start = t;; ++start) {
+    if (start + length > settled()) return kUnsettled;
+    bool free = true;
+    for (uint64_t c = start; c < start + length; ++c) {
+      const Slot& slot = slots_[c % kWindow];
+      if (slot.cycle == c && slot.use[ri] >= capacity(r)) {
+        free = false;
+        break;
+      }
+    }
+    if (free) return start;
+  }
+}
+
 uint64_t PipelineModel::reserve_search(Resource r, uint64_t t, uint32_t length) {
   if (r == Resource::kNone) return t;
   const auto ri = static_cast<size_t>(r);

@@ -55,6 +55,16 @@ class PipelineModel {
   void clear_cache() { cache_.clear(); }
 
   uint64_t now() const { return last_.done; }
+  // The first cycle >= t at which `r` has room for an access of `length`
+  // cycles beside the CPU's accesses (the DMA asks: docs/fidelity.md T8), or
+  // kUnsettled if an instruction not yet retired may still use a cycle of
+  // [t, t + length): only cycles before settled() are final.
+  static constexpr uint64_t kUnsettled = UINT64_MAX - 1;
+  uint64_t first_free(Resource r, uint64_t t, uint32_t length) const;
+  // Cycles before this are final: the next instruction's fetch, and so every
+  // later access, cannot start before the last one's decode stage (or an idle
+  // restart).
+  uint64_t settled() const { return std::max(last_.decode, fetch_barrier_); }
   const CycleStats& stats() const { return stats_; }
   // Stall cycles of the most recent retire(), by cause.
   const std::array<uint16_t, static_cast<size_t>(StallCause::kCount)>& last_stalls() const { return last_stalls_; }

@@ -31,6 +31,7 @@ void Dma::reset() {
   sync_event_.fill(kNever);
   time_ = 0;  // the CPU's cycle count restarts at 0 on reset
   accesses_.clear();
+  conflict_cycles_ = 0;
 }
 
 bool Dma::runnable() const {
@@ -65,15 +66,38 @@ uint64_t Dma::next_access_cycle() const {
 
 uint64_t Dma::next_event_cycle() const { return next_access_cycle(); }
 
+bool Dma::waiting_for_cpu() const {
+  if (!cpu_use_) return false;
+  const uint64_t t = next_access_cycle();
+  if (t == kNever) return false;
+  const core::Access at = bus_.classify(phase_ == Phase::kRead ? source_ : destination_);
+  return cpu_use_(at.resource, t, 1u + at.wait_states) == kCpuUseUnknown;
+}
+
 void Dma::advance_to(uint64_t cycle) {
   if (in_advance_) return;  // a DMA access reached the DMA's own registers
   in_advance_ = true;
-  for (uint64_t t = next_access_cycle(); t <= cycle; t = next_access_cycle()) do_access(t);
+  for (uint64_t t = next_access_cycle(); t <= cycle; t = next_access_cycle()) {
+    if (!do_access(t)) break;
+  }
   time_ = std::max(time_, cycle);
   in_advance_ = false;
 }
 
-void Dma::do_access(uint64_t cycle) {
+bool Dma::do_access(uint64_t cycle) {
+  if (cpu_use_) {  // the CPU's accesses of this cycle come first (T8): try again when it leaves room
+    const core::Access at = bus_.classify(phase_ == Phase::kRead ? source_ : destination_);
+    const uint64_t free = cpu_use_(at.resource, cycle, 1u + at.wait_states);
+    if (free == kCpuUseUnknown) {
+      next_access_ = cycle;  // still due: the next advance_to() asks again
+      return false;
+    }
+    if (free > cycle) {
+      conflict_cycles_ += free - cycle;
+      next_access_ = free;
+      return true;
+    }
+  }
   if (needs_sync(phase_)) consume_sync(cycle);
   core::Access where;
   if (phase_ == Phase::kRead) {
@@ -92,6 +116,7 @@ void Dma::do_access(uint64_t cycle) {
     if (counter_ == 0 && (control_ & kTcint)) raise(core::kDint, cycle);
   }
   next_access_ = cycle + 1 + where.wait_states;
+  return true;
 }
 
 void Dma::notify_interrupt(unsigned bit, uint64_t cycle) {

@@ -106,6 +106,21 @@ class Dma final : public Peripheral {
   // Recording is on by default; switch it off if nothing calls take_accesses().
   void set_access_recording(bool on) { record_ = on; }
 
+  // The CPU's use of the memory resources (docs/fidelity.md T8): given a
+  // resource, a cycle t and an access length, the first cycle >= t at which
+  // the CPU leaves the resource room for the DMA's access, or kCpuUseUnknown
+  // while the CPU may still reserve those cycles (its later instructions have
+  // not been timed yet): the access then waits for a later advance_to(). The
+  // DMA has the lowest priority (UG 8-3), so it waits; the CPU never does.
+  // Unset (the default, and functional mode): the DMA never waits.
+  static constexpr uint64_t kCpuUseUnknown = kNever - 1;
+  using CpuResourceUse = std::function<uint64_t(core::Resource, uint64_t cycle, uint32_t length)>;
+  void set_cpu_resource_use(CpuResourceUse use) { cpu_use_ = std::move(use); }
+  // The next access is due but the CPU's use of its cycles is not known yet.
+  bool waiting_for_cpu() const;
+  // Cycles the DMA's accesses waited for the CPU since reset.
+  uint64_t conflict_cycles() const { return conflict_cycles_; }
+
   // Inspection (no catch-up).
   uint32_t control() const;  // as read, STAT included
   uint32_t source() const { return source_; }
@@ -122,7 +137,7 @@ class Dma final : public Peripheral {
   uint64_t sync_ready_cycle() const;  // earliest cycle a waiting access may use a latched event
   void consume_sync(uint64_t cycle);
   uint64_t next_access_cycle() const;
-  void do_access(uint64_t cycle);
+  bool do_access(uint64_t cycle);  // false: it must wait for the CPU's timing to be known
   uint32_t ie() const { return ie_source_ ? ie_source_() : ie_; }
 
   core::Bus& bus_;
@@ -137,6 +152,8 @@ class Dma final : public Peripheral {
   std::function<uint32_t()> ie_source_;
   uint32_t ie_ = 0;
   std::function<void(unsigned, uint64_t)> acknowledge_;
+  CpuResourceUse cpu_use_;
+  uint64_t conflict_cycles_ = 0;
   std::vector<DmaAccess> accesses_;
   bool record_ = true;
 };

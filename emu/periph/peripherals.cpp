@@ -50,10 +50,23 @@ uint64_t Peripherals::next_event_cycle() const {
   return next;
 }
 
+// The events to process in time order; a DMA access that waits until the
+// CPU's timing of its cycle is known (docs/fidelity.md T8) cannot happen in
+// this call and is left out (it stays in next_event_cycle(), so the caller
+// comes back).
+uint64_t Peripherals::next_ordered_event() const {
+  uint64_t next = kNever;
+  for (const Peripheral* p : all_) {
+    if (p == &dma_ && dma_.waiting_for_cpu()) continue;
+    next = std::min(next, p->next_event_cycle());
+  }
+  return next;
+}
+
 void Peripherals::advance_to(uint64_t cycle) {
   if (busy_) return;
   busy_ = true;
-  for (uint64_t t = next_event_cycle(); t <= cycle; t = next_event_cycle()) {
+  for (uint64_t t = next_ordered_event(); t <= cycle; t = next_ordered_event()) {
     for (Peripheral* p : all_) p->advance_to(t);
   }
   for (Peripheral* p : all_) p->advance_to(cycle);

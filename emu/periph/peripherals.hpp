@@ -56,6 +56,7 @@ class Peripherals {
 
  private:
   void on_interrupt(unsigned bit, uint64_t cycle);
+  uint64_t next_ordered_event() const;
   void sync_from(Peripheral& p, uint64_t cycle);
 
   Timer timer0_;

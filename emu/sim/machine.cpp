@@ -28,6 +28,13 @@ Machine::Machine(MachineConfig config)
   bus_.attach({mailbox_reg::kBase, mailbox_reg::kLast}, &mailbox_);
   periph_.set_interrupt_sink([this](unsigned bit, uint64_t) { cpu_.raise_interrupt(bit); });
   periph_.set_ie_source([this] { return cpu_.state().ie; });
+  // Cycle mode: the DMA waits for cycles in which the CPU's accesses fill the
+  // memory it needs (lowest priority, UG 8-3; docs/fidelity.md T8).
+  static_assert(core::PipelineModel::kUnsettled == periph::Dma::kCpuUseUnknown);
+  if (config_.mode == Mode::kCycle) {
+    periph_.dma().set_cpu_resource_use(
+        [this](core::Resource r, uint64_t t, uint32_t length) { return pipeline_.first_free(r, t, length); });
+  }
   cpu_.set_unmapped_policy(config_.on_unmapped);
   cpu_.reset();
 }
@@ -128,10 +135,11 @@ void Machine::fast_forward_idle(uint64_t limit) {
   while (cpu_.idle() && !cpu_.interrupt_pending() && cpu_.cycle() < limit) {
     if ((cpu_.state().ie & 0x7FFu) == 0) return;  // nothing can wake it: step() reports the halt
     const uint64_t to = std::min(limit, std::max(periph_.next_event_cycle(), cpu_.cycle() + 1));
+    // The pipeline first, so that the DMA sees the idle cycles as settled (T8).
+    if (config_.mode == Mode::kCycle) pipeline_.idle_until(to);
     periph_.advance_to(to);
     next_peripheral_event_ = periph_.next_event_cycle();
     cpu_.set_cycle(to);
-    if (config_.mode == Mode::kCycle) pipeline_.idle_until(to);
   }
 }
 
