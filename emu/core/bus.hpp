@@ -25,6 +25,7 @@ const char* resource_name(Resource r);
 struct Access {
   Resource resource = Resource::kNone;
   uint8_t wait_states = 0;
+  bool device = false;  // read()/write() served it from an attached Device
 };
 
 // A memory-mapped device: peripherals and the mailbox. `cycle` is the CPU
@@ -99,6 +100,14 @@ class Bus {
   // Where an access would go, without doing it (the cycle model's question).
   Access classify(uint32_t address) const;
 
+  // The storage of the word at `address` when reading it is a plain memory
+  // read (internal RAM, ROM, allocated external memory with no device and no
+  // fault), else nullptr. The pointer stays valid for the bus's lifetime:
+  // the CPU's predecoded instructions compare against it.
+  const uint32_t* word_storage(uint32_t address) const;
+  // Changes whenever attach() changes what an address maps to.
+  uint32_t map_version() const { return map_version_; }
+
   void attach(AddressRange range, Device* device);
 
   // Faults recorded since the last take_faults().
@@ -118,6 +127,8 @@ class Bus {
   uint32_t* external_word(uint32_t address, bool allocate);
   const uint32_t* external_word(uint32_t address) const;
   Device* device_at(uint32_t address) const;
+  static uint32_t device_read(Device* d, uint32_t address, uint64_t cycle, Access* access);
+  static void device_write(Device* d, uint32_t address, uint32_t value, uint64_t cycle, Access* access);
   bool external_populated(const std::vector<AddressRange>& ranges, uint32_t address) const;
   uint8_t wait_states(uint32_t control, uint8_t ready) const;
   void fault(FaultKind kind, uint32_t address, bool write, uint32_t value);
@@ -128,6 +139,7 @@ class Bus {
   std::vector<std::unique_ptr<Page>> pages_;  // external memory, allocated on first write
   std::vector<Attached> devices_;
   uint32_t devices_first_ = 0xFFFFFFFF, devices_last_ = 0;  // the span of all attached ranges
+  uint32_t map_version_ = 0;
   uint32_t primary_control_ = kPrimaryControlReset;
   uint32_t expansion_control_ = kExpansionControlReset;
   std::vector<BusFault> faults_;

@@ -17,7 +17,8 @@ constexpr uint32_t kIeWritable = 0x07FF07FF;  // CPU enables 10-0, DMA enables 2
 constexpr uint32_t kIfWritable = 0x000007FF;  // INT0-3, XINT/RINT 0-1, TINT0-1, DINT
 constexpr uint32_t kIofOutputs = 0x66;        // I/OXF0, OUTXF0, I/OXF1, OUTXF1
 constexpr uint32_t kInterruptMask = 0x7FF;
-constexpr size_t kCacheSize = 1u << 12;
+constexpr uint32_t kZeroWord = 0;
+constexpr Extended kZeroValue = kZero;
 
 std::string hex6(uint32_t v) {
   char b[16];
@@ -27,7 +28,7 @@ std::string hex6(uint32_t v) {
 
 }  // namespace
 
-Cpu::Cpu(Bus& bus) : bus_(bus), cache_(kCacheSize) {}
+Cpu::Cpu(Bus& bus) : bus_(bus) {}
 
 void Cpu::reset() {
   s_ = CpuState{};
@@ -48,7 +49,9 @@ void Cpu::reset() {
 }
 
 void Cpu::invalidate_decode_cache() {
-  for (CacheEntry& e : cache_) e.address = 0xFFFFFFFF;
+  hint_ = nullptr;
+  store_.clear();
+  store_map_version_ = bus_.map_version();
 }
 
 std::vector<std::string> Cpu::take_warnings() {
@@ -59,6 +62,7 @@ std::vector<std::string> Cpu::take_warnings() {
 
 void Cpu::set_interrupt_pin(unsigned n, bool asserted) {
   if (n >= 4) return;
+  attention_ = true;
   pin_mask_ = asserted ? (pin_mask_ | (1u << n)) : (pin_mask_ & ~(1u << n));
 }
 
@@ -84,44 +88,180 @@ void Cpu::set_xf0(bool high) { s_.iof = high ? (s_.iof | 0x04u) : (s_.iof & ~0x0
 
 bool Cpu::interrupt_pending() const { return ((s_.if_ | pin_mask_) & s_.ie & kInterruptMask) != 0; }
 
-const isa::DecodedInstruction& Cpu::decode_at(uint32_t address, uint32_t word) {
-  CacheEntry& e = cache_[address & (kCacheSize - 1)];
-  if (e.address != address || e.word != word) {
-    e.address = address;
-    e.word = word;
-    e.decoded = isa::decode(word, decode_options_);
+// Where CpuState::get() finds each register's 32-bit value.
+const uint32_t* Cpu::register_value(unsigned reg) const {
+  using namespace isa::reg;
+  if (reg < kAR0) return &s_.r[reg].mantissa;
+  if (reg < kDP) return &s_.ar[reg - kAR0];
+  switch (reg) {
+    case kDP: return &s_.dp;
+    case kIR0: return &s_.ir0;
+    case kIR1: return &s_.ir1;
+    case kBK: return &s_.bk;
+    case kSP: return &s_.sp;
+    case kST: return &s_.st;
+    case kIE: return &s_.ie;
+    case kIF: return &s_.if_;
+    case kIOF: return &s_.iof;
+    case kRS: return &s_.rs;
+    case kRE: return &s_.re;
+    case kRC: return &s_.rc;
+    default: return &kZeroWord;
   }
-  return e.decoded;
 }
 
-uint32_t Cpu::read_data(uint32_t address) {
-  address &= kLow24;
-  if (const uint32_t* ram = bus_.internal_ram(address)) {  // fast path: no wait states, no devices
-    if (info_.access_count < info_.accesses.size()) {
-      info_.accesses[info_.access_count++] = {address, *ram, false, {bus_.ram_block(address), 0}};
+// Decodes `word` into `p`: the handler and every operand value a handler can
+// read without the bus, exactly as ExecContext would find them.
+void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
+  using isa::OperandType;
+  p.source = source;
+  p.word = word;
+  p.filled = true;
+  p.decoded = isa::decode(word, decode_options_);
+  const isa::DecodedInstruction& d = p.decoded;
+  p.fast = false;
+  p.has_memory = false;
+  p.may_halt = false;
+  p.handler = nullptr;
+  p.address_registers = 0;
+  p.memory_count = 0;
+  p.update_count = 0;
+  p.independent_updates = true;
+  p.decode_write_mask = 0;
+  if (!d.legal()) return;
+  const isa::InstructionRow& row = *d.row;
+  p.handler = handler_for(row.semantics);
+  p.flag_rule = row.flag_rule;
+  p.condition = isa::find_condition(d.operands.condition);
+  p.base_cycles = static_cast<uint8_t>(isa::base_cycles(row.timing));
+  p.single_cycle = row.timing == isa::TimingClass::kSingleCycle;
+  using T = isa::TimingClass;
+  p.fast = row.timing != T::kInterlockedLoad && row.timing != T::kInterlockedSignal && row.timing != T::kIdle &&
+           row.timing != T::kSoftwareInterruptEntry;
+  p.may_halt = row.semantics == isa::Semantics::kBr ||
+               (row.semantics == isa::Semantics::kBCondRel && d.operands.condition == 0);
+  for (size_t i = 0; i < isa::kMaxOperands; ++i) {
+    const isa::Operand& o = d.operands.list[i];
+    p.int_source[i] = &o.value;  // what read_int gives for the other operand kinds
+    p.float_source[i] = &kZeroValue;
+    if (i >= d.operands.count) continue;
+    switch (o.type) {
+      case OperandType::kRegister:
+        p.int_source[i] = register_value(o.reg);
+        p.float_source[i] = &s_.r[o.reg & 7u];
+        break;
+      case OperandType::kDirect:
+      case OperandType::kIndirect:
+        p.has_memory = true;
+        p.int_source[i] = nullptr;
+        p.float_source[i] = nullptr;
+        p.address_registers |= address_registers_of(o);
+        add_memory_operand(p, i);
+        break;
+      case OperandType::kImmediate:
+        p.immediate_int[i] = row.operands.slots[i].immediate == isa::ImmediateKind::kUnsigned
+                                 ? isa::immediate_unsigned(o)
+                                 : static_cast<uint32_t>(isa::immediate_signed(o));
+        p.immediate_float[i] = from_short(isa::immediate_short_float(o));
+        p.int_source[i] = &p.immediate_int[i];
+        p.float_source[i] = &p.immediate_float[i];
+        break;
+      default: break;
     }
-    return *ram;
   }
+  // When two operands modify one ARn the winner's update is written last
+  // (docs/fidelity.md G2): the field in bits 15-8 for MPY||ADD (TI-UG 13-26),
+  // LD||LD, ST||ST and the T format; the field in bits 7-0 for op||store
+  // (MAME's order; TI calls it undefined). A third update is never written.
+  for (uint8_t k = 0; k < p.memory_count && p.update_count < 2; ++k) {
+    if (updates_ar(p.memory[k])) p.update_order[p.update_count++] = k;
+  }
+  if (p.update_count == 2) {
+    const bool low_field_wins = row.klass == isa::InstructionClass::kParallelOpStore;
+    const bool first_is_high = row.operands.slots[p.memory[p.update_order[0]].slot].field.lsb >= 8;
+    if (first_is_high != low_field_wins) std::swap(p.update_order[0], p.update_order[1]);  // the winner goes second
+  }
+  p.decode_write_mask = 0;
+  p.independent_updates = true;
+  unsigned updating = 0;
+  for (uint8_t k = 0; k < p.memory_count; ++k) updating += updates_ar(p.memory[k]);
+  if (updating != p.update_count) p.independent_updates = false;  // a third update is dropped: keep the order
+  for (uint8_t u = 0; u < p.update_count; ++u) {
+    const Predecoded::MemoryOperand& m = p.memory[p.update_order[u]];
+    p.decode_write_mask |= 1u << (isa::reg::kAR0 + m.ar);
+    for (uint8_t k = 0; k < p.memory_count; ++k) {
+      const Predecoded::MemoryOperand& other = p.memory[k];
+      if (&other != &m && other.form != Predecoded::AddressForm::kDirect && other.ar == m.ar) {
+        p.independent_updates = false;
+      }
+    }
+  }
+}
+
+bool Cpu::updates_ar(const Predecoded::MemoryOperand& m) {
+  using F = Predecoded::AddressForm;
+  return m.form == F::kPreModify || m.form == F::kPostModify ||
+         (m.form == F::kGeneral && m.mode && m.mode->index != isa::IndexSource::kNone &&
+          m.mode->modify != isa::Modify::kUnchanged);
+}
+
+void Cpu::add_memory_operand(Predecoded& p, size_t slot) {
+  using F = Predecoded::AddressForm;
+  const isa::Operand& o = p.decoded.operands.list[slot];
+  Predecoded::MemoryOperand& m = p.memory[p.memory_count++];
+  m = {static_cast<uint8_t>(slot), F::kDirect, static_cast<uint8_t>(o.ar & 7u), 0, nullptr};
+  if (o.type == isa::OperandType::kDirect) return;
+  m.mode = isa::find_indirect_mode(o.mod);
+  m.form = F::kGeneral;
+  if (!m.mode || m.mode->index == isa::IndexSource::kNone) {
+    m.form = F::kPlain;
+  } else if (m.mode->index == isa::IndexSource::kDisplacement) {
+    m.step = m.mode->subtract ? -static_cast<int32_t>(o.displacement) : o.displacement;
+    switch (m.mode->modify) {
+      case isa::Modify::kUnchanged: m.form = F::kOffset; break;
+      case isa::Modify::kPre: m.form = F::kPreModify; break;
+      case isa::Modify::kPost: m.form = F::kPostModify; break;
+      default: break;  // circular: the general computation
+    }
+  }
+}
+
+const Predecoded& Cpu::fetch_decoded(uint32_t pc) {
+  if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
+  if (hint_ && hint_pc_ == pc && hint_->source && *hint_->source == hint_->word) return *hint_;
+  Predecoded& p = store_.at(pc);
+  if (p.source && *p.source == p.word) return p;
+  const uint32_t* source = bus_.word_storage(pc);
+  const uint32_t word = source ? *source : bus_.read(pc, cycle_);
+  if (!p.filled || p.word != word || p.source != source) fill(p, word, source);
+  return p;
+}
+
+// The caller has checked the bus map version.
+const Predecoded* Cpu::fast_lookup_store(uint32_t pc) {
+  Predecoded& p = store_.at(pc);
+  if (p.source && *p.source == p.word) return &p;
+  const uint32_t* source = bus_.word_storage(pc);
+  if (!source) return nullptr;
+  fill(p, *source, source);
+  return &p;
+}
+
+uint32_t Cpu::read_bus(uint32_t address) {
+  attention_ = true;
   Access a;
   const uint32_t v = bus_.read(address, cycle_, &a);
-  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address & kLow24, v, false, a};
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
+  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, v, false, a};
   return v;
 }
 
-void Cpu::write_data(uint32_t address, uint32_t value) {
-  address &= kLow24;
-  if (uint32_t* ram = bus_.internal_ram(address)) {
-    *ram = value;
-    if (info_.access_count < info_.accesses.size()) {
-      info_.accesses[info_.access_count++] = {address, value, true, {bus_.ram_block(address), 0}};
-    }
-    return;
-  }
+void Cpu::write_bus(uint32_t address, uint32_t value) {
+  attention_ = true;
   Access a;
   bus_.write(address, value, cycle_, &a);
-  if (info_.access_count < info_.accesses.size()) {
-    info_.accesses[info_.access_count++] = {address & kLow24, value, true, a};
-  }
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
+  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, value, true, a};
 }
 
 // The SP update of PUSH/POP/CALL/RETS happens in the decode stage (UG 8-2).
@@ -180,9 +320,9 @@ void Cpu::trap(unsigned vector_address) {
   jump(read_data(vector_address));
 }
 
-void Cpu::write_register(unsigned reg, uint32_t value) {
+void Cpu::write_special_register(unsigned reg, uint32_t value) {
   using namespace isa::reg;
-  note_write(reg);
+  if (reg == kST || reg == kIE || reg == kIF || reg >= kRS) attention_ = true;  // flow, interrupts, repeats
   switch (reg) {
     case kST: {
       if (value & st::kCC) cache_clear_requested_ = true;  // CC clears the cache and reads as 0
@@ -299,7 +439,10 @@ StopReason Cpu::step() {
     if (!interrupt_pending()) return (s_.ie & kInterruptMask) ? StopReason::kIdle : StopReason::kHalted;
     idle_ = false;
   }
-  if (delay_slots_ == 0 && !repeat_single_) info_.interrupt_taken = take_interrupt();
+  // (take_interrupt() does nothing unless a pin is asserted or GIE and a pending bit are set.)
+  if (delay_slots_ == 0 && !repeat_single_ && (pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask)))) {
+    info_.interrupt_taken = take_interrupt();
+  }
   info_.interrupt_accesses = info_.access_count;
   // An RPTS repetition runs the held word again without a fetch (UG 7-2).
   info_.fetched = !(repeat_single_ && repeat_pending_);
@@ -307,9 +450,10 @@ StopReason Cpu::step() {
 
   const uint32_t pc = s_.pc;
   info_.pc = pc;
-  const uint32_t word = bus_.read(pc, cycle_);
+  const Predecoded& p = fetch_decoded(pc);
+  const uint32_t word = p.word;
   info_.word = word;
-  const isa::DecodedInstruction& d = decode_at(pc, word);
+  const isa::DecodedInstruction& d = p.decoded;
   if (!d.legal()) {
     report_bus_faults();
     char buf[160];
@@ -319,7 +463,7 @@ StopReason Cpu::step() {
     return StopReason::kIllegal;
   }
   info_.row = d.row;
-  if (const char* why = forbidden_here(d)) {
+  if (const char* why = (delay_slots_ == 0 && !(s_.st & st::kRM)) ? nullptr : forbidden_here(d)) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s at PC 0x%06X, cycle %llu: %s", d.row->mnemonic.data(), pc & kLow24,
                   static_cast<unsigned long long>(cycle_), why);
@@ -344,17 +488,153 @@ StopReason Cpu::step() {
   held_ = false;
   delay_armed_ = false;
   {
-    ExecContext ctx(*this, d);
-    handler_for(d.row->semantics)(ctx);
+    ExecContext ctx(*this, p);
+    p.handler(ctx);
   }
-  cycle_ += isa::base_cycles(timing);
+  cycle_ += p.base_cycles;
   ++instructions_;
   info_.retired = true;
-  report_bus_faults();
-  const bool halted = halts_here(d);
-  finish_instruction(next_pc_);
+  if (bus_.has_faults()) report_bus_faults();
+  const bool halted = p.may_halt && halts_here(d);
+  if (delay_slots_ != 0 || delay_armed_ || (s_.st & st::kRM)) {
+    finish_instruction(next_pc_);
+  } else {  // what finish_instruction() does outside delay slots and repeats
+    info_.took_branch = jumped_;
+    s_.pc = next_pc_;
+  }
+  set_hint(p, pc);
   if (stop_ != StopReason::kNone) return stop_;
   return halted ? StopReason::kHalted : StopReason::kNone;
+}
+
+// The same retirement as step() for the instructions it would run without
+// any special case (no interrupt to take, no interlock, not IDLE/SWI, not a
+// program-control instruction inside a delay slot or repeat block), minus the
+// StepInfo record; everything else goes through step() itself.
+// The repetitions of an RPTS loop (no interrupt is taken inside one, UG 7-2):
+// the same single-cycle record again and again, RC counted down as
+// finish_instruction() does at RE. Returns the instructions retired.
+uint64_t Cpu::run_repeat_single(uint64_t limit) {
+  const uint32_t pc = s_.pc;
+  if (!repeat_single_ || idle_ || delay_slots_ != 0 || !(s_.st & st::kRM) || pc != s_.re || pc != s_.rs) return 0;
+  const Predecoded* p = fast_lookup(pc);
+  if (!p || !p->fast || !p->single_cycle) return 0;
+  attention_ = false;
+  uint64_t n = 0;
+  for (;;) {
+    if (*p->source != p->word) break;  // the body rewrote itself: the general path fetches the new word
+    info_.pc = pc;
+    info_.word = p->word;
+    info_.row = p->decoded.row;
+    repeat_pending_ = false;
+    next_pc_ = (pc + 1) & kLow24;
+    jumped_ = false;
+    delay_armed_ = false;
+    {
+      ExecContext ctx(*this, *p);
+      p->handler(ctx);
+    }
+    ++cycle_;
+    ++instructions_;
+    ++n;
+    if (attention_) {
+      finish_instruction(next_pc_);
+      break;
+    }
+    s_.rc -= 1;  // finish_instruction() at RE with RM set (RS = RE = this PC)
+    if (static_cast<int32_t>(s_.rc) < 0) {
+      s_.st &= ~st::kRM;
+      repeat_single_ = false;
+      s_.pc = next_pc_;
+      break;
+    }
+    repeat_pending_ = true;
+    if (cycle_ >= limit) break;
+  }
+  set_hint(*p, pc);
+  return n;
+}
+
+StopReason Cpu::run_fast(uint64_t limit) {
+  stop_ = StopReason::kNone;
+  if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
+  // `plain`: known not idle, no pin asserted, no interrupt GIE would take, no
+  // delay slots, RM clear. A single-cycle instruction cannot change that
+  // without setting attention_ (it neither branches nor repeats), so a run
+  // of them skips the checks below.
+  bool plain = false;
+  do {
+    if (repeat_single_ && run_repeat_single(limit) != 0) {
+      if (bus_.has_faults()) report_bus_faults();  // as after each instruction below
+      if (stop_ != StopReason::kNone) return stop_;
+      if (cycle_ >= limit || peripheral_touched_) break;
+    }
+    const uint32_t pc = s_.pc;
+    const Predecoded* p = nullptr;
+    if (!plain) {
+      const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
+      plain = !idle_ && !may_interrupt && delay_slots_ == 0 && !(s_.st & st::kRM);
+      attention_ = false;
+      if (!idle_ && !may_interrupt) p = fast_lookup(pc);
+    } else {
+      p = fast_lookup(pc);
+    }
+    if (plain && p && p->fast && p->single_cycle) {
+      info_.pc = pc;  // handlers read it (Cpu::pc())
+      info_.word = p->word;
+      info_.row = p->decoded.row;
+      repeat_pending_ = false;
+      next_pc_ = (pc + 1) & kLow24;
+      jumped_ = false;
+      delay_armed_ = false;
+      {
+        ExecContext ctx(*this, *p);
+        p->handler(ctx);
+      }
+      ++cycle_;  // base_cycles(kSingleCycle)
+      ++instructions_;
+      if (attention_) {  // the general finish: faults, and ST, RS, RE or RC may have changed
+        plain = false;
+        if (bus_.has_faults()) report_bus_faults();
+        finish_instruction(next_pc_);
+        if (stop_ != StopReason::kNone) return stop_;
+      } else {
+        s_.pc = next_pc_;
+      }
+      set_hint(*p, pc);
+      continue;
+    }
+    plain = false;
+    if (!p || !p->fast || (!p->single_cycle && (delay_slots_ != 0 || (s_.st & st::kRM)))) {
+      const StopReason why = step();
+      if (why != StopReason::kNone) return why;
+      continue;
+    }
+    info_.pc = pc;
+    info_.word = p->word;
+    info_.row = p->decoded.row;
+    repeat_pending_ = false;
+    next_pc_ = (pc + 1) & kLow24;
+    jumped_ = false;
+    delay_armed_ = false;
+    {
+      ExecContext ctx(*this, *p);
+      p->handler(ctx);
+    }
+    cycle_ += p->base_cycles;
+    ++instructions_;
+    if (bus_.has_faults()) report_bus_faults();
+    const bool halted = p->may_halt && halts_here(p->decoded);
+    if (delay_slots_ != 0 || delay_armed_ || (s_.st & st::kRM)) {
+      finish_instruction(next_pc_);
+    } else {
+      s_.pc = next_pc_;  // what finish_instruction() does outside delay slots and repeats
+    }
+    if (stop_ != StopReason::kNone) return stop_;
+    if (halted) return StopReason::kHalted;
+    set_hint(*p, pc);
+  } while (cycle_ < limit && !peripheral_touched_);
+  return StopReason::kNone;
 }
 
 // Where execution goes next: a taken standard branch; the end of a delayed

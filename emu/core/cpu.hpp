@@ -2,10 +2,12 @@
 // delayed branches, repeat modes, interrupts and traps (c30-facts.md §3.7-3.8,
 // §4.7-4.9; TI-UG ch. 7, 13).
 //
-// step() retires one instruction at a time (the `functional` mode). The cycle
-// model reads what each step did (StepInfo: the memory accesses, registers
-// written, branch kind) and charges TI's pipeline rules on top; it never
-// changes architectural results.
+// step() retires one instruction at a time and records what it did
+// (StepInfo: the memory accesses, registers written, branch kind); the cycle
+// model reads that and charges TI's pipeline rules on top; it never changes
+// architectural results. run_fast() retires a batch of instructions without
+// the record, for runs nobody observes (functional mode): same handlers,
+// same results (tests/unit/core/test_fast_path.cpp).
 #pragma once
 
 #include <array>
@@ -15,6 +17,7 @@
 
 #include "core/bus.hpp"
 #include "core/cpu_state.hpp"
+#include "core/predecode.hpp"
 #include "isa/decoder.hpp"
 
 namespace c30::core {
@@ -72,6 +75,8 @@ struct Fault {
 class Cpu {
  public:
   explicit Cpu(Bus& bus);
+  Cpu(const Cpu&) = delete;  // the predecoded records point into this CPU's registers
+  Cpu& operator=(const Cpu&) = delete;
 
   // Hardware reset: ST = IE = IF = IOF = 0, bus control to reset values,
   // PC = the reset vector mem[0] (c30-facts.md §3.9).
@@ -80,6 +85,19 @@ class Cpu {
   // Retires one instruction (or takes an interrupt and then retires the first
   // handler instruction). Returns kNone normally.
   StopReason step();
+  // Retires instructions until cycle() >= `limit` (at least one), an
+  // instruction touched the peripheral bus or a device such as the mailbox
+  // (take_peripheral_touched()), or a step stops (the StopReason step() would
+  // return, kIdle included).
+  // last_step() keeps only pc, word and row of instructions run this way.
+  StopReason run_fast(uint64_t limit);
+  // A data access to the peripheral bus or to a device happened since the last take.
+  bool peripheral_touched() const { return peripheral_touched_; }
+  bool take_peripheral_touched() {
+    const bool t = peripheral_touched_;
+    peripheral_touched_ = false;
+    return t;
+  }
 
   CpuState& state() { return s_; }
   const CpuState& state() const { return s_; }
@@ -97,7 +115,10 @@ class Cpu {
   // External INT0-3 pins, level-sensitive, active low (TI-UG 7-32).
   void set_interrupt_pin(unsigned n, bool asserted);
   // A peripheral event sets its IF bit.
-  void raise_interrupt(unsigned bit) { s_.if_ |= 1u << bit; }
+  void raise_interrupt(unsigned bit) {
+    s_.if_ |= 1u << bit;
+    attention_ = true;
+  }
   // XF0/XF1 input levels (IOF bits 3 and 7 when the pins are inputs).
   void set_xf_input(unsigned n, bool high);
   bool xf_output(unsigned n) const;  // level driven when the pin is an output
@@ -107,9 +128,13 @@ class Cpu {
   bool interrupt_pending() const;
 
   void set_unmapped_policy(UnmappedPolicy p) { unmapped_policy_ = p; }
-  void set_silicon(isa::Silicon s) { decode_options_.silicon = s; }
+  void set_silicon(isa::Silicon s) {
+    decode_options_.silicon = s;
+    invalidate_decode_cache();
+  }
 
-  // Predecoded instruction cache (keyed by address, checked against the word).
+  // Predecoded instructions (keyed by address, checked against the word at
+  // every fetch, so writes to program memory need no call; core/predecode.hpp).
   void invalidate_decode_cache();
   // ST.CC was written with 1 since the last call (the instruction cache must be cleared).
   bool take_cache_clear() {
@@ -119,8 +144,28 @@ class Cpu {
   }
 
   // ---- used by the instruction handlers (emu/core/handlers/) ----
-  uint32_t read_data(uint32_t address);
-  void write_data(uint32_t address, uint32_t value);
+  // Internal RAM inline (no wait states, no devices); the rest through the bus.
+  uint32_t read_data(uint32_t address) {
+    address &= 0x00FFFFFFu;
+    if (const uint32_t* ram = bus_.internal_ram(address)) {
+      if (info_.access_count < info_.accesses.size()) {
+        info_.accesses[info_.access_count++] = {address, *ram, false, {Bus::ram_block(address), 0}};
+      }
+      return *ram;
+    }
+    return read_bus(address);
+  }
+  void write_data(uint32_t address, uint32_t value) {
+    address &= 0x00FFFFFFu;
+    if (uint32_t* ram = bus_.internal_ram(address)) {
+      *ram = value;
+      if (info_.access_count < info_.accesses.size()) {
+        info_.accesses[info_.access_count++] = {address, value, true, {Bus::ram_block(address), 0}};
+      }
+      return;
+    }
+    write_bus(address, value);
+  }
   void push(uint32_t value);
   uint32_t pop();
   void jump(uint32_t target);                   // standard: next PC = target
@@ -130,11 +175,19 @@ class Cpu {
   void enter_idle();
   void trap(unsigned vector_address);           // push PC+1, GIE = 0, PC = mem[vector]
   void software_break() { stop_ = StopReason::kSoftwareBreak; }
-  void write_register(unsigned reg, uint32_t value);  // integer write with side effects
+  void write_register(unsigned reg, uint32_t value) {  // integer write with side effects
+    note_write(reg);
+    if (reg < isa::reg::kDP) {  // R0-R7 (bits 31-0), AR0-AR7: no side effects
+      s_.set(reg, value);
+      return;
+    }
+    write_special_register(reg, value);
+  }
   void write_float_register(unsigned reg, Extended value) { s_.r[reg] = value; note_write(reg); }
   void note_write(unsigned reg) { info_.registers_written |= 1u << reg; }
   void note_address_registers(uint32_t regs) { info_.address_registers_used |= regs; }
   void note_decode_write(unsigned reg) { info_.decode_writes |= 1u << reg; }
+  void note_decode_writes(uint32_t regs) { info_.decode_writes |= regs; }
   // Interlocked handshake (TI-UG 7-13): true while the instruction must wait.
   bool xf1_blocks() const;
   void set_xf0(bool high);
@@ -142,13 +195,21 @@ class Cpu {
   uint32_t pc() const { return info_.pc; }
 
  private:
-  struct CacheEntry {
-    uint32_t address = 0xFFFFFFFF;
-    uint32_t word = 0;
-    isa::DecodedInstruction decoded{};
-  };
-
-  const isa::DecodedInstruction& decode_at(uint32_t address, uint32_t word);
+  // The record for `pc`, fetching the word as the fetch stage does.
+  const Predecoded& fetch_decoded(uint32_t pc);
+  // The record for `pc` if its word is plain memory (no bus access needed), else nullptr.
+  const Predecoded* fast_lookup(uint32_t pc) {
+    if (hint_ && hint_pc_ == pc && hint_->source && *hint_->source == hint_->word) return hint_;
+    return fast_lookup_store(pc);
+  }
+  const Predecoded* fast_lookup_store(uint32_t pc);
+  void fill(Predecoded& p, uint32_t word, const uint32_t* source);
+  uint32_t read_bus(uint32_t address);
+  void write_bus(uint32_t address, uint32_t value);
+  static void add_memory_operand(Predecoded& p, size_t slot);
+  static bool updates_ar(const Predecoded::MemoryOperand& m);
+  const uint32_t* register_value(unsigned reg) const;
+  void write_special_register(unsigned reg, uint32_t value);
   bool take_interrupt();
   void finish_instruction(uint32_t next_pc);
   void report_bus_faults();
@@ -183,7 +244,26 @@ class Cpu {
   uint32_t pin_mask_ = 0;  // INT0-3 pins asserted (bit n = INTn)
   std::array<bool, 2> xf_inputs_{};
 
-  std::vector<CacheEntry> cache_;
+  PredecodeStore store_;
+  // Set by whatever may end a plain run in run_fast(): a write to ST, IE, IF,
+  // RS, RE or RC, a data access other than internal RAM, an interrupt request.
+  bool attention_ = false;
+  uint64_t run_repeat_single(uint64_t limit);
+  // The record of the next PC when the last instruction went on sequentially
+  // or repeated itself (saves the page lookup); checked like any record.
+  const Predecoded* hint_ = nullptr;
+  uint32_t hint_pc_ = 0;
+  void set_hint(const Predecoded& p, uint32_t pc) {
+    constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
+    if (s_.pc == pc + 1 && (pc & kPageMask) != kPageMask) {
+      hint_ = &p + 1;
+    } else {
+      hint_ = s_.pc == pc ? &p : nullptr;
+    }
+    hint_pc_ = s_.pc;
+  }
+  uint32_t store_map_version_ = 0;  // the bus map the store was filled under
+  bool peripheral_touched_ = false;
   bool cache_clear_requested_ = false;  // ST.CC written: the cycle model clears the instruction cache
 };
 

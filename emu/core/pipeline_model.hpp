@@ -55,6 +55,16 @@ class PipelineModel {
   void clear_cache() { cache_.clear(); }
 
   uint64_t now() const { return last_.done; }
+  // The first cycle >= t at which `r` has room for an access of `length`
+  // cycles beside the CPU's accesses (the DMA asks: docs/fidelity.md T8), or
+  // kUnsettled if an instruction not yet retired may still use a cycle of
+  // [t, t + length): only cycles before settled() are final.
+  static constexpr uint64_t kUnsettled = UINT64_MAX - 1;
+  uint64_t first_free(Resource r, uint64_t t, uint32_t length) const;
+  // Cycles before this are final: the next instruction's fetch, and so every
+  // later access, cannot start before the last one's decode stage (or an idle
+  // restart).
+  uint64_t settled() const { return std::max(last_.decode, fetch_barrier_); }
   const CycleStats& stats() const { return stats_; }
   // Stall cycles of the most recent retire(), by cause.
   const std::array<uint16_t, static_cast<size_t>(StallCause::kCount)>& last_stalls() const { return last_stalls_; }
@@ -66,11 +76,31 @@ class PipelineModel {
   static constexpr size_t kWindow = 256;  // cycles of resource bookkeeping kept ahead
 
   // First cycle >= t at which `r` has room for an access lasting `length` cycles; reserves it.
-  uint64_t reserve(Resource r, uint64_t t, uint32_t length);
-  uint8_t capacity(Resource r) const;
+  uint64_t reserve(Resource r, uint64_t t, uint32_t length) {
+    if (length == 1 && r != Resource::kNone) {  // the common case: free at t
+      Slot& slot = slots_[t % kWindow];
+      const auto ri = static_cast<size_t>(r);
+      if (slot.cycle != t) {
+        slot.cycle = t;
+        slot.use = {};
+        slot.use[ri] = 1;
+        return t;
+      }
+      if (slot.use[ri] < capacity(r)) {
+        ++slot.use[ri];
+        return t;
+      }
+    }
+    return reserve_search(r, t, length);
+  }
+  uint64_t reserve_search(Resource r, uint64_t t, uint32_t length);
+  // Internal RAM blocks are dual-access (c30-facts.md §3.1, TI C31 data sheet);
+  // the ROM, the peripheral bus and each external bus serve one access a cycle.
+  static constexpr uint8_t capacity(Resource r) { return (r == Resource::kRam0 || r == Resource::kRam1) ? 2 : 1; }
   void charge(StallCause c, uint64_t cycles);
   void commit_charges(uint64_t stall_cycles);
-  uint64_t account(const StepInfo& step, uint32_t st, bool pseudo_interrupt);
+  template <bool pseudo_interrupt>
+  uint64_t account(const StepInfo& step, uint32_t st);
 
   const Bus& bus_;
   InstructionCache cache_;
@@ -79,9 +109,14 @@ class PipelineModel {
   bool barrier_is_branch_ = false;
   // When the execute-stage write of each register group completes.
   std::array<uint64_t, 3> group_ready_{};
-  // Resource use per cycle: ring buffer indexed by cycle % kWindow.
-  std::array<std::array<uint8_t, kWindow>, 7> use_{};
-  std::array<uint64_t, kWindow> use_cycle_{};
+  // Resource use per cycle: ring buffer indexed by cycle % kWindow; a slot
+  // whose `cycle` is not the cycle asked about is empty.
+  struct Slot {
+    uint64_t cycle = UINT64_MAX;
+    std::array<uint8_t, 8> use{};  // by Resource
+  };
+  std::array<Slot, kWindow> slots_{};
+  bool charged_ = false;  // pending_ holds a charge
   CycleStats stats_;
   std::array<uint16_t, static_cast<size_t>(StallCause::kCount)> last_stalls_{};
   bool previous_repeat_single_ = false;

@@ -28,6 +28,13 @@ Machine::Machine(MachineConfig config)
   bus_.attach({mailbox_reg::kBase, mailbox_reg::kLast}, &mailbox_);
   periph_.set_interrupt_sink([this](unsigned bit, uint64_t) { cpu_.raise_interrupt(bit); });
   periph_.set_ie_source([this] { return cpu_.state().ie; });
+  // Cycle mode: the DMA waits for cycles in which the CPU's accesses fill the
+  // memory it needs (lowest priority, UG 8-3; docs/fidelity.md T8).
+  static_assert(core::PipelineModel::kUnsettled == periph::Dma::kCpuUseUnknown);
+  if (config_.mode == Mode::kCycle) {
+    periph_.dma().set_cpu_resource_use(
+        [this](core::Resource r, uint64_t t, uint32_t length) { return pipeline_.first_free(r, t, length); });
+  }
   cpu_.set_unmapped_policy(config_.on_unmapped);
   cpu_.reset();
 }
@@ -77,6 +84,11 @@ RunEnd Machine::step() {
     observer_(observer_user_, cpu_);
   }
   sync_peripherals();
+  return finish_step(why);
+}
+
+// What the run loop does after a step (or a batch) ended with `why`.
+RunEnd Machine::finish_step(core::StopReason why) {
   switch (why) {
     case core::StopReason::kNone:
     case core::StopReason::kBreakpoint: return RunEnd::kCycleLimit;  // "keep going"
@@ -111,9 +123,7 @@ void Machine::sync_interrupt_pins() {
 // cost more than the instruction.
 void Machine::sync_peripherals() {
   const uint64_t now = cpu_.cycle();
-  bool touched = false;
-  const core::StepInfo& info = cpu_.last_step();
-  for (unsigned i = 0; i < info.access_count; ++i) touched |= info.accesses[i].where.resource == core::Resource::kPeripheralBus;
+  const bool touched = cpu_.take_peripheral_touched();
   if (!touched && now < next_peripheral_event_) return;
   periph_.advance_to(now);
   next_peripheral_event_ = periph_.next_event_cycle();
@@ -125,11 +135,43 @@ void Machine::fast_forward_idle(uint64_t limit) {
   while (cpu_.idle() && !cpu_.interrupt_pending() && cpu_.cycle() < limit) {
     if ((cpu_.state().ie & 0x7FFu) == 0) return;  // nothing can wake it: step() reports the halt
     const uint64_t to = std::min(limit, std::max(periph_.next_event_cycle(), cpu_.cycle() + 1));
+    // The pipeline first, so that the DMA sees the idle cycles as settled (T8).
+    if (config_.mode == Mode::kCycle) pipeline_.idle_until(to);
     periph_.advance_to(to);
     next_peripheral_event_ = periph_.next_event_cycle();
     cpu_.set_cycle(to);
-    if (config_.mode == Mode::kCycle) pipeline_.idle_until(to);
   }
+}
+
+// Steps nobody watches, up to the next peripheral event or `cycle`: the CPU
+// runs them as one batch and stops early when an instruction touched the
+// peripheral bus or a device (the mailbox: a host's on_reply may post), so
+// the peripherals and the mailbox's interrupt pulses are synchronised exactly
+// where step() by step() would have done it.
+// In cycle mode each step is recorded and timed by the pipeline model, as
+// step() does, without step()'s per-instruction checks for observers,
+// breakpoints and the mailbox (none can change inside a batch).
+RunEnd Machine::run_batch(uint64_t cycle) {
+  const uint64_t limit = std::min(cycle, next_peripheral_event_);
+  if (config_.mode == Mode::kFunctional) {
+    const core::StopReason why = cpu_.run_fast(limit);
+    sync_peripherals();
+    return finish_step(why);
+  }
+  core::StopReason why;
+  do {
+    const uint32_t st_at_fetch = cpu_.state().st;
+    why = cpu_.step();
+    if (cpu_.take_cache_clear()) pipeline_.clear_cache();
+    const core::StepInfo& info = cpu_.last_step();
+    if (info.retired) {
+      cpu_.set_cycle(pipeline_.retire(info, st_at_fetch));
+    } else if (why == core::StopReason::kNone) {
+      pipeline_.idle_until(cpu_.cycle());  // an interlocked instruction waited a cycle
+    }
+  } while (why == core::StopReason::kNone && cpu_.cycle() < limit && !cpu_.peripheral_touched());
+  sync_peripherals();
+  return finish_step(why);
 }
 
 RunEnd Machine::run_until(uint64_t cycle) {
@@ -137,7 +179,7 @@ RunEnd Machine::run_until(uint64_t cycle) {
     sync_interrupt_pins();
     fast_forward_idle(cycle);
     if (cpu_.cycle() >= cycle) break;
-    const RunEnd e = step();
+    const RunEnd e = observed() ? step() : run_batch(cycle);
     if (e != RunEnd::kCycleLimit) return e;
   }
   return RunEnd::kCycleLimit;
