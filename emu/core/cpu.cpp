@@ -633,7 +633,9 @@ StopReason Cpu::run_fast(uint64_t limit) {
     if (stop_ != StopReason::kNone) return stop_;
     if (halted) return StopReason::kHalted;
     set_hint(*p, pc);
-  } while (cycle_ < limit && !peripheral_touched_);
+    // An IDLE ends the batch: the machine fast-forwards the wait (to the next
+    // event) instead of spinning here a cycle at a time.
+  } while (cycle_ < limit && !peripheral_touched_ && !idle_);
   return StopReason::kNone;
 }
 

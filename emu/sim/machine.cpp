@@ -169,9 +169,24 @@ RunEnd Machine::run_batch(uint64_t cycle) {
     } else if (why == core::StopReason::kNone) {
       pipeline_.idle_until(cpu_.cycle());  // an interlocked instruction waited a cycle
     }
-  } while (why == core::StopReason::kNone && cpu_.cycle() < limit && !cpu_.peripheral_touched());
+  } while (why == core::StopReason::kNone && cpu_.cycle() < limit && !cpu_.peripheral_touched() &&
+           !cpu_.idle());
   sync_peripherals();
   return finish_step(why);
+}
+
+bool Machine::sleeping() const {
+  return cpu_.idle() && !cpu_.interrupt_pending() && mailbox_.inbound_pending() == 0;
+}
+
+RunEnd Machine::run_until_idle(uint64_t limit) {
+  while (cpu_.cycle() < limit) {
+    sync_interrupt_pins();
+    if (sleeping()) return RunEnd::kCycleLimit;
+    const RunEnd e = observed() ? step() : run_batch(limit);
+    if (e != RunEnd::kCycleLimit) return e;
+  }
+  return RunEnd::kCycleLimit;
 }
 
 RunEnd Machine::run_until(uint64_t cycle) {

@@ -60,6 +60,14 @@ class Machine {
 
   // Runs until the cycle count reaches `cycle` or the program stops.
   RunEnd run_until(uint64_t cycle);
+  // True when the CPU waits in IDLE with nothing to wake it: no interrupt
+  // pending and no message in the mailbox's inbound FIFO (a post's pulse
+  // reaches IF only at the next step).
+  bool sleeping() const;
+  // Runs until sleeping(), the cycle count reaches `limit`, or the program
+  // stops (kCycleLimit in the first two cases: ask sleeping()). A host calls
+  // it after a post to learn when the DSP is done.
+  RunEnd run_until_idle(uint64_t limit);
   RunEnd step();
 
   core::Cpu& cpu() { return cpu_; }

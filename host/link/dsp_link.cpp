@@ -25,27 +25,13 @@ DspLink::DspLink(const coff::File& firmware, DspLinkConfig config, trace::TraceW
   }
   std::string error;
   if (!machine_->load(firmware, error)) throw std::runtime_error("cannot load the firmware: " + error);
-  check(run_until_idle(config_.boot_cycle_limit), "boot");
-  if (!machine_->cpu().idle()) {
+  check(machine_->run_until_idle(config_.boot_cycle_limit), "boot");
+  if (!machine_->sleeping()) {
     std::ostringstream m;
     m << "the firmware did not reach IDLE within " << config_.boot_cycle_limit << " cycles (PC 0x" << std::hex
       << machine_->cpu().state().pc << ")";
     throw std::runtime_error(m.str());
   }
-}
-
-sim::RunEnd DspLink::run_until_idle(uint64_t limit) {
-  sim::Machine& m = *machine_;
-  while (m.cycle() < limit) {
-    // Done when the DSP sleeps with nothing to wake it: no interrupt pending
-    // and no message left in the inbound FIFO (a post's pulse reaches the
-    // CPU's IF only at its next step).
-    if (m.cpu().idle() && !m.cpu().interrupt_pending() && m.mailbox().inbound_pending() == 0)
-      return sim::RunEnd::kCycleLimit;
-    const sim::RunEnd e = m.step();
-    if (e != sim::RunEnd::kCycleLimit) return e;
-  }
-  return sim::RunEnd::kCycleLimit;
 }
 
 void DspLink::check(sim::RunEnd end, const char* during) {
@@ -74,7 +60,7 @@ uint32_t DspLink::request(uint32_t type, const std::vector<uint32_t>& words) {
   post(type, words, &overrun);
   if (overrun) throw std::runtime_error("the DSP's inbound mailbox was full during configuration");
   const uint64_t limit = machine_->cycle() + config_.config_cycle_limit;
-  check(run_until_idle(limit), "configuration");
+  check(machine_->run_until_idle(limit), "configuration");
   for (const sim::MailboxMessage& r : take()) {
     if (r.type == SCARA_MSG_ACK && r.words.size() == SCARA_ACK_WORDS && r.words[0] == type) return r.words[2];
   }
@@ -112,7 +98,7 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   for (size_t i = 0; i < input.joints.size(); ++i) words[SCARA_SAMPLE_JOINT0 + i] = to_c30_word(input.joints[i]);
   reply.post_cycle = post_cycle;
   post(SCARA_MSG_SAMPLE, words, &reply.overrun);
-  check(run_until_idle(deadline), "a sample");
+  check(machine_->run_until_idle(deadline), "a sample");
   reply.busy_cycles = machine_->cycle() - post_cycle;
   for (const sim::MailboxMessage& r : take()) {
     if (r.type != SCARA_MSG_TORQUE || r.words.size() != SCARA_TORQUE_WORDS || r.words[SCARA_TORQUE_INDEX] != input.index)

@@ -49,7 +49,6 @@ class DspLink : public ControllerLink {
   uint64_t late_replies() const { return late_replies_; }
 
  private:
-  sim::RunEnd run_until_idle(uint64_t limit);
   void check(sim::RunEnd end, const char* during);
   std::vector<sim::MailboxMessage> take();
   void post(uint32_t type, const std::vector<uint32_t>& words, bool* overrun);

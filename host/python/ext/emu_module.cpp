@@ -111,20 +111,8 @@ class PyMachine {
 
   Machine& m() { return *machine_; }
 
-  // Runs until the DSP sleeps in IDLE with nothing to wake it (no interrupt
-  // pending, inbound FIFO empty), or `limit` cycles, or a stop.
-  RunEnd run_until_idle(uint64_t limit) {
-    while (machine_->cycle() < limit) {
-      if (sleeping()) return RunEnd::kCycleLimit;
-      const RunEnd e = machine_->step();
-      if (e != RunEnd::kCycleLimit) return e;
-    }
-    return RunEnd::kCycleLimit;
-  }
-  bool sleeping() const {
-    const Machine& mc = *machine_;
-    return mc.cpu().idle() && !mc.cpu().interrupt_pending() && machine_->mailbox().inbound_pending() == 0;
-  }
+  RunEnd run_until_idle(uint64_t limit) { return machine_->run_until_idle(limit); }
+  bool sleeping() const { return machine_->sleeping(); }
 
   int64_t symbol(const std::string& name) const {
     for (const c30::coff::Symbol& s : symbols_)
