@@ -129,3 +129,48 @@ t0:     .word 0808020h
   CHECK(ticks <= 100u);
   CHECK(m.cpu().instructions() < 20u + 4u * ticks);  // idle time cost no instructions
 }
+
+namespace {
+void observe_nothing(void*, const c30::core::Cpu&) {}
+}  // namespace
+
+TEST_CASE("run_until_idle returns when the ISR is done, at the same cycle batched and observed", "[sim][mailbox]") {
+  uint64_t done[2] = {0, 0};
+  for (int observed = 0; observed < 2; ++observed) {
+    for (auto mode : {c30::sim::Mode::kFunctional, c30::sim::Mode::kCycle}) {
+      c30::sim::MachineConfig config;
+      config.mode = mode;
+      c30::sim::Machine m(config);
+      std::string error;
+      REQUIRE(m.load(c30::test::build(kEcho), error));
+      if (observed) m.set_observer(&observe_nothing, nullptr);
+      m.run_until_idle(100000);
+      REQUIRE(m.sleeping());
+      const uint64_t booted = m.cycle();
+      CHECK(booted < 100);  // it sleeps as soon as it reaches IDLE, not at the limit
+      const uint32_t words[] = {5, 6};
+      REQUIRE(m.post(3, words) == c30::sim::Mailbox::PostResult::kAccepted);
+      CHECK_FALSE(m.sleeping());  // the message waits: the DSP has work
+      m.run_until_idle(booted + 100000);
+      REQUIRE(m.sleeping());
+      const auto replies = m.take_replies();
+      REQUIRE(replies.size() == 1);
+      CHECK(replies[0].words == std::vector<uint32_t>{10, 12});
+      CHECK(m.cycle() > replies[0].cycle);   // RETI and the IDLE came after the doorbell
+      CHECK(m.cycle() < booted + 200);
+      if (mode == c30::sim::Mode::kCycle) done[observed] = m.cycle();
+    }
+  }
+  CHECK(done[0] == done[1]);
+  // With the interrupt masked nothing wakes it: run_until_idle stops at the limit.
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(c30::test::build(kEcho), error));
+  m.run_until_idle(100000);
+  m.cpu().state().ie = 0;
+  const uint32_t w[] = {1};
+  REQUIRE(m.post(3, w) == c30::sim::Mailbox::PostResult::kAccepted);
+  m.run_until_idle(m.cycle() + 5000);
+  CHECK_FALSE(m.sleeping());
+  CHECK(m.take_replies().empty());
+}
