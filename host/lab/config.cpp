@@ -1,6 +1,9 @@
 #include "host/lab/config.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -22,7 +25,12 @@ const char* controller_kind_name(ControllerKind k) {
 
 namespace {
 
+// An override's text is internal ("[plant]\npayload = ..."): its errors name
+// the override ("--set plant.payload=abc: ..."), not a line in that text.
+bool is_override(const std::string& origin) { return origin.rfind("--set ", 0) == 0; }
+
 [[noreturn]] void fail_at(const toml::source_region& s, const std::string& origin, const std::string& message) {
+  if (is_override(origin)) throw std::runtime_error(origin + ": " + message);
   throw std::runtime_error(origin + ":" + std::to_string(s.begin.line) + ":" + std::to_string(s.begin.column) + ": " +
                            message);
 }
@@ -34,8 +42,12 @@ namespace {
 // Reads one table's keys into fields; every key must be known.
 class TableReader {
  public:
-  TableReader(const toml::table& root, const char* name, const std::string& origin)
-      : origin_(origin), name_(name) {
+  // `where` collects "section.key" -> "origin:line:col" of every value read
+  // (for range errors found later); with `positions` false (a --set override)
+  // errors name the override instead of a line in its internal text.
+  TableReader(const toml::table& root, const char* name, const std::string& origin,
+              std::map<std::string, std::string>& where, bool positions)
+      : origin_(origin), name_(name), where_(where), positions_(positions) {
     if (const toml::node* n = root.get(name)) {
       if (!n->is_table()) fail(*n, origin, std::string("[") + name + "] must be a table");
       table_ = n->as_table();
@@ -110,7 +122,14 @@ class TableReader {
  private:
   const toml::node* get(const char* key) {
     used_.insert(key);
-    return table_ ? table_->get(key) : nullptr;
+    const toml::node* n = table_ ? table_->get(key) : nullptr;
+    if (n) {
+      const auto& src = n->source();
+      where_[key_name(key)] = positions_ ? origin_ + ":" + std::to_string(src.begin.line) + ":" +
+                                               std::to_string(src.begin.column)
+                                         : origin_;
+    }
+    return n;
   }
   std::string key_name(const char* key) const { return name_ + "." + key; }
   void check_allowed(const toml::node& n, const char* key, const std::string& v,
@@ -126,31 +145,34 @@ class TableReader {
 
   std::string origin_;
   std::string name_;
+  std::map<std::string, std::string>& where_;
+  bool positions_;
   const toml::table* table_ = nullptr;
   std::set<std::string> used_;
 };
 
-void read(const toml::table& root, const std::string& origin, ExperimentConfig& c) {
+void read(const toml::table& root, const std::string& origin, ExperimentConfig& c,
+          std::map<std::string, std::string>& where, bool positions) {
   static const std::set<std::string> kSections{"experiment", "plant", "sensor", "loop", "dsp", "report", "adaptive", "pid"};
   for (const auto& [key, node] : root)
     if (!kSections.count(std::string(key.str())))
       fail_at(key.source(), origin, "unknown section or key '" + std::string(key.str()) +
                              "' (expected [experiment], [plant], [sensor], [loop], [dsp], [report], [adaptive] or [pid])");
   {
-    TableReader t(root, "experiment", origin);
+    TableReader t(root, "experiment", origin, where, positions);
     t.string("name", c.name);
     t.string("trajectory", c.trajectory, {"A", "B", "C", "D"});
     t.number("duration", c.duration);
     t.strings("controllers", c.controllers, {"adaptive", "pid"});
   }
   {
-    TableReader t(root, "plant", origin);
+    TableReader t(root, "plant", origin, where, positions);
     t.number("payload", c.payload);
     t.number("link_scale", c.link_scale);
     t.string("drive", c.drive, {"current", "voltage"});
   }
   {
-    TableReader t(root, "sensor", origin);
+    TableReader t(root, "sensor", origin, where, positions);
     t.string("quantisation", c.quantisation, {"none", "floor", "nearest"});
     t.number("pulses_per_rev", c.pulses_per_rev);
     t.string("velocity", c.velocity, {"exact", "backward_difference"});
@@ -159,13 +181,13 @@ void read(const toml::table& root, const std::string& origin, ExperimentConfig& 
     t.unsigned_integer("seed", c.seed);
   }
   {
-    TableReader t(root, "loop", origin);
+    TableReader t(root, "loop", origin, where, positions);
     t.number("sample_period", c.sample_period);
     t.number("substep", c.substep);
     t.integer("delay_samples", c.delay_samples);
   }
   {
-    TableReader t(root, "dsp", origin);
+    TableReader t(root, "dsp", origin, where, positions);
     t.string("link", c.link, {"emulator", "native"});
     t.string("mode", c.mode, {"cycle", "functional"});
     t.number("clkin_hz", c.clkin_hz);
@@ -173,20 +195,20 @@ void read(const toml::table& root, const std::string& origin, ExperimentConfig& 
     t.number("budget_limit", c.budget_limit);
   }
   {
-    TableReader t(root, "report", origin);
+    TableReader t(root, "report", origin, where, positions);
     t.boolean("plots", c.plots);
     t.boolean("profile", c.profile);
     t.integer("chrome_trace_samples", c.chrome_trace_samples);
     t.boolean("capture", c.capture);
   }
   {
-    TableReader t(root, "adaptive", origin);
+    TableReader t(root, "adaptive", origin, where, positions);
     t.string("preset", c.adaptive.preset, {"rec2", "han1996_literal"});
     t.string("form", c.adaptive.form, {"decentral", "central"});
     t.strings("freeze", c.adaptive.freeze, {"p", "v", "c", "b", "a", "f"});
   }
   {
-    TableReader t(root, "pid", origin);
+    TableReader t(root, "pid", origin, where, positions);
     t.number("bandwidth", c.pid.bandwidth);
     t.number("clamp", c.pid.clamp);
   }
@@ -196,10 +218,69 @@ toml::table parse_table(const std::string& text, const std::string& origin) {
   try {
     return toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
-    const auto& s = e.source();
-    throw std::runtime_error(origin + ":" + std::to_string(s.begin.line) + ":" + std::to_string(s.begin.column) +
-                             ": " + std::string(e.description()));
+    fail_at(e.source(), origin, std::string(e.description()));
   }
+}
+
+// Checks every range; an error names the value's place when it is known.
+void validate_at(const ExperimentConfig& c, const std::map<std::string, std::string>& where) {
+  auto need = [&](bool ok, const std::string& key, const std::string& requirement) {
+    if (ok) return;
+    const auto it = where.find(key);
+    throw std::runtime_error((it != where.end() ? it->second + ": " : std::string("invalid experiment: ")) + key +
+                             " " + requirement);
+  };
+  need(c.duration > 0 && c.duration <= 3600, "experiment.duration", "must be in (0, 3600] s");
+  need(!c.controllers.empty(), "experiment.controllers", "must name at least one controller");
+  need(c.payload >= 0 && c.payload <= 50, "plant.payload", "must be in [0, 50] kg");
+  need(c.link_scale >= 0.5 && c.link_scale <= 2.0, "plant.link_scale", "must be in [0.5, 2]");
+  need(c.pulses_per_rev >= 1, "sensor.pulses_per_rev", "must be >= 1");
+  for (int j = 0; j < 4; ++j) {
+    need(c.position_noise[j] >= 0, "sensor.position_noise", "must be >= 0");
+    need(c.velocity_noise[j] >= 0, "sensor.velocity_noise", "must be >= 0");
+  }
+  need(c.sample_period >= 1e-5 && c.sample_period <= 0.1, "loop.sample_period", "must be in [10 us, 100 ms]");
+  need(c.substep > 0 && c.substep <= c.sample_period, "loop.substep", "must be in (0, loop.sample_period]");
+  const double ratio = c.sample_period / c.substep;
+  need(std::fabs(ratio - std::round(ratio)) <= 1e-9 * ratio, "loop.substep", "must divide loop.sample_period");
+  need(c.delay_samples == 0 || c.delay_samples == 1, "loop.delay_samples", "must be 0 or 1");
+  need(c.clkin_hz >= 1e6 && c.clkin_hz <= 100e6, "dsp.clkin_hz", "must be in [1, 100] MHz");
+  need(c.budget_limit > 0 && c.budget_limit <= 1, "dsp.budget_limit", "must be in (0, 1]");
+  need(c.chrome_trace_samples >= 0, "report.chrome_trace_samples", "must be >= 0");
+  need(c.pid.bandwidth > 0, "pid.bandwidth", "must be > 0");
+  need(c.pid.clamp >= 0, "pid.clamp", "must be >= 0");
+}
+
+// "[adaptive, pid]" -> "[\"adaptive\", \"pid\"]": bare words inside an
+// override's array are strings too.
+std::string quote_bare_words(const std::string& array) {
+  std::string out;
+  std::string word;
+  auto flush = [&] {
+    if (word.empty()) return;
+    const bool literal = word == "true" || word == "false" ||
+                         word.find_first_not_of("0123456789+-.eE_") == std::string::npos;
+    out += literal ? word : "\"" + word + "\"";
+    word.clear();
+  };
+  bool in_string = false;
+  for (char ch : array) {
+    if (in_string) {
+      out += ch;
+      if (ch == '"') in_string = false;
+    } else if (ch == '"') {
+      flush();
+      out += ch;
+      in_string = true;
+    } else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '+' || ch == '-') {
+      word += ch;
+    } else {
+      flush();
+      out += ch;
+    }
+  }
+  flush();
+  return out;
 }
 
 toml::array array_of(const std::vector<std::string>& v) {
@@ -217,8 +298,9 @@ toml::array array_of(const std::array<double, 4>& v) {
 
 ExperimentConfig parse_config(const std::string& text, const std::string& origin) {
   ExperimentConfig c;
-  read(parse_table(text, origin), origin, c);
-  validate(c);
+  std::map<std::string, std::string> where;
+  read(parse_table(text, origin), origin, c, where, true);
+  validate_at(c, where);
   return c;
 }
 
@@ -246,31 +328,14 @@ void apply_override(ExperimentConfig& config, const std::string& assignment) {
     return v.find_first_not_of("0123456789+-.eE_") == std::string::npos;
   };
   if (!is_toml_literal(value)) value = "\"" + value + "\"";
+  else if (value.front() == '[') value = quote_bare_words(value);
   const std::string text = "[" + section + "]\n" + key + " = " + value + "\n";
   const toml::table t = parse_table(text, "--set " + assignment);
-  read(t, "--set " + assignment, config);
+  std::map<std::string, std::string> where;
+  read(t, "--set " + assignment, config, where, false);
 }
 
-void validate(const ExperimentConfig& c) {
-  auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw std::runtime_error("invalid experiment: " + what);
-  };
-  need(c.duration > 0 && c.duration <= 3600, "experiment.duration must be in (0, 3600] s");
-  need(!c.controllers.empty(), "experiment.controllers must name at least one controller");
-  need(c.payload >= 0 && c.payload <= 50, "plant.payload must be in [0, 50] kg");
-  need(c.link_scale >= 0.5 && c.link_scale <= 2.0, "plant.link_scale must be in [0.5, 2]");
-  need(c.pulses_per_rev >= 1, "sensor.pulses_per_rev must be >= 1");
-  for (int j = 0; j < 4; ++j)
-    need(c.position_noise[j] >= 0 && c.velocity_noise[j] >= 0, "sensor noise must be >= 0");
-  need(c.sample_period >= 1e-5 && c.sample_period <= 0.1, "loop.sample_period must be in [10 us, 100 ms]");
-  need(c.substep > 0 && c.substep <= c.sample_period, "loop.substep must be in (0, sample_period]");
-  need(c.delay_samples == 0 || c.delay_samples == 1, "loop.delay_samples must be 0 or 1");
-  need(c.clkin_hz >= 1e6 && c.clkin_hz <= 100e6, "dsp.clkin_hz must be in [1, 100] MHz");
-  need(c.budget_limit > 0 && c.budget_limit <= 1, "dsp.budget_limit must be in (0, 1]");
-  need(c.chrome_trace_samples >= 0, "report.chrome_trace_samples must be >= 0");
-  need(c.pid.bandwidth > 0, "pid.bandwidth must be > 0");
-  need(c.pid.clamp >= 0, "pid.clamp must be >= 0");
-}
+void validate(const ExperimentConfig& c) { validate_at(c, {}); }
 
 std::string to_toml(const ExperimentConfig& c) {
   toml::table root{

@@ -27,7 +27,7 @@ struct PidSettings {
 
 struct ExperimentConfig {
   // [experiment]
-  std::string name = "scara_adaptive_5kg_A";
+  std::string name = "scara_adaptive_5kg";
   std::string trajectory = "A";       // A | B | C | D (controls.md §1.4)
   double duration = 3.0;              // [s]
   std::vector<std::string> controllers{"adaptive"};  // adaptive | pid; several = overlaid runs

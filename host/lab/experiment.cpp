@@ -129,7 +129,8 @@ RunResult run_experiment(const ExperimentConfig& config, const std::string& cont
     hostsim::advance_sample(model, drive, data, state, command, stepper);
     if (!finite(state) || state.q.cwiseAbs().maxCoeff() > 1e3) {
       result.diverged = true;
-      result.incidents.push_back({t + config.sample_period, k, 0, "the plant diverged (non-finite or |q| > 1000): run stopped"});
+      result.incidents.push_back({t + config.sample_period, k, reply.post_cycle + result.cycles_per_sample,
+                                  "the plant diverged (non-finite or |q| > 1000): run stopped"});
       break;
     }
     if (progress && (k % progress_step == 0)) progress(static_cast<double>(k) / samples);

@@ -28,6 +28,8 @@ ExperimentConfig resolve(const std::string& path, const std::vector<std::string>
 
 int main(int argc, char** argv) {
   CLI::App app{"c30lab: the SCARA robot DSP-in-the-loop lab on an emulated TMS320C30 (docs/experiments.md)"};
+  app.footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun, divergence, a controller over "
+             "dsp.budget_limit, or failed plots (each said on stderr); 2 bad input (experiment file, --set, firmware).");
   app.require_subcommand(1);
   std::string config_path, out_dir, firmware, python;
   std::vector<std::string> sets;
@@ -94,6 +96,14 @@ int main(int argc, char** argv) {
     const ExperimentOutcome outcome = run_experiment_to_folder(config, options);
     bool ok = true;
     for (const ControllerRun& r : outcome.runs) {
+      const char* who = r.summary.controller.c_str();
+      if (r.summary.diverged)
+        std::fprintf(stderr, "c30lab: %s: the plant diverged after %u samples (incidents.csv)\n", who, r.summary.samples);
+      if (r.summary.deadline_misses)
+        std::fprintf(stderr, "c30lab: %s: %u deadline misses, the first at %.6f s (incidents.csv)\n", who,
+                     r.summary.deadline_misses, r.summary.first_miss_t);
+      if (r.summary.overruns)
+        std::fprintf(stderr, "c30lab: %s: %u mailbox overruns (incidents.csv)\n", who, r.summary.overruns);
       ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0;
       if (r.summary.cycles_per_sample && r.summary.budget_used_max > config.budget_limit) {
         std::fprintf(stderr, "c30lab: %s used %.2f %% of the sample period (limit %.0f %%, dsp.budget_limit)\n",

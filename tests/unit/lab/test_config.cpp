@@ -96,10 +96,11 @@ TEST_CASE("errors name the file, line and column and what was expected", "[lab][
         "exp.toml:2:14: experiment.trajectory = \"E\": expected one of A, B, C, D");
   CHECK(error_of("[robot]\nx = 1\n").rfind("exp.toml:1:2: unknown section or key 'robot'", 0) == 0);
   CHECK(error_of("[plant\n").rfind("exp.toml:1:", 0) == 0);  // a TOML syntax error
-  CHECK(error_of("[plant]\npayload = -1\n") == "invalid experiment: plant.payload must be in [0, 50] kg");
+  CHECK(error_of("[plant]\npayload = -1\n") == "exp.toml:2:11: plant.payload must be in [0, 50] kg");
+  CHECK(error_of("[loop]\nsubstep = 3e-4\n") == "exp.toml:2:11: loop.substep must divide loop.sample_period");
   CHECK(error_of("[sensor]\nposition_noise = [1, 2]\n") ==
         "exp.toml:2:18: sensor.position_noise must be an array of 4 numbers (joints 1-4)");
-  CHECK(error_of("[loop]\ndelay_samples = 2\n") == "invalid experiment: loop.delay_samples must be 0 or 1");
+  CHECK(error_of("[loop]\ndelay_samples = 2\n") == "exp.toml:2:17: loop.delay_samples must be 0 or 1");
 }
 
 TEST_CASE("command-line overrides: bare words are strings, TOML values as written", "[lab][config]") {
@@ -113,7 +114,12 @@ TEST_CASE("command-line overrides: bare words are strings, TOML values as writte
   CHECK(c.controllers.size() == 2);
   CHECK_FALSE(c.plots);
   CHECK_THROWS_WITH(apply_override(c, "payload=10"), Catch::Contains("expected section.key=value"));
-  CHECK_THROWS_WITH(apply_override(c, "plant.mass=3"), Catch::Contains("unknown key 'mass' in [plant]"));
+  CHECK_THROWS_WITH(apply_override(c, "plant.mass=3"), "--set plant.mass=3: unknown key 'mass' in [plant]");
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=abc"), "--set plant.payload=abc: plant.payload must be a number");
+  apply_override(c, "experiment.controllers=[pid, adaptive]");  // bare words in an array are strings too
+  CHECK(c.controllers == std::vector<std::string>{"pid", "adaptive"});
+  apply_override(c, "plant.payload=-3");  // ranges are checked once every override is in
+  CHECK_THROWS_WITH(validate(c), "invalid experiment: plant.payload must be in [0, 50] kg");
 }
 
 TEST_CASE("the resolved config reads back to the same settings", "[lab][config]") {
