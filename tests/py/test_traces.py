@@ -229,3 +229,24 @@ def test_diff_plot_and_replay_subcommands(lab, tmp_path, bin_dir):
     assert p.returncode == 1 and "first divergence: message 9" in p.stdout
     script = subprocess.run([str(ROOT / "host" / "python" / "c30trace"), "--help"], capture_output=True, text=True)
     assert script.returncode == 0 and "info" in script.stdout
+
+
+def test_scara_trace_round_trips_through_asc_with_its_empty_reset_frame(tmp_path):
+    # RESET has no words: one CAN FD frame without data, which python-can's ASC
+    # reader reports as a remote frame (CAN FD has none).
+    golden = ROOT / "traces" / "scara_adaptive_5kg_A.log"
+    ref = T.read_trace(golden)
+    assert any(int(m["nwords"]) == 0 for m in ref.messages)
+    p = c30trace("export", golden, "-o", tmp_path / "copy.asc")
+    assert p.returncode == 0, p.stderr
+    t = T.read_trace(tmp_path / "copy.asc", require_sidecar=True)
+    for field in ("direction", "type", "nwords", "sequence", "cycle", "words"):
+        assert np.array_equal(t.messages[field], ref.messages[field]), field
+
+
+def test_diff_of_messages_of_different_lengths_says_so():
+    p = c30trace("diff", ROOT / "traces" / "scara_adaptive_5kg_A.log", ROOT / "traces" / "scara_pid_5kg_A.log")
+    assert p.returncode == 1
+    assert "nwords: 32 vs 6" in p.stdout
+    assert "word 6: 0x03200000 vs absent" in p.stdout
+    assert "w1_p" not in p.stdout  # no adaptive field names on a PID message

@@ -128,7 +128,10 @@ def _python_can_frames(path, name):
 
     reader = can.ASCReader(str(path)) if str(path).endswith(".asc") else can.BLFReader(str(path))
     for n, msg in enumerate(reader, 1):
-        if msg.is_error_frame or msg.is_remote_frame:
+        # CAN FD has no remote frames: python-can's ASC reader reports an empty
+        # CAN FD data frame (a message without words, e.g. RESET) as one.
+        empty_fd = msg.is_remote_frame and msg.is_fd and len(msg.data) == 0
+        if msg.is_error_frame or (msg.is_remote_frame and not empty_fd):
             raise TraceError(name, n, "error or remote frame (c30lab frames are CAN FD data frames)")
         if not msg.is_extended_id:
             raise TraceError(name, n, f"unknown ID {msg.arbitration_id:03X}: an 11-bit ID")

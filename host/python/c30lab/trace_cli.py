@@ -168,11 +168,21 @@ def cmd_diff(args):
         d = int(x["direction"])
         print(f"first difference: message {first} ({args.a} line {int(x['line'])}, {args.b} line {int(y['line'])}), "
               f"{protocol.type_name(d, int(x['type']))} seq {int(x['sequence'])}")
-        lay = protocol.LAYOUTS.get((d, int(x["type"]), int(x["nwords"])))
-        for k in range(max(int(x["nwords"]), int(y["nwords"]))):
-            if x["words"][k] != y["words"][k]:
-                fname = lay[1][k][0] if lay and k < len(lay[1]) else f"word {k}"
-                print(f"  word {k} ({fname}): 0x{int(x['words'][k]):08X} vs 0x{int(y['words'][k]):08X}")
+        for k in keys:
+            if k != "sequence" and x[k] != y[k]:
+                print(f"  {k}: {int(x[k])} vs {int(y[k])}")
+        nx, ny = int(x["nwords"]), int(y["nwords"])
+        # Field names only where both messages have the same layout; words past
+        # a message's end are "absent", never shown as zeros.
+        lay_x = protocol.LAYOUTS.get((d, int(x["type"]), nx))
+        lay_y = protocol.LAYOUTS.get((int(y["direction"]), int(y["type"]), ny))
+        lay = lay_x if lay_x is not None and lay_x == lay_y else None
+        for k in range(max(nx, ny)):
+            wx = f"0x{int(x['words'][k]):08X}" if k < nx else "absent"
+            wy = f"0x{int(y['words'][k]):08X}" if k < ny else "absent"
+            if wx != wy:
+                label = f" ({lay[1][k][0]})" if lay and k < len(lay[1]) else ""
+                print(f"  word {k}{label}: {wx} vs {wy}")
     print(f"messages: {len(ma)} vs {len(mb)}; {differing} of {n} compared differ; {cycles} at other cycles")
     return 1 if differing or len(ma) != len(mb) or cycles else 0
 
