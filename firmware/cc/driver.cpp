@@ -66,6 +66,16 @@ bool preprocess(const std::string& path, const Options& opt, std::string& out, D
       Diagnostic d;
       d.severity = Severity::kError;
       d.message = l;
+      // "file:line:col: [fatal ]error: text" -> our own location and message.
+      unsigned line = 0, col = 0;
+      const size_t e = l.find(": error: ") != std::string::npos ? l.find(": error: ") : l.find(": fatal error: ");
+      if (e != std::string::npos) {
+        const size_t c2 = l.rfind(':', e - 1), c1 = c2 == std::string::npos || c2 == 0 ? std::string::npos : l.rfind(':', c2 - 1);
+        if (c1 != std::string::npos && std::sscanf(l.c_str() + c1, ":%u:%u", &line, &col) == 2) {
+          d.where = {l.substr(0, c1), line, col};
+          d.message = l.substr(l.find("error: ", e) + 7);
+        }
+      }
       diags.report(d);
       any = true;
     }

@@ -403,7 +403,7 @@ class Parser {
       } else if (ty->kind == TK::kFunc) {
         FuncP fn = declare_function(name, ty, at, ds);
         if (first && is("{")) {
-          function_body(fn);
+          function_body(fn, at);
           return;
         }
       } else {
@@ -476,8 +476,9 @@ class Parser {
   }
 
   // function-definition = declspec declarator compound-statement
-  void function_body(FuncP fn) {
-    if (fn->body) ctx_.error(fn->loc, "redefinition of '" + fn->name + "'");
+  // `at`: this definition's name (a redefinition is reported there, not at the first one).
+  void function_body(FuncP fn, Loc at) {
+    if (fn->body) ctx_.error(at, "redefinition of '" + fn->name + "'");
     current_ = fn;
     enter();
     int index = 0;

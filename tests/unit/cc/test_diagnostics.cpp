@@ -37,9 +37,17 @@ TEST_CASE("diagnostics: C errors, several per run", "[diagnostics]") {
   CHECK(diagnostics_of("int a[2] = {1, 2, 3};") == "t.c:1:19: error: excess elements in array initializer\n");
   CHECK(diagnostics_of("int f(int x) { switch (x) { case 1: case 1: return 0; } return 1; }") ==
         "t.c:1:37: error: duplicate case value '1'\n");
+  // A redefinition is reported at the second definition, not the first.
+  CHECK(diagnostics_of("int main(void) { return 0; }\nint main(void) { return 1; }") ==
+        "t.c:2:5: error: redefinition of 'main'\n");
 }
 
 TEST_CASE("diagnostics: locations survive the preprocessor", "[diagnostics]") {
   CHECK(diagnostics_of("#define N 3\n\nint f(void) {\n    return   N + zz;\n}\n", true) == "t.c:4:18: error: 'zz' undeclared\n");
   CHECK(diagnostics_of("#define T long long\nT v;\n", true) == "t.c:2:1: error: long long is not supported by c30cc\n");
+  // cpp's own errors keep their place and lose cpp's wording around it.
+  const std::string missing = diagnostics_of("#include \"nothere.h\"\nint x;\n", true);
+  CHECK(missing.find(":1:10: error: nothere.h: No such file or directory") != std::string::npos);
+  CHECK(missing.find("fatal error") == std::string::npos);
+  CHECK(missing.find("<input>") == std::string::npos);
 }
