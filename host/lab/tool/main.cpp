@@ -60,13 +60,24 @@ int main(int argc, char** argv) {
   try {
     ExperimentConfig config = resolve(config_path, sets);
     if (params->parsed()) {
+      // The blocks as the firmware receives them (scara_protocol.h), labelled.
       for (const std::string& controller : config.controllers) {
         const auto blocks = controller_parameters(config, controller);
-        std::printf("%s (kind per joint, then the parameter words):\n", controller.c_str());
+        std::printf("%s:\n", controller.c_str());
         for (int j = 0; j < 4; ++j) {
-          std::printf("  joint %d kind %u:", j + 1, blocks[j].kind);
-          for (double v : blocks[j].values) std::printf(" %.6g", v);
-          std::printf("\n");
+          const auto& v = blocks[j].values;
+          std::printf("  joint %d kind %u (%s)\n", j + 1, blocks[j].kind,
+                      blocks[j].kind == SCARA_CTRL_PID ? "PID" : blocks[j].kind == SCARA_CTRL_ADAPTIVE ? "adaptive" : "adaptive, central");
+          if (blocks[j].kind == SCARA_CTRL_PID) {
+            std::printf("    Kp %.6g  Ki*T %.6g  Kd %.6g  clamp %.6g\n", v[0], v[1], v[2], v[3]);
+            continue;
+          }
+          const char* rows[] = {"w1 ", "w2 ", "k1 ", "k2T", "P0 "};
+          for (int r = 0; r < 5; ++r) {
+            std::printf("    %s (p v c b a f):", rows[r]);
+            for (int x = 0; x < 6; ++x) std::printf(" %11.6g", v[static_cast<size_t>(6 * r + x)]);
+            std::printf("\n");
+          }
         }
       }
       return 0;
