@@ -31,6 +31,9 @@ bool parse_dump(const std::string& text, const coff::File& program, DumpRequest&
     return true;
   }
   error = "'" + where + "' is neither a symbol of the program nor a hex address of up to 6 digits";
+  // C names carry a leading underscore in the object (c30cc: main -> _main).
+  if (const coff::Symbol* s = program.find_symbol("_" + where); s && s->section != coff::kSectionUndefined)
+    error += " (did you mean the C name '_" + where + "'?)";
   return false;
 }
 
