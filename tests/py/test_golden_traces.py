@@ -41,7 +41,10 @@ def test_golden_trace_replays_identically(run_tool, firmware, trace):
 def test_a_changed_firmware_is_caught_at_the_first_affected_message(run_tool, bin_dir, tmp_path):
     changed = tmp_path / "perturbed.out"
     src = ROOT / "firmware"
-    r = subprocess.run([str(bin_dir / "c30cc"), "-O1", str(src / "scara/scara_main.c"),
+    # Built like build/firmware/scara.out (-O2, SCARA_FIRMWARE_OPT) so that only the law
+    # differs: a slower build would also answer the CONFIG messages later than recorded,
+    # and the replay (posts at their recorded cycles) would report that first.
+    r = subprocess.run([str(bin_dir / "c30cc"), "-O2", str(src / "scara/scara_main.c"),
                         str(ROOT / "tests/traces/scara_perturbed_a_law.c"), str(src / "controllers/pid.c"),
                         str(src / "controllers/scara_controller.c"), "-o", str(changed),
                         "-I", str(src / "controllers")], capture_output=True, text=True, timeout=60)
