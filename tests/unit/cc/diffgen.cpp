@@ -79,18 +79,21 @@ uint32_t single_of(double v) { return c30::encode_single(v).word; }
 
 class Rng {
  public:
-  explicit Rng(uint64_t seed) : s_(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull) {}
-  uint64_t next() {
-    uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  // The seed goes through the mixer first: seeding with seed * gamma + c made
+  // seed n + 1's stream seed n's shifted by one draw, so neighbouring seeds
+  // generated nearly the same program.
+  explicit Rng(uint64_t seed) : s_(mix(seed + 0x632BE59BD9B4E019ull)) {}
+  uint64_t next() { return mix(s_ += 0x9E3779B97F4A7C15ull); }
   int below(int n) { return static_cast<int>(next() % static_cast<uint64_t>(n)); }
   int range(int lo, int hi) { return lo + below(hi - lo + 1); }
   bool chance(int percent) { return below(100) < percent; }
 
  private:
+  static uint64_t mix(uint64_t z) {  // splitmix64's finaliser
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
   uint64_t s_;
 };
 
