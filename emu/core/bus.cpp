@@ -10,7 +10,6 @@ constexpr uint32_t kAddressMask = 0xFFFFFF;
 constexpr uint32_t kPeripheralFirst = 0x808000;
 constexpr uint32_t kPeripheralLast = 0x8097FF;
 constexpr uint32_t kRomWords = 0x1000;
-constexpr uint32_t kPageShift = 12;
 constexpr uint32_t kPrimaryWritable = 0x1FFE;  // HOLDST (bit 0) is read-only
 constexpr uint32_t kExpansionWritable = 0xF8;   // SWW and WTCNT only (c30-facts §3.3)
 
@@ -43,6 +42,35 @@ Bus::Bus(BusConfig config) : config_(std::move(config)), pages_(1u << (24 - kPag
 void Bus::reset() {
   primary_control_ = kPrimaryControlReset;
   expansion_control_ = kExpansionControlReset;
+  ++timing_version_;
+}
+
+uint32_t* Bus::plain_external_miss(uint32_t address, Access& where) {
+  address &= kAddressMask;
+  const uint32_t first = address & ~kPageMask;
+  PlainPage& e = plain_pages_[(first >> kPageShift) % plain_pages_.size()];
+  e = {first >> kPageShift, timing_version_, nullptr, Access{}};
+  if (plain_page(first)) e.words = external_word(first, true);
+  e.where = classify(first);
+  where = e.where;
+  return e.words ? &e.words[address & kPageMask] : nullptr;
+}
+
+// A page qualifies when both its ends classify to the same external bus with
+// the same wait states, one populated range holds it whole, and no device
+// range touches it: then every word of it is plain memory timed alike.
+bool Bus::plain_page(uint32_t first) const {
+  const uint32_t last = first + kPageMask;
+  const Access a = classify(first), b = classify(last);
+  if (a.resource != b.resource || a.wait_states != b.wait_states) return false;
+  if (a.resource != Resource::kPrimaryBus && a.resource != Resource::kExpansionBus) return false;
+  if (devices_first_ <= last && devices_last_ >= first) {
+    for (const Attached& d : devices_) {
+      if (d.range.first <= last && d.range.last >= first) return false;
+    }
+  }
+  const auto& ranges = a.resource == Resource::kPrimaryBus ? config_.primary_memory : config_.expansion_memory;
+  return std::any_of(ranges.begin(), ranges.end(), [&](const AddressRange& r) { return r.first <= first && r.last >= last; });
 }
 
 // SWW (bits 4-3) combines the external RDY with the internal count WTCNT
@@ -90,6 +118,7 @@ void Bus::attach(AddressRange range, Device* device) {
   devices_first_ = std::min(devices_first_, range.first);
   devices_last_ = std::max(devices_last_, range.last);
   ++map_version_;
+  ++timing_version_;
 }
 
 const uint32_t* Bus::word_storage(uint32_t address) const {
@@ -194,10 +223,12 @@ void Bus::write(uint32_t address, uint32_t value, uint64_t cycle, Access* access
     case Resource::kPeripheralBus:
       if (address == kPrimaryBusControl) {
         primary_control_ = (primary_control_ & ~kPrimaryWritable) | (value & kPrimaryWritable);
+        ++timing_version_;
         return;
       }
       if (address == kExpansionBusControl) {
         expansion_control_ = (expansion_control_ & ~kExpansionWritable) | (value & kExpansionWritable);
+        ++timing_version_;
         return;
       }
       if (Device* d = device_at(address)) return device_write(d, address, value, cycle, access);

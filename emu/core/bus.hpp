@@ -99,6 +99,24 @@ class Bus {
 
   // Where an access would go, without doing it (the cycle model's question).
   Access classify(uint32_t address) const;
+  // The CPU's fast path for external memory: the word's storage and how an
+  // access to it is timed, when `address` (24-bit) lies in a page of
+  // populated external memory with no device in it, so that an access does
+  // nothing but read or write the word; else nullptr (use read()/write()).
+  // A small page cache, dropped whenever the map or a bus-control register
+  // changes (timing_version()).
+  uint32_t* plain_external(uint32_t address, Access& where) {
+    const uint32_t page = address >> kPageShift;
+    const PlainPage& e = plain_pages_[page % plain_pages_.size()];
+    if (e.page == page && e.version == timing_version_) {  // a page that is not plain caches nullptr
+      where = e.where;
+      return e.words ? &e.words[address & kPageMask] : nullptr;
+    }
+    return plain_external_miss(address, where);
+  }
+  // Changes whenever what an access to some address costs or reaches may
+  // have changed: a device attached, a bus-control register written, reset.
+  uint32_t timing_version() const { return timing_version_; }
 
   // The storage of the word at `address` when reading it is a plain memory
   // read (internal RAM, ROM, allocated external memory with no device and no
@@ -122,7 +140,17 @@ class Bus {
     AddressRange range;
     Device* device;
   };
-  using Page = std::array<uint32_t, 4096>;
+  static constexpr uint32_t kPageShift = 12;
+  static constexpr uint32_t kPageMask = (1u << kPageShift) - 1;
+  using Page = std::array<uint32_t, 1u << kPageShift>;
+  struct PlainPage {
+    uint32_t page = UINT32_MAX;
+    uint32_t version = 0;
+    uint32_t* words = nullptr;
+    Access where{};
+  };
+  uint32_t* plain_external_miss(uint32_t address, Access& where);
+  bool plain_page(uint32_t first) const;
 
   uint32_t* external_word(uint32_t address, bool allocate);
   const uint32_t* external_word(uint32_t address) const;
@@ -140,6 +168,8 @@ class Bus {
   std::vector<Attached> devices_;
   uint32_t devices_first_ = 0xFFFFFFFF, devices_last_ = 0;  // the span of all attached ranges
   uint32_t map_version_ = 0;
+  uint32_t timing_version_ = 1;  // PlainPage entries start stale (version 0)
+  std::array<PlainPage, 8> plain_pages_{};
   uint32_t primary_control_ = kPrimaryControlReset;
   uint32_t expansion_control_ = kExpansionControlReset;
   std::vector<BusFault> faults_;

@@ -50,6 +50,7 @@ void Cpu::reset() {
 
 void Cpu::invalidate_decode_cache() {
   hint_ = nullptr;
+  held_record_.reset();
   store_.clear();
   store_map_version_ = bus_.map_version();
 }
@@ -415,6 +416,18 @@ void Cpu::report_bus_faults() {
 void Cpu::hold_instruction() { held_ = true; }
 
 // Clears what step() fills in (the access log is only valid up to access_count).
+// An RPTS repetition executes the word fetched for the first iteration (UG
+// 7-2: fetched once), even if memory has changed since (the body or the DMA
+// wrote it): the record of that word, decoded again apart if need be.
+const Predecoded& Cpu::held_repeat_record(uint32_t pc) {
+  if (hint_ && hint_pc_ == pc && hint_->word == held_word_ && hint_->filled) return *hint_;
+  Predecoded& p = store_.at(pc);
+  if (p.filled && p.word == held_word_) return p;
+  if (!held_record_) held_record_ = std::make_unique<Predecoded>();
+  if (!held_record_->filled || held_record_->word != held_word_) fill(*held_record_, held_word_, nullptr);
+  return *held_record_;
+}
+
 void Cpu::reset_step_info() {
   info_.pc = 0;
   info_.word = 0;
@@ -450,9 +463,15 @@ StopReason Cpu::step() {
 
   const uint32_t pc = s_.pc;
   info_.pc = pc;
-  const Predecoded& p = fetch_decoded(pc);
+  const Predecoded& p = info_.fetched ? fetch_decoded(pc) : held_repeat_record(pc);
+  if (repeat_single_ && info_.fetched) held_word_ = p.word;  // RPTS holds the word it fetched
   const uint32_t word = p.word;
   info_.word = word;
+  if (p.fetch_version != bus_.timing_version()) {
+    p.fetch_where = bus_.classify(pc);
+    p.fetch_version = bus_.timing_version();
+  }
+  info_.fetch_where = p.fetch_where;
   const isa::DecodedInstruction& d = p.decoded;
   if (!d.legal()) {
     report_bus_faults();
@@ -519,10 +538,14 @@ uint64_t Cpu::run_repeat_single(uint64_t limit) {
   if (!repeat_single_ || idle_ || delay_slots_ != 0 || !(s_.st & st::kRM) || pc != s_.re || pc != s_.rs) return 0;
   const Predecoded* p = fast_lookup(pc);
   if (!p || !p->fast || !p->single_cycle) return 0;
+  if (!repeat_pending_) {
+    held_word_ = p->word;  // the first iteration fetches it
+  } else if (p->word != held_word_) {
+    return 0;  // memory changed under the loop: step() runs the held word
+  }
   attention_ = false;
   uint64_t n = 0;
-  for (;;) {
-    if (*p->source != p->word) break;  // the body rewrote itself: the general path fetches the new word
+  for (;;) {  // p decodes the held word: what memory holds now does not matter (UG 7-2)
     info_.pc = pc;
     info_.word = p->word;
     info_.row = p->decoded.row;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -58,6 +59,7 @@ struct StepInfo {
   uint32_t decode_writes = 0;       // AR/SP updates made by the decode stage (addressing, PUSH/POP)
   uint32_t address_registers_used = 0;  // registers the decode stage used for addressing
   uint8_t interrupt_accesses = 0;   // accesses[0..n) belong to the interrupt entry
+  Access fetch_where{};             // where the instruction word was fetched from (step() only)
   bool fetched = true;              // false for RPTS repetitions (fetched once, UG 7-2)
   bool retired = false;             // false while an interlocked instruction waits
   bool took_branch = false;          // PC changed by this instruction (not counting delay)
@@ -153,6 +155,11 @@ class Cpu {
       }
       return *ram;
     }
+    Access where;
+    if (const uint32_t* w = bus_.plain_external(address, where)) {  // plain memory: no side effects either
+      if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, *w, false, where};
+      return *w;
+    }
     return read_bus(address);
   }
   void write_data(uint32_t address, uint32_t value) {
@@ -162,6 +169,12 @@ class Cpu {
       if (info_.access_count < info_.accesses.size()) {
         info_.accesses[info_.access_count++] = {address, value, true, {Bus::ram_block(address), 0}};
       }
+      return;
+    }
+    Access where;
+    if (uint32_t* w = bus_.plain_external(address, where)) {
+      *w = value;
+      if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, value, true, where};
       return;
     }
     write_bus(address, value);
@@ -203,6 +216,7 @@ class Cpu {
     return fast_lookup_store(pc);
   }
   const Predecoded* fast_lookup_store(uint32_t pc);
+  const Predecoded& held_repeat_record(uint32_t pc);
   void fill(Predecoded& p, uint32_t word, const uint32_t* source);
   uint32_t read_bus(uint32_t address);
   void write_bus(uint32_t address, uint32_t value);
@@ -245,8 +259,11 @@ class Cpu {
   std::array<bool, 2> xf_inputs_{};
 
   PredecodeStore store_;
+  uint32_t held_word_ = 0;                   // the word an RPTS loop repeats
+  std::unique_ptr<Predecoded> held_record_;  // its record when memory no longer holds it
   // Set by whatever may end a plain run in run_fast(): a write to ST, IE, IF,
-  // RS, RE or RC, a data access other than internal RAM, an interrupt request.
+  // RS, RE or RC, a data access other than internal RAM or plain external
+  // memory (Bus::plain_external), an interrupt request.
   bool attention_ = false;
   uint64_t run_repeat_single(uint64_t limit);
   // The record of the next PC when the last instruction went on sequentially

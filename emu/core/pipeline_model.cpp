@@ -156,9 +156,7 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   if (fetch_barrier_ > stage_free && barrier_is_branch_) charge(StallCause::kBranch, fetch_barrier_ - stage_free);
   uint64_t fetched = t.fetch;
   if (!pseudo_interrupt && step.fetched) {
-    // Internal RAM (most code) needs no classify(): no wait states, no devices.
-    const Access where = step.pc - Bus::kRam0 < 2 * Bus::kRamWords ? Access{Bus::ram_block(step.pc), 0}
-                                                                    : bus_.classify(step.pc);
+    const Access where = step.fetch_where;  // classified once per record (Cpu::step)
     const bool external = where.resource == Resource::kPrimaryBus || where.resource == Resource::kExpansionBus;
     CacheOutcome c = CacheOutcome::kBypass;
     if (external) c = cache_.fetch(step.pc, st);

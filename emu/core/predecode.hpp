@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "arith/formats.hpp"
+#include "core/bus.hpp"
 #include "isa/conditions.hpp"
 #include "isa/decoder.hpp"
 #include "isa/indirect_modes.hpp"
@@ -76,6 +77,10 @@ struct Predecoded {
   std::array<uint32_t, isa::kMaxOperands> immediate_int{};
   std::array<Extended, isa::kMaxOperands> immediate_float{};
   isa::DecodedInstruction decoded{};
+  // How fetching this word is timed (the cycle model's resource and wait
+  // states), valid while the bus's timing_version() is `fetch_version`.
+  mutable Access fetch_where{};
+  mutable uint32_t fetch_version = 0;
 };
 
 // Records by 24-bit address, in pages allocated on the first fetch.

@@ -103,7 +103,8 @@ class Dma final : public Peripheral {
   // model's conflict accounting; the DMA has the lowest priority, UG 8-3).
   std::vector<DmaAccess> take_accesses();
   const std::vector<DmaAccess>& accesses() const { return accesses_; }
-  // Recording is on by default; switch it off if nothing calls take_accesses().
+  // Recording is off by default (a Machine running for hours would keep every
+  // access otherwise); tests and tools that call take_accesses() switch it on.
   void set_access_recording(bool on) { record_ = on; }
 
   // The CPU's use of the memory resources (docs/fidelity.md T8): given a
@@ -155,7 +156,7 @@ class Dma final : public Peripheral {
   CpuResourceUse cpu_use_;
   uint64_t conflict_cycles_ = 0;
   std::vector<DmaAccess> accesses_;
-  bool record_ = true;
+  bool record_ = false;
 };
 
 }  // namespace c30::periph

@@ -48,6 +48,35 @@ TEST_CASE("RPTS repeats the next instruction RC + 1 times", "[core][control]") {
   CHECK((r.state.st & st::kRM) == 0);
 }
 
+TEST_CASE("RPTS repeats the word it fetched, even after the loop overwrote it", "[core][control]") {
+  // UG 7-2: the instruction is fetched once. The body stores `addi 100, r2`
+  // over itself on its first pass; the chip keeps running the held word, so
+  // R2 = 10 x 7 (a re-fetch would give 7 + 9 x 100 = 907).
+  const char* src = R"(
+        .text
+start:  ldp   pbody
+        ldi   @pbody, ar0
+        ldi   @pseven, ar1
+        ldi   @newop, r4
+        ldi   0, r2
+        rpts  9
+body:   addi3 *ar1, r2, r2
+||      sti   r4, *ar0
+        ldi   *ar0, r5           ; memory does hold the new word
+        br    $
+newop:  addi  100, r2
+pbody:  .word body
+pseven: .word seven
+        .data
+seven:  .word 7
+)";
+  for (auto mode : {c30::sim::Mode::kCycle, c30::sim::Mode::kFunctional}) {
+    const auto r = run_source(src, mode);
+    CHECK(r.state.r[2].mantissa == 70u);
+    CHECK(r.state.r[5].mantissa == r.state.r[4].mantissa);
+  }
+}
+
 TEST_CASE("RPTB repeats a block RC + 1 times with zero overhead", "[core][control]") {
   const auto r = run_source(R"(
         .text

@@ -188,7 +188,7 @@ start:  ldp   stk
         ldi   @pbody, ar0
         ldi   @newop, r1
         rpts  9
-body:   sti   r1, *ar0           ; replaces itself with addi 5, r2 after the first pass
+body:   sti   r1, *ar0           ; stores addi 5, r2 over itself: the held sti still repeats
         rpts  20
         addi  1, r3
         rpts  30

@@ -25,6 +25,7 @@ struct Rig {
   c30::test::IrqLog log;
   Rig() {
     dma.attach();
+    dma.set_access_recording(true);
     dma.set_interrupt_sink(log.sink());
     for (uint32_t i = 0; i < 8; ++i) bus.poke(kSrc + i, 11 * (i + 1));  // 11, 22, 33, ...
   }
@@ -215,6 +216,20 @@ TEST_CASE("DMA with TC = 1 and counter 0 does not start", "[periph][dma]") {
   CHECK(r.trace().empty());
 }
 
+TEST_CASE("DMA access recording is off unless asked (a long run keeps nothing)", "[periph][dma]") {
+  c30::core::Bus bus;
+  Dma dma{bus};
+  dma.attach();
+  for (uint32_t i = 0; i < 8; ++i) bus.poke(kSrc + i, i);
+  bus.write(Dma::kSourceAddress, kSrc, 0);
+  bus.write(Dma::kDestinationAddress, kDst, 0);
+  bus.write(Dma::kCounterAddress, 8, 0);
+  bus.write(Dma::kControlAddress, kCopy & ~Dma::kTcint, 0);
+  dma.advance_to(1000);
+  CHECK(bus.peek(kDst + 7) == 7);  // the transfer ran
+  CHECK(dma.accesses().empty());
+}
+
 TEST_CASE("DMA accesses pay the bus's wait states", "[periph][dma]") {
   Rig r;
   r.bus.poke(0x001000, 0xABCD);  // external primary bus, 7 software wait states after reset
@@ -241,6 +256,7 @@ struct SystemRig {
   c30::test::IrqLog log;
   uint32_t ie = 1u << (Dma::kDmaEnableShift + c30::core::kTint0);
   SystemRig() {
+    p.dma().set_access_recording(true);
     p.set_interrupt_sink(log.sink());
     p.set_ie_source([this] { return ie; });
     for (uint32_t i = 0; i < 8; ++i) bus.poke(kSrc + i, 11 * (i + 1));

@@ -57,6 +57,7 @@ Result run(c30::sim::Mode mode, const char* reader, uint32_t count, bool observe
   c30::sim::MachineConfig cfg;
   cfg.mode = mode;
   c30::sim::Machine m(cfg);
+  m.peripherals().dma().set_access_recording(true);
   std::string error;
   REQUIRE(m.load(c30::test::build(program(reader, count)), error));
   for (uint32_t i = 0; i < 16; ++i) m.bus().poke(0x1000 + i, 0xA000 + i);
