@@ -62,3 +62,26 @@ if(C30_PYTHON)
 else()
   add_subdirectory(tests)
 endif()
+
+# Link-time optimisation for the programs whose speed users see (the lab, the
+# runners, the benchmarks, the Python module): it inlines the arithmetic
+# library's small functions into the instruction handlers and the bus fast
+# paths into the CPU (docs/performance.md). The libraries are compiled to fat
+# LTO objects, so everything else (the tests) links them the ordinary way,
+# without paying for link-time code generation.
+option(C30_LTO "Release builds: link-time optimisation of the tools and benchmarks" ON)
+if(C30_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND NOT C30_SANITIZE AND NOT C30_FUZZ)
+  foreach(lib c30_arith c30_isa c30_core c30_periph c30_sim c30_profile c30_coff c30_plant c30_hostsim
+              c30_hostlink c30_trace_io c30_trace c30_lab)
+    if(TARGET ${lib})
+      target_compile_options(${lib} PRIVATE -flto=auto -ffat-lto-objects)
+    endif()
+  endforeach()
+  foreach(exe c30run c30lab c30replay bench_emu bench_lab _emu)
+    if(TARGET ${exe})
+      target_compile_options(${exe} PRIVATE -flto=auto)
+      target_link_options(${exe} PRIVATE -flto=auto)
+    endif()
+  endforeach()
+endif()
