@@ -169,7 +169,7 @@ class Bus {
   uint32_t devices_first_ = 0xFFFFFFFF, devices_last_ = 0;  // the span of all attached ranges
   uint32_t map_version_ = 0;
   uint32_t timing_version_ = 1;  // PlainPage entries start stale (version 0)
-  std::array<PlainPage, 8> plain_pages_{};
+  std::array<PlainPage, 16> plain_pages_{};  // by page & 15: code, constants, the mailbox and the peripherals apart
   uint32_t primary_control_ = kPrimaryControlReset;
   uint32_t expansion_control_ = kExpansionControlReset;
   std::vector<BusFault> faults_;
