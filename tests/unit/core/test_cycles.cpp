@@ -176,6 +176,25 @@ code:   nop
   CHECK(stalls(t, StallCause::kWaitState) == 4u);
 }
 
+TEST_CASE("the store that sets the wait states pays its own fetch at the old setting", "[core][cycles]") {
+  // docs/cycle-model.md: a fetch is timed before the instruction executes. The
+  // STI is fetched from external memory at the reset setting (7 wait states),
+  // the NOP and BR behind it at the new one (2 each): 7 + 2 + 2.
+  const auto t = timed(R"(
+        .sect ".fast"
+start:  ldp   pbc
+        ldi   @pbc, ar0
+        ldi   4Ah, r0            ; WTCNT = 2, SWW = 01
+        br    code
+pbc:    .word 808064h
+        .text
+code:   sti   r0, *ar0
+        nop
+        br    $
+)", kExternalMap);
+  CHECK(stalls(t, StallCause::kWaitState) == 11u);
+}
+
 TEST_CASE("a RAM block serves two accesses a cycle: fetch + 2 data waits", "[core][cycles]") {
   // LDF || LDF reading two words of RAM0 in the cycle RAM0 also fetches.
   const char* src = R"(
