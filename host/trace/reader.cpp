@@ -1,5 +1,7 @@
 #include "host/trace/reader.hpp"
 
+#include <zlib.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -358,16 +360,43 @@ Trace parse_trace(std::string_view log_text, const std::string* sidecar, const s
   return t;
 }
 
-Trace read_trace(const std::filesystem::path& log, const ReadOptions& options) {
-  const std::string name = log.string();
-  if (log.extension() == ".gz" || log.extension() == ".asc" || log.extension() == ".blf") {
-    throw TraceError(name, 0, "the C++ reader reads candump .log files; convert with c30trace (Python) first");
+namespace {
+
+// The whole log as text: a .log as it is, a .log.gz decompressed (zlib reads
+// the gzip stream; the sidecar's log_sha256 is over the decompressed bytes).
+std::string read_log_text(const std::filesystem::path& log, const std::string& name) {
+  if (log.extension() == ".asc" || log.extension() == ".blf") {
+    throw TraceError(name, 0, "the C++ reader reads candump .log and .log.gz files; convert with c30trace (Python) first");
+  }
+  if (log.extension() == ".gz") {
+    gzFile gz = gzopen(log.c_str(), "rb");
+    if (!gz) throw TraceError(name, 0, "cannot read the file");
+    std::string text;
+    char buf[1 << 16];
+    int n = 0;
+    while ((n = gzread(gz, buf, sizeof buf)) > 0) text.append(buf, static_cast<size_t>(n));
+    int code = Z_OK;
+    const char* why = gzerror(gz, &code);
+    const bool plain = gzdirect(gz) == 1;  // zlib would pass a file that is not gzip through as it is
+    const bool bad = plain || n < 0 || (code != Z_OK && code != Z_STREAM_END);
+    const std::string message = plain ? std::string("not a valid gzip file: no gzip header")
+                                      : bad ? std::string("not a valid gzip file: ") + why : "";
+    gzclose(gz);
+    if (bad) throw TraceError(name, 0, message);
+    return text;
   }
   std::ifstream in(log, std::ios::binary);
   if (!in) throw TraceError(name, 0, "cannot read the file");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return ss.str();
+}
+
+}  // namespace
+
+Trace read_trace(const std::filesystem::path& log, const ReadOptions& options) {
+  const std::string name = log.string();
+  const std::string text = read_log_text(log, name);
   std::string sidecar;
   const auto side = sidecar_path(log);
   bool have_side = false;

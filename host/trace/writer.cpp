@@ -98,6 +98,9 @@ TraceWriter::TraceWriter(const std::filesystem::path& log_path, TraceInfo info)
   if (!valid_channel(info_.channel)) {
     throw TraceError(log_path_.string(), 0, "bad channel name '" + info_.channel + "' (1-15 of A-Z a-z 0-9 _ - .)");
   }
+  if (log_path_.extension() != ".log") {  // a .log.gz or .asc name would hold text of another format
+    throw TraceError(log_path_.string(), 0, "the writer writes candump .log files (gzip or export it afterwards)");
+  }
   file_ = std::fopen(log_path_.string().c_str(), "wb");
   if (!file_) throw TraceError(log_path_.string(), 0, std::string("cannot write: ") + std::strerror(errno));
   buffer_.reserve(1 << 17);

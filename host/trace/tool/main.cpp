@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   uint64_t tail = 1'000'000;
   double clock_mhz = 40.0;
   std::string record_path;
-  app.add_option("TRACE", trace_path, "candump .log written by the capture (its .json sidecar is read too)")->required();
+  app.add_option("TRACE", trace_path, "candump .log or .log.gz written by the capture (its .json sidecar is read too)")->required();
   app.add_option("--firmware", firmware_path, "COFF executable to run (.out)")->required();
   app.add_option("--tolerance", tolerance,
                  "compare float fields numerically: pass when |actual - expected| <= this; prints RMS/max per signal");

@@ -134,6 +134,10 @@ TEST_CASE("the writer writes the log and a sidecar the reader accepts", "[trace]
 }
 
 TEST_CASE("the writer refuses what the format cannot hold", "[trace][writer]") {
+  {
+    c30::test::TempDir dir;
+    CHECK_THROWS_WITH(TraceWriter(dir / "run.log.gz", TraceInfo{}), Catch::Contains("writes candump .log files"));
+  }
   c30::test::TempDir dir;
   TraceWriter w(dir / "x.log", {});
   CHECK_THROWS_AS(w.add(msg(Direction::kHostToDsp, 0x100, 0, 0, {})), std::invalid_argument);

@@ -1,7 +1,10 @@
 // The reader is strict: every bad line is an error with its line number, and
 // a sidecar that does not match its log is an error too. Nothing is skipped.
+#include <zlib.h>
+
 #include <nlohmann/json.hpp>
 
+#include "host/trace/sha256.hpp"
 #include "trace_test_util.hpp"
 
 using namespace c30::trace;
@@ -123,4 +126,43 @@ TEST_CASE("a sidecar that does not match its log is an error", "[trace][reader][
   CHECK(read_trace(dir / "run.log").messages.size() == 3u);
   CHECK_THROWS_WITH(read_trace(dir / "run.log", {.require_sidecar = true}), Catch::Contains("the sidecar is missing"));
   CHECK_THROWS_WITH(read_trace(dir / "absent.log"), Catch::Contains("cannot read the file"));
+}
+
+TEST_CASE("a .log.gz reads like its .log, with the sidecar; a bad gzip is an error", "[trace][reader][gzip]") {
+  c30::test::TempDir dir;
+  TraceInfo info;
+  info.firmware_path = "fw.out";
+  info.firmware_sha256 = sha256_hex("fw");
+  {
+    TraceWriter w(dir / "run.log", info);
+    for (uint64_t k = 0; k < 200; ++k) {
+      w.add(c30::test::msg(Direction::kHostToDsp, 0x10, k, 1000 * k + 3, std::vector<uint32_t>(21, static_cast<uint32_t>(k))));
+      w.add(c30::test::msg(Direction::kDspToHost, 0x20, k, 1000 * k + 400, {static_cast<uint32_t>(k), 1, 2, 3, 4, 0}));
+    }
+    w.close();
+  }
+  const std::string text = c30::test::slurp(dir / "run.log");
+  gzFile gz = gzopen((dir / "run.log.gz").c_str(), "wb");
+  REQUIRE(gz);
+  REQUIRE(gzwrite(gz, text.data(), static_cast<unsigned>(text.size())) == static_cast<int>(text.size()));
+  REQUIRE(gzclose(gz) == Z_OK);
+  std::filesystem::remove(dir / "run.log");  // the sidecar run.json now belongs to run.log.gz
+
+  const Trace t = read_trace(dir / "run.log.gz", {.require_sidecar = true});  // log_sha256 over the decompressed text
+  CHECK(t.has_sidecar);
+  REQUIRE(t.messages.size() == 400u);
+  CHECK(t.messages[399].words[0] == 199u);
+
+  const std::string packed = c30::test::slurp(dir / "run.log.gz");
+  c30::test::spit(dir / "cut.log.gz", packed.substr(0, packed.size() / 2));
+  c30::test::spit(dir / "plain.log.gz", text);
+  for (const char* bad : {"cut.log.gz", "plain.log.gz"}) {
+    INFO(bad);
+    try {
+      read_trace(dir / bad, {.use_sidecar = false});
+      FAIL("accepted");
+    } catch (const TraceError& e) {
+      CHECK_THAT(e.what(), Catch::Contains("not a valid gzip file") && Catch::Contains(bad));
+    }
+  }
 }
