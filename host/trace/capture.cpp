@@ -14,6 +14,15 @@ TraceInfo info_for(const sim::MachineConfig& config, const std::string& firmware
   info.inbound_depth = static_cast<uint32_t>(config.mailbox.inbound_depth);
   info.outbound_depth = static_cast<uint32_t>(config.mailbox.outbound_depth);
   info.interrupt_pin = config.mailbox.interrupt_pin;
+  MachineSetup m;
+  m.microcomputer_mode = config.bus.microcomputer_mode;
+  for (const auto& r : config.bus.primary_memory) m.primary_memory.push_back({r.first, r.last});
+  for (const auto& r : config.bus.expansion_memory) m.expansion_memory.push_back({r.first, r.last});
+  m.primary_ready_wait_states = config.bus.primary_ready_wait_states;
+  m.expansion_ready_wait_states = config.bus.expansion_ready_wait_states;
+  m.on_unmapped = config.on_unmapped == core::UnmappedPolicy::kStop ? "stop" : "warn";
+  m.timer_match = config.peripherals.timer_match == periph::TimerMatch::kResetOnMatch ? "match" : "next_increment";
+  info.setup = std::move(m);
   info.firmware_path = firmware_path;
   if (!firmware_path.empty()) info.firmware_sha256 = sha256_file(firmware_path);
   info.experiment_config = experiment_config;

@@ -254,6 +254,45 @@ std::string get_string(const json& j, const char* key, const std::string& where,
   return v.get<std::string>();
 }
 
+// machine.bus, machine.on_unmapped, machine.timer_match (written together).
+MachineSetup read_setup(const json& machine, const std::string& file) {
+  MachineSetup m;
+  const json& bus = member(machine, "bus", "machine.", file);
+  const json& mc = member(bus, "microcomputer_mode", "machine.bus.", file);
+  if (!mc.is_boolean()) throw TraceError(file, 0, "sidecar 'machine.bus.microcomputer_mode' is not true or false");
+  m.microcomputer_mode = mc.get<bool>();
+  auto spans = [&](const char* key) {
+    const json& a = member(bus, key, "machine.bus.", file);
+    const std::string where = std::string("sidecar 'machine.bus.") + key + "'";
+    if (!a.is_array()) throw TraceError(file, 0, where + " is not an array");
+    std::vector<AddressSpan> out;
+    for (const json& r : a) {
+      if (!r.is_array() || r.size() != 2 || !r[0].is_number_unsigned() || !r[1].is_number_unsigned() ||
+          r[0].get<uint64_t>() > r[1].get<uint64_t>() || r[1].get<uint64_t>() > 0xFFFFFF) {
+        throw TraceError(file, 0, where + " entries must be [first, last] word addresses, first <= last <= 0xFFFFFF");
+      }
+      out.push_back({static_cast<uint32_t>(r[0].get<uint64_t>()), static_cast<uint32_t>(r[1].get<uint64_t>())});
+    }
+    return out;
+  };
+  m.primary_memory = spans("primary_memory");
+  m.expansion_memory = spans("expansion_memory");
+  auto wait = [&](const char* key) {
+    const uint64_t v = get_uint(bus, key, "machine.bus.", file);
+    if (v > 255) throw TraceError(file, 0, std::string("sidecar machine.bus.") + key + " over 255");
+    return static_cast<uint32_t>(v);
+  };
+  m.primary_ready_wait_states = wait("primary_ready_wait_states");
+  m.expansion_ready_wait_states = wait("expansion_ready_wait_states");
+  m.on_unmapped = get_string(machine, "on_unmapped", "machine.", file);
+  if (m.on_unmapped != "warn" && m.on_unmapped != "stop") throw TraceError(file, 0, "sidecar machine.on_unmapped is neither warn nor stop");
+  m.timer_match = get_string(machine, "timer_match", "machine.", file);
+  if (m.timer_match != "next_increment" && m.timer_match != "match") {
+    throw TraceError(file, 0, "sidecar machine.timer_match is neither next_increment nor match");
+  }
+  return m;
+}
+
 void apply_sidecar(Trace& t, const Parsed& parsed, std::string_view log_text, const std::string& sidecar,
                    const std::string& log_name, const std::string& file) {
   json j;
@@ -284,6 +323,7 @@ void apply_sidecar(Trace& t, const Parsed& parsed, std::string_view log_text, co
   info.outbound_depth = small("outbound_depth");
   info.interrupt_pin = small("interrupt_pin");
   if (info.interrupt_pin > 3) throw TraceError(file, 0, "sidecar machine.interrupt_pin over 3");
+  if (machine.contains("bus")) info.setup = read_setup(machine, file);
   const json& fw = member(j, "firmware", "", file);
   info.firmware_path = get_string(fw, "path", "firmware.", file);
   info.firmware_sha256 = get_string(fw, "sha256", "firmware.", file);

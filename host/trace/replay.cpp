@@ -168,6 +168,18 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
   config.mailbox.inbound_depth = trace.info.inbound_depth;
   config.mailbox.outbound_depth = trace.info.outbound_depth;
   config.mailbox.interrupt_pin = trace.info.interrupt_pin;
+  if (const auto& m = trace.info.setup) {  // the recorded memory system (older sidecars: the defaults)
+    config.bus.microcomputer_mode = m->microcomputer_mode;
+    config.bus.primary_memory.clear();
+    config.bus.expansion_memory.clear();
+    for (const AddressSpan& r : m->primary_memory) config.bus.primary_memory.push_back({r.first, r.last});
+    for (const AddressSpan& r : m->expansion_memory) config.bus.expansion_memory.push_back({r.first, r.last});
+    config.bus.primary_ready_wait_states = static_cast<uint8_t>(m->primary_ready_wait_states);
+    config.bus.expansion_ready_wait_states = static_cast<uint8_t>(m->expansion_ready_wait_states);
+    config.on_unmapped = m->on_unmapped == "stop" ? core::UnmappedPolicy::kStop : core::UnmappedPolicy::kWarn;
+    config.peripherals.timer_match =
+        m->timer_match == "match" ? periph::TimerMatch::kResetOnMatch : periph::TimerMatch::kResetOnNextIncrement;
+  }
   sim::Machine machine(config);
   std::string error;
   if (!machine.load(firmware, error)) {

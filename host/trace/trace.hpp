@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,6 +69,22 @@ uint32_t fd_length(uint32_t bytes);
 uint64_t cycle_to_microseconds(uint64_t cycle, uint64_t clkin_hz);
 
 // ---- what a trace says about how it was made (the sidecar) ----
+// The emulated machine's memory system as recorded (sim::MachineConfig's
+// bus, unmapped policy and timer option), so a replay builds the same machine.
+// Absent from older sidecars: then the machine's defaults.
+struct AddressSpan {
+  uint32_t first = 0, last = 0;
+  friend bool operator==(const AddressSpan&, const AddressSpan&) = default;
+};
+struct MachineSetup {
+  bool microcomputer_mode = false;
+  std::vector<AddressSpan> primary_memory, expansion_memory;
+  uint32_t primary_ready_wait_states = 0, expansion_ready_wait_states = 0;
+  std::string on_unmapped = "warn";           // warn | stop
+  std::string timer_match = "next_increment";  // next_increment | match (docs/peripherals.md)
+  friend bool operator==(const MachineSetup&, const MachineSetup&) = default;
+};
+
 struct TraceInfo {
   std::string channel = "c30mbx";  // the candump interface name
   uint64_t clkin_hz = 40'000'000;  // one DSP cycle = 2 CLKIN periods
@@ -75,6 +92,7 @@ struct TraceInfo {
   uint32_t inbound_depth = 1;      // MailboxConfig
   uint32_t outbound_depth = 4;
   uint32_t interrupt_pin = 0;
+  std::optional<MachineSetup> setup;  // the bus and peripheral settings (absent: defaults)
   std::string firmware_path;       // as given; informational
   std::string firmware_sha256;     // hex SHA-256 of the firmware image file ("" = unknown)
   std::string experiment_config;   // the experiment config text (TOML), verbatim

@@ -78,6 +78,21 @@ std::string sidecar_json(const TraceInfo& info, const std::vector<Message>& mess
                   {"inbound_depth", info.inbound_depth},
                   {"outbound_depth", info.outbound_depth},
                   {"interrupt_pin", info.interrupt_pin}};
+  if (info.setup) {
+    const MachineSetup& m = *info.setup;
+    auto spans = [](const std::vector<AddressSpan>& v) {
+      nlohmann::ordered_json a = nlohmann::ordered_json::array();
+      for (const AddressSpan& r : v) a.push_back({r.first, r.last});
+      return a;
+    };
+    j["machine"]["bus"] = {{"microcomputer_mode", m.microcomputer_mode},
+                           {"primary_memory", spans(m.primary_memory)},
+                           {"expansion_memory", spans(m.expansion_memory)},
+                           {"primary_ready_wait_states", m.primary_ready_wait_states},
+                           {"expansion_ready_wait_states", m.expansion_ready_wait_states}};
+    j["machine"]["on_unmapped"] = m.on_unmapped;
+    j["machine"]["timer_match"] = m.timer_match;
+  }
   j["firmware"] = {{"path", info.firmware_path}, {"sha256", info.firmware_sha256}};
   j["experiment"] = {{"config", info.experiment_config}};
   std::vector<uint64_t> cycles, sequences;

@@ -166,3 +166,41 @@ TEST_CASE("a .log.gz reads like its .log, with the sidecar; a bad gzip is an err
     }
   }
 }
+
+TEST_CASE("the machine's bus settings round-trip through the sidecar, and bad ones are errors", "[trace][reader][sidecar]") {
+  c30::test::TempDir dir;
+  TraceInfo info;
+  MachineSetup m;
+  m.microcomputer_mode = true;
+  m.primary_memory = {{0, 0x3FFF}, {0x80A000, 0x80AFFF}};
+  m.expansion_memory = {};
+  m.primary_ready_wait_states = 2;
+  m.expansion_ready_wait_states = 5;
+  m.on_unmapped = "stop";
+  m.timer_match = "match";
+  info.setup = m;
+  {
+    TraceWriter w(dir / "run.log", info);
+    w.add(c30::test::msg(Direction::kDspToHost, 0x20, 0, 40, {1, 2, 3, 4, 5, 0}));
+    w.close();
+  }
+  const Trace t = read_trace(dir / "run.log", {.require_sidecar = true});
+  REQUIRE(t.info.setup);
+  CHECK(*t.info.setup == m);
+
+  const std::string side = c30::test::slurp(dir / "run.json");
+  const std::string log = c30::test::slurp(dir / "run.log");
+  auto error_with = [&](const std::string& from, const std::string& to) {
+    const std::string bad = replace(side, from, to);
+    try {
+      parse_trace(log, &bad, "run.log", "run.json");
+    } catch (const TraceError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(error_with("\"on_unmapped\": \"stop\"", "\"on_unmapped\": \"halt\""), Catch::Contains("on_unmapped"));
+  CHECK_THAT(error_with("\"timer_match\": \"match\"", "\"timer_match\": 1"), Catch::Contains("timer_match"));
+  CHECK_THAT(error_with("\"primary_ready_wait_states\": 2", "\"primary_ready_wait_states\": 300"), Catch::Contains("over 255"));
+  CHECK_THAT(error_with("\"microcomputer_mode\": true", "\"microcomputer_mode\": 1"), Catch::Contains("microcomputer_mode"));
+}

@@ -45,8 +45,8 @@ void run_experiment(c30::sim::Machine& m, MachineCapture& cap, std::vector<std::
   }
 }
 
-Trace capture_trace(const c30::test::TempDir& dir, const c30::coff::File& fw) {
-  c30::sim::Machine m;
+Trace capture_trace(const c30::test::TempDir& dir, const c30::coff::File& fw, const c30::sim::MachineConfig& cfg = {}) {
+  c30::sim::Machine m(cfg);
   std::string error;
   REQUIRE(m.load(fw, error));
   {
@@ -107,6 +107,46 @@ TEST_CASE("replay against the recorded firmware is identical, cycles included", 
     CHECK_FALSE(replay(t, fw, o).diverged);
   }
   CHECK(c30::test::slurp(dir / "again.log") == c30::test::slurp(dir / "run.log"));
+}
+
+TEST_CASE("the sidecar keeps the machine's bus settings, and replay builds that machine", "[trace][replay][sidecar]") {
+  // The firmware runs from external memory, so the memory's own wait states
+  // (RDY) move every reply; a replay on the default machine would not match.
+  const char* map = R"(
+MEMORY {
+  VECS: origin = 0x000000, length = 0x40
+  EXT:  origin = 0x001000, length = 0x1000
+  RAM1: origin = 0x809C00, length = 0x400
+}
+SECTIONS {
+  .vectors: > VECS
+  .text: > EXT
+  .data: > RAM1
+  .bss:  > RAM1
+}
+)";
+  c30::test::TempDir dir;
+  const auto fw = c30::test::build(firmware_source(), map);
+  c30::sim::MachineConfig cfg;
+  cfg.bus.primary_memory = {{0x000000, 0x003FFF}};
+  cfg.bus.primary_ready_wait_states = 9;
+  cfg.on_unmapped = c30::core::UnmappedPolicy::kStop;
+  const Trace t = capture_trace(dir, fw, cfg);
+  REQUIRE(t.info.setup);
+  CHECK(t.info.setup->primary_memory == std::vector<AddressSpan>{{0x000000, 0x003FFF}});
+  CHECK(t.info.setup->expansion_memory == std::vector<AddressSpan>{{0x800000, 0x801FFF}});
+  CHECK(t.info.setup->primary_ready_wait_states == 9u);
+  CHECK(t.info.setup->on_unmapped == "stop");
+  CHECK(t.info.setup->timer_match == "next_increment");
+  const ReplayResult same = replay(t, fw, {.strict_timing = true});
+  INFO(same.first_divergence);
+  CHECK_FALSE(same.diverged);
+  CHECK(same.reply_cycles_differing == 0u);
+  Trace older = t;  // a sidecar without the settings: the default machine
+  older.info.setup.reset();
+  const ReplayResult other = replay(older, fw, {.strict_timing = true});
+  CHECK(other.diverged);
+  CHECK(other.reply_cycles_differing > 0u);
 }
 
 TEST_CASE("a changed gain is caught at the first reply it changes", "[trace][replay]") {
