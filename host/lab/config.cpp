@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <fstream>
 #include <set>
@@ -242,7 +243,12 @@ void validate_at(const ExperimentConfig& c, const std::map<std::string, std::str
   need(c.sample_period >= 1e-5 && c.sample_period <= 0.1, "loop.sample_period", "must be in [10 us, 100 ms]");
   need(c.substep > 0 && c.substep <= c.sample_period, "loop.substep", "must be in (0, loop.sample_period]");
   const double ratio = c.sample_period / c.substep;
-  need(std::fabs(ratio - std::round(ratio)) <= 1e-9 * ratio, "loop.substep", "must divide loop.sample_period");
+  // Name the key the file set (the other may be a default), with both values.
+  const bool blame_substep = where.count("loop.substep") || !where.count("loop.sample_period");
+  char values[96];
+  std::snprintf(values, sizeof values, " (%g s and %g s)", c.substep, c.sample_period);
+  need(std::fabs(ratio - std::round(ratio)) <= 1e-9 * ratio, blame_substep ? "loop.substep" : "loop.sample_period",
+       std::string(blame_substep ? "must divide loop.sample_period" : "must be a whole number of loop.substep") + values);
   need(c.delay_samples == 0 || c.delay_samples == 1, "loop.delay_samples", "must be 0 or 1");
   need(c.clkin_hz >= 1e6 && c.clkin_hz <= 100e6, "dsp.clkin_hz", "must be in [1, 100] MHz");
   need(c.budget_limit > 0 && c.budget_limit <= 1, "dsp.budget_limit", "must be in (0, 1]");

@@ -30,8 +30,11 @@ std::string default_firmware_path() { return C30LAB_FIRMWARE; }
 namespace {
 
 coff::File load_firmware(const std::string& path) {
-  if (!fs::exists(path))
-    throw std::runtime_error(path + ": no such firmware image (build it with `make` or pass --firmware)");
+  if (!fs::exists(path)) {
+    throw std::runtime_error(path + ": no such firmware image (build it with `make` or pass --firmware; a relative "
+                             "dsp.firmware or --firmware is taken from the current directory)");
+  }
+  if (fs::is_directory(path)) throw std::runtime_error(path + ": is a directory, not a C30 COFF image");
   coff::ReadResult r = coff::read_file(path);
   if (!r.file)
     throw std::runtime_error(path + ": not a valid C30 COFF image: " + r.error.message + " (at byte " +

@@ -77,6 +77,13 @@ def test_bad_experiment_file_is_an_error_with_its_position(run_tool, tmp_path):
     assert r.returncode == 2 and "expected section.key=value" in r.stderr
     r = run_tool("c30lab", "run", "--firmware", tmp_path / "missing.out", "-o", tmp_path / "x")
     assert r.returncode == 2 and "no such firmware image" in r.stderr
+    r = run_tool("c30lab", "run", "--firmware", tmp_path, "-o", tmp_path / "x")
+    assert r.returncode == 2 and f"{tmp_path}: is a directory, not a C30 COFF image" in r.stderr
+    period = tmp_path / "period.toml"
+    period.write_text("[loop]\nsample_period = 0.00033333\n")
+    r = run_tool("c30lab", "run", period, "-o", tmp_path / "x")
+    assert r.returncode == 2
+    assert f"{period}:2:17: loop.sample_period must be a whole number of loop.substep (0.0001 s and 0.00033333 s)" in r.stderr
 
 
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):

@@ -244,6 +244,36 @@ def test_scara_trace_round_trips_through_asc_with_its_empty_reset_frame(tmp_path
         assert np.array_equal(t.messages[field], ref.messages[field]), field
 
 
+def test_diff_reports_timing_apart_from_content(lab, tmp_path):
+    from c30lab import capture
+    t = T.read_trace(lab / "golden.log")
+    events = []
+    for i, m in enumerate(t.messages):
+        shift = 3 if i >= 4 else 0  # messages 4 on arrive 3 cycles later
+        n = int(m["nwords"])
+        events.append((int(m["direction"]), bool(m["rejected"]), int(m["type"]), [int(w) for w in m["words"][:n]],
+                       int(m["sequence"]), int(m["cycle"]) + shift))
+    capture.write_trace(tmp_path / "late.log", events, t.clkin_hz)
+    p = c30trace("diff", lab / "golden.log", tmp_path / "late.log")
+    assert p.returncode == 0, p.stdout  # as c30replay: timing alone is no difference
+    assert re.search(r"first cycle difference: message 4 .*: cycle (\d+) vs (\d+) \(\+3\)", p.stdout), p.stdout
+    assert "0 of" in p.stdout and "result: identical (cycles differ" in p.stdout
+    p = c30trace("diff", lab / "golden.log", tmp_path / "late.log", "--strict-timing")
+    assert p.returncode == 1 and "result: different (timing)" in p.stdout
+
+
+def test_replay_refuses_an_empty_trace_and_a_negative_tail(tmp_path, bin_dir, lab):
+    (tmp_path / "e.log").write_text("")
+    p = subprocess.run([str(bin_dir / "c30replay"), str(tmp_path / "e.log"), "--firmware", str(lab / "echo.out")],
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "holds no messages" in p.stderr
+    p = subprocess.run([str(bin_dir / "c30replay"), str(lab / "golden.log"), "--firmware", str(lab / "echo.out"),
+                        "--tail-cycles", "-5"], capture_output=True, text=True)
+    assert p.returncode == 2 and "expected a whole number of cycles, got '-5'" in p.stderr
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "x.csv", "--bus-view")
+    assert p.returncode == 2 and "--bus-view applies to frame formats" in p.stderr
+
+
 def test_diff_of_messages_of_different_lengths_says_so():
     p = c30trace("diff", ROOT / "traces" / "scara_adaptive_5kg_A.log", ROOT / "traces" / "scara_pid_5kg_A.log")
     assert p.returncode == 1

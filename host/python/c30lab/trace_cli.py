@@ -94,6 +94,8 @@ def cmd_export(args):
     elif name.endswith((".asc", ".blf")):
         write_python_can(t, out, bus_view=args.bus_view)
     elif name.endswith((".csv", ".parquet")):
+        if args.bus_view:  # tables are decoded signals: there are no frames to lay out
+            raise TraceError(str(out), 0, "--bus-view applies to frame formats (.log, .log.gz, .asc, .blf), not tables")
         present = []
         for (d, ty, nw), (mname, _) in protocol.LAYOUTS.items():
             if len(t.select(mname)):
@@ -153,12 +155,16 @@ def cmd_diff(args):
     n = min(len(ma), len(mb))
     keys = ("direction", "rejected", "type", "nwords", "sequence")
     first = None
+    first_cycle = None
     differing = 0
     cycles = 0
     for i in range(n):
         x, y = ma[i], mb[i]
         same = all(x[k] == y[k] for k in keys) and np.array_equal(x["words"], y["words"])
-        cycles += int(x["cycle"] != y["cycle"])
+        if x["cycle"] != y["cycle"]:
+            cycles += 1
+            if first_cycle is None:
+                first_cycle = i
         if not same:
             differing += 1
             if first is None:
@@ -183,8 +189,19 @@ def cmd_diff(args):
             if wx != wy:
                 label = f" ({lay[1][k][0]})" if lay and k < len(lay[1]) else ""
                 print(f"  word {k}{label}: {wx} vs {wy}")
+    if first_cycle is not None:
+        x, y = ma[first_cycle], mb[first_cycle]
+        print(f"first cycle difference: message {first_cycle} ({args.a} line {int(x['line'])}), "
+              f"{protocol.type_name(int(x['direction']), int(x['type']))} seq {int(x['sequence'])}: "
+              f"cycle {int(x['cycle'])} vs {int(y['cycle'])} ({int(y['cycle']) - int(x['cycle']):+d})")
     print(f"messages: {len(ma)} vs {len(mb)}; {differing} of {n} compared differ; {cycles} at other cycles")
-    return 1 if differing or len(ma) != len(mb) or cycles else 0
+    # As c30replay: timing alone is not a difference unless asked for.
+    timing = cycles and args.strict_timing
+    if differing or len(ma) != len(mb) or timing:
+        print("result: different" + (" (timing)" if not differing and len(ma) == len(mb) else ""))
+        return 1
+    print("result: identical" + (" (cycles differ; --strict-timing makes that a difference)" if cycles else ""))
+    return 0
 
 
 def _find_c30replay():
@@ -252,9 +269,11 @@ def main(argv=None):
     s.add_argument("trace")
     s.add_argument("-o", "--output", required=True)
     s.add_argument("signals", nargs="+", metavar="SIGNAL", help="MESSAGE.FIELD, e.g. TORQUE.tau0 SAMPLE.q0")
-    s = sub.add_parser("diff", help="compare two traces message by message")
+    s = sub.add_parser("diff", help="compare two traces message by message (exit 1 if they differ)")
     s.add_argument("a")
     s.add_argument("b")
+    s.add_argument("--strict-timing", action="store_true",
+                   help="a message at another cycle is a difference too (as c30replay --strict-timing)")
     s = sub.add_parser("replay", help="run c30replay (further options are passed on)")
     s.add_argument("trace")
     s.add_argument("--firmware", required=True)

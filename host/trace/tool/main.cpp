@@ -30,7 +30,13 @@ int main(int argc, char** argv) {
   app.add_option("--tolerance", tolerance,
                  "compare float fields numerically: pass when |actual - expected| <= this; prints RMS/max per signal");
   app.add_flag("--strict-timing", strict_timing, "a reply at another cycle than recorded is a divergence too");
-  app.add_option("--tail-cycles", tail, "after the last message, cycles to wait for missing replies (default 1000000)");
+  app.add_option("--tail-cycles", tail, "after the last message, cycles to wait for missing replies (default 1000000)")
+      ->check(CLI::Validator(
+          [](std::string& v) {  // CLI11 would wrap "-5" into a huge unsigned
+            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? std::string() : "expected a whole number of cycles, got '" + v + "'";
+          },
+          "CYCLES"));
   app.add_flag("--no-sidecar", no_sidecar, "ignore the sidecar: cycles from the 1 us timestamps (inexact)");
   app.add_option("--clock-mhz", clock_mhz, "CLKIN in MHz when there is no sidecar (default 40)");
   app.add_option("--record", record_path,
@@ -62,6 +68,10 @@ int main(int argc, char** argv) {
   if (!file.file) {
     std::cerr << "c30replay: error: " << firmware_path << ": " << file.error.message << " (at byte offset "
               << file.error.offset << ")\n";
+    return kBadInput;
+  }
+  if (trace.messages.empty()) {  // an empty capture must not pass as "identical"
+    std::cerr << "c30replay: error: " << trace_path << ": the trace holds no messages: nothing to replay\n";
     return kBadInput;
   }
   if (!trace.has_sidecar) {
