@@ -31,7 +31,7 @@ struct Loc {
 struct Context {
   std::vector<std::string> files;                  // file names as line markers give them
   std::map<std::string, std::vector<std::string>> lines;  // original text, per file (for columns/carets)
-  DiagnosticList diags{50};
+  DiagnosticList diags{20};  // as c30as: later errors are mostly cascades
   int file_index(const std::string& name);
   const std::string* line_text(int file, uint32_t line);
   void error(Loc at, std::string message);

@@ -64,7 +64,22 @@ class Parser {
     // one error per token position: avoid cascades
     if (last_error_pos_ == p_) return;
     last_error_pos_ = p_;
-    ctx_.error(tok().loc, msg);
+    // At the end of input, point just past the last token, not at a line of its own.
+    ctx_.error(at_eof() && p_ > 0 ? end_of_previous() : tok().loc, msg);
+  }
+  // A missing terminator belongs where it was due: right after the previous
+  // token (`x = 1` at the end of line 2, not the next line's first token).
+  void error_after_previous(const std::string& msg) {
+    if (last_error_pos_ == p_) return;
+    last_error_pos_ = p_;
+    ctx_.error(p_ > 0 ? end_of_previous() : tok().loc, msg);
+  }
+  Loc end_of_previous() const {
+    const Token& t = t_[std::min(p_, t_.size()) - 1];
+    Loc at = t.loc;
+    const size_t spelled = t.kind == Tok::kString ? t.text.size() + 2 : t.text.size();
+    at.col += static_cast<uint32_t>(std::max<size_t>(spelled, 1));
+    return at;
   }
   // Skips to the end of the statement/declaration after an error.
   void recover() {
@@ -412,7 +427,7 @@ class Parser {
       first = false;
       if (!consume(",")) break;
     }
-    if (!consume(";")) { error_here("expected ';' after declaration, got " + describe(tok())); recover(); }
+    if (!consume(";")) { error_after_previous("expected ';' after declaration, got " + describe(tok())); recover(); }
   }
 
   FuncP declare_function(const std::string& name, TypeP ty, Loc at, const DeclSpec& ds) {
@@ -557,7 +572,7 @@ class Parser {
       }
       if (!consume(",")) break;
     }
-    if (!consume(";")) { error_here("expected ';' after declaration, got " + describe(tok())); recover(); }
+    if (!consume(";")) { error_after_previous("expected ';' after declaration, got " + describe(tok())); recover(); }
   }
 
   // statement = "return" expr? ";"
@@ -703,7 +718,7 @@ class Parser {
     if (consume(";")) return new_node(NK::kEmpty, at);
     NodeP n = new_node(NK::kExprStmt, at);
     n->lhs = expr();
-    if (!consume(";")) { error_here("expected ';' after expression, got " + describe(tok())); recover(); }
+    if (!consume(";")) { error_after_previous("expected ';' after expression, got " + describe(tok())); recover(); }
     return n;
   }
 

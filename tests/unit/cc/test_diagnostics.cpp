@@ -51,3 +51,20 @@ TEST_CASE("diagnostics: locations survive the preprocessor", "[diagnostics]") {
   CHECK(missing.find("fatal error") == std::string::npos);
   CHECK(missing.find("<input>") == std::string::npos);
 }
+
+TEST_CASE("diagnostics: a missing ';' is reported where it was due, end of input after the last token", "[cc][diag]") {
+  CHECK(diagnostics_of("int f(void) {\n  int x = 1\n  return x;\n}\n") ==
+        "t.c:2:12: error: expected ';' after declaration, got 'return'\n");
+  CHECK(diagnostics_of("void g(void) {\n  g()\n}\n") == "t.c:2:6: error: expected ';' after expression, got '}'\n");
+  CHECK(diagnostics_of("int h(void) {\n  return 1;\n") == "t.c:2:12: error: expected '}' before end of input\n");
+}
+
+TEST_CASE("diagnostics: at most 20 errors, then a note that it stopped", "[cc][diag]") {
+  std::string src;
+  for (int i = 0; i < 30; ++i) src += "int f" + std::to_string(i) + "(void) { return y" + std::to_string(i) + "; }\n";
+  const std::string out = diagnostics_of(src);
+  size_t errors = 0;
+  for (size_t at = 0; (at = out.find(": error: ", at)) != std::string::npos; ++at) ++errors;
+  CHECK(errors == 20u);  // then a note, not an error
+  CHECK(out.find("too many errors (20); stopping") != std::string::npos);
+}

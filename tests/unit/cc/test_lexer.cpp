@@ -37,8 +37,8 @@ TEST_CASE("lexer: columns and line markers map to the original file", "[lexer]")
 }
 
 TEST_CASE("lexer: errors", "[lexer]") {
-  CHECK(test::diagnostics_of("int x = 1 @ 2;") == "t.c:1:11: error: stray '@' in program\nt.c:1:13: error: expected ';' after declaration, got '2'\n");
-  CHECK(test::diagnostics_of("char *s = \"abc;\n") == "t.c:1:11: error: unterminated string literal\nt.c:1:1: error: expected ';' after declaration, got end of input\n");
+  CHECK(test::diagnostics_of("int x = 1 @ 2;") == "t.c:1:11: error: stray '@' in program\nt.c:1:10: error: expected ';' after declaration, got '2'\n");
+  CHECK(test::diagnostics_of("char *s = \"abc;\n") == "t.c:1:11: error: unterminated string literal\nt.c:1:17: error: expected ';' after declaration, got end of input\n");
   CHECK(test::diagnostics_of("int x = 12abc;") == "t.c:1:9: error: invalid suffix 'abc' on integer constant\n");
   CHECK(test::diagnostics_of("/* open") == "t.c:1:1: error: unterminated comment\n");
 }
