@@ -14,6 +14,7 @@ add_library(c30_asm STATIC
   instruction_encoder.cpp
   directives.cpp
   assembler.cpp
+  line_directives.cpp
   object_writer.cpp
   listing.cpp
   fuzz.cpp

@@ -297,6 +297,9 @@ void Assembly::pass(int number) {
   current_ = 0;
   ended_ = false;
   listing_on_ = true;
+  line_file_ = open_function_ = -1;
+  line_files_.clear();
+  functions_.clear();
   for (std::size_t i = 0; i < statements_.size() && !ended_; ++i) {
     if (at_error_limit(i)) return;
     statement(i);
@@ -342,6 +345,7 @@ Program Assembly::run() {
   pass(1);
   resolve_deferred_sets();
   pass(2);
+  check_functions_closed();
   finish();
   flush_diagnostics();
   Program program;
@@ -355,6 +359,10 @@ Program Assembly::run() {
     program.sections.push_back(std::move(s));
   }
   program.symbols = symbols_.all();
+  program.line_files = line_files_;
+  for (FunctionLines& f : functions_) {
+    if (!f.lines.empty()) program.functions.push_back(std::move(f));
+  }
   program.listing = std::move(listing_);
   return program;
 }

@@ -60,8 +60,19 @@ struct ListingRow {
   std::vector<bool> relocated; // per word: carries a relocation
 };
 
+// One function's source lines, from .func/.line/.endfunc (docs/asm.md "Line information").
+struct FunctionLines {
+  int32_t symbol = -1;        // index into Program::symbols (a label)
+  int32_t section = 0;
+  uint32_t start = 0, end = 0;  // word offsets in the section: [start, end)
+  uint32_t file = 0;          // index into Program::line_files
+  std::vector<std::pair<uint32_t, uint32_t>> lines;  // (offset, source line), offsets ascending
+};
+
 struct Program {
   std::vector<std::string> files;
+  std::vector<std::string> line_files;   // .file names
+  std::vector<FunctionLines> functions;  // those with at least one .line
   std::vector<Section> sections;
   std::vector<Symbol> symbols;
   std::vector<ListingRow> listing;

@@ -49,6 +49,14 @@ class Assembly final : public SymbolResolver {
   void linkage(const Half& h, std::string_view kind);
   void title(const Half& h);
 
+  // ---- line information (line_directives.cpp) ----
+  bool line_directive(const Half& h);  // .file/.func/.line/.endfunc; false: not one of them
+  void source_file(const Half& h);
+  void function_begin(const Half& h);
+  void source_line(const Half& h);
+  void function_end(const Half& h);
+  void check_functions_closed();
+
   // ---- shared helpers ----
   int32_t section_named(const std::string& name, uint32_t flags, bool uninitialized);
   Section& current() { return sections_[static_cast<std::size_t>(current_)]; }
@@ -87,6 +95,11 @@ class Assembly final : public SymbolResolver {
   std::vector<Pending> pending_;
   std::vector<std::size_t> error_statements_;
   std::string title_;
+  std::vector<std::string> line_files_;
+  int32_t line_file_ = -1;          // the current .file
+  std::vector<FunctionLines> functions_;
+  int32_t open_function_ = -1;      // index into functions_ between .func and .endfunc
+  const SourceLine* open_function_line_ = nullptr;
   bool listing_on_ = true;
   int pass_ = 1;
   std::size_t statement_index_ = 0;   // the statement being assembled

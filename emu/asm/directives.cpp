@@ -107,6 +107,8 @@ void Assembly::directive(const Statement& st) {
   } else if (is(d, {".list"})) {
     listing_on_ = true;
     if (pass_ == 2) listing_[statement_index_].listed = true;
+  } else if (line_directive(h)) {
+    // .file/.func/.line/.endfunc
   } else if (is(d, {".nolist"})) {
     listing_on_ = false;
     if (pass_ == 2) listing_[statement_index_].listed = false;

@@ -4,6 +4,8 @@
 // sizes in words, STYP_TEXT/DATA/BSS plus 2^n alignment in flag bits 8-11.
 // Symbols: each section's own symbol (C_STAT), labels and .set values
 // (C_STAT, or C_EXT when .global/.def), externals (C_EXT, section 0).
+// With .func/.line: .file, function, .bf and .ef symbols first, and line-number
+// entries per section (docs/coff.md).
 #pragma once
 
 #include "asm/assembler.hpp"

@@ -56,7 +56,11 @@ enum RelocType : uint16_t {
 inline constexpr uint8_t kClassExternal = 2;  // C_EXT
 inline constexpr uint8_t kClassStatic = 3;    // C_STAT
 inline constexpr uint8_t kClassLabel = 6;     // C_LABEL
+inline constexpr uint8_t kClassFunction = 101; // C_FCN: the .bf/.ef markers of a function
 inline constexpr uint8_t kClassFile = 103;    // C_FILE
+
+// n_type of a function symbol: derived type DT_FCN (bits 5-4 = 2), no base type.
+inline constexpr uint16_t kTypeFunction = 0x20;
 
 inline constexpr int16_t kSectionUndefined = 0;
 inline constexpr int16_t kSectionAbsolute = -1;
@@ -68,6 +72,11 @@ struct Relocation {
   uint16_t type = kRelAbs;
 };
 
+// A line-number entry (6 bytes in the file). Entries come in groups, one per
+// function: {function's symbol index, 0}, then {address, line} with the line
+// counted from the function's .bf line (1 = that line). line_info.hpp decodes them.
+// The function symbol's aux entry points at its group (x_lnnoptr, bytes 8-11):
+// a file offset, so the reader clears it in the model and the writer fills it in.
 struct LineNumber {
   uint32_t address_or_symbol = 0;  // symbol index when line == 0 (function start)
   uint16_t line = 0;
@@ -99,6 +108,9 @@ struct Symbol {
   uint16_t type = 0;
   uint8_t storage_class = kClassExternal;
   std::vector<std::array<uint8_t, 18>> aux;  // raw auxiliary entries
+  // C_FILE only: the file its aux entry names. A name longer than 14 bytes lives
+  // in the string table; its aux bytes 0-7 are then zero here (the writer places it).
+  std::string file_name;
 };
 
 struct OptionalHeader {

@@ -182,8 +182,20 @@ class Reader {
         for (size_t k = 0; k < 18; ++k) raw[k] = bytes_[ao + k];
         s.aux.push_back(raw);
       }
+      if (s.storage_class == kClassFile && naux > 0 && !file_name(s, o + kSymbolSize)) return false;
       i += naux;
       f.symbols.push_back(std::move(s));
+    }
+    return true;
+  }
+
+  // C_FILE's aux entry: 14 name bytes, or {0, string-table offset} for a longer name.
+  bool file_name(Symbol& s, uint64_t aux) {
+    if (in_.u32(aux) == 0 && in_.u32(aux + 4) != 0) {
+      if (!string_at(in_.u32(aux + 4), aux + 4, s.file_name)) return false;
+      for (size_t k = 4; k < 8; ++k) s.aux[0][k] = 0;  // the writer places the name again
+    } else {
+      s.file_name = in_.fixed_name(aux, 14);
     }
     return true;
   }
@@ -230,9 +242,36 @@ class Reader {
         }
         for (uint32_t k = 0; k < r.nlines; ++k) {
           const uint64_t o = r.lines + 6ull * k;
-          s.line_numbers.push_back({in_.u32(o), in_.u16(o + 4)});
+          const LineNumber l{in_.u32(o), in_.u16(o + 4)};
+          if (l.line == 0 && !function_entry(f, s, l, o)) return false;
+          s.line_numbers.push_back(l);
         }
       }
+    }
+    return true;
+  }
+
+  // A {symbol, 0} entry must name a symbol; that symbol's x_lnnoptr is a file
+  // offset, cleared here (the writer recomputes it).
+  bool function_entry(File& f, const Section& s, const LineNumber& l, uint64_t offset) {
+    if (symbol_positions_.empty() && nsyms_ != 0) {  // table index -> symbols[] position, once
+      symbol_positions_.assign(nsyms_, -1);
+      uint64_t at = 0;
+      for (size_t i = 0; i < f.symbols.size(); ++i) {
+        symbol_positions_[at] = static_cast<int32_t>(i);
+        at += 1 + f.symbols[i].aux.size();
+      }
+    }
+    const uint32_t index = l.address_or_symbol;
+    const int32_t position = index < symbol_positions_.size() ? symbol_positions_[index] : -1;
+    if (position < 0) {
+      return fail(offset, "line-number entry in section '" + s.name + "' names symbol index " +
+                              std::to_string(l.address_or_symbol) + ", which is not a symbol of the " +
+                              std::to_string(nsyms_) + "-entry table");
+    }
+    Symbol& sym = f.symbols[static_cast<size_t>(position)];
+    if (!sym.aux.empty() && sym.storage_class != kClassFile) {
+      for (size_t k = 8; k < 12; ++k) sym.aux[0][k] = 0;
     }
     return true;
   }
@@ -254,6 +293,7 @@ class Reader {
   uint64_t strings_start_ = 0, strings_size_ = 0;
   std::vector<RawRefs> raw_;
   std::vector<NameRef> name_refs_;
+  std::vector<int32_t> symbol_positions_;  // per table index: position in File::symbols, -1 = aux slot
 };
 
 }  // namespace

@@ -1,8 +1,10 @@
 // Writes COFF2, little-endian (TI's PC tools' layout; c30-facts.md §7.2):
 // file header, optional header, section headers, raw data, relocations,
 // line numbers, symbol table, string table.
+#include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <map>
 
 #include "coff/byte_io.hpp"
 #include "coff/coff.hpp"
@@ -48,6 +50,10 @@ void write_name(ByteWriter& w, const std::string& name, StringTable& strings) {
     w.u32(0);
     w.u32(strings.add(name));
   }
+}
+
+void put_u32(std::array<uint8_t, 18>& aux, size_t at, uint32_t v) {
+  for (size_t i = 0; i < 4; ++i) aux[at + i] = static_cast<uint8_t>(v >> (8 * i));
 }
 
 }  // namespace
@@ -136,6 +142,18 @@ std::vector<uint8_t> write(const File& file) {
       w.u16(l.line);
     }
   }
+  // A function's aux entry points at its line-number group (x_lnnoptr).
+  std::map<int32_t, uint32_t> line_pointer;  // symbol-table index -> file offset
+  for (size_t i = 0; i < file.sections.size(); ++i) {
+    const auto& lines = file.sections[i].line_numbers;
+    for (size_t k = 0; k < lines.size(); ++k) {
+      if (lines[k].line == 0) {
+        line_pointer.emplace(static_cast<int32_t>(lines[k].address_or_symbol),
+                             static_cast<uint32_t>(places[i].lines + kLineNumber * k));
+      }
+    }
+  }
+  int32_t index = 0;
   for (const Symbol& s : file.symbols) {
     write_name(w, s.name, strings);
     w.u32(static_cast<uint32_t>(s.value));
@@ -143,7 +161,17 @@ std::vector<uint8_t> write(const File& file) {
     w.u16(s.type);
     w.u8(s.storage_class);
     w.u8(static_cast<uint8_t>(s.aux.size()));
-    for (const auto& aux : s.aux) w.bytes(aux.data(), aux.size());
+    for (size_t a = 0; a < s.aux.size(); ++a) {
+      std::array<uint8_t, 18> aux = s.aux[a];
+      if (a == 0 && s.storage_class == kClassFile && !s.file_name.empty() &&
+          std::all_of(aux.begin(), aux.begin() + 8, [](uint8_t b) { return b == 0; })) {
+        put_u32(aux, 4, strings.add(s.file_name));  // {0, offset}: a name too long for the 14 bytes
+      } else if (a == 0 && s.storage_class != kClassFile) {
+        if (auto it = line_pointer.find(index); it != line_pointer.end()) put_u32(aux, 8, it->second);
+      }
+      w.bytes(aux.data(), aux.size());
+    }
+    index += 1 + static_cast<int32_t>(s.aux.size());
   }
   if (nsyms || long_names) strings.write(w);
   return w.take();

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
+#include "coff/line_info.hpp"
 #include "link/command_file.hpp"
 
 namespace c30::link {
@@ -348,23 +350,78 @@ class Linker {
         if (!aout.data_start) aout.data_start = out.address;
       }
     }
+    std::vector<std::map<int32_t, int32_t>> new_index(in_.size());  // per object: old -> new table index
+    int32_t next_index = 0;
     for (size_t o = 0; o < in_.size(); ++o) {
+      const std::set<int32_t> functions = line_functions(in_[o].file);
+      int32_t old_index = 0;
       for (const coff::Symbol& s : in_[o].file.symbols) {
-        if (s.section == coff::kSectionUndefined || s.section == coff::kSectionDebug) continue;
+        const int32_t this_index = old_index;
+        old_index += 1 + static_cast<int32_t>(s.aux.size());
+        const bool file = s.storage_class == coff::kClassFile;
+        if (s.section == coff::kSectionUndefined || (s.section == coff::kSectionDebug && !file)) continue;
         coff::Symbol out = s;
-        out.aux.clear();
+        // Aux entries survive only where the line information needs them (docs/coff.md).
+        if (!file && s.storage_class != coff::kClassFunction && !functions.count(this_index)) out.aux.clear();
         if (s.section > 0) {
           const Piece* p = piece_of(o, s.section);
           if (!p) continue;
           out.value = static_cast<int32_t>(local_value(o, s).value_or(0));
           out.section = number[p->output];
         }
+        new_index[o][this_index] = next_index;
+        next_index += 1 + static_cast<int32_t>(out.aux.size());
         exe.symbols.push_back(std::move(out));
       }
     }
+    relocate_lines(exe, number, new_index);
+    coff::link_debug_symbols(exe);
     aout.entry = entry_point();
     exe.optional_header = aout;
     return exe;
+  }
+
+  // Symbol-table indices that start a function's line entries.
+  static std::set<int32_t> line_functions(const coff::File& f) {
+    std::set<int32_t> out;
+    for (const coff::Section& s : f.sections) {
+      for (const coff::LineNumber& l : s.line_numbers) {
+        if (l.line == 0) out.insert(static_cast<int32_t>(l.address_or_symbol));
+      }
+    }
+    return out;
+  }
+
+  // Each piece's line entries, in placement order: addresses moved with the
+  // piece, function entries renumbered to the output symbol table.
+  void relocate_lines(coff::File& exe, const std::vector<int16_t>& number,
+                      const std::vector<std::map<int32_t, int32_t>>& new_index) {
+    for (const Piece& p : pieces_) {
+      const coff::Section& s = input_section(p);
+      if (s.line_numbers.empty() || number[p.output] <= 0) continue;
+      auto& out = exe.sections[static_cast<size_t>(number[p.output] - 1)].line_numbers;
+      for (const coff::LineNumber& l : s.line_numbers) {
+        if (l.line == 0) {
+          const auto it = new_index[p.object].find(static_cast<int32_t>(l.address_or_symbol));
+          if (it == new_index[p.object].end()) {
+            diags_.error({in_[p.object].name, 0, 0}, "section '" + s.name + "': a line-number entry names symbol index " +
+                                                         std::to_string(l.address_or_symbol) + ", which the link drops");
+            continue;
+          }
+          out.push_back({static_cast<uint32_t>(it->second), 0});
+          continue;
+        }
+        if (l.address_or_symbol < s.run_address || l.address_or_symbol - s.run_address >= s.size) {
+          diags_.error({in_[p.object].name, 0, 0}, "section '" + s.name + "': line-number entry at " +
+                                                       hex(l.address_or_symbol) + " lies outside the section");
+          continue;
+        }
+        out.push_back({l.address_or_symbol - s.run_address + p.address, l.line});
+      }
+    }
+    for (const coff::Section& s : exe.sections) {
+      if (!s.line_numbers.empty()) exe.flags &= static_cast<uint16_t>(~coff::kNoLineNumbers);
+    }
   }
 
   const std::vector<InputObject>& in_;

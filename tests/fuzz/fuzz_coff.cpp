@@ -8,11 +8,11 @@
 //      fixed point of read+write);
 //   3. the second parse must hold the same model as the first: every section
 //      (name, addresses, size, flags, page, data, relocations, line numbers),
-//      every symbol (name, value, section, type, class, aux entries) and the
+//      every symbol (name, value, section, type, class, aux entries, file name) and the
 //      optional header survive the re-write. Only the COFF version (always
 //      written as 2) and the byte-order flag bits may change.
-// The File helpers (table_index, symbol_at_index, find_symbol, loadable) are
-// exercised on the parsed file as well.
+// The File helpers (table_index, symbol_at_index, find_symbol, loadable) and
+// the line-table decoder (line_info.hpp) are exercised on the parsed file as well.
 //
 // Known issue K1 (docs/reliability.md): a section or symbol with an empty name
 // is written as eight zero bytes, which the reader takes for a string-table
@@ -25,6 +25,7 @@
 #include <string>
 
 #include "coff/coff.hpp"
+#include "coff/line_info.hpp"
 #include "fuzz_check.hpp"
 
 namespace coff = c30::coff;
@@ -96,6 +97,7 @@ void check_same_model(const coff::File& a, const coff::File& b) {
     FUZZ_CHECK(s.value == t.value && s.section == t.section && s.type == t.type && s.storage_class == t.storage_class,
                where("value/section/type/class changed: symbol", i));
     FUZZ_CHECK(s.aux == t.aux, where("aux entries changed: symbol", i));
+    FUZZ_CHECK(s.file_name == t.file_name, where("file name changed: symbol", i));
   }
 }
 
@@ -112,6 +114,15 @@ void exercise_helpers(const coff::File& f) {
   FUZZ_CHECK(f.symbol_at_index(-1) == nullptr && f.symbol_at_index(total) == nullptr, "symbol_at_index out of range");
   for (const coff::Section& s : f.sections) {
     if (s.loadable()) FUZZ_CHECK(!s.data.empty(), "a loadable section without data");
+  }
+  // The line decoder: an error with a message, or a table whose lookups agree with it.
+  const coff::LineTableResult lines = coff::read_line_table(f);
+  FUZZ_CHECK(lines.error.empty() || lines.table.empty(), "a line-table error with a table");
+  for (const coff::LineEntry& e : lines.table.entries) {
+    FUZZ_CHECK(e.function < lines.table.functions.size(), "a line entry names no function");
+    FUZZ_CHECK(lines.table.at(e.address) == &e, "LineTable::at misses an entry's own address");
+    FUZZ_CHECK(!lines.table.addresses(lines.table.functions[e.function].file, e.line).empty(),
+               "LineTable::addresses misses a line");
   }
 }
 

@@ -96,16 +96,16 @@ coff::File object() {
   tables.data = {0x3F800000};
   tables.size = 1;
   f.sections = {text, data, bss, tables};
-  coff::Symbol file_sym{".file", 0, coff::kSectionDebug, 0, coff::kClassFile, {}};
+  coff::Symbol file_sym{".file", 0, coff::kSectionDebug, 0, coff::kClassFile, {}, {}};
   file_sym.aux.push_back({});
   std::memcpy(file_sym.aux[0].data(), "prog.asm", 8);
   f.symbols = {file_sym,
-               {".text", 0, 1, 0, coff::kClassStatic, {}},
-               {".data", 0, 2, 0, coff::kClassStatic, {}},
-               {"table_of_coefficients", 0, 4, 0, coff::kClassExternal, {}},
-               {"main", 0, 1, 0, coff::kClassExternal, {}},
-               {"_external_function", 0, coff::kSectionUndefined, 0, coff::kClassExternal, {}},
-               {"CONST", 0x1234, coff::kSectionAbsolute, 0, coff::kClassStatic, {}}};
+               {".text", 0, 1, 0, coff::kClassStatic, {}, {}},
+               {".data", 0, 2, 0, coff::kClassStatic, {}, {}},
+               {"table_of_coefficients", 0, 4, 0, coff::kClassExternal, {}, {}},
+               {"main", 0, 1, 0, coff::kClassExternal, {}, {}},
+               {"_external_function", 0, coff::kSectionUndefined, 0, coff::kClassExternal, {}, {}},
+               {"CONST", 0x1234, coff::kSectionAbsolute, 0, coff::kClassStatic, {}, {}}};
   return f;
 }
 
@@ -136,7 +136,7 @@ coff::File executable() {
   copy.data = {1, 0x809800, 7};
   copy.size = 3;
   f.sections = {vectors, text, bss, copy};
-  f.symbols = {{"_c_int00", 0x40, 2, 0, coff::kClassExternal, {}}};
+  f.symbols = {{"_c_int00", 0x40, 2, 0, coff::kClassExternal, {}, {}}};
   coff::OptionalHeader h;
   h.text_size = 12;
   h.data_size = 4;

@@ -34,12 +34,13 @@ coff::File sample() {
   long_name.data = {0xDEADBEEF};
   long_name.flags = coff::kStyData;
   f.sections = {text, bss, long_name};
-  coff::Symbol file_sym{".file", 0, coff::kSectionDebug, 0, coff::kClassFile, {}};
+  coff::Symbol file_sym{".file", 0, coff::kSectionDebug, 0, coff::kClassFile, {}, {}};
   file_sym.aux.push_back({});
   file_sym.aux[0][0] = 'a';
-  f.symbols = {file_sym, {"start", 0x40, 1, 0, coff::kClassExternal, {}},
-               {"a_rather_long_symbol_name", 0x809800, 2, 0, coff::kClassStatic, {}},
-               {"_ext", 0, coff::kSectionUndefined, 0, coff::kClassExternal, {}}};
+  file_sym.file_name = "a";
+  f.symbols = {file_sym, {"start", 0x40, 1, 0, coff::kClassExternal, {}, {}},
+               {"a_rather_long_symbol_name", 0x809800, 2, 0, coff::kClassStatic, {}, {}},
+               {"_ext", 0, coff::kSectionUndefined, 0, coff::kClassExternal, {}, {}}};
   f.optional_header = coff::OptionalHeader{};
   f.optional_header->entry = 0x40;
   return f;
@@ -227,7 +228,7 @@ TEST_CASE("empty names and long names without symbols survive a round trip", "[c
   REQUIRE(r.file);
   CHECK(r.file->sections[0].name.empty());
   CHECK(r.file->sections[1].name == ".a_very_long_section_name");
-  f.symbols = {{"", 5, 1, 0, coff::kClassStatic, {}}};
+  f.symbols = {{"", 5, 1, 0, coff::kClassStatic, {}, {}}};
   auto r2 = coff::read(coff::write(f));
   REQUIRE(r2.file);
   CHECK(r2.file->symbols[0].name.empty());

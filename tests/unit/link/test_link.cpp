@@ -22,7 +22,7 @@ coff::Section section(const std::string& name, std::vector<uint32_t> data, uint3
 }
 
 coff::Symbol sym(const std::string& name, int32_t value, int16_t sec, uint8_t cls = coff::kClassExternal) {
-  return coff::Symbol{name, value, sec, 0, cls, {}};
+  return coff::Symbol{name, value, sec, 0, cls, {}, {}};
 }
 
 const char* kMap = R"(
