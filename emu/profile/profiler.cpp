@@ -29,6 +29,7 @@ Profiler::Profiler(const coff::File& program, const sim::Machine& machine, bool 
     if (!(program.sections[i].flags & coff::kStyText)) continue;
     for (const coff::Symbol& s : program.symbols) {
       if (s.section != static_cast<int16_t>(i + 1) || s.storage_class == coff::kClassFile) continue;
+      if (s.storage_class == coff::kClassFunction) continue;  // .bf/.ef line markers
       if (s.name == program.sections[i].name) continue;
       // At one address prefer a global (a function) over a local label, and a
       // function's own name over the vector alias c30cc adds (__c30_vector_N).
@@ -104,13 +105,22 @@ void Profiler::step(const core::Cpu& cpu) {
     folded_slot_ = &folded_[key + current_];
   }
   FunctionStats& f = *stats_slot_;
+  FunctionStats* line = lines_ ? &line_slot(info.pc, fn) : nullptr;
   f.cycles += cycles;
   f.instructions += 1;
+  if (line) {
+    line->cycles += cycles;
+    line->instructions += 1;
+  }
   if (machine_.config().mode == sim::Mode::kCycle) {
     const auto& stalls = machine_.pipeline().last_stalls();
     for (size_t c = 0; c < stalls.size(); ++c) {
       f.stalls += stalls[c];
       f.stalls_by_cause[c] += stalls[c];
+      if (line) {
+        line->stalls += stalls[c];
+        line->stalls_by_cause[c] += stalls[c];
+      }
     }
   }
   *folded_slot_ += cycles;
@@ -140,6 +150,7 @@ void Profiler::start_chrome_events() {
 void Profiler::book_idle(uint64_t cycle) {
   if (cycle <= last_cycle_) return;
   functions_["(idle)"].cycles += cycle - last_cycle_;  // a map insert keeps the slots valid
+  if (lines_) unlined_["(idle)"].cycles += cycle - last_cycle_;
   last_cycle_ = cycle;
 }
 

@@ -4,6 +4,8 @@
 //   --profile       a table per function: cycles, instructions, stalls, sorted by cycles
 //   --chrome-trace  Chrome Trace Event JSON (function and interrupt spans; exact cycles in args)
 //   --folded        folded stacks weighted by cycles, for flame graphs
+// and, given the COFF line table (c30cc -g), the same costs per source line
+// (--profile-lines).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include <array>
 
 #include "coff/coff.hpp"
+#include "coff/line_info.hpp"
 #include "core/cpu.hpp"
 #include "core/pipeline_model.hpp"
 #include "sim/machine.hpp"
@@ -32,7 +35,11 @@ class Profiler {
   Profiler(const coff::File& program, const sim::Machine& machine, bool chrome);
   static void observe(void* self, const core::Cpu& cpu);
 
+  // Attribute costs to source lines too (the table must outlive the profiler).
+  void set_lines(const coff::LineTable& lines);
   void write_profile(std::ostream& out) const;
+  // One row per source line (file:line) and one per function without lines.
+  void write_line_profile(std::ostream& out) const;
   void write_folded(std::ostream& out) const;
   void write_chrome_trace(std::ostream& out, double cycle_us);
 
@@ -52,6 +59,9 @@ class Profiler {
   void reset_counts() {
     functions_.clear();
     folded_.clear();
+    std::fill(line_stats_.begin(), line_stats_.end(), FunctionStats{});
+    unlined_.clear();
+    line_lo_ = 1, line_hi_ = 0;  // the cached slot may point into unlined_
     ++frame_version_;  // the cached counter slots pointed into the maps
   }
   size_t chrome_event_count() const { return events_.size(); }
@@ -65,6 +75,7 @@ class Profiler {
   };
 
   const std::string& function_at(uint32_t pc) const;
+  FunctionStats& line_slot(uint32_t pc, const std::string& function);
   void step(const core::Cpu& cpu);
 
   const sim::Machine& machine_;
@@ -85,6 +96,14 @@ class Profiler {
   FunctionStats* stats_slot_ = nullptr;
   uint64_t* folded_slot_ = nullptr;
   std::vector<Event> events_;
+  // Per source line (lines_ set): entry k of the table counts in line_stats_[entry_slot_[k]].
+  const coff::LineTable* lines_ = nullptr;
+  std::vector<size_t> entry_slot_;
+  std::vector<const coff::LineEntry*> slot_entry_;  // a representative entry per slot
+  std::vector<FunctionStats> line_stats_;
+  std::map<std::string, FunctionStats> unlined_;  // code outside any line, by function
+  uint32_t line_lo_ = 1, line_hi_ = 0;            // [lo, hi): the range of line_slot_
+  FunctionStats* line_slot_ = nullptr;
 };
 
 }  // namespace c30::profile

@@ -23,6 +23,7 @@ struct Options {
   std::vector<std::string> defines;        // -D
   bool preprocess = true;                  // run the host cpp first
   bool source_comments = true;             // C source lines as comments in the assembly
+  bool line_info = false;                  // -g: .file/.line directives -> COFF line numbers
   bool fast_mpyi = false;                  // --fast-mpyi: int * int with MPYI (24-bit operands)
 };
 

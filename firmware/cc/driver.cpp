@@ -95,6 +95,7 @@ CompileResult compile_text(Context& ctx, const std::string& text, const std::str
     LowerOptions lo;
     lo.opt_level = opt.opt_level;
     lo.source_comments = opt.source_comments;
+    lo.line_info = opt.line_info;
     lo.fast_mpyi = opt.fast_mpyi;
     IrUnit unit = lower(ctx, prog, lo);
     std::vector<Allocation> allocs;
@@ -102,7 +103,7 @@ CompileResult compile_text(Context& ctx, const std::string& text, const std::str
       optimize(f, opt.opt_level);
       allocs.push_back(allocate(f, opt.opt_level));
     }
-    if (!ctx.diags.has_errors()) r.assembly = emit(unit, allocs);
+    if (!ctx.diags.has_errors()) r.assembly = emit(unit, allocs, {opt.source_comments, opt.line_info});
   }
   r.diagnostics = ctx.diags;
   return r;

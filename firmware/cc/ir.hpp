@@ -98,6 +98,7 @@ struct IrUnit {
 struct LowerOptions {
   int opt_level = 1;
   bool source_comments = false;
+  bool line_info = false;  // -g: source-line markers (kLine) even without comments
   bool fast_mpyi = false;  // int * int with MPYI (24-bit operands) instead of __mpyi
 };
 
@@ -117,6 +118,10 @@ struct Allocation {
 Allocation allocate(IrFunc& f, int opt_level);
 
 // Assembly for one unit.
-std::string emit(const IrUnit& unit, std::vector<Allocation>& allocs);
+struct EmitOptions {
+  bool source_comments = true;  // kLine as "; file:line: text"
+  bool line_info = false;       // -g: kLine as .file/.line, functions in .func/.endfunc
+};
+std::string emit(const IrUnit& unit, std::vector<Allocation>& allocs, const EmitOptions& options = {});
 
 }  // namespace c30::cc

@@ -255,7 +255,7 @@ class Lowerer {
   }
 
   void line(Loc at) {
-    if (!opt_.source_comments || at.line == 0 || at.line == last_line_) return;
+    if (!(opt_.source_comments || opt_.line_info) || at.line == 0 || at.line == last_line_) return;
     last_line_ = at.line;
     const std::string* t = ctx_.line_text(at.file, at.line);
     Inst i;

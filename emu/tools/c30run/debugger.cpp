@@ -8,6 +8,7 @@
 #include "arith/number_text.hpp"
 #include "isa/disassembler.hpp"
 #include "run_report.hpp"
+#include "source_view.hpp"
 
 namespace c30::tools {
 
@@ -30,22 +31,24 @@ bool resolve(const std::string& text, const coff::File& program, uint32_t& addre
   return false;
 }
 
-void where(std::ostream& out, sim::Machine& m) {
+void where(std::ostream& out, sim::Machine& m, const SourceView& source) {
   const uint32_t pc = m.cpu().state().pc;
   isa::DisassemblyOptions opt;
   opt.address = pc;
   char line[64];
   std::snprintf(line, sizeof line, "cycle %llu  PC %06X  ", static_cast<unsigned long long>(m.cycle()), pc);
   out << line << isa::disassemble(m.bus().peek(pc), opt) << "\n";
+  source.show_location(out, pc);
 }
 
 }  // namespace
 
-int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, std::ostream& out,
-                 uint64_t max_cycles) {
+int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTable& lines, std::istream& in,
+                 std::ostream& out, uint64_t max_cycles) {
   std::vector<Watch> watches;
+  const SourceView source(lines);
   out << "c30run debugger: `help` lists the commands\n";
-  where(out, m);
+  where(out, m, source);
   std::string line;
   while (out << "(c30) " << std::flush, std::getline(in, line)) {
     std::istringstream words(line);
@@ -54,10 +57,36 @@ int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, s
     if (cmd.empty()) continue;
     if (cmd == "q" || cmd == "quit") return 0;
     if (cmd == "help" || cmd == "h") {
-      out << "b ADDR|SYM  delete ADDR  s [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]  w ADDR|SYM  q\n";
+      out << "b ADDR|SYM|FILE:LINE  delete ADDR|FILE:LINE  s [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]  w ADDR|SYM"
+             "  where  list [FILE:LINE|LINE]  q\n";
+      continue;
+    }
+    if (cmd == "where") {
+      where(out, m, source);
+      continue;
+    }
+    if (cmd == "list" || cmd == "l") {
+      source.list(out, m.cpu().state().pc, a);
       continue;
     }
     uint32_t address = 0;
+    if ((cmd == "b" || cmd == "delete") && a.find(':') != std::string::npos) {
+      std::string error;
+      const auto at = source.resolve(a, error);
+      if (at.addresses.empty()) {
+        out << "error: " << error << "\n";
+        continue;
+      }
+      for (uint32_t pc : at.addresses) {
+        if (cmd == "b") m.add_breakpoint(pc);
+        else m.remove_breakpoint(pc);
+      }
+      if (!at.note.empty()) out << at.note << "\n";
+      out << (cmd == "b" ? "breakpoint at " : "breakpoint removed at ") << at.name << " (";
+      for (size_t i = 0; i < at.addresses.size(); ++i) out << (i ? " " : "") << format_word(at.addresses[i], 6);
+      out << ")\n";
+      continue;
+    }
     if (cmd == "b" || cmd == "delete" || cmd == "w") {
       if (!resolve(a, program, address)) {
         out << "error: '" << a << "' is neither a symbol nor a hex address\n";
@@ -122,7 +151,7 @@ int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, s
       if (end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault) out << "stopped: " << m.cpu().fault().message << "\n";
       else if (end != sim::RunEnd::kCycleLimit) out << "stopped: " << sim::run_end_name(end) << "\n";
       else if (m.cycle() >= max_cycles) out << "stopped: --max-cycles reached\n";
-      where(out, m);
+      where(out, m, source);
       continue;
     }
     out << "error: unknown command '" << cmd << "' (help lists them)\n";

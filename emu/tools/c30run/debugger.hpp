@@ -5,18 +5,21 @@
 //   s [N]             step N instructions  x ADDR|SYMBOL [N]    memory words
 //   c                 continue             w ADDR|SYMBOL        watchpoint (stop when the word changes)
 //   q                 quit
+// With line numbers (c30cc -g) a breakpoint may be FILE:LINE, stops show the
+// source line, `where` shows it again and `list [FILE:LINE|LINE]` prints source.
 #pragma once
 
 #include <istream>
 #include <ostream>
 
 #include "coff/coff.hpp"
+#include "coff/line_info.hpp"
 #include "sim/machine.hpp"
 
 namespace c30::tools {
 
 // Runs the command loop until `q` or end of input; returns c30run's exit status.
-int run_debugger(sim::Machine& machine, const coff::File& program, std::istream& in, std::ostream& out,
-                 uint64_t max_cycles);
+int run_debugger(sim::Machine& machine, const coff::File& program, const coff::LineTable& lines, std::istream& in,
+                 std::ostream& out, uint64_t max_cycles);
 
 }  // namespace c30::tools

@@ -8,6 +8,7 @@
 
 #include "arith/number_text.hpp"
 #include "coff/coff.hpp"
+#include "coff/line_info.hpp"
 #include "debugger.hpp"
 #include "profile/profiler.hpp"
 #include "run_report.hpp"
@@ -47,7 +48,7 @@ bool parse_clock(const std::string& text, double& hz) {
 int main(int argc, char** argv) {
   CLI::App app{"c30run: run a TMS320C30 COFF executable on the emulator"};
   std::string program, mode = "cycle", clock = "40MHz", on_unmapped = "warn", trace_file, chrome_file, folded_file;
-  bool profile = false, debug = false;
+  bool profile = false, profile_lines = false, debug = false;
   uint64_t max_cycles = 100'000'000;
   bool regs = false, stats = false;
   std::vector<std::string> dumps;
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
   app.add_option("--trace", trace_file, "write one line per executed instruction to FILE");
   app.add_flag("--debug", debug, "interactive debugger: breakpoints, step, continue, registers, memory, watchpoints");
   app.add_flag("--profile", profile, "print cycles, instructions and stalls per function (COFF symbols)");
+  app.add_flag("--profile-lines", profile_lines,
+               "print cycles, instructions and stalls per source line (needs line numbers: c30cc -g)");
   app.add_option("--chrome-trace", chrome_file, "write function/interrupt spans as Chrome Trace Event JSON (Perfetto)");
   app.add_option("--folded", folded_file, "write folded stacks weighted by cycles (flame graphs)");
   app.footer(
@@ -102,13 +105,28 @@ int main(int argc, char** argv) {
     requests.push_back(r);
   }
 
+  // Line numbers are decoded only for the tools that use them.
+  c30::coff::LineTable lines;
+  if (profile_lines || debug) {
+    c30::coff::LineTableResult decoded = c30::coff::read_line_table(*file.file);
+    if (!decoded.error.empty()) {
+      std::cerr << "c30run: error: " << program << ": bad line-number information: " << decoded.error << "\n";
+      return kExitUsage;
+    }
+    lines = std::move(decoded.table);
+    if (profile_lines && lines.empty()) {
+      std::cerr << "c30run: warning: " << program << " has no line numbers (compile with c30cc -g); "
+                << "--profile-lines shows functions only\n";
+    }
+  }
+
   c30::sim::Machine machine(config);
   std::string error;
   if (!machine.load(*file.file, error)) {
     std::cerr << "c30run: error: " << program << ": " << error << "\n";
     return kExitUsage;
   }
-  if (debug) return c30::tools::run_debugger(machine, *file.file, std::cin, std::cout, max_cycles);
+  if (debug) return c30::tools::run_debugger(machine, *file.file, lines, std::cin, std::cout, max_cycles);
   std::ofstream trace_out;
   c30::tools::Tracer tracer(trace_out, *file.file);
   if (!trace_file.empty()) {
@@ -118,8 +136,9 @@ int main(int argc, char** argv) {
       return kExitUsage;
     }
   }
-  const bool profiling = profile || !chrome_file.empty() || !folded_file.empty();
+  const bool profiling = profile || profile_lines || !chrome_file.empty() || !folded_file.empty();
   c30::profile::Profiler profiler(*file.file, machine, !chrome_file.empty());
+  if (profile_lines) profiler.set_lines(lines);
   struct Observers {
     c30::tools::Tracer* tracer;
     c30::profile::Profiler* profiler;
@@ -160,6 +179,10 @@ int main(int argc, char** argv) {
   for (const auto& r : requests) c30::tools::print_dump(std::cout, machine.bus(), r);
   if (stats) c30::tools::print_stats(std::cout, machine);
   if (profile) profiler.write_profile(std::cout);
+  if (profile_lines) {
+    if (profile) std::cout << "\n";
+    profiler.write_line_profile(std::cout);
+  }
   auto write_out = [&](const std::string& path, auto&& body) {
     std::ofstream out(path);
     body(out);

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{"c30cc: a C-subset cross-compiler for the TMS320C30 (docs/c-subset.md)"};
   std::vector<std::string> inputs, includes, defines;
   std::string output, command_file;
-  bool asm_only = false, object_only = false, fast_mpyi = false, no_comments = false;
+  bool asm_only = false, object_only = false, fast_mpyi = false, no_comments = false, line_info = false;
   app.add_option("FILES", inputs, "C sources (.c), assembly (.asm) or objects (.obj)")->required();
   app.add_option("-o", output, "output file (default a.out when linking)");
   app.add_flag("-S", asm_only, "write assembly (FILE.asm) with C source lines as comments");
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("-T", command_file, "linker command file (default: the C30 map, see c30ld)");
   app.add_flag("--fast-mpyi", fast_mpyi, "int * int with one MPYI (exact only for 24-bit operands)");
   app.add_flag("--no-source-comments", no_comments, "leave C source lines out of the assembly");
+  app.add_flag("-g", line_info, "source-line information (COFF line numbers) for c30run --profile-lines and --debug");
   app.footer("Diagnostics: file:line:col: error: message. Exit status: 0 ok, 1 compile/assemble/link errors, 2 bad usage.");
   try {
     app.parse(argc, argv);
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   opt.defines = defines;
   opt.fast_mpyi = fast_mpyi;
   opt.source_comments = !no_comments;
+  opt.line_info = line_info;
   if ((asm_only || object_only) && !output.empty() && inputs.size() > 1) {
     std::cerr << "c30cc: error: -o with -S or -c takes one input\n";
     return 2;
