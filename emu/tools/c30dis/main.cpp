@@ -45,6 +45,7 @@ int disassemble_file(const std::string& path) {
   Labels labels;
   for (const auto& s : f.symbols) {
     if (s.section <= 0 || s.storage_class == c30::coff::kClassFile) continue;
+    if (s.storage_class == c30::coff::kClassFunction) continue;  // .bf/.ef line markers
     if (static_cast<size_t>(s.section) > f.sections.size()) continue;
     if (s.name == f.sections[static_cast<size_t>(s.section) - 1].name) continue;  // section symbols
     labels.emplace(static_cast<uint32_t>(s.value) & 0xFFFFFFu, s.name);
