@@ -20,8 +20,8 @@ def bin_dir() -> pathlib.Path:
 def run_tool(bin_dir):
     """Runs a tool by name; returns the CompletedProcess (text mode)."""
 
-    def run(name, *args, stdin=None):
+    def run(name, *args, stdin=None, cwd=None):
         return subprocess.run([str(bin_dir / name), *map(str, args)], input=stdin,
-                              capture_output=True, text=True, timeout=60)
+                              capture_output=True, text=True, timeout=60, cwd=cwd)
 
     return run

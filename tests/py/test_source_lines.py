@@ -1,0 +1,162 @@
+"""c30cc -g line numbers as c30run uses them: --profile-lines and --debug."""
+import re
+import struct
+
+import pytest
+
+# Line numbers matter: the tests name them.
+SOURCE = """int data[64];
+volatile int result;
+
+int sum(int n)
+{
+    int s = 0;
+    int i;
+    for (i = 0; i < n; i++)
+        s += data[i] << 1;
+    return s;
+}
+
+int main(void)
+{
+    int k;
+    for (k = 0; k < 64; k++) data[k] = k;
+    result = sum(64);
+    return 0;
+}
+"""
+LOOP_BODY = 9   # runs 64 times
+LOOP_HEAD = 8   # initialisation and first test: once
+RETURN = 10
+
+
+def build(run_tool, tmp_path, *flags, name="loop"):
+    src = tmp_path / "loop.c"
+    src.write_text(SOURCE)
+    out = tmp_path / f"{name}.out"
+    p = run_tool("c30cc", *flags, src, "-o", out)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
+def tables(stdout):
+    """--profile then --profile-lines: {function: (cycles, instructions)}, {(line, function): (cycles, instructions)}."""
+    functions, lines = {}, {}
+    head, tail = stdout.split("\n\n")
+    for row in head.splitlines()[1:]:
+        f = row.split()
+        functions[f[0]] = (int(f[1]), int(f[3]))
+    for row in tail.splitlines()[1:]:
+        line = "(no line)" if row.startswith("(no line)") else row.split()[0]
+        function, cycles, _, instructions, _ = row[len(line):].split()
+        lines[(line, function)] = (int(cycles), int(instructions))
+    return functions, lines
+
+
+@pytest.fixture()
+def program(run_tool, tmp_path):
+    return build(run_tool, tmp_path, "-g")
+
+
+def test_assembly_carries_line_directives(run_tool, tmp_path):
+    src = tmp_path / "loop.c"
+    src.write_text(SOURCE)
+    p = run_tool("c30cc", "-g", "--no-source-comments", "-S", src, "-o", tmp_path / "loop.asm")
+    assert p.returncode == 0, p.stderr
+    text = (tmp_path / "loop.asm").read_text()
+    assert '\t.file\t"loop.c"' in text
+    assert "\t.func\t_sum" in text and "\t.endfunc" in text
+    assert f"\t.line\t{LOOP_BODY}\n" in text
+    assert "; loop.c:" not in text  # -g alone adds no comments
+    plain = run_tool("c30cc", "-S", src, "-o", tmp_path / "plain.asm")
+    assert plain.returncode == 0 and ".line" not in (tmp_path / "plain.asm").read_text()
+
+
+@pytest.mark.parametrize("level", ["-O0", "-O1", "-O2"])
+def test_g_does_not_change_the_code(run_tool, tmp_path, level):
+    words = []
+    for flags, name in ((["-g"], "g"), ([], "plain")):
+        out = build(run_tool, tmp_path, level, *flags, name=name)
+        dis = run_tool("c30dis", out)
+        assert dis.returncode == 0, dis.stderr
+        words.append([l for l in dis.stdout.splitlines() if not l.endswith(":")])
+    assert words[0] == words[1]
+
+
+def test_cycles_per_line_add_up_and_follow_the_source(run_tool, program):
+    p = run_tool("c30run", program, "--profile", "--profile-lines")
+    assert p.returncode == 0, p.stderr
+    functions, lines = tables(p.stdout)
+    # Every function's line rows add up to its row in the function table.
+    for fn, (cycles, instructions) in functions.items():
+        mine = [v for (_, f), v in lines.items() if f == fn]
+        assert sum(c for c, _ in mine) == cycles, fn
+        assert sum(i for _, i in mine) == instructions, fn
+    assert sum(c for c, _ in lines.values()) == sum(c for c, _ in functions.values())
+    body = lines[(f"loop.c:{LOOP_BODY}", "_sum")]
+    # The loop body is the hot line: most of _sum, and 64 passes of the same instructions.
+    assert body[0] > 0.8 * functions["_sum"][0]
+    assert body[1] % 64 == 0
+    assert 0 < lines[(f"loop.c:{LOOP_HEAD}", "_sum")][1] < 8
+    assert 0 < lines[(f"loop.c:{RETURN}", "_sum")][1] < 8
+    assert ("(no line)", "_c_int00") in lines  # the runtime has no line numbers
+    # The function table is unchanged by --profile-lines.
+    alone = run_tool("c30run", program, "--profile")
+    assert alone.stdout == p.stdout.split("\n\n")[0] + "\n"
+
+
+def test_profile_lines_without_line_numbers_warns(run_tool, tmp_path):
+    out = build(run_tool, tmp_path)
+    p = run_tool("c30run", out, "--profile-lines")
+    assert p.returncode == 0
+    assert "has no line numbers (compile with c30cc -g)" in p.stderr
+    rows = p.stdout.splitlines()[1:]
+    assert rows and all(r.startswith("(no line)") for r in rows)
+
+
+def test_debugger_breaks_on_a_source_line(run_tool, program, tmp_path):
+    script = "b loop.c:9\nc\nwhere\nlist\nc\nb loop.c:7\nb loop.c:99\nb other.c:1\nq\n"
+    p = run_tool("c30run", program, "--debug", stdin=script, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    out = p.stdout
+    assert re.search(r"breakpoint at loop\.c:9 \(0x[0-9A-F]{6}\)", out)
+    stops = re.findall(r"stopped: breakpoint\ncycle (\d+)  PC ([0-9A-F]{6}) .*\nat loop\.c:9 \(_sum\): s \+= data\[i\] << 1;", out)
+    assert len(stops) == 2 and stops[0][1] == stops[1][1] and int(stops[1][0]) > int(stops[0][0])
+    assert re.search(r"^=>    9          s \+= data\[i\] << 1;$", out.replace("(c30) ", ""), re.M)
+    assert "line 7 has no code; using line 8" in out
+    assert "loop.c has no code at or after line 99" in out
+    assert "no line numbers for 'other.c'" in out
+
+
+def test_debugger_without_line_numbers_explains(run_tool, tmp_path):
+    out = build(run_tool, tmp_path)
+    p = run_tool("c30run", out, "--debug", stdin="b loop.c:9\nlist\nq\n")
+    assert "has no line numbers (compile it with c30cc -g)" in p.stdout
+    assert "no source line at PC" in p.stdout
+
+
+def line_table_offset(data):
+    """File offset and count of .text's line entries (COFF2 header layout, docs/coff.md)."""
+    nsec, opthdr = struct.unpack_from("<H", data, 2)[0], struct.unpack_from("<H", data, 16)[0]
+    for i in range(nsec):
+        h = 22 + opthdr + 48 * i
+        if data[h:h + 8].rstrip(b"\0") == b".text":
+            return struct.unpack_from("<I", data, h + 28)[0], struct.unpack_from("<I", data, h + 36)[0]
+    raise AssertionError("no .text")
+
+
+def test_corrupt_line_numbers_are_errors(run_tool, program, tmp_path):
+    good = program.read_bytes()
+    at, count = line_table_offset(good)
+    assert count > 2
+    bad_symbol = bytearray(good)
+    struct.pack_into("<I", bad_symbol, at, 0x7FFFFFFF)  # the first entry names a function by index
+    (tmp_path / "bad1.out").write_bytes(bad_symbol)
+    p = run_tool("c30run", tmp_path / "bad1.out")
+    assert p.returncode == 2 and "names symbol index 2147483647" in p.stderr
+    bad_address = bytearray(good)
+    struct.pack_into("<I", bad_address, at + 6, 0x7FFFFF)  # the second: an address far outside
+    (tmp_path / "bad2.out").write_bytes(bad_address)
+    p = run_tool("c30run", tmp_path / "bad2.out", "--profile-lines")
+    assert p.returncode == 2 and "bad line-number information" in p.stderr and "lies outside function" in p.stderr
+    assert run_tool("c30run", tmp_path / "bad2.out").returncode == 0  # a plain run does not need them
