@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "coff/coff.hpp"
+#include "coff/line_info.hpp"
 #include "isa/decoder.hpp"
 #include "isa/instruction_table.hpp"
 
@@ -147,6 +148,21 @@ coff::File executable() {
   return f;
 }
 
+// An executable with source-line information (docs/coff.md): .file with a
+// long name, a function with its aux entry, .bf/.ef, and its line entries.
+coff::File with_lines() {
+  coff::File f = executable();
+  f.flags &= static_cast<uint16_t>(~coff::kNoLineNumbers);
+  f.symbols.clear();
+  f.symbols.push_back(coff::file_symbol("a_long_directory/loop.c"));
+  f.symbols.push_back({"_main", 0x40, 2, coff::kTypeFunction, coff::kClassExternal, {coff::function_aux(3)}, {}});
+  f.symbols.push_back({".bf", 0x40, 2, 0, coff::kClassFunction, {coff::line_aux(12)}, {}});
+  f.symbols.push_back({".ef", 0x43, 2, 0, coff::kClassFunction, {coff::line_aux(14)}, {}});
+  coff::link_debug_symbols(f);
+  f.sections[1].line_numbers = {{2, 0}, {0x40, 1}, {0x41, 3}, {0x42, 2}};
+  return f;
+}
+
 // COFF1 written by a big-endian host: 22-byte header, one 40-byte section header.
 std::vector<uint8_t> big_endian_coff1() {
   std::vector<uint8_t> b(22 + 40 + 8, 0);
@@ -212,6 +228,7 @@ void make_coff(const fs::path& dir) {
   save(dir / "executable.coff", exe);
   save(dir / "big_endian_coff1.coff", big_endian_coff1());
   save(dir / "coff0.coff", coff0());
+  save(dir / "with_lines.coff", coff::write(with_lines()));
 
   // Truncations: inside the file header, inside the section table, inside the
   // raw data, inside the symbol table, and the string table's last byte.
