@@ -160,3 +160,20 @@ def test_corrupt_line_numbers_are_errors(run_tool, program, tmp_path):
     p = run_tool("c30run", tmp_path / "bad2.out", "--profile-lines")
     assert p.returncode == 2 and "bad line-number information" in p.stderr and "lies outside function" in p.stderr
     assert run_tool("c30run", tmp_path / "bad2.out").returncode == 0  # a plain run does not need them
+
+
+def stops_at(stdout):
+    return [int(n) for n in re.findall(r"^(?:\(c30\) )?at loop\.c:(\d+) ", stdout, re.M)]
+
+
+def test_debugger_steps_by_source_line(run_tool, program):
+    # Into sum: 6, 8 (line 7 has no code), then the loop body each pass.
+    p = run_tool("c30run", program, "--debug", stdin="b loop.c:6\nc\nn\nn\nn\nq\n")
+    assert stops_at(p.stdout) == [6, 8, 9, 9]
+    # Over the call in line 17: the next stop is line 18, nothing of sum in between.
+    p = run_tool("c30run", program, "--debug", stdin="b loop.c:17\nc\nn\nq\n")
+    assert stops_at(p.stdout) == [17, 18]
+    # A deleted line breakpoint no longer stops.
+    p = run_tool("c30run", program, "--debug", stdin="b loop.c:9\ndelete loop.c:9\nc\nq\n")
+    assert "breakpoint removed at loop.c:9" in p.stdout and "stopped: halted" in p.stdout
+    assert stops_at(p.stdout) == []

@@ -31,6 +31,17 @@ bool resolve(const std::string& text, const coff::File& program, uint32_t& addre
   return false;
 }
 
+// +1 for a call or interrupt just taken, -1 for a return, else 0.
+int call_depth_change(const core::StepInfo& info) {
+  using S = isa::Semantics;
+  int change = info.interrupt_taken ? 1 : 0;
+  if (!info.row || !info.took_branch) return change;
+  const S k = info.row->semantics;
+  if (k == S::kCall || k == S::kCallCondReg || k == S::kCallCondRel || k == S::kTrapCond) ++change;
+  if (k == S::kRetSCond || k == S::kRetICond) --change;
+  return change;
+}
+
 void where(std::ostream& out, sim::Machine& m, const SourceView& source) {
   const uint32_t pc = m.cpu().state().pc;
   isa::DisassemblyOptions opt;
@@ -57,8 +68,8 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
     if (cmd.empty()) continue;
     if (cmd == "q" || cmd == "quit") return 0;
     if (cmd == "help" || cmd == "h") {
-      out << "b ADDR|SYM|FILE:LINE  delete ADDR|FILE:LINE  s [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]  w ADDR|SYM"
-             "  where  list [FILE:LINE|LINE]  q\n";
+      out << "b ADDR|SYM|FILE:LINE  delete ADDR|FILE:LINE  s [N]  n [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]"
+             "  w ADDR|SYM  where  list [FILE:LINE|LINE]  q\n";
       continue;
     }
     if (cmd == "where") {
@@ -131,11 +142,26 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       }
       continue;
     }
-    if (cmd == "s" || cmd == "c") {
-      const uint64_t count = cmd == "s" ? (a.empty() ? 1 : std::strtoull(a.c_str(), nullptr, 0)) : UINT64_MAX;
+    const bool by_line = cmd == "n" || cmd == "next";
+    if (by_line && lines.empty()) {
+      out << "error: the program has no line numbers (compile it with c30cc -g)\n";
+      continue;
+    }
+    if (cmd == "s" || cmd == "c" || by_line) {
+      const uint64_t count = cmd == "c" ? UINT64_MAX : a.empty() ? 1 : std::strtoull(a.c_str(), nullptr, 0);
+      // `n`: to the start of a source line, not inside a call made meanwhile
+      // (calls and interrupts taken count up, returns down).
+      int64_t depth = 0;
       sim::RunEnd end = sim::RunEnd::kCycleLimit;
-      for (uint64_t i = 0; i < count && m.cycle() < max_cycles; ++i) {
+      uint64_t done = 0;  // instructions, or lines with `n`
+      while (done < count && m.cycle() < max_cycles) {
         end = m.step();
+        if (!by_line) {
+          ++done;
+        } else {
+          depth += call_depth_change(m.cpu().last_step());
+          if (end == sim::RunEnd::kCycleLimit && depth <= 0 && source.is_line_start(m.cpu().state().pc)) ++done;
+        }
         bool watched = false;
         for (Watch& w : watches) {
           const uint32_t now = m.bus().peek(w.address);

@@ -3,6 +3,7 @@
 //   b ADDR|SYMBOL     breakpoint           d [ADDR|SYMBOL] [N]  disassemble (default: around PC)
 //   delete ADDR       remove breakpoint    r                    registers
 //   s [N]             step N instructions  x ADDR|SYMBOL [N]    memory words
+//   n [N]             step N source lines (over calls; needs line numbers)
 //   c                 continue             w ADDR|SYMBOL        watchpoint (stop when the word changes)
 //   q                 quit
 // With line numbers (c30cc -g) a breakpoint may be FILE:LINE, stops show the

@@ -30,6 +30,11 @@ class SourceView {
   void show_location(std::ostream& out, uint32_t pc) const;
   // Ten lines around FILE:LINE, LINE (in the current file) or, with no spec, PC's line.
   void list(std::ostream& out, uint32_t pc, const std::string& spec) const;
+  // PC is the first instruction of a line entry.
+  bool is_line_start(uint32_t pc) const {
+    const coff::LineEntry* e = lines_.at(pc);
+    return e && e->address == pc;
+  }
 
  private:
   const std::vector<std::string>* text(uint32_t file) const;
