@@ -101,8 +101,8 @@ class Emitter {
   void source_line(const std::string& text) {
     const size_t colon = text.find(':');
     const unsigned long n = colon == std::string::npos ? 0 : std::strtoul(text.c_str() + colon + 1, nullptr, 10);
-    if (opt_.line_info && n > 0) {
-      const std::string file = text.substr(0, colon);
+    const std::string file = colon == std::string::npos ? "" : text.substr(0, colon);
+    if (opt_.line_info && n > 0 && !file.empty() && file.find('"') == std::string::npos) {
       if (file != file_) line("\t.file\t\"" + file + "\"");
       file_ = file;
       line("\t.line\t" + std::to_string(n));

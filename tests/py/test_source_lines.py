@@ -72,11 +72,39 @@ def test_assembly_carries_line_directives(run_tool, tmp_path):
     assert plain.returncode == 0 and ".line" not in (tmp_path / "plain.asm").read_text()
 
 
+# -O2 turns these loops into RPTB, RPTS and the parallel multiply-accumulate.
+KERNELS = """float a[32], b[32];
+int c[32];
+volatile float out;
+volatile int iout;
+
+int main(void)
+{
+    int i;
+    float acc = 0.0f;
+    int s = 0;
+    for (i = 0; i < 32; i++) { a[i] = i; b[i] = 2.0f; c[i] = i; }
+    for (i = 0; i < 32; i++)
+        acc += a[i] * b[i];
+    for (i = 0; i < 32; i++)
+        s += c[i];
+    out = acc;
+    iout = s;
+    return 0;
+}
+"""
+
+
+@pytest.mark.parametrize("source", [SOURCE, KERNELS], ids=["loop", "kernels"])
 @pytest.mark.parametrize("level", ["-O0", "-O1", "-O2"])
-def test_g_does_not_change_the_code(run_tool, tmp_path, level):
+def test_g_does_not_change_the_code(run_tool, tmp_path, level, source):
     words = []
+    src = tmp_path / "k.c"
+    src.write_text(source)
     for flags, name in ((["-g"], "g"), ([], "plain")):
-        out = build(run_tool, tmp_path, level, *flags, name=name)
+        out = tmp_path / f"{name}.out"
+        p = run_tool("c30cc", level, *flags, src, "-o", out)
+        assert p.returncode == 0, p.stderr
         dis = run_tool("c30dis", out)
         assert dis.returncode == 0, dis.stderr
         words.append([l for l in dis.stdout.splitlines() if not l.endswith(":")])
