@@ -8,7 +8,8 @@
 // On top of that, this target checks one property across modules: when the
 // source assembles without errors, the COFF object the assembler writes must
 // be readable by c30::coff::read (the linker's and loader's reader), with as
-// many sections as the program has.
+// many sections as the program has, and its line information (.func/.line)
+// must decode (coff/line_info.hpp).
 //
 // Known issue A1 (docs/reliability.md): fuzz_assemble's loader answers every
 // include path containing "fuzz" with the input itself, and the source reader
@@ -30,6 +31,7 @@
 #include "asm/fuzz.hpp"
 #include "asm/object_writer.hpp"
 #include "coff/coff.hpp"
+#include "coff/line_info.hpp"
 #include "fuzz_check.hpp"
 
 namespace {
@@ -74,5 +76,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FUZZ_CHECK(back.file.has_value(), "an error-free assembly writes an object that coff::read rejects: " +
                                         back.error.message + " (at byte " + std::to_string(back.error.offset) + ")");
   FUZZ_CHECK(back.file->sections.size() == file.sections.size(), "the object read back has a different section count");
+  // Line directives that assembled give line information the decoder accepts, one function per .func with lines.
+  const c30::coff::LineTableResult lines = c30::coff::read_line_table(*back.file);
+  FUZZ_CHECK(lines.error.empty(), "an error-free assembly writes line information the decoder rejects: " + lines.error);
+  FUZZ_CHECK(lines.table.functions.size() == result.program.functions.size(), "line information lost a function");
   return 0;
 }
