@@ -49,30 +49,31 @@ FunctionStats& Profiler::line_slot(uint32_t pc, const std::string& function) {
   return *line_slot_;
 }
 
-void Profiler::write_line_profile(std::ostream& out) const {
-  struct Row {
-    std::string line, function;
-    const FunctionStats* stats;
-  };
-  std::vector<Row> rows;
+std::vector<LineRow> Profiler::line_rows() const {
+  std::vector<LineRow> rows;
   for (size_t k = 0; k < line_stats_.size(); ++k) {
     if (line_stats_[k].instructions == 0) continue;
     const coff::LineEntry& e = *slot_entry_[k];
-    rows.push_back({lines_->file_of(e) + ":" + std::to_string(e.line), lines_->functions[e.function].name, &line_stats_[k]});
+    rows.push_back({lines_->file_of(e) + ":" + std::to_string(e.line), lines_->functions[e.function].name, line_stats_[k]});
   }
-  for (const auto& [name, stats] : unlined_) rows.push_back({"(no line)", name, &stats});
-  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
-    if (a.stats->cycles != b.stats->cycles) return a.stats->cycles > b.stats->cycles;
+  for (const auto& [name, stats] : unlined_) rows.push_back({"(no line)", name, stats});
+  std::sort(rows.begin(), rows.end(), [](const LineRow& a, const LineRow& b) {
+    if (a.stats.cycles != b.stats.cycles) return a.stats.cycles > b.stats.cycles;
     return a.line != b.line ? a.line < b.line : a.function < b.function;
   });
+  return rows;
+}
+
+void Profiler::write_line_profile(std::ostream& out) const {
+  const std::vector<LineRow> rows = line_rows();
   uint64_t total = 0;
-  for (const Row& r : rows) total += r.stats->cycles;
+  for (const LineRow& r : rows) total += r.stats.cycles;
   char text[256];
   std::snprintf(text, sizeof text, "%-24s %-24s %12s %7s %12s %10s\n", "line", "function", "cycles", "%", "instructions",
                 "stalls");
   out << text;
-  for (const Row& r : rows) {
-    const FunctionStats& s = *r.stats;
+  for (const LineRow& r : rows) {
+    const FunctionStats& s = r.stats;
     std::snprintf(text, sizeof text, "%-24s %-24s %12llu %6.2f%% %12llu %10llu\n", r.line.c_str(), r.function.c_str(),
                   static_cast<unsigned long long>(s.cycles),
                   total ? 100.0 * static_cast<double>(s.cycles) / static_cast<double>(total) : 0.0,

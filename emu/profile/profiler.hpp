@@ -30,6 +30,12 @@ struct FunctionStats {
   std::array<uint64_t, static_cast<size_t>(core::StallCause::kCount)> stalls_by_cause{};
 };
 
+// One row of the per-line profile: "FILE:LINE" or "(no line)", and the function.
+struct LineRow {
+  std::string line, function;
+  FunctionStats stats;
+};
+
 class Profiler {
  public:
   Profiler(const coff::File& program, const sim::Machine& machine, bool chrome);
@@ -38,7 +44,9 @@ class Profiler {
   // Attribute costs to source lines too (the table must outlive the profiler).
   void set_lines(const coff::LineTable& lines);
   void write_profile(std::ostream& out) const;
-  // One row per source line (file:line) and one per function without lines.
+  // One row per source line (file:line) and one per function without lines,
+  // by cycles (then by name); write_line_profile prints them.
+  std::vector<LineRow> line_rows() const;
   void write_line_profile(std::ostream& out) const;
   void write_folded(std::ostream& out) const;
   void write_chrome_trace(std::ostream& out, double cycle_us);
