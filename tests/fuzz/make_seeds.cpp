@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "coff/coff.hpp"
+#include "coff/line_info.hpp"
 #include "isa/decoder.hpp"
 #include "isa/instruction_table.hpp"
 
@@ -96,16 +97,16 @@ coff::File object() {
   tables.data = {0x3F800000};
   tables.size = 1;
   f.sections = {text, data, bss, tables};
-  coff::Symbol file_sym{".file", 0, coff::kSectionDebug, 0, coff::kClassFile, {}};
+  coff::Symbol file_sym{".file", 0, coff::kSectionDebug, 0, coff::kClassFile, {}, {}};
   file_sym.aux.push_back({});
   std::memcpy(file_sym.aux[0].data(), "prog.asm", 8);
   f.symbols = {file_sym,
-               {".text", 0, 1, 0, coff::kClassStatic, {}},
-               {".data", 0, 2, 0, coff::kClassStatic, {}},
-               {"table_of_coefficients", 0, 4, 0, coff::kClassExternal, {}},
-               {"main", 0, 1, 0, coff::kClassExternal, {}},
-               {"_external_function", 0, coff::kSectionUndefined, 0, coff::kClassExternal, {}},
-               {"CONST", 0x1234, coff::kSectionAbsolute, 0, coff::kClassStatic, {}}};
+               {".text", 0, 1, 0, coff::kClassStatic, {}, {}},
+               {".data", 0, 2, 0, coff::kClassStatic, {}, {}},
+               {"table_of_coefficients", 0, 4, 0, coff::kClassExternal, {}, {}},
+               {"main", 0, 1, 0, coff::kClassExternal, {}, {}},
+               {"_external_function", 0, coff::kSectionUndefined, 0, coff::kClassExternal, {}, {}},
+               {"CONST", 0x1234, coff::kSectionAbsolute, 0, coff::kClassStatic, {}, {}}};
   return f;
 }
 
@@ -136,7 +137,7 @@ coff::File executable() {
   copy.data = {1, 0x809800, 7};
   copy.size = 3;
   f.sections = {vectors, text, bss, copy};
-  f.symbols = {{"_c_int00", 0x40, 2, 0, coff::kClassExternal, {}}};
+  f.symbols = {{"_c_int00", 0x40, 2, 0, coff::kClassExternal, {}, {}}};
   coff::OptionalHeader h;
   h.text_size = 12;
   h.data_size = 4;
@@ -144,6 +145,21 @@ coff::File executable() {
   h.entry = 0x40;
   h.text_start = 0x40;
   f.optional_header = h;
+  return f;
+}
+
+// An executable with source-line information (docs/coff.md): .file with a
+// long name, a function with its aux entry, .bf/.ef, and its line entries.
+coff::File with_lines() {
+  coff::File f = executable();
+  f.flags &= static_cast<uint16_t>(~coff::kNoLineNumbers);
+  f.symbols.clear();
+  f.symbols.push_back(coff::file_symbol("a_long_directory/loop.c"));
+  f.symbols.push_back({"_main", 0x40, 2, coff::kTypeFunction, coff::kClassExternal, {coff::function_aux(3)}, {}});
+  f.symbols.push_back({".bf", 0x40, 2, 0, coff::kClassFunction, {coff::line_aux(12)}, {}});
+  f.symbols.push_back({".ef", 0x43, 2, 0, coff::kClassFunction, {coff::line_aux(14)}, {}});
+  coff::link_debug_symbols(f);
+  f.sections[1].line_numbers = {{2, 0}, {0x40, 1}, {0x41, 3}, {0x42, 2}};
   return f;
 }
 
@@ -212,6 +228,7 @@ void make_coff(const fs::path& dir) {
   save(dir / "executable.coff", exe);
   save(dir / "big_endian_coff1.coff", big_endian_coff1());
   save(dir / "coff0.coff", coff0());
+  save(dir / "with_lines.coff", coff::write(with_lines()));
 
   // Truncations: inside the file header, inside the section table, inside the
   // raw data, inside the symbol table, and the string table's last byte.

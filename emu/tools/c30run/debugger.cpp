@@ -8,6 +8,7 @@
 #include "arith/number_text.hpp"
 #include "isa/disassembler.hpp"
 #include "run_report.hpp"
+#include "source_view.hpp"
 
 namespace c30::tools {
 
@@ -30,22 +31,35 @@ bool resolve(const std::string& text, const coff::File& program, uint32_t& addre
   return false;
 }
 
-void where(std::ostream& out, sim::Machine& m) {
+// +1 for a call or interrupt just taken, -1 for a return, else 0.
+int call_depth_change(const core::StepInfo& info) {
+  using S = isa::Semantics;
+  int change = info.interrupt_taken ? 1 : 0;
+  if (!info.row || !info.took_branch) return change;
+  const S k = info.row->semantics;
+  if (k == S::kCall || k == S::kCallCondReg || k == S::kCallCondRel || k == S::kTrapCond) ++change;
+  if (k == S::kRetSCond || k == S::kRetICond) --change;
+  return change;
+}
+
+void where(std::ostream& out, sim::Machine& m, const SourceView& source) {
   const uint32_t pc = m.cpu().state().pc;
   isa::DisassemblyOptions opt;
   opt.address = pc;
   char line[64];
   std::snprintf(line, sizeof line, "cycle %llu  PC %06X  ", static_cast<unsigned long long>(m.cycle()), pc);
   out << line << isa::disassemble(m.bus().peek(pc), opt) << "\n";
+  source.show_location(out, pc);
 }
 
 }  // namespace
 
-int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, std::ostream& out,
-                 uint64_t max_cycles) {
+int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTable& lines, std::istream& in,
+                 std::ostream& out, uint64_t max_cycles) {
   std::vector<Watch> watches;
+  const SourceView source(lines);
   out << "c30run debugger: `help` lists the commands\n";
-  where(out, m);
+  where(out, m, source);
   std::string line;
   while (out << "(c30) " << std::flush, std::getline(in, line)) {
     std::istringstream words(line);
@@ -54,10 +68,36 @@ int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, s
     if (cmd.empty()) continue;
     if (cmd == "q" || cmd == "quit") return 0;
     if (cmd == "help" || cmd == "h") {
-      out << "b ADDR|SYM  delete ADDR  s [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]  w ADDR|SYM  q\n";
+      out << "b ADDR|SYM|FILE:LINE  delete ADDR|FILE:LINE  s [N]  n [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]"
+             "  w ADDR|SYM  where  list [FILE:LINE|LINE]  q\n";
+      continue;
+    }
+    if (cmd == "where") {
+      where(out, m, source);
+      continue;
+    }
+    if (cmd == "list" || cmd == "l") {
+      source.list(out, m.cpu().state().pc, a);
       continue;
     }
     uint32_t address = 0;
+    if ((cmd == "b" || cmd == "delete") && a.find(':') != std::string::npos) {
+      std::string error;
+      const auto at = source.resolve(a, error);
+      if (at.addresses.empty()) {
+        out << "error: " << error << "\n";
+        continue;
+      }
+      for (uint32_t pc : at.addresses) {
+        if (cmd == "b") m.add_breakpoint(pc);
+        else m.remove_breakpoint(pc);
+      }
+      if (!at.note.empty()) out << at.note << "\n";
+      out << (cmd == "b" ? "breakpoint at " : "breakpoint removed at ") << at.name << " (";
+      for (size_t i = 0; i < at.addresses.size(); ++i) out << (i ? " " : "") << format_word(at.addresses[i], 6);
+      out << ")\n";
+      continue;
+    }
     if (cmd == "b" || cmd == "delete" || cmd == "w") {
       if (!resolve(a, program, address)) {
         out << "error: '" << a << "' is neither a symbol nor a hex address\n";
@@ -102,11 +142,26 @@ int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, s
       }
       continue;
     }
-    if (cmd == "s" || cmd == "c") {
-      const uint64_t count = cmd == "s" ? (a.empty() ? 1 : std::strtoull(a.c_str(), nullptr, 0)) : UINT64_MAX;
+    const bool by_line = cmd == "n" || cmd == "next";
+    if (by_line && lines.empty()) {
+      out << "error: the program has no line numbers (compile it with c30cc -g)\n";
+      continue;
+    }
+    if (cmd == "s" || cmd == "c" || by_line) {
+      const uint64_t count = cmd == "c" ? UINT64_MAX : a.empty() ? 1 : std::strtoull(a.c_str(), nullptr, 0);
+      // `n`: to the start of a source line, not inside a call made meanwhile
+      // (calls and interrupts taken count up, returns down).
+      int64_t depth = 0;
       sim::RunEnd end = sim::RunEnd::kCycleLimit;
-      for (uint64_t i = 0; i < count && m.cycle() < max_cycles; ++i) {
+      uint64_t done = 0;  // instructions, or lines with `n`
+      while (done < count && m.cycle() < max_cycles) {
         end = m.step();
+        if (!by_line) {
+          ++done;
+        } else {
+          depth += call_depth_change(m.cpu().last_step());
+          if (end == sim::RunEnd::kCycleLimit && depth <= 0 && source.is_line_start(m.cpu().state().pc)) ++done;
+        }
         bool watched = false;
         for (Watch& w : watches) {
           const uint32_t now = m.bus().peek(w.address);
@@ -122,7 +177,7 @@ int run_debugger(sim::Machine& m, const coff::File& program, std::istream& in, s
       if (end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault) out << "stopped: " << m.cpu().fault().message << "\n";
       else if (end != sim::RunEnd::kCycleLimit) out << "stopped: " << sim::run_end_name(end) << "\n";
       else if (m.cycle() >= max_cycles) out << "stopped: --max-cycles reached\n";
-      where(out, m);
+      where(out, m, source);
       continue;
     }
     out << "error: unknown command '" << cmd << "' (help lists them)\n";
