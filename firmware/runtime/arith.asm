@@ -116,44 +116,84 @@ __modi:
 __modi_done:
         rets
 
-* __divf: R0 = R0 / R1 (float), within 1 ulp of single precision and exact
-* when the quotient is a single (1/0.5 = 2). Newton-Raphson on x ~ 1/|b|:
-* x0 = 1.5 * 2^(-e-1) for |b| = m * 2^e, then x = x * (2 - |b| * x) five
-* times (MPYF reads 24-bit mantissas: x converges to ~2^-23). Then one
-* correction with the remainder: q = rnd(a * x), r = a - q * |b|, q + r * x,
-* rounded to single by RND. About 45 cycles (docs/performance.md).
+* __divf: R0 = R0 / R1 (float), within 1 ulp of single precision (nearly always
+* correctly rounded) and exact when the quotient is a single (1/0.5 = 2).
+* Both operands are brought to [1,2) by their exponents (a = a' 2^ea,
+* |b| = m 2^eb), so no intermediate can overflow or underflow: y ~ 1/m from
+* 24/17 - 8/17 m (within 1/17) and two Newton-Raphson steps y = y(2 - m y)
+* (to ~1.2e-5); then q = rnd(a' y), the remainder a' - q m with m split into
+* rnd(m) + rest (m may have 32 bits: a register operand), q + remainder * y,
+* rounded to single by RND; times 2^(ea - eb) in two halves (MPYF saturates an
+* overflow, flushes an underflow to 0). a / 0 = the largest single with a's
+* sign, 0 / 0 = 0. About 60 cycles (docs/performance.md).
 __divf:
-        push    R1                      ; bit 31 = the sign of b
-        pushf   R0                      ; the dividend
-        absf    R1,R2                   ; R2 = |b|
-        pushf   R2
-        pop     R3                      ; R3 = single-precision word of |b|
-        ash     -24,R3                  ; exponent e
-        negi    R3
-        subi    1,R3                    ; -e-1
-        ash     24,R3
-        ldi     0x40,R0
-        lsh     16,R0                   ; mantissa .5 (bit 22)
-        or      R0,R3
-        push    R3
-        popf    R3                      ; x0
-        ldi     4,AR0
-__divf_loop:
-        mpyf3   R3,R2,R0                ; |b| * x
-        subrf   2.0,R0                  ; 2 - |b| * x
-        mpyf    R0,R3                   ; x = x * (2 - |b| * x)
-        db      AR0,__divf_loop
-        popf    R0                      ; a
-        mpyf3   R3,R0,R1                ; q = a * x
-        rnd     R1                      ; q with a 24-bit mantissa: what MPYF reads of it
-        mpyf    R1,R2                   ; q * |b|
-        subrf   R0,R2                   ; r = a - q * |b|
-        mpyf    R3,R2                   ; r * x
-        addf    R2,R1                   ; q + r * x
-        rnd     R1,R0                   ; to the nearest single
-        pop     R1                      ; the sign word of b
-        cmpi    0,R1
+        ldf     R1,R1
+        beq     __divf_by0
+        ldf     R0,R0
+        beq     __divf_done             ; 0 / b = 0
+        ldi     R0,R2
+        xor     R1,R2
+        push    R2                      ; bit 31: the sign of the quotient
+        absf    R0
+        absf    R1
+        pushf   R0
+        pop     R2
+        pushf   R1
+        pop     R3
+        ash     -24,R2
+        ash     -24,R3
+        subi    R3,R2
+        push    R2                      ; k = ea - eb
+        lde     1.0,R0                  ; a' in [1,2)
+        lde     1.0,R1                  ; m in [1,2)
+        rnd     R1,R3                   ; mh
+        subf    R3,R1                   ; ml = m - mh (exact)
+        pushf   R1                      ; MPYF reads 24 bits of it: a single keeps them
+        ldf     @__divf_c1,R2
+        mpyf    R3,R2
+        subrf   @__divf_c0,R2           ; y0
+        mpyf3   R2,R3,R1
+        subrf   2.0,R1
+        mpyf    R1,R2                   ; y1
+        mpyf3   R2,R3,R1
+        subrf   2.0,R1
+        mpyf    R1,R2                   ; y2 ~ 1/m
+        mpyf3   R2,R0,R1
+        rnd     R1                      ; q
+        mpyf    R1,R3
+        subrf   R0,R3                   ; a' - q mh
+        popf    R0
+        mpyf    R1,R0
+        subf    R0,R3                   ; - q ml
+        mpyf    R2,R3
+        addf    R3,R1
+        rnd     R1,R0                   ; a'/m, rounded: in [0.5, 2]
+        pop     R1                      ; k
+        ldi     R1,R2
+        ash     -1,R2                   ; k1 = floor(k/2)
+        subi    R2,R1                   ; k2 = k - k1: both in [-127, 127]
+        lsh     24,R1
+        lsh     24,R2
+        push    R1
+        popf    R1
+        push    R2
+        popf    R2
+        mpyf    R2,R0
+        mpyf    R1,R0                   ; exact unless out of range
+        pop     R1
+        ldi     R1,R1
         bge     __divf_done
         negf    R0
 __divf_done:
         rets
+__divf_by0:
+        ldf     R0,R0                   ; 0 / 0 = 0
+        ldfgt   @__divf_max,R0          ; LDFcond keeps the flags
+        ldflt   @__divf_negmax,R0
+        rets
+
+        .data
+__divf_c0:      .float 1.4117647409439087       ; 24/17
+__divf_c1:      .float 0.47058823704719543      ; 8/17
+__divf_max:     .word  07F7FFFFFh               ; the largest single
+__divf_negmax:  .word  07F800001h               ; its negation
