@@ -43,9 +43,12 @@ ObjectResult assemble(const std::string& assembly, const std::string& name);
 
 // The runtime's assembly sources (embedded at build time): crt0 first, crtend last.
 const std::vector<std::pair<std::string, std::string>>& runtime_sources();
+// Library modules (math.asm, string.asm): linked only when referenced.
+const std::vector<std::pair<std::string, std::string>>& runtime_library_sources();
 
 // Links user objects with the runtime and a vector table made from the
-// `__c30_vector_N` symbols the objects define. Empty command file = default map.
+// `__c30_vector_N` symbols the objects define; a library module joins when an
+// object (or another module) refers to a symbol it defines. Empty command file = default map.
 link::Result link_with_runtime(const std::vector<link::InputObject>& objects, const std::string& command_file,
                                const std::string& command_file_name);
 

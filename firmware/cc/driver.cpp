@@ -172,6 +172,50 @@ ObjectResult assemble(const std::string& assembly, const std::string& name) {
   return r;
 }
 
+namespace {
+
+bool defines(const coff::File& f, const std::string& name) {
+  for (const auto& s : f.symbols)
+    if (s.storage_class == coff::kClassExternal && s.section != coff::kSectionUndefined && s.name == name) return true;
+  return false;
+}
+
+// Adds each library module that defines a symbol some object refers to and
+// nothing defines yet, until no module is wanted (modules may use each other).
+void add_library_modules(std::vector<link::InputObject>& all, DiagnosticList& diags) {
+  // assembled once per process: every test program links against the same text
+  static const std::vector<ObjectResult> kAssembled = [] {
+    std::vector<ObjectResult> v;
+    for (const auto& [name, text] : runtime_library_sources()) v.push_back(assemble(text, name));
+    return v;
+  }();
+  std::vector<std::pair<std::string, coff::File>> lib;
+  for (size_t i = 0; i < kAssembled.size(); ++i) {
+    for (const auto& d : kAssembled[i].diagnostics.all()) diags.report(d);
+    if (kAssembled[i].object) lib.emplace_back(runtime_library_sources()[i].first, *kAssembled[i].object);
+  }
+  std::vector<bool> used(lib.size(), false);
+  for (bool more = true; more;) {
+    more = false;
+    std::set<std::string> defined, wanted;
+    for (const auto& o : all)
+      for (const auto& s : o.file.symbols)
+        if (s.storage_class == coff::kClassExternal)
+          (s.section == coff::kSectionUndefined ? wanted : defined).insert(s.name);
+    for (size_t i = 0; i < lib.size(); ++i) {
+      if (used[i]) continue;
+      for (const auto& w : wanted)
+        if (!defined.count(w) && defines(lib[i].second, w)) {
+          used[i] = more = true;
+          all.push_back({lib[i].first, lib[i].second});
+          break;
+        }
+    }
+  }
+}
+
+}  // namespace
+
 link::Result link_with_runtime(const std::vector<link::InputObject>& objects, const std::string& command_file,
                                const std::string& command_file_name) {
   link::Result fail;
@@ -193,6 +237,7 @@ link::Result link_with_runtime(const std::vector<link::InputObject>& objects, co
     }
   }
   for (size_t i = 1; i + 1 < rt.size(); ++i) add_asm(rt[i].first, rt[i].second);
+  add_library_modules(all, fail.diagnostics);
   // vector table: word 0 = reset, words 1-63 = interrupts and traps (TI-UG 6-22)
   std::string vt = "\t.sect\t\".vectors\"\n\t.word\t_c_int00\n";
   for (int v = 1; v < 64; ++v) {

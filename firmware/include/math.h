@@ -1,0 +1,33 @@
+/* math.h for c30cc (docs/c-subset.md, "Runtime library"): firmware/runtime/math.asm.
+ * float and double are both C30 single precision. Accuracy (measured against
+ * the host's libm, tests/unit/cc/test_mathlib.cpp) and cycles: docs. The C30 has
+ * no NaN or infinity: a domain error gives the documented value below, an
+ * overflow the largest single, an underflow 0. */
+#ifndef __c30cc__
+/* Host compilers that see firmware/include (the native controller build) get their own. */
+#include_next <math.h>
+#else
+#ifndef C30_MATH_H
+#define C30_MATH_H
+
+float fabsf(float x);          /* exact */
+float sqrtf(float x);          /* correctly rounded nearly always; sqrtf(x < 0) = 0 */
+float recipf(float x);         /* 1/x (c30cc extension); recipf(0) = 3.4028235e38 */
+float sinf(float x);           /* |x| < 51471 for the stated accuracy */
+float cosf(float x);
+float expf(float x);           /* > 88.72: 3.4028235e38; < -88.03: 0 */
+float atan2f(float y, float x); /* in [-pi, pi]; atan2f(0, x) = 0 (x >= 0) or pi (x < 0) */
+
+/* The double names: the same functions (double is the same type here). */
+#define fabs(x) fabsf(x)
+#define sqrt(x) sqrtf(x)
+#define sin(x) sinf(x)
+#define cos(x) cosf(x)
+#define exp(x) expf(x)
+#define atan2(y, x) atan2f(y, x)
+
+#define M_PI 3.14159265358979323846
+#define M_PI_2 1.57079632679489661923
+
+#endif
+#endif
