@@ -114,9 +114,12 @@ recip_0:
         rets
 
 * float sinf(float x), float cosf(float x). k = nearest integer to x * 2/pi,
-* r = x - k pi/2 with pi/2 in three pieces (16 + 16 + 24 bits: k*P1 and k*P2
-* are exact for |k| < 2^15, i.e. |x| < 51471; beyond, the reduction loses
-* accuracy, see docs). Then on |r| <= pi/4, z = r^2:
+* r = x - k pi/2 with pi/2 = p1 + p2 + p3 + p4 (12, 12, 12 and 24 significant
+* bits, within 2e-21, Cody-Waite): k p1, k p2, k p3 and x - k p1 are exact for
+* |k| < 2^19, i.e. |x| < 823550 (k p4 is too small for its truncation to show).
+* Beyond that k p1 is inexact (absolute error up to ~0.004 at 2^23), and for
+* |x * 2/pi| >= 2^23 (|x| > 1.3e7, floats 2 or more apart) the result is 0:
+* no Payne-Hanek reduction. Then on |r| <= pi/4, z = r^2:
 *   sin r = r + r z S(z)        cos r = (1 - z/2) + z^2 C(z)
 * S and C: degree-2 fits (relative error 2^-27 and 2^-32). r^2 is formed as
 * rh^2 + 2 rh rl (rh = rnd(r), rl = r - rh) so that 1 - z/2 is exact to 2^-31.
@@ -131,6 +134,9 @@ sincos:
         ldf     *-AR0(1),R0             ; x
         ldf     @sc_2opi,R1
         mpyf    R0,R1
+        absf    R1,R2
+        cmpf    @sc_big,R2
+        bge     sc_huge
         addf    0.5,R1
         fix     R1,R1                   ; k (FIX floors)
         addi    R1,AR1                  ; quadrant
@@ -141,7 +147,10 @@ sincos:
         ldf     @sc_p2,R2
         mpyf    R1,R2
         subf    R2,R0
-        mpyf    @sc_p3,R1
+        ldf     @sc_p3,R2
+        mpyf    R1,R2
+        subf    R2,R0
+        mpyf    @sc_p4,R1
         subf    R1,R0                   ; r
         rnd     R0,R1                   ; rh
         subf3   R1,R0,R2                ; rl (exact)
@@ -186,6 +195,9 @@ sc_sign:
         beq     sc_done
         negf    R0
 sc_done:
+        rets
+sc_huge:
+        ldf     0.0,R0
         rets
 
 * float expf(float x). x is clamped to [-100, 100] (beyond, the result has
@@ -387,9 +399,11 @@ rc_c0:    .float 1.4117647409439087     ; 24/17
 rc_c1:    .float 0.47058823704719543    ; 8/17
 rc_max:   .word  07F7FFFFFh             ; the largest single
 sc_2opi:  .float 0.6366197466850281     ; 2/pi
-sc_p1:    .float 1.57080078125          ; pi/2 = p1 + p2 + p3 + O(2^-59)
-sc_p2:    .float -4.454399459064007e-06
-sc_p3:    .float -5.564431554416771e-11
+sc_big:   .float 8388608.0              ; 2^23
+sc_p1:    .float 1.57080078125          ; pi/2 = p1 + p2 + p3 + p4 + 2e-21
+sc_p2:    .float -4.453584551811218e-06
+sc_p3:    .float -8.706138032721356e-10
+sc_p4:    .float 6.223371969669989e-14
 sc_s0:    .float -0.16666653752326965   ; (sin r - r)/r^3 ~ S(r^2)
 sc_s1:    .float 0.008332131430506706
 sc_s2:    .float -0.0001951086742337793

@@ -183,18 +183,35 @@ TEST_CASE("mathlib: float division (__divf) within 1 ulp over a wide exponent ra
   std::printf("__divf: worst %lld ulp, %d of %zu correctly rounded\n", static_cast<long long>(worst), exact, a.size());
 }
 
-TEST_CASE("mathlib: sinf and cosf within 1 ulp for |x| < 51471", "[runtime][mathlib]") {
+TEST_CASE("mathlib: sinf and cosf within 1 ulp for |x| < 823550 (k < 2^19)", "[runtime][mathlib]") {
   Lcg r{44};
   std::vector<uint32_t> a = {kZero, single(1e-30), single(-1e-30), single(M_PI), single(-M_PI), single(M_PI / 2),
-                             single(M_PI / 4), single(51470.0), single(-51470.0)};
-  while (a.size() < 1500) a.push_back(random_single(r, -20, 15.6, true));
-  while (a.size() < 3000) a.push_back(single(20 * r.uniform() - 10));
-  // the floats nearest k pi/2 (r tiny: the reduction's precision shows)
+                             single(M_PI / 4), single(823549.0), single(-823549.0), kSmallest, kLeastNegative};
+  while (a.size() < 1500) a.push_back(random_single(r, -20, 19.6, true));
+  while (a.size() < 2800) a.push_back(single(20 * r.uniform() - 10));
+  // the floats nearest k pi/2 (r small: the precision of the reduction shows)
   for (int k = 1; k < 200; ++k) a.push_back(single(k * M_PI / 2));
+  for (int i = 0; i < 200; ++i) a.push_back(single((r.next() % (1u << 19)) * M_PI / 2));
   const auto s = run_unary("sinf", a);
   const auto c = run_unary("cosf", a);
   check("sinf", a, s, [](double x) { return std::sin(x); }, 1);
   check("cosf", a, c, [](double x) { return std::cos(x); }, 1);
+}
+
+TEST_CASE("mathlib: sinf and cosf beyond 823550: bounded error, 0 past 2^23 * pi/2", "[runtime][mathlib]") {
+  Lcg r{45};
+  std::vector<uint32_t> mid, huge = {kLargest, kMostNegative, single(1.4e7), single(-1e9), single(3e20)};
+  while (mid.size() < 400) mid.push_back(random_single(r, 19.7, 23.5, true));
+  const auto s = run_unary("sinf", mid), c = run_unary("cosf", mid);
+  double worst = 0;
+  for (size_t i = 0; i < mid.size(); ++i) {
+    const double x = value(mid[i]);
+    worst = std::max({worst, std::fabs(value(s[i]) - std::sin(x)), std::fabs(value(c[i]) - std::cos(x))});
+  }
+  std::printf("sinf/cosf for |x| in 2^19.7..2^23.5: worst absolute error %.3g\n", worst);
+  CHECK(worst < 0.01);
+  for (uint32_t w : run_unary("sinf", huge)) CHECK(w == kZero);
+  for (uint32_t w : run_unary("cosf", huge)) CHECK(w == kZero);
 }
 
 TEST_CASE("mathlib: expf within 1 ulp; overflow saturates, underflow gives 0", "[runtime][mathlib]") {
