@@ -127,46 +127,46 @@ __modi_done:
 * overflow, flushes an underflow to 0). a / 0 = the largest single with a's
 * sign, 0 / 0 = 0. About 60 cycles (docs/performance.md).
 __divf:
-        ldf     R1,R1
-        beq     __divf_by0
         ldf     R0,R0
-        beq     __divf_done             ; 0 / b = 0
+        beqd    __divf_done             ; 0 / b = 0 (the slots keep R0)
         ldi     R0,R2
-        xor     R1,R2
-        push    R2                      ; bit 31: the sign of the quotient
-        absf    R0
-        absf    R1
-        pushf   R0
-        pop     R2
+        xor     R1,R2                   ; bit 31: the sign of the quotient (of a when b = 0)
+        absf    R0,R3                   ; |a|
+        ldf     R1,R1
+        beqd    __divf_by0
+        absf    R1                      ; |b|
+        pushf   R3
+        pop     R0                      ; the word of |a|
+        push    R2
         pushf   R1
-        pop     R3
+        pop     R2
+        ash     -24,R0
         ash     -24,R2
-        ash     -24,R3
-        subi    R3,R2
-        push    R2                      ; k = ea - eb
-        lde     1.0,R0                  ; a' in [1,2)
+        subi    R2,R0
+        push    R0                      ; k = ea - eb
+        lde     1.0,R3                  ; a' in [1,2)
         lde     1.0,R1                  ; m in [1,2)
-        rnd     R1,R3                   ; mh
-        subf    R3,R1                   ; ml = m - mh (exact)
+        rnd     R1,R0                   ; mh
+        subf    R0,R1                   ; ml = m - mh (exact)
         pushf   R1                      ; MPYF reads 24 bits of it: a single keeps them
         ldf     @__divf_c1,R2
-        mpyf    R3,R2
+        mpyf    R0,R2
         subrf   @__divf_c0,R2           ; y0
-        mpyf3   R2,R3,R1
+        mpyf3   R2,R0,R1
         subrf   2.0,R1
         mpyf    R1,R2                   ; y1
-        mpyf3   R2,R3,R1
+        mpyf3   R2,R0,R1
         subrf   2.0,R1
         mpyf    R1,R2                   ; y2 ~ 1/m
-        mpyf3   R2,R0,R1
+        mpyf3   R2,R3,R1
         rnd     R1                      ; q
-        mpyf    R1,R3
-        subrf   R0,R3                   ; a' - q mh
-        popf    R0
         mpyf    R1,R0
-        subf    R0,R3                   ; - q ml
-        mpyf    R2,R3
-        addf    R3,R1
+        subrf   R3,R0                   ; a' - q mh
+        popf    R3
+        mpyf    R1,R3
+        subf    R3,R0                   ; - q ml
+        mpyf    R2,R0
+        addf    R0,R1
         rnd     R1,R0                   ; a'/m, rounded: in [0.5, 2]
         pop     R1                      ; k
         ldi     R1,R2
@@ -180,15 +180,14 @@ __divf:
         popf    R2
         mpyf    R2,R0
         mpyf    R1,R0                   ; exact unless out of range
-        pop     R1
-        ldi     R1,R1
-        bge     __divf_done
-        negf    R0
+        negf    R0,R1
+        pop     R2                      ; the sign word (POP sets N)
+        ldflt   R1,R0
 __divf_done:
         rets
 __divf_by0:
-        ldf     R0,R0                   ; 0 / 0 = 0
-        ldfgt   @__divf_max,R0          ; LDFcond keeps the flags
+        ldi     R2,R2                   ; the sign of a (a != 0 here)
+        ldfu    @__divf_max,R0          ; LDFcond keeps the flags
         ldflt   @__divf_negmax,R0
         rets
 

@@ -9,6 +9,8 @@
 * only touch the correction. Operands that MPYF must see whole are first
 * rounded with RND (half the error of truncation, and unbiased). Results are
 * rounded to single with RND, so storing them (STF truncates) keeps the value.
+* A standard branch costs 4 cycles: tests use delayed branches (their 3 slots
+* do work that is harmless on the other path) or conditional loads.
 * Accuracy and cycles: docs/c-subset.md and docs/performance.md.
         .global _sqrtf, _recipf, _sinf, _cosf, _expf, _atan2f, _fabsf
 
@@ -25,7 +27,7 @@ _fabsf:
 _sqrtf:
         ldi     SP,AR0
         ldf     *-AR0(1),R0
-        ble     sqrt_le0
+        bled    sqrt_le0
         pushf   R0
         pop     R1                      ; the single word: exponent e in bits 31-24
         ldi     R1,AR1
@@ -74,7 +76,7 @@ sqrt_le0:
 _recipf:
         ldi     SP,AR0
         ldf     *-AR0(1),R0
-        beq     recip_0
+        beqd    recip_0
         absf    R0,R1
         pushf   R1
         pop     AR1
@@ -101,16 +103,13 @@ _recipf:
         push    R2
         popf    R2                      ; 2^-e (e = -128 cannot occur: x != 0)
         mpyf    R2,R1                   ; exact, or underflow to 0 for |x| > 2^127
+        negf    R1,R2                   ; exact
         ldf     R0,R0
-        bge     recip_pos
-        negf    R1                      ; exact
-recip_pos:
-        ldf     R1,R0
+        ldfge   R1,R0
+        ldflt   R2,R0
         rets
 recip_0:
-        ldi     @rc_max,R0
-        push    R0
-        popf    R0
+        ldf     @rc_max,R0
         rets
 
 * float sinf(float x), float cosf(float x). k = nearest integer to x * 2/pi,
@@ -125,18 +124,21 @@ recip_0:
 * rh^2 + 2 rh rl (rh = rnd(r), rl = r - rh) so that 1 - z/2 is exact to 2^-31.
 * Quadrant (k, plus 1 for cosf) bit 0 picks cos r, bit 1 negates.
 _cosf:
-        ldi     1,AR1                   ; cos x = sin(x + pi/2)
-        b       sincos
-_sinf:
-        ldi     0,AR1
-sincos:
         ldi     SP,AR0
+        bud     sc_x
+        ldi     1,AR1                   ; cos x = sin(x + pi/2)
+        ldf     *-AR0(1),R0
+        ldf     @sc_2opi,R1
+_sinf:
+        ldi     SP,AR0
+        ldi     0,AR1
         ldf     *-AR0(1),R0             ; x
         ldf     @sc_2opi,R1
+sc_x:
         mpyf    R0,R1
         absf    R1,R2
         cmpf    @sc_big,R2
-        bge     sc_huge
+        bged    sc_huge
         addf    0.5,R1
         fix     R1,R1                   ; k (FIX floors)
         addi    R1,AR1                  ; quadrant
@@ -152,11 +154,11 @@ sincos:
         subf    R2,R0
         mpyf    @sc_p4,R1
         subf    R1,R0                   ; r
+        tstb    1,AR1
+        bnzd    sc_cos
         rnd     R0,R1                   ; rh
         subf3   R1,R0,R2                ; rl (exact)
         mpyf    R1,R2                   ; w = rh rl
-        tstb    1,AR1
-        bnz     sc_cos
         mpyf3   R1,R1,R3
         addf    R2,R3
         addf    R2,R3
@@ -171,7 +173,11 @@ sincos:
         rnd     R3                      ; z S(z)
         mpyf    R1,R3
         addf    R3,R0                   ; r + rh z S(z)
-        b       sc_sign
+        rnd     R0
+        negf    R0,R1
+        tstb    2,AR1
+        ldfne   R1,R0
+        rets
 sc_cos:
         ldf     R1,R3
         mpyf    0.5,R3
@@ -189,12 +195,10 @@ sc_cos:
         mpyf    R2,R3
         mpyf    R2,R3                   ; z^2 C(z)
         addf    R3,R0
-sc_sign:
         rnd     R0
+        negf    R0,R1
         tstb    2,AR1
-        beq     sc_done
-        negf    R0
-sc_done:
+        ldfne   R1,R0
         rets
 sc_huge:
         ldf     0.0,R0
@@ -273,10 +277,10 @@ _atan2f:
         push    R4
         pushf   R4
         push    R5
+        absf    *-AR0(1),R0             ; a
+        bzd     at_axis
         pushf   R5
         absf    *-AR0(2),R1             ; b
-        absf    *-AR0(1),R0             ; a
-        beq     at_axis
         ldf     R0,R2
         cmpf    R1,R2
         ldflt   R1,R2                   ; max(a, b)
@@ -289,28 +293,24 @@ _atan2f:
         popf    R3                      ; 2^-E
         mpyf    R3,R0
         mpyf    R3,R1
-        ldi     0,AR1
-        ldf     @at_t8,R2
-        mpyf    R1,R2
-        cmpf    R2,R0
-        ble     at_div                  ; n = a, d = b
-        ldi     2,AR1
-        ldf     @at_t38,R2
-        mpyf    R1,R2
-        cmpf    R2,R0
-        bgt     at_swap
-        ldi     1,AR1
-        subf3   R1,R0,R2                ; a - b (exact)
-        addf    R0,R1                   ; a + b (exact)
-        ldf     R2,R0
-        b       at_div
-at_swap:
-        ldf     R0,R2                   ; n = b, d = a
-        ldf     R1,R0
-        ldf     R2,R1
-at_div:
-        rnd     R1,R4                   ; dh
-        subf3   R4,R1,R5                ; dl = d - dh (exact)
+        subf3   R1,R0,R2                ; n = a - b (exact)
+        addf3   R1,R0,R3                ; d = a + b (exact)
+        ldi     1,AR1                   ; the middle octant unless:
+        ldf     @at_t8,R4
+        mpyf    R1,R4
+        cmpf    R4,R0
+        ldfle   R0,R2                   ; n = a, d = b
+        ldfle   R1,R3
+        ldile   0,AR1
+        ldf     @at_t38,R4
+        mpyf    R1,R4
+        cmpf    R4,R0
+        ldfgt   R1,R2                   ; n = b, d = a
+        ldfgt   R0,R3
+        ldigt   2,AR1
+        ldf     R2,R0                   ; n
+        rnd     R3,R4                   ; dh
+        subf3   R4,R3,R5                ; dl = d - dh (exact)
         ldf     R4,R1
         lde     1.0,R1                  ; m
         ldf     @rc_c1,R2
@@ -359,37 +359,37 @@ at_div:
         rnd     R3
         mpyf    R1,R3
         addf    R3,R0                   ; atan u
-        cmpi    1,AR1
-        blt     at_quad
-        beq     at_b
-        negf    R0
-        addf    @at_pi2l,R0
-        addf    @at_pi2h,R0
-        b       at_quad
-at_b:
-        addf    @at_pi4l,R0
-        addf    @at_pi4h,R0
-        b       at_quad
-at_axis:
-        ldf     0.0,R0
+        negf    R0,R3
+        cmpi    1,AR1                   ; LT: t = atan u; EQ: pi/4 + atan u; GT: pi/2 - atan u
+        ldfgt   R3,R0
+        ldfu    0.0,R1
+        ldfu    0.0,R2
+        ldfeq   @at_pi4l,R1
+        ldfeq   @at_pi4h,R2
+        ldfgt   @at_pi2l,R1
+        ldfgt   @at_pi2h,R2
+        addf    R1,R0
+        addf    R2,R0
 at_quad:
-        ldf     *-AR0(2),R1
-        bge     at_sign
-        negf    R0
-        addf    @at_pil,R0
-        addf    @at_pih,R0              ; pi - t
-at_sign:
+        negf    R0,R1
+        addf    @at_pil,R1
+        addf    @at_pih,R1              ; pi - t
+        ldf     *-AR0(2),R2
+        ldflt   R1,R0                   ; x < 0
         rnd     R0
-        ldf     *-AR0(1),R1
-        bge     at_done
-        negf    R0
-at_done:
+        negf    R0,R1
+        ldf     *-AR0(1),R2
+        ldflt   R1,R0                   ; y < 0
         popf    R5
         pop     R5
         popf    R4
         pop     R4
         rets
-
+at_axis:
+        bud     at_quad                 ; y = 0: t = 0 (the slots of BZD pushed R5)
+        ldf     0.0,R0
+        nop
+        nop
         .data
 * Every constant below is exactly the single written (24 significant bits).
 sq_a0:    .float 1.3353995084762573     ; 1/sqrt(m) ~ a0 + a1 m + a2 m^2 on [1,4)

@@ -4,40 +4,45 @@
 * result in R0; changes R0-R2, AR0-AR2, RC, RS, RE, ST only.
         .global _memcpy, _memset
 
-* void *memcpy(void *dst, const void *src, size_t n): n + 9 cycles for n >= 2
-* (RPTS over a parallel LDI || STI: one word per cycle). Returns dst.
+* void *memcpy(void *dst, const void *src, size_t n): RPTS over a parallel
+* LDI || STI, one word per cycle; the arguments are read before the ARs are
+* written (an AR written just before it addresses memory stalls 2 cycles).
+* Returns dst. Cycles: docs/performance.md.
 _memcpy:
         ldi     SP,AR0
-        ldi     *-AR0(2),AR1            ; src
+        ldi     *-AR0(3),R1             ; n
+        ldi     *-AR0(2),R2             ; src
         ldi     *-AR0(1),R0             ; dst, the result
-        ldi     R0,AR2
-        ldi     *-AR0(3),R1
+        ldi     R2,AR1
         subi    2,R1                    ; n - 2: the repeat count of the pairs
-        blt     memcpy_short
-        ldi     *AR1++,R2               ; word 0
+        bltd    memcpy_short
+        ldi     R0,AR2
+        nop
+        ldi     *AR1++,R2               ; word 0 (harmless when n = 0)
         rpts    R1
         ldi     *AR1++,R2               ; loads word i + 1 while storing word i
 ||      sti     R2,*AR2++
         sti     R2,*AR2                 ; the last word
         rets
 memcpy_short:
-        addi    1,R1                    ; n - 1
-        blt     memcpy_done             ; n = 0
-        ldi     *AR1,R2
+        cmpi    -1,R1                   ; n = 1?
+        bne     memcpy_done
         sti     R2,*AR2
 memcpy_done:
         rets
 
 * void *memset(void *dst, int c, size_t n): the whole word c into n words
-* (unsigned char is 32 bits here); n + 8 cycles. Returns dst.
+* (unsigned char is 32 bits here). Returns dst.
 _memset:
         ldi     SP,AR0
-        ldi     *-AR0(1),R0             ; dst, the result
-        ldi     R0,AR1
+        ldi     *-AR0(3),R2             ; n
         ldi     *-AR0(2),R1             ; c
-        ldi     *-AR0(3),R2
+        ldi     *-AR0(1),R0             ; dst, the result
         subi    1,R2                    ; n - 1
-        blt     memset_done             ; n = 0
+        bltd    memset_done             ; n = 0
+        ldi     R0,AR1
+        nop
+        nop
         rpts    R2
         sti     R1,*AR1++
 memset_done:
