@@ -92,10 +92,20 @@ uint32_t random_single(Lcg& r, double lo, double hi, bool signs) {
   return single((signs && (r.next() & 1)) ? -v : v);
 }
 
+// |got - exact| in units of the spacing of singles at the exact value (for the
+// record: a distance of 1 from the rounded reference is < 1.5 ulp from exact).
+double ulps_from_exact(uint32_t got, double exact) {
+  if (exact == 0) return 0;
+  int e = 0;
+  std::frexp(exact, &e);  // |exact| in [2^(e-1), 2^e)
+  return std::fabs(value(got) - exact) / std::ldexp(1.0, e - 24);
+}
+
 struct Sweep {
   int64_t worst = 0;
   uint32_t worst_arg = 0;
   int total = 0, exact = 0;
+  double worst_exact = 0;  // in ulps of the exact value, where it is a normal single
 };
 
 // Checks got against the libm reference for every argument; returns the stats.
@@ -109,11 +119,16 @@ Sweep check(const char* name, const std::vector<uint32_t>& a, const std::vector<
               << "), libm " << value(want) << " (0x" << want << std::dec << "): " << d << " ulp");
     CHECK(d <= bound);
     if (d > s.worst) { s.worst = d; s.worst_arg = a[i]; }
+    const double e = ref(value(a[i]));
+    if (std::fabs(e) > 1e-37 && std::fabs(e) < 1e38) {
+      CHECK(ulps_from_exact(q[i], e) <= 1.0);  // the target: within 1 ulp of the exact value
+      s.worst_exact = std::max(s.worst_exact, ulps_from_exact(q[i], e));
+    }
     s.exact += d == 0;
     ++s.total;
   }
-  std::printf("%s: worst %lld ulp (at %.9g), %d of %d correctly rounded\n", name, static_cast<long long>(s.worst),
-              value(s.worst_arg), s.exact, s.total);
+  std::printf("%s: worst %lld ulp from the rounded libm value (at %.9g), %.3f ulp from the exact; %d of %d correctly rounded\n",
+              name, static_cast<long long>(s.worst), value(s.worst_arg), s.worst_exact, s.exact, s.total);
   return s;
 }
 
@@ -172,15 +187,20 @@ TEST_CASE("mathlib: float division (__divf) within 1 ulp over a wide exponent ra
   const auto q = run_calls(kDecl, "fa[i] / fb[i]", a, b);
   int64_t worst = 0;
   int exact = 0;
+  double worst_exact = 0;
   for (size_t i = 0; i < a.size(); ++i) {
-    const uint32_t want = single(value(a[i]) / value(b[i]));
+    const double e = value(a[i]) / value(b[i]);
+    const uint32_t want = single(e);
     const int64_t d = ulp_distance(q[i], want);
     INFO(value(a[i]) << " / " << value(b[i]) << " = " << value(q[i]) << ", exact " << value(want));
     CHECK(d <= 1);
     worst = std::max(worst, d);
+    CHECK(ulps_from_exact(q[i], e) <= 1.0);
+    worst_exact = std::max(worst_exact, ulps_from_exact(q[i], e));
     exact += d == 0;
   }
-  std::printf("__divf: worst %lld ulp, %d of %zu correctly rounded\n", static_cast<long long>(worst), exact, a.size());
+  std::printf("__divf: worst %lld ulp from the rounded quotient, %.3f ulp from the exact; %d of %zu correctly rounded\n",
+              static_cast<long long>(worst), worst_exact, exact, a.size());
 }
 
 TEST_CASE("mathlib: sinf and cosf within 1 ulp for |x| < 823550 (k < 2^19)", "[runtime][mathlib]") {
@@ -249,16 +269,23 @@ TEST_CASE("mathlib: atan2f within 1 ulp in all four quadrants; zeros and axes", 
   const auto q = run_calls(kDecl, "atan2f(fa[i], fb[i])", y, x);
   int64_t worst = 0;
   int exact = 0;
+  double worst_exact = 0;
   for (size_t i = 0; i < y.size(); ++i) {
     const double yy = value(y[i]), xx = value(x[i]);
-    const uint32_t want = single(std::atan2(yy, xx));
+    const double e = std::atan2(yy, xx);
+    const uint32_t want = single(e);
     const int64_t d = ulp_distance(q[i], want);
     INFO("atan2f(" << yy << ", " << xx << ") = " << value(q[i]) << ", libm " << value(want) << ": " << d << " ulp");
     CHECK(d <= 1);
     worst = std::max(worst, d);
+    if (std::fabs(e) > 1e-37) {
+      CHECK(ulps_from_exact(q[i], e) <= 1.0);
+      worst_exact = std::max(worst_exact, ulps_from_exact(q[i], e));
+    }
     exact += d == 0;
   }
-  std::printf("atan2f: worst %lld ulp, %d of %zu correctly rounded\n", static_cast<long long>(worst), exact, y.size());
+  std::printf("atan2f: worst %lld ulp from the rounded libm value, %.3f ulp from the exact; %d of %zu correctly rounded\n",
+              static_cast<long long>(worst), worst_exact, exact, y.size());
 }
 
 TEST_CASE("mathlib: fabsf is exact; -2^128 saturates to the largest single", "[runtime][mathlib]") {
