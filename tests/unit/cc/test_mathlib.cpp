@@ -218,18 +218,14 @@ TEST_CASE("mathlib: sinf and cosf within 1 ulp for |x| < 823550 (k < 2^19)", "[r
   check("cosf", a, c, [](double x) { return std::cos(x); }, 1);
 }
 
-TEST_CASE("mathlib: sinf and cosf beyond 823550: bounded error, 0 past 2^23 * pi/2", "[runtime][mathlib]") {
+TEST_CASE("mathlib: sinf and cosf for 823550 <= |x| < 1.3e7 (the 8-bit-piece reduction); 0 beyond", "[runtime][mathlib]") {
   Lcg r{45};
-  std::vector<uint32_t> mid, huge = {kLargest, kMostNegative, single(1.4e7), single(-1e9), single(3e20)};
-  while (mid.size() < 400) mid.push_back(random_single(r, 19.7, 23.5, true));
+  std::vector<uint32_t> mid, huge = {kLargest, kMostNegative, single(1.32e7), single(-1e9), single(3e20)};
+  while (mid.size() < 600) mid.push_back(random_single(r, 19.65, 23.6, true));
+  for (int i = 0; i < 200; ++i) mid.push_back(single(((1u << 19) + r.next() % (7u << 20)) * M_PI / 2));
   const auto s = run_unary("sinf", mid), c = run_unary("cosf", mid);
-  double worst = 0;
-  for (size_t i = 0; i < mid.size(); ++i) {
-    const double x = value(mid[i]);
-    worst = std::max({worst, std::fabs(value(s[i]) - std::sin(x)), std::fabs(value(c[i]) - std::cos(x))});
-  }
-  std::printf("sinf/cosf for |x| in 2^19.7..2^23.5: worst absolute error %.3g\n", worst);
-  CHECK(worst < 0.01);
+  check("sinf (large x)", mid, s, [](double x) { return std::sin(x); }, 1);
+  check("cosf (large x)", mid, c, [](double x) { return std::cos(x); }, 1);
   for (uint32_t w : run_unary("sinf", huge)) CHECK(w == kZero);
   for (uint32_t w : run_unary("cosf", huge)) CHECK(w == kZero);
 }
