@@ -1,8 +1,8 @@
 /* math.h for c30cc (docs/c-subset.md, "Runtime library"): firmware/runtime/math.asm.
- * float and double are both C30 single precision. Accuracy (measured against
- * the host's libm, tests/unit/cc/test_mathlib.cpp) and cycles: docs. The C30 has
- * no NaN or infinity: a domain error gives the documented value below, an
- * overflow the largest single, an underflow 0. */
+ * float and double are both C30 single precision. Every function is within 1 ulp
+ * (measured against the host's libm: tests/unit/cc/test_mathlib.cpp; cycles in
+ * docs/performance.md). The C30 has no NaN or infinity: a domain error gives the
+ * documented value below, an overflow the largest single, an underflow 0. */
 #ifndef __c30cc__
 /* Host compilers that see firmware/include (the native controller build) get their own. */
 #include_next <math.h>
@@ -11,9 +11,9 @@
 #define C30_MATH_H
 
 float fabsf(float x);          /* exact */
-float sqrtf(float x);          /* correctly rounded nearly always; sqrtf(x < 0) = 0 */
+float sqrtf(float x);          /* nearly always correctly rounded; sqrtf(x < 0) = 0 */
 float recipf(float x);         /* 1/x (c30cc extension); recipf(0) = 3.4028235e38 */
-float sinf(float x);           /* |x| < 51471 for the stated accuracy */
+float sinf(float x);           /* within 1 ulp for |x| < 1.3e7; 0 beyond (no Payne-Hanek) */
 float cosf(float x);
 float expf(float x);           /* > 88.72: 3.4028235e38; < -88.03: 0 */
 float atan2f(float y, float x); /* in [-pi, pi]; atan2f(0, x) = 0 (x >= 0) or pi (x < 0) */
