@@ -8,11 +8,18 @@ set(C30CC_RUNTIME_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime/arith.asm
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime/support.asm
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime/crtend.asm)
-# Library modules: linked only when a program references a symbol they define
-# (math.h, string.h), so programs that do not use them keep their layout.
+# Library modules (math.h, string.h), one per function or family: each is linked
+# only when a program refers to a symbol it defines, so a program pays for what it
+# calls and programs that call none keep their layout.
 set(C30CC_LIBRARY_FILES
-  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/math.asm
-  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/string.asm)
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/fabsf.asm
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/sqrtf.asm
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/recipf.asm
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/sincosf.asm
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/expf.asm
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/atan2f.asm
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/memcpy.asm
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/memset.asm)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${C30CC_RUNTIME_FILES} ${C30CC_LIBRARY_FILES})
 set(C30CC_RUNTIME_CPP "")
 foreach(f ${C30CC_RUNTIME_FILES})

@@ -43,7 +43,7 @@ ObjectResult assemble(const std::string& assembly, const std::string& name);
 
 // The runtime's assembly sources (embedded at build time): crt0 first, crtend last.
 const std::vector<std::pair<std::string, std::string>>& runtime_sources();
-// Library modules (math.asm, string.asm): linked only when referenced.
+// Library modules (math.h, string.h: one per function): linked only when referenced.
 const std::vector<std::pair<std::string, std::string>>& runtime_library_sources();
 
 // Links user objects with the runtime and a vector table made from the

@@ -1,4 +1,5 @@
-/* math.h for c30cc (docs/c-subset.md, "Runtime library"): firmware/runtime/math.asm.
+/* math.h for c30cc (docs/c-subset.md, "Runtime library"): firmware/runtime/fabsf.asm,
+ * sqrtf.asm, recipf.asm, sincosf.asm, expf.asm, atan2f.asm (each linked when called).
  * float and double are both C30 single precision. Every function is within 1 ulp
  * (measured against the host's libm: tests/unit/cc/test_mathlib.cpp; cycles in
  * docs/performance.md). The C30 has no NaN or infinity: a domain error gives the

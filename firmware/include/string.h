@@ -1,4 +1,4 @@
-/* string.h for c30cc: firmware/runtime/string.asm. Sizes count words: char
+/* string.h for c30cc: firmware/runtime/memcpy.asm, memset.asm. Sizes count words: char
  * is one 32-bit word on the C30 (sizeof(char) == sizeof(int) == 1). */
 #ifndef __c30cc__
 /* Host compilers that see firmware/include (the native controller build) get their own. */

@@ -1,4 +1,4 @@
-// The runtime library (firmware/runtime/math.asm, string.asm) on the emulator.
+// The runtime library (math.h, string.h: firmware/runtime/*f.asm, mem*.asm) on the emulator.
 // Each math function runs over a few thousand arguments in one program; the
 // expected value is the host libm's double result rounded to C30 single by
 // c30::encode_single (round to nearest, ties away from zero, saturate/flush),
@@ -306,7 +306,9 @@ TEST_CASE("mathlib: the headers compile and link the library only when used", "[
   for (const auto& d : b1.diagnostics.all()) UNSCOPED_INFO(c30::format_diagnostic(d));
   REQUIRE(b1.executable);
   CHECK(b1.executable->find_symbol("_sqrtf") != nullptr);
-  CHECK(b1.executable->find_symbol("_memcpy") == nullptr);  // string.asm not pulled in
+  CHECK(b1.executable->find_symbol("_fabsf") != nullptr);
+  CHECK(b1.executable->find_symbol("_sinf") == nullptr);  // one module per function family
+  CHECK(b1.executable->find_symbol("_memcpy") == nullptr);
   CHECK(run_c(with).exit_code == 0);
   auto b2 = c30::cc::build_program({{"without.c", "int main(void) { return 0; }\n"}}, o);
   REQUIRE(b2.executable);
