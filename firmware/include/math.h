@@ -11,6 +11,10 @@
 #ifndef C30_MATH_H
 #define C30_MATH_H
 
+/* The / operator on floats calls __divf (runtime/arith.asm): within 1 ulp of the
+ * exact quotient (nearly always correctly rounded), exact when the quotient is a
+ * single; a / 0 = +-3.4028235e38 (the sign of a), 0 / 0 = 0. */
+
 float fabsf(float x);          /* exact */
 float sqrtf(float x);          /* nearly always correctly rounded; sqrtf(x < 0) = 0 */
 float recipf(float x);         /* 1/x (c30cc extension); recipf(0) = 3.4028235e38 */
