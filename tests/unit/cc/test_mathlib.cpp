@@ -175,6 +175,10 @@ TEST_CASE("mathlib: recipf within 1 ulp; exact for powers of two; 1/0 is the lar
   a.pop_back();
   CHECK(q.back() == kLargest);
   check("recipf", a, std::vector<uint32_t>(q.begin(), q.end() - 1), [](double x) { return 1 / x; }, 1);
+  for (size_t i = 2500; i < a.size(); ++i) {  // the powers of two: 1/x is a single (or below 2^-127: 0)
+    INFO(value(a[i]));
+    CHECK(q[i] == single(1 / value(a[i])));
+  }
 }
 
 TEST_CASE("mathlib: float division (__divf) within 1 ulp over a wide exponent range", "[runtime][mathlib]") {
