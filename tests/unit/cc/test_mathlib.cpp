@@ -145,7 +145,7 @@ const uint32_t kLeastNegative = 0x81FFFFFFu, kZero = 0x80000000u;
 
 }  // namespace
 
-TEST_CASE("mathlib: sqrtf within 1 ulp over the whole exponent range; exact squares exact", "[runtime][mathlib]") {
+TEST_CASE("mathlib: sqrtf within 1 ulp over the whole exponent range, exact squares exact", "[runtime][mathlib]") {
   Lcg r{11};
   std::vector<uint32_t> a = {kSmallest, kLargest, single(1), single(2), single(4), single(0.25), 0x81400000u, 0x7F000000u};
   while (a.size() < 2500) a.push_back(random_single(r, -127, 128, false));
@@ -165,7 +165,7 @@ TEST_CASE("mathlib: sqrtf of 0 is 0, of a negative number 0 (documented)", "[run
   for (uint32_t w : q) CHECK(w == kZero);
 }
 
-TEST_CASE("mathlib: recipf within 1 ulp; exact for powers of two; 1/0 is the largest single", "[runtime][mathlib]") {
+TEST_CASE("mathlib: recipf within 1 ulp, exact for powers of two, 1/0 is the largest single", "[runtime][mathlib]") {
   Lcg r{22};
   std::vector<uint32_t> a = {kSmallest, kLargest, kLeastNegative, single(3), single(-3), single(0.1), 0x7F000000u};
   while (a.size() < 2500) a.push_back(random_single(r, -127, 128, true));
@@ -222,7 +222,7 @@ TEST_CASE("mathlib: sinf and cosf within 1 ulp for |x| < 823550 (k < 2^19)", "[r
   check("cosf", a, c, [](double x) { return std::cos(x); }, 1);
 }
 
-TEST_CASE("mathlib: sinf and cosf for 823550 <= |x| < 1.3e7 (the 8-bit-piece reduction); 0 beyond", "[runtime][mathlib]") {
+TEST_CASE("mathlib: sinf and cosf for 823550 <= |x| < 1.3e7 (the 8-bit-piece reduction), 0 beyond", "[runtime][mathlib]") {
   Lcg r{45};
   std::vector<uint32_t> mid, huge = {kLargest, kMostNegative, single(1.32e7), single(-1e9), single(3e20)};
   while (mid.size() < 600) mid.push_back(random_single(r, 19.65, 23.6, true));
@@ -234,7 +234,7 @@ TEST_CASE("mathlib: sinf and cosf for 823550 <= |x| < 1.3e7 (the 8-bit-piece red
   for (uint32_t w : run_unary("cosf", huge)) CHECK(w == kZero);
 }
 
-TEST_CASE("mathlib: expf within 1 ulp; overflow saturates, underflow gives 0", "[runtime][mathlib]") {
+TEST_CASE("mathlib: expf within 1 ulp, overflow saturates, underflow gives 0", "[runtime][mathlib]") {
   Lcg r{55};
   std::vector<uint32_t> a = {kZero, single(1), single(-1), single(1e-20), single(-1e-20), single(88.72), single(-87.3),
                              single(-88.0), single(0.5 * M_LN2), single(-0.5 * M_LN2)};
@@ -249,7 +249,7 @@ TEST_CASE("mathlib: expf within 1 ulp; overflow saturates, underflow gives 0", "
   CHECK(run_unary("expf", {kZero})[0] == single(1));
 }
 
-TEST_CASE("mathlib: atan2f within 1 ulp in all four quadrants; zeros and axes", "[runtime][mathlib]") {
+TEST_CASE("mathlib: atan2f within 1 ulp in all four quadrants, zeros and axes", "[runtime][mathlib]") {
   Lcg r{66};
   std::vector<uint32_t> y, x;
   const double axis[][2] = {{0, 1}, {0, -1}, {1, 0}, {-1, 0}, {0, 0}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}, {3e38, 3e38},
@@ -288,7 +288,7 @@ TEST_CASE("mathlib: atan2f within 1 ulp in all four quadrants; zeros and axes", 
               static_cast<long long>(worst), worst_exact, exact, y.size());
 }
 
-TEST_CASE("mathlib: fabsf is exact; -2^128 saturates to the largest single", "[runtime][mathlib]") {
+TEST_CASE("mathlib: fabsf is exact, -2^128 saturates to the largest single", "[runtime][mathlib]") {
   Lcg r{77};
   std::vector<uint32_t> a = {kZero, kSmallest, kLargest, kLeastNegative, single(-1), single(-2), single(-0.75)};
   while (a.size() < 500) a.push_back(r.next() | (r.next() & 1 ? 0 : 0x800000u));
