@@ -13,7 +13,8 @@
 
 /* The / operator on floats calls __divf (runtime/arith.asm): within 1 ulp of the
  * exact quotient (nearly always correctly rounded), exact when the quotient is a
- * single; a / 0 = +-3.4028235e38 (the sign of a), 0 / 0 = 0. */
+ * single. Overflow saturates (3.4028235e38 or -2^128), underflow gives 0; a / 0
+ * saturates by the sign of a, 0 / 0 = 0. */
 
 float fabsf(float x);          /* exact */
 float sqrtf(float x);          /* nearly always correctly rounded; sqrtf(x < 0) = 0 */

@@ -124,8 +124,9 @@ __modi_done:
 * (to ~1.2e-5); then q = rnd(a' y), the remainder a' - q m with m split into
 * rnd(m) + rest (m may have 32 bits: a register operand), q + remainder * y,
 * rounded to single by RND; times 2^(ea - eb) in two halves (MPYF saturates an
-* overflow, flushes an underflow to 0). a / 0 = the largest single with a's
-* sign, 0 / 0 = 0. About 60 cycles (docs/performance.md).
+* overflow, flushes an underflow to 0). a / 0 saturates like an overflow: the
+* largest single or -2^128, by a's sign; 0 / 0 = 0.
+* 60 cycles (docs/performance.md).
 __divf:
         ldf     R0,R0
         beqd    __divf_done             ; 0 / b = 0 (the slots keep R0)
@@ -195,4 +196,4 @@ __divf_by0:
 __divf_c0:      .float 1.4117647409439087       ; 24/17
 __divf_c1:      .float 0.47058823704719543      ; 8/17
 __divf_max:     .word  07F7FFFFFh               ; the largest single
-__divf_negmax:  .word  07F800001h               ; its negation
+__divf_negmax:  .word  07F800000h               ; the most negative (-2^128), as overflow saturates

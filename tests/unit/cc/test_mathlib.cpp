@@ -207,6 +207,24 @@ TEST_CASE("mathlib: float division (__divf) within 1 ulp over a wide exponent ra
               static_cast<long long>(worst), worst_exact, exact, a.size());
 }
 
+TEST_CASE("mathlib: float division at the ends of the range: saturation, flush to 0, division by 0", "[runtime][mathlib]") {
+  struct Case { uint32_t a, b, want; };
+  const Case cases[] = {
+      {kLargest, kSmallest, kLargest},    {kLargest, single(0.5), kLargest},  {single(-4), single(1e-38), kMostNegative},
+      {kSmallest, kLargest, kZero},       {kSmallest, single(3), kZero},      {single(1e-20), single(-1e30), kZero},
+      {kSmallest, single(0.5), single(std::ldexp(1.0, -126))},               {kLargest, kLargest, single(1)},
+      {kMostNegative, single(-2), 0x7F000000u /* 2^127 */},                  {single(3), kZero, kLargest},
+      {single(-3), kZero, kMostNegative},   {kZero, kZero, kZero},              {kZero, single(-5), kZero},
+  };
+  std::vector<uint32_t> a, b;
+  for (const auto& c : cases) { a.push_back(c.a); b.push_back(c.b); }
+  const auto q = run_calls(kDecl, "fa[i] / fb[i]", a, b);
+  for (size_t i = 0; i < a.size(); ++i) {
+    INFO(value(a[i]) << " / " << value(b[i]) << " = " << value(q[i]) << " (0x" << std::hex << q[i] << ")");
+    CHECK(q[i] == cases[i].want);
+  }
+}
+
 TEST_CASE("mathlib: sinf and cosf within 1 ulp for |x| < 823550 (k < 2^19)", "[runtime][mathlib]") {
   Lcg r{44};
   std::vector<uint32_t> a = {kZero, single(1e-30), single(-1e-30), single(M_PI), single(-M_PI), single(M_PI / 2),
