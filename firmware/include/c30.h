@@ -26,6 +26,16 @@ void c30_clear_if(unsigned mask);
 #define C30_VECTOR_TINT0 9
 #define C30_VECTOR_TINT1 10
 
-/* No cycle counter yet: the emulator has no timer model at this stage. */
+/* A cycle counter on timer 1 (docs/c-subset.md, "Intrinsics"): with the
+   internal clock the timer ticks once every 2 CPU cycles (H1/2;
+   docs/peripherals.md T1). c30_cycles_start() starts it from 0 with the
+   longest period (GO | HLD | CLKSRC, pulse mode); c30_cycles() is the CPU
+   cycles since then, to 2 cycles (it wraps after 2^33). The timer is the
+   program's: do not also use timer 1 for interrupts. */
+#define C30_TIMER1_CONTROL (*(volatile unsigned *)0x808030)
+#define C30_TIMER1_COUNTER (*(volatile unsigned *)0x808034)
+#define C30_TIMER1_PERIOD  (*(volatile unsigned *)0x808038)
+#define c30_cycles_start() (C30_TIMER1_PERIOD = 0xFFFFFFFFu, C30_TIMER1_CONTROL = 0x2C0u)
+#define c30_cycles()       (C30_TIMER1_COUNTER * 2u)
 
 #endif

@@ -105,6 +105,8 @@ def test_exit_codes(run_tool, tmp_path):
     spin = build("        .text\n        or 2000h, st\nloop:   br loop\n", "spin")
     p = run_tool("c30run", spin, "--max-cycles", "1000")
     assert p.returncode == 3 and "--max-cycles 1000 reached" in p.stderr
+    p = run_tool("c30run", spin, "--max-cycles", "-5")  # not a wrapped 2^64 - 5
+    assert p.returncode == 2 and "expected a whole number of cycles, got '-5'" in p.stderr
     bad = build("        .text\n        nop\n        .word 03FFFFFFFh\n", "bad")
     p = run_tool("c30run", bad)
     assert p.returncode == 4 and "illegal instruction 0x3FFFFFFF at PC" in p.stderr
@@ -117,6 +119,17 @@ def test_exit_codes(run_tool, tmp_path):
     assert p.returncode == 2 and "bad magic" in p.stderr
     assert run_tool("c30run", junk, "--mode", "warp").returncode == 2
     assert run_tool("c30run", junk, "--clock", "fast").returncode == 2
+
+
+def test_a_c_program_that_spins_is_told_apart_from_one_that_returned(run_tool, tmp_path):
+    (tmp_path / "spin.c").write_text("int main(void) { for (;;); }\n")
+    (tmp_path / "ret.c").write_text("int main(void) { return 3; }\n")
+    for name in ("spin", "ret"):
+        assert run_tool("c30cc", tmp_path / f"{name}.c", "-o", tmp_path / f"{name}.out").returncode == 0
+    p = run_tool("c30run", tmp_path / "spin.out")
+    assert p.returncode == 0 and "not at __c30_halt: main did not return" in p.stderr
+    p = run_tool("c30run", tmp_path / "ret.out", "--dump", "__c30_exit_code")
+    assert p.returncode == 0 and "did not return" not in p.stderr and p.stdout.endswith(": 0x00000003\n")
 
 
 def test_c30ld_with_command_file_and_map(run_tool, tmp_path):

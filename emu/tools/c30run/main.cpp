@@ -53,7 +53,13 @@ int main(int argc, char** argv) {
   bool regs = false, stats = false;
   std::vector<std::string> dumps;
   app.add_option("PROGRAM", program, "COFF executable (.out) from c30as/c30ld")->required();
-  app.add_option("--max-cycles", max_cycles, "stop after this many cycles (exit 3); default 100000000");
+  app.add_option("--max-cycles", max_cycles, "stop after this many cycles (exit 3); default 100000000")
+      ->check(CLI::Validator(
+          [](std::string& v) {  // CLI11 would wrap "-5" into a huge unsigned
+            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? std::string() : "expected a whole number of cycles, got '" + v + "'";
+          },
+          "CYCLES"));
   app.add_option("--mode", mode, "cycle (pipeline timing) or functional (fastest)")
       ->check(CLI::IsMember({"cycle", "functional"}));
   app.add_option("--clock", clock, "CLKIN frequency for times, e.g. 40MHz, 33.3MHz (cycle = 2 CLKIN periods)");
@@ -158,7 +164,15 @@ int main(int argc, char** argv) {
   int status = kExitHalted;
   const auto& cpu = machine.cpu();
   switch (end) {
-    case c30::sim::RunEnd::kHalted: break;
+    case c30::sim::RunEnd::kHalted:
+      // crt0 ends at __c30_halt; any other branch to itself with GIE = 0 (a C
+      // `for (;;);`) halts too, which the user should hear about.
+      if (const c30::coff::Symbol* h = file.file->find_symbol("__c30_halt");
+          h && h->section != c30::coff::kSectionUndefined && (h->value & 0xFFFFFFu) != cpu.state().pc) {
+        std::cerr << "c30run: note: halted by a branch to itself with GIE = 0 at PC "
+                  << c30::format_word(cpu.state().pc, 6) << ", not at __c30_halt: main did not return\n";
+      }
+      break;
     case c30::sim::RunEnd::kCycleLimit:
       std::cerr << "c30run: stopped: --max-cycles " << max_cycles << " reached at PC "
                 << c30::format_word(cpu.state().pc, 6) << "\n";
