@@ -74,25 +74,25 @@ void Profiler::step(const core::Cpu& cpu) {
   const std::string& fn = function_at(info.pc);
   if (!started_) {
     started_ = true;
-    current_ = fn;
+    set_current(fn);
     ++frame_version_;
     if (chrome_) events_.push_back({true, fn, 0, false});
   }
   if (info.interrupt_taken) {  // the ISR's first instruction: a new frame
     stack_.push_back(current_);
-    current_ = fn;
+    set_current(fn);
     ++frame_version_;
     if (chrome_) events_.push_back({true, fn, last_cycle_, true});
-  } else if (fn != current_ && stack_.empty()) {
+  } else if (!is_current(fn) && stack_.empty()) {
     // Straight-line flow into another symbol (no call): a new top-level span.
     if (chrome_) {
       events_.push_back({false, current_, last_cycle_, false});
       events_.push_back({true, fn, last_cycle_, false});
     }
-    current_ = fn;
+    set_current(fn);
     ++frame_version_;
-  } else if (fn != current_) {
-    current_ = fn;  // a jump between labels inside a callee: keep the stack
+  } else if (!is_current(fn)) {
+    set_current(fn);  // a jump between labels inside a callee: keep the stack
     ++frame_version_;
   }
   const uint64_t cycles = cpu.cycle() - last_cycle_;
@@ -129,12 +129,12 @@ void Profiler::step(const core::Cpu& cpu) {
   const S k = info.row->semantics;
   if (is_call(k) && info.took_branch) {
     stack_.push_back(current_);
-    current_ = function_at(cpu.state().pc);
+    set_current(function_at(cpu.state().pc));
     ++frame_version_;
     if (chrome_) events_.push_back({true, current_, last_cycle_, false});
   } else if (is_return(k) && info.took_branch && !stack_.empty()) {
     if (chrome_) events_.push_back({false, current_, last_cycle_, k == S::kRetICond});
-    current_ = stack_.back();
+    set_current(stack_.back());
     stack_.pop_back();
     ++frame_version_;
   }

@@ -94,6 +94,19 @@ class Profiler {
   std::map<std::string, uint64_t> folded_;
   std::vector<std::string> stack_;  // callers of the current function
   std::string current_;
+  // The symbol-table string current_ was last found equal to: most steps stay
+  // in one function, and comparing addresses spares a string compare per step.
+  mutable const std::string* current_symbol_ = nullptr;
+  bool is_current(const std::string& fn) const {
+    if (&fn == current_symbol_) return true;
+    if (fn != current_) return false;
+    current_symbol_ = &fn;
+    return true;
+  }
+  void set_current(const std::string& fn) {
+    current_ = fn;
+    current_symbol_ = nullptr;
+  }
   uint64_t last_cycle_ = 0;
   bool started_ = false;
   uint64_t chrome_end_ = UINT64_MAX;  // spans still open then end here
