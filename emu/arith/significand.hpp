@@ -48,7 +48,7 @@ struct Packed {
 // shifts left until normalised; exponent > 127 saturates with V, exponent <= -128
 // becomes zero with UF. `max_*` are the saturation values (RND saturates to the
 // largest *single* value instead of the largest extended one).
-constexpr Packed normalise(int64_t sig, int exp, Extended max_pos = kMostPositive,
+[[gnu::always_inline]] constexpr Packed normalise(int64_t sig, int exp, Extended max_pos = kMostPositive,
                            Extended max_neg = kMostNegative) {
   if (sig == 0) return {kZero, st::kZ};
   const bool negative = sig < 0;
