@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -114,6 +115,14 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
   ExperimentOutcome outcome;
   const fs::path root(options.out_dir);
   fs::create_directories(root);
+  for (const auto& entry : fs::directory_iterator(root)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() && fs::exists(entry.path() / "summary.json") &&
+        std::find(config.controllers.begin(), config.controllers.end(), name) == config.controllers.end()) {
+      outcome.stale_folders.push_back(name);
+    }
+  }
+  std::sort(outcome.stale_folders.begin(), outcome.stale_folders.end());
   write_file(root / "config.toml", [&](std::ostream& o) { o << to_toml(config); });
   outcome.files.push_back("config.toml");
 

@@ -33,6 +33,9 @@ struct ExperimentOutcome {
   std::vector<std::string> files;  // what was written, relative to out_dir
   bool plots_ok = true;
   std::string plot_error;
+  // Controller folders in out_dir left from an earlier run (not rewritten: they
+  // are the user's files; the tool says so).
+  std::vector<std::string> stale_folders;
 };
 
 // The firmware c30lab builds (build/firmware/scara.out), or "" if unknown.

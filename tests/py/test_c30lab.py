@@ -95,3 +95,13 @@ def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
     assert summary["first_deadline_miss_s"] is not None
     incidents = (tmp_path / "slow/adaptive/incidents.csv").read_text()
     assert "deadline miss" in incidents
+
+
+def test_a_rerun_into_the_same_folder_names_what_it_left_from_before(run_tool, tmp_path):
+    common = ("--no-plots", "-q", "--set", "experiment.duration=0.02", "-o", tmp_path / "r")
+    assert run_tool("c30lab", "run", *common).returncode == 0
+    r = run_tool("c30lab", "run", *common, "--set", "experiment.controllers=[pid]")
+    assert r.returncode == 0
+    assert f"{tmp_path / 'r'}/adaptive/ is from an earlier run, not this one" in r.stderr
+    r = run_tool("c30lab", "params", "--help")
+    assert "Exit status: 0 printed; 2 bad input" in r.stdout and "deadline" not in r.stdout

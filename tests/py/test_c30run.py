@@ -92,6 +92,9 @@ def test_debugger_session(run_tool, program):
     assert "stopped: breakpoint" in p.stdout
     assert "watchpoint" in p.stdout
     assert "unknown command 'foo'" in p.stdout
+    long = run_tool("c30run", program, "--debug", stdin="break scale\ncontinue\nregs\nstep\nquit\n")
+    assert long.returncode == 0 and "stopped: breakpoint" in long.stdout and "unknown command" not in long.stdout
+    assert "R0 " in long.stdout or "R0=" in long.stdout or "r0" in long.stdout.lower()
 
 
 def test_exit_codes(run_tool, tmp_path):

@@ -1,6 +1,7 @@
 #include "debugger.hpp"
 
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -66,10 +67,16 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
     std::string cmd, a, b;
     words >> cmd >> a >> b;
     if (cmd.empty()) continue;
+    // gdb's long names for the one-letter commands.
+    static const std::map<std::string, std::string> kLong = {
+        {"break", "b"}, {"step", "s"}, {"stepi", "s"}, {"continue", "c"}, {"regs", "r"},
+        {"registers", "r"}, {"watch", "w"}, {"examine", "x"}, {"disassemble", "d"}};
+    if (const auto it = kLong.find(cmd); it != kLong.end()) cmd = it->second;
     if (cmd == "q" || cmd == "quit") return 0;
     if (cmd == "help" || cmd == "h") {
       out << "b ADDR|SYM|FILE:LINE  delete ADDR|FILE:LINE  s [N]  n [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]"
-             "  w ADDR|SYM  where  list [FILE:LINE|LINE]  q\n";
+             "  w ADDR|SYM  where  list [FILE:LINE|LINE]  q\n"
+             "(also: break, step, continue, regs, watch, examine, disassemble, quit)\n";
       continue;
     }
     if (cmd == "where") {

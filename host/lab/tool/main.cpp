@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   budget->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>-budget)");
   CLI::App* params = app.add_subcommand("params", "print the controller parameter blocks sent to the firmware");
   add_common(params);
+  params->footer("Exit status: 0 printed; 2 bad input (experiment file, --set).");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -105,6 +106,10 @@ int main(int argc, char** argv) {
     options.progress = !quiet && isatty(2);
     if (!quiet) options.log = &std::cout;
     const ExperimentOutcome outcome = run_experiment_to_folder(config, options);
+    for (const std::string& stale : outcome.stale_folders) {
+      std::fprintf(stderr, "c30lab: warning: %s/%s/ is from an earlier run, not this one (left as it was)\n",
+                   options.out_dir.c_str(), stale.c_str());
+    }
     bool ok = true;
     for (const ControllerRun& r : outcome.runs) {
       const char* who = r.summary.controller.c_str();
