@@ -32,6 +32,7 @@ add_library(c30_cc STATIC
   cc/checker.cpp
   cc/lower.cpp
   cc/optimize.cpp
+  cc/loops.cpp
   cc/regalloc.cpp
   cc/emit.cpp
   cc/driver.cpp

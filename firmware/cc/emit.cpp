@@ -64,7 +64,11 @@ class Emitter {
     }
     line(f.name + ":");
     prologue(isr);
-    for (size_t i = 0; i < f.code.size(); ++i) inst(f.code[i], i + 1 == f.code.size());
+    for (size_t i = 0; i < f.code.size(); ++i) {
+      cur_ = i;
+      inst(f.code[i], i + 1 == f.code.size());
+    }
+    drop_unneeded_saves();
     for (const auto& l : buf_) out_ << l << "\n";
     buf_.clear();
   }
@@ -131,23 +135,57 @@ class Emitter {
         plain = false;
       body.push_back(l);
     }
+    if (body.empty()) {  // nothing to repeat (`x = x` in the same register): no RPTB labelling itself
+      buf_.erase(buf_.begin() + static_cast<std::ptrdiff_t>(at - 1), buf_.begin() + static_cast<std::ptrdiff_t>(at + 1));
+      return;
+    }
     if (plain && body.size() == 1 && rc >= 0 && rc <= 65535) {
       buf_[at - 1] = "\tRPTS\t" + std::to_string(rc);
       buf_.erase(buf_.begin() + static_cast<std::ptrdiff_t>(at));
+      return;
+    }
+    // the block may not end with a branch (TI-UG 7-6): a loop's test, once the counter went
+    const std::string& tail = body.back();
+    if (tail.find("\tB") == 0 || tail.find("\tDB") == 0 || tail.find("CALL") != std::string::npos ||
+        tail.find("RET") != std::string::npos || tail.find("RPT") != std::string::npos) {
+      ins("NOP");
+      label_last_instruction(end);
       return;
     }
     std::string a, b, p, sum;
     if (plain && body.size() == 3 && rc >= 1 && rc <= 65536 && mac_pattern(body, a, b, p, sum)) {
       buf_.resize(at - 1);
       ins("MPYF3", a + "," + b + ",R0");
-      ins("RPTS", std::to_string(rc - 1));
-      ins("MPYF3", a + "," + b + ",R0");
-      line("||\tADDF3\tR0," + sum + "," + sum);
+      // RPTS costs 4 cycles once: up to 3 steps are cheaper written out
+      const long steps = rc;
+      if (steps > 3) ins("RPTS", std::to_string(rc - 1));
+      for (long k = 0; k < (steps > 3 ? 1 : steps); ++k) {
+        ins("MPYF3", a + "," + b + ",R0");
+        line("||\tADDF3\tR0," + sum + "," + sum);
+      }
       ins("ADDF", "R0," + sum);
-      ins("LDF", "R0," + p);  // the product register as the loop left it
+      if (product_live_after(p[1] - '0')) ins("LDF", "R0," + p);  // the product register as the loop left it
       return;
     }
     label_last_instruction(end);
+  }
+  // Is the product (register preg) of the current RPTB block read outside the
+  // block [kRptb, cur_]? Its temporary usually dies inside.
+  bool product_live_after(int preg) const {
+    const auto& code = f_->code;
+    size_t rb = cur_;
+    while (rb > 0 && code[rb].op != Op::kRptb) --rb;
+    std::vector<int> inside;
+    for (size_t k = rb + 1; k < cur_; ++k)
+      if (code[k].d.kind == Opnd::kReg && phys(code[k].d) == preg) inside.push_back(code[k].d.reg);
+    for (size_t k = 0; k < code.size(); ++k) {
+      if (k > rb && k < cur_) continue;
+      const Inst& x = code[k];
+      for (const Opnd* o : {&x.a, &x.b, &x.d})
+        if (o->kind == Opnd::kReg || o->kind == Opnd::kInd)
+          for (int v : inside) if (v == o->reg) return true;
+    }
+    return false;
   }
   static bool mac_pattern(const std::vector<std::string>& body, std::string& a, std::string& b, std::string& p, std::string& sum) {
     auto split = [](const std::string& l, const char* mn, std::string& x, std::string& y) {
@@ -200,6 +238,26 @@ class Emitter {
       for (int r = 0; r < kNumRegs; ++r) if (s[static_cast<size_t>(r)] && r != kAR3) saved_.push_back(r);
     } else {
       for (int r = 0; r < kNumRegs; ++r) if (al_->used[static_cast<size_t>(r)] && Target::is_callee_saved(r) && r != kAR3) saved_.push_back(r);
+    }
+  }
+
+  // A callee-saved register the finished body never names (the MAC's product
+  // moved to R0) needs no PUSH/POP.
+  void drop_unneeded_saves() {
+    if (f_->is_interrupt) return;
+    for (int r : saved_) {
+      const std::string name = reg_name(r);
+      bool named = false;
+      for (const auto& l : buf_) {
+        if (l == "\tPUSH\t" + name || l == "\tPUSHF\t" + name || l == "\tPOP\t" + name || l == "\tPOPF\t" + name) continue;
+        if (!l.empty() && l[0] != ';' && mentions(l, name)) { named = true; break; }
+      }
+      if (named) continue;
+      std::vector<std::string> out;
+      for (auto& l : buf_)
+        if (!(l == "\tPUSH\t" + name || l == "\tPUSHF\t" + name || l == "\tPOP\t" + name || l == "\tPOPF\t" + name))
+          out.push_back(std::move(l));
+      buf_ = std::move(out);
     }
   }
 
@@ -617,6 +675,7 @@ class Emitter {
   int locals_ = 0;
   bool need_fp_ = false;
   std::vector<int> saved_;
+  size_t cur_ = 0;  // index of the IR instruction being emitted
   std::vector<Opnd> post_;  // post-increments still to emit after the current instruction
   std::vector<std::string> buf_;
   std::map<std::string, std::string> pool_;

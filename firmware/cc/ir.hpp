@@ -105,6 +105,14 @@ IrUnit lower(Context& ctx, const Program& prog, const LowerOptions& opt);
 
 // IR optimisations before allocation (optimize.cpp): memory operands folded into their one use.
 void optimize(IrFunc& f, int opt_level);
+// -O2 loop passes (loops.cpp): rptb_only picks RPTB blocks, else branching loops.
+void hoist_invariants(IrFunc& f, bool rptb_only);
+void reduce_outer(IrFunc& f);
+void merge_pointers(IrFunc& f);
+void propagate_constants(IrFunc& f);
+void remove_dead_counters(IrFunc& f);
+void rematerialize(IrFunc& f);
+void drop_empty(IrFunc& f);  // the kLine instructions with no text the passes left
 
 // Register allocation: for each virtual register, a physical register or a
 // spill frame object (the function gains frame objects for spills).

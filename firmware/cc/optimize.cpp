@@ -71,8 +71,8 @@ void fold_loads(IrFunc& f) {
         use.a = use.b;
         use.b = ld.a;
         folded = true;
-      } else if (is_reg(use.a, t) && (b == Bin::kSub || b == Bin::kSubF) && !is_reg(use.b, t)) {
-        use.a = ld.a;  // emit: LDF mem,d; SUBF b,d (or SUBRF mem,d when d is b)
+      } else if (is_reg(use.a, t) && (b == Bin::kSub || b == Bin::kSubF || is_helper(b)) && !is_reg(use.b, t)) {
+        use.a = ld.a;  // emit: LDF mem,d; SUBF b,d (or SUBRF mem,d when d is b); a helper: LDF mem,R0
         folded = true;
       }
     } else if ((use.op == Op::kBr || use.op == Op::kSetCC) && is_reg(use.b, t)) {
@@ -399,7 +399,18 @@ void strength_reduce(IrFunc& f) {
 
 void optimize(IrFunc& f, int opt_level) {
   if (opt_level >= 1) fold_loads(f);
-  if (opt_level >= 2 && !f.is_interrupt) strength_reduce(f);
+  if (opt_level >= 2 && !f.is_interrupt) {
+    hoist_invariants(f, true);  // a row base m + i*4 inside the j loop becomes invariant
+    strength_reduce(f);
+    propagate_constants(f);
+    hoist_invariants(f, false);
+    reduce_outer(f);
+    propagate_constants(f);
+    merge_pointers(f);
+    rematerialize(f);
+    remove_dead_counters(f);
+    drop_empty(f);
+  }
 }
 
 }  // namespace c30::cc
