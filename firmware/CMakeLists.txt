@@ -33,6 +33,7 @@ add_library(c30_cc STATIC
   cc/lower.cpp
   cc/optimize.cpp
   cc/loops.cpp
+  cc/schedule.cpp
   cc/regalloc.cpp
   cc/emit.cpp
   cc/driver.cpp

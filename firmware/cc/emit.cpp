@@ -8,9 +8,8 @@
 // Scratch registers R0, R1, AR0 (target.hpp) carry spilled values and
 // addresses within one instruction.
 //
-// Hooks for later stages: parallel MPYF3||ADDF3 fusion, RPTS/RPTB loops and
-// delayed-branch filling belong in a pass over the emitted Line list before
-// print (see `Line` below); nothing here depends on instruction order beyond it.
+// At -O2 a function's buffered lines then go through schedule.cpp (reordering,
+// parallel pairs, delayed branches) before they are printed.
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -69,6 +68,7 @@ class Emitter {
       inst(f.code[i], i + 1 == f.code.size());
     }
     drop_unneeded_saves();
+    if (f.schedule) schedule(buf_);
     for (const auto& l : buf_) out_ << l << "\n";
     buf_.clear();
   }

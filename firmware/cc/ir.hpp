@@ -88,6 +88,7 @@ struct IrFunc {
   std::vector<FrameObj> frame;
   Loc loc;
   bool has_call = false;
+  bool schedule = false;  // -O2: emit.cpp runs schedule() over the function's lines
 };
 
 struct IrUnit {
@@ -123,6 +124,10 @@ struct Allocation {
   std::vector<bool> used_float;  // per physical register: ever holds a float
 };
 Allocation allocate(IrFunc& f, int opt_level);
+
+// -O2 post-pass over one function's assembly lines (schedule.cpp): reordering against
+// register conflicts, parallel load/store pairs, delayed branches.
+void schedule(std::vector<std::string>& lines);
 
 // Assembly for one unit.
 std::string emit(const IrUnit& unit, std::vector<Allocation>& allocs);

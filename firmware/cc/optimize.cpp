@@ -399,6 +399,8 @@ void strength_reduce(IrFunc& f) {
 
 void optimize(IrFunc& f, int opt_level) {
   if (opt_level >= 1) fold_loads(f);
+  // (not around inline assembly: it may rely on an order or flags this pass cannot see)
+  f.schedule = opt_level >= 2 && std::none_of(f.code.begin(), f.code.end(), [](const Inst& i) { return i.op == Op::kAsm; });
   if (opt_level >= 2 && !f.is_interrupt) {
     hoist_invariants(f, true);  // a row base m + i*4 inside the j loop becomes invariant
     strength_reduce(f);

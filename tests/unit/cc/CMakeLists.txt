@@ -12,7 +12,8 @@ add_executable(test_cc
   test_differential.cpp
   test_runtime.cpp
   test_opt.cpp
-  test_loops.cpp)
+  test_loops.cpp
+  test_schedule.cpp)
 target_link_libraries(test_cc PRIVATE c30_cc c30_cc_diffgen c30_sim c30_catch_main c30_warnings)
 target_compile_definitions(test_cc PRIVATE C30CC_TEST_PROGRAMS="${PROJECT_SOURCE_DIR}/tests/cc")
 catch_discover_tests(test_cc TEST_PREFIX "cc: ")
