@@ -142,10 +142,12 @@ bool hoist_loop(IrFunc& f, const Loop& l) {
     bool inv = true;
     each_use(x, [&](Opnd& o) { if (defs_in[static_cast<size_t>(o.reg)] != 0) inv = false; });
     if (!inv) continue;
-    // the value must not be needed before the loop (it was never defined there)
-    bool used_before = false;
-    for (size_t j = 0; j < l.head && !used_before; ++j) used_before = uses(code[j], x.d.reg);
-    if (used_before) continue;
+    // read only in the loop, after this definition: a loop that runs no pass (a while
+    // loop's test) or a read of the previous pass's value would see the difference
+    bool elsewhere = false;
+    for (size_t j = 0; j < code.size() && !elsewhere; ++j)
+      if ((j <= k || j > l.back) && uses(code[j], x.d.reg)) elsewhere = true;
+    if (elsewhere) continue;
     pre.push_back(x);
     moved[k] = true;
     defs_in[d] = 0;  // later computations from it are invariant too

@@ -141,3 +141,11 @@ TEST_CASE("loops: the MAC's dead product is not copied back, its register not sa
   CHECK_FALSE(has(f, "PUSHF"));  // no callee-saved register left to save
   check_runs(dead);
 }
+
+TEST_CASE("loops: a value set in a loop that may run no pass is not computed before it", "[opt][loops]") {
+  // at o == 2 the while loop runs no pass: x keeps o == 1's value (2), s = 0 + 2 + 2 + 6
+  const char* src = "volatile int one = 1;\n int main(void) { int o, x, s = 0, n;\n"
+                    "  for (o = 0; o < 4; o++) { n = (o == 2) ? 0 : one; while (n > 0) { x = o * 2; n--; } s += x; }\n"
+                    "  return s == 10 ? 0 : 1; }\n";
+  check_runs(src);
+}
