@@ -6,9 +6,10 @@
 //    before wrote that group in its execute stage, 1 cycle when the one before
 //    that did (c30-timing.md §1.3, docs/cycle-model.md). Independent
 //    instructions are moved between the write and the use.
-// 2. parallel pairs: two adjacent LDF (LDI) loads, or a load then a store of
-//    the same type, in the restricted indirect forms (*ARn, *ARn++, *+ARn(1) ...)
-//    and registers R0-R7, become LDF||LDF or LDF||STF (one cycle, one word).
+// 2. parallel pairs: two adjacent LDF (LDI) loads, a load and a store, or two
+//    stores of the same type, in the restricted indirect forms (*ARn, *ARn++,
+//    *+ARn(1) ...) and registers R0-R7, become LDF||LDF, LDF||STF or STF||STF
+//    (one cycle, one word); a store first only to a surely different address.
 // 3. delayed branches: up to three instructions before a branch that the
 //    branch (and its compare) does not depend on move behind it, into the
 //    slots of BcondD (1 cycle instead of 4); empty slots get NOPs. Only when at
@@ -260,6 +261,17 @@ bool low_reg(const std::string& r) { return r.size() == 2 && r[0] == 'R' && r[1]
 std::string ar_of(const std::string& o) { return o.substr(o.find("AR"), 3); }
 bool modifies(const std::string& o) { return o.find("++") != std::string::npos || o.find("--") != std::string::npos; }
 
+// *ARn, *+ARn(1), *-ARn(1) of the same ARn name different words; anything else may not.
+bool distinct(const std::string& x, const std::string& y) {
+  auto offset = [](const std::string& o, int& k) {
+    if (modifies(o) || o.find("IR") != std::string::npos) return false;
+    k = o[1] == '+' ? 1 : o[1] == '-' ? -1 : 0;
+    return true;
+  };
+  int kx = 0, ky = 0;
+  return ar_of(x) == ar_of(y) && offset(x, kx) && offset(y, ky) && kx != ky;
+}
+
 // Can a and b (adjacent, a first) be one parallel instruction? The written form goes to `text`.
 bool pair(const Ins& a, const Ins& b, std::string& text) {
   if (a.barrier || b.barrier || a.parallel || b.parallel || a.ops.size() != 2 || b.ops.size() != 2) return false;
@@ -281,7 +293,14 @@ bool pair(const Ins& a, const Ins& b, std::string& text) {
     text = "\t" + a.mn + "\t" + ma + "," + ra + "\n||\t" + b.mn + "\t" + rb + "," + mb;
     return true;
   }
-  return false;  // a store first: the addresses may be the same
+  // a store first: only where the two addresses differ for sure (same AR, different offsets)
+  if (!distinct(ma, mb)) return false;
+  if (!la && !lb) {
+    text = "\t" + a.mn + "\t" + ra + "," + ma + "\n||\t" + b.mn + "\t" + rb + "," + mb;
+    return true;
+  }
+  text = "\t" + b.mn + "\t" + mb + "," + rb + "\n||\t" + a.mn + "\t" + ra + "," + ma;  // written load first
+  return true;
 }
 
 // Labels nothing names (a loop's `continue` point, the block labels of lowering) go:

@@ -90,6 +90,11 @@ TEST_CASE("schedule: adjacent loads (or a load then a store) in parallel form", 
   CHECK(!has(run({"\tLDF\t*AR4++,R0", "\tLDF\t*AR4,R1", "\tRETS"}), "||"));
   CHECK(!has(run({"\tLDF\t*+AR1(2),R0", "\tLDF\t*AR2,R1", "\tRETS"}), "||"));
   CHECK(!has(run({"\tSTF\tR0,*AR1", "\tLDF\t*AR2,R1", "\tRETS"}), "||"));
+  CHECK(!has(run({"\tSTF\tR0,*AR1", "\tSTF\tR1,*AR2", "\tRETS"}), "||"));
+  CHECK(!has(run({"\tSTI\tR0,*AR1", "\tSTI\tR1,*AR1", "\tRETS"}), "||"));
+  // a store first where the words surely differ: the same AR, offsets 0 and 1
+  CHECK(has(run({"\tSTF\tR0,*AR1", "\tSTF\tR1,*+AR1(1)", "\tRETS"}), "\tSTF\tR0,*AR1\n||\tSTF\tR1,*+AR1(1)\n"));
+  CHECK(has(run({"\tSTI\tR0,*-AR1(1)", "\tLDI\t*AR1,R1", "\tRETS"}), "\tLDI\t*AR1,R1\n||\tSTI\tR0,*-AR1(1)\n"));
   CHECK(!has(run({"\tLDF\t*AR1,R0", "\tSTF\tR0,*AR2", "\tRETS"}), "||"));
   CHECK(!has(run({"\tLDI\t*AR1,AR4", "\tLDI\t*AR2,R1", "\tRETS"}), "||"));
   CHECK(!has(run({"\tLDF\t*AR1,R0", "\tLDF\t*AR2,R1", "\tBLT\tL3"}), "||"));
