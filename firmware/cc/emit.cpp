@@ -632,7 +632,11 @@ class Emitter {
     if (i.a.is_mem() && (op == Bin::kSub || op == Bin::kSubF)) {
       // d = mem - b: SUBRF mem,d when d holds b, else load d first (b must not read d)
       const std::string d = dst(i.d, kR0);
-      const std::string b = src(i.b, k, c);
+      std::string b = src(i.b, k, c);
+      if (mentions(b, "AR0") && i.a.kind != Opnd::kGlobal) {  // a's address may need AR0 too
+        ins(ld, b + ",R1");
+        b = "R1";
+      }
       if (b == d) {
         ins(op == Bin::kSub ? "SUBRI" : "SUBRF", mem(i.a) + "," + d);
         commit(i.d, d, c);
