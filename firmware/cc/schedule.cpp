@@ -18,6 +18,7 @@
 //
 // The instructions are the compiler's own: any mnemonic not listed below is a
 // barrier nothing moves across.
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <string>
@@ -334,16 +335,27 @@ void drop_unused_labels(std::vector<std::string>& lines) {
 
 void schedule(std::vector<std::string>& lines) {
   drop_unused_labels(lines);
-  // ---- parse: labels, comments and directives stay lines of their own (barriers)
+  // ---- parse: labels and directives stay lines of their own (barriers)
   std::vector<Ins> v;
   std::vector<std::string> pending;  // comments attached to the next instruction
+  std::string file_directive;        // -g: the .file line, if the function has one
   std::vector<std::string> rptb_ends;
   bool after_end = false, after_rpts = false;
   std::vector<bool> in_block;  // per Ins: inside a RPTB block
   int open_blocks = 0;
   for (size_t k = 0; k < lines.size(); ++k) {
     const std::string& l = lines[k];
-    if (!l.empty() && l[0] == ';') { pending.push_back(l); continue; }
+    // Comments and -g's .line directives travel with the instruction they
+    // precede, so -g changes no instruction (tests/py/test_source_lines.py);
+    // the function's one .file goes back before the first .line at the end.
+    if (starts(l, "\t.file")) {
+      file_directive = l;
+      continue;
+    }
+    if (!l.empty() && (l[0] == ';' || starts(l, "\t.line"))) {
+      pending.push_back(l);
+      continue;
+    }
     Ins in;
     if (l.size() > 1 && l[0] == '\t' && l[1] != '.') {
       const bool par = k + 1 < lines.size() && starts(lines[k + 1], "||");
@@ -441,6 +453,10 @@ void schedule(std::vector<std::string>& lines) {
   std::vector<std::string> out;
   for (const Ins& in : v) out.insert(out.end(), in.lines.begin(), in.lines.end());
   for (const auto& l : pending) out.push_back(l);
+  if (!file_directive.empty()) {
+    auto first_line = std::find_if(out.begin(), out.end(), [](const std::string& l) { return starts(l, "\t.line"); });
+    out.insert(first_line, file_directive);
+  }
   lines = std::move(out);
 }
 
