@@ -14,6 +14,7 @@
 #include "host/lab/budget.hpp"
 #include "host/link/dsp_link.hpp"
 #include "host/link/native_link.hpp"
+#include "host/trace/sha256.hpp"
 
 #ifndef C30LAB_FIRMWARE
 #define C30LAB_FIRMWARE ""
@@ -123,11 +124,17 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
     }
   }
   std::sort(outcome.stale_folders.begin(), outcome.stale_folders.end());
-  write_file(root / "config.toml", [&](std::ostream& o) { o << to_toml(config); });
-  outcome.files.push_back("config.toml");
-
   std::optional<coff::File> firmware;
-  if (config.link == "emulator") firmware = load_firmware(firmware_for(config, options.firmware));
+  std::string firmware_note;
+  if (config.link == "emulator") {
+    const std::string path = firmware_for(config, options.firmware);
+    firmware = load_firmware(path);
+    // A comment, so the file still reproduces the run with the firmware of the
+    // tree it is run in; the image's hash says which one this run used.
+    firmware_note = "# firmware used: " + path + " (sha256 " + trace::sha256_file(path) + ")\n";
+  }
+  write_file(root / "config.toml", [&](std::ostream& o) { o << firmware_note << to_toml(config); });
+  outcome.files.push_back("config.toml");
 
   nlohmann::json all = nlohmann::json::object();
   all["experiment"] = config.name;

@@ -59,6 +59,9 @@ def test_default_experiment_writes_the_run_folder_with_plots(run_tool, tmp_path)
     r = run_tool("c30lab", "run", out / "config.toml", "-o", out2, "--no-plots", "-q")
     assert r.returncode == 0, r.stderr
     assert (out2 / "adaptive/samples.csv").read_bytes() == (out / "adaptive/samples.csv").read_bytes()
+    first = (out / "config.toml").read_text().splitlines()[0]
+    assert (out2 / "config.toml").read_text().splitlines()[0] == first
+    assert first.startswith("# firmware used: ") and "scara.out (sha256 " in first
 
 
 def test_budget_prints_functions_and_stalls(run_tool, tmp_path):
