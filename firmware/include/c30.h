@@ -18,6 +18,12 @@ unsigned c30_get_ie(void);
 unsigned c30_get_if(void);
 void c30_clear_if(unsigned mask);
 
+/* The external flags XF0/XF1 (IOF, TI-UG 3-11): c30_xf_out makes pin n (0 or 1)
+   an output driving level (0 or 1); c30_xf_in makes it an input and returns
+   its level (0 or 1). */
+void c30_xf_out(unsigned n, unsigned level);
+unsigned c30_xf_in(unsigned n);
+
 /* Interrupt vector numbers for __interrupt(N) (TI-UG 6-22, microprocessor mode). */
 #define C30_VECTOR_INT0 1
 #define C30_VECTOR_INT1 2

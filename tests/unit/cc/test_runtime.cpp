@@ -191,3 +191,33 @@ TEST_CASE("runtime: signed division and modulo truncate toward zero (C99)", "[ru
   }
   }
 }
+
+TEST_CASE("runtime: c30_xf_out drives XF0/XF1, c30_xf_in reads the levels the host sets", "[cc][runtime][xf]") {
+  // main reports the two input levels it read (bit n = XFn) and leaves XF0
+  // driving 1 and XF1 driving 0.
+  const char* src = R"(
+#include <c30.h>
+int main(void) {
+  unsigned seen = c30_xf_in(0) | (c30_xf_in(1) << 1);
+  c30_xf_out(0, 1);
+  c30_xf_out(1, 0);
+  return (int)seen;
+}
+)";
+  c30::cc::Options o;
+  o.opt_level = 2;
+  const auto b = c30::cc::build_program({{"xf.c", src}}, o);
+  REQUIRE(b.executable);
+  for (const auto& [x0, x1] : {std::pair{false, true}, std::pair{true, false}, std::pair{true, true}}) {
+    c30::sim::Machine m;
+    std::string error;
+    REQUIRE(m.load(*b.executable, error));
+    m.cpu().set_xf_input(0, x0);
+    m.cpu().set_xf_input(1, x1);
+    REQUIRE(m.run_until(100'000) == c30::sim::RunEnd::kHalted);
+    CHECK(m.bus().peek(symbol_address(*b.executable, "__c30_exit_code")) == (x0 ? 1u : 0u) + (x1 ? 2u : 0u));
+    CHECK(m.cpu().xf_output(0));
+    CHECK_FALSE(m.cpu().xf_output(1));
+    CHECK((m.cpu().state().iof & 0x66u) == 0x26u);  // XF0: output (0x02), 1 (0x04); XF1: output (0x20), 0 (c30-facts §1.5)
+  }
+}
