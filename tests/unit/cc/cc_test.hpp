@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include "cc/cc.hpp"
 #include "cc/compiler.hpp"
@@ -68,6 +69,40 @@ inline Outcome run_c(const std::string& src, int opt_level = 1, sim::Mode mode =
   out.end = m.run_until(max_cycles);
   const uint32_t v = m.bus().peek(symbol_address(*b.executable, "__c30_exit_code"));
   out.exit_code = static_cast<int32_t>(v);
+  return out;
+}
+
+// "1u,2u,..." for a C initialiser of unsigned words (8 a line).
+inline std::string c_words(const std::vector<uint32_t>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? (i % 8 ? "," : ",\n") : "") + std::to_string(v[i]) + "u";
+  return s;
+}
+
+// Runs `body` once for every i over two arrays of singles given as words
+// (fa[i], fb[i]); the body fills the float array q[i]. Returns q as words.
+// `decl` comes first (includes, prototypes); functional mode.
+inline std::vector<uint32_t> run_over_pairs(const std::string& decl, const std::string& body, const std::vector<uint32_t>& a,
+                                            const std::vector<uint32_t>& b, Options o, const std::string& map = "") {
+  REQUIRE(a.size() == b.size());
+  const std::string n = std::to_string(a.size());
+  const std::string src = decl + "\nunsigned a[" + n + "] = {" + c_words(a) + "};\nunsigned b[" + n + "] = {" +
+                          c_words(b) + "};\nfloat q[" + n + "];\nint main(void) {\n  int i;\n"
+                          "  float *fa = (float *)a, *fb = (float *)b;\n  for (i = 0; i < " + n + "; i++) " + body +
+                          "\n  return 0;\n}\n";
+  o.preprocess = false;
+  auto bp = build_program({{"pairs.c", src}}, o, map);
+  for (const auto& d : bp.diagnostics.all()) UNSCOPED_INFO(format_diagnostic(d));
+  REQUIRE(bp.executable);
+  sim::MachineConfig cfg;
+  cfg.mode = sim::Mode::kFunctional;
+  sim::Machine m(cfg);
+  std::string err;
+  REQUIRE(m.load(*bp.executable, err));
+  REQUIRE(m.run_until(200'000'000) == sim::RunEnd::kHalted);
+  const uint32_t base = symbol_address(*bp.executable, "_q");
+  std::vector<uint32_t> out;
+  for (size_t i = 0; i < a.size(); ++i) out.push_back(m.bus().peek(base + static_cast<uint32_t>(i)));
   return out;
 }
 

@@ -37,34 +37,10 @@ SECTIONS
 }
 )";
 
-std::string words(const std::vector<uint32_t>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? (i % 8 ? "," : ",\n") : "") + std::to_string(v[i]) + "u";
-  return s;
-}
-
 // Runs `call` (an expression of fa[i], fb[i]) for every i; returns q[] as words.
 std::vector<uint32_t> run_calls(const std::string& decl, const std::string& call, const std::vector<uint32_t>& a,
                                 const std::vector<uint32_t>& b) {
-  const std::string n = std::to_string(a.size());
-  const std::string src = decl + "\nunsigned a[" + n + "] = {" + words(a) + "};\nunsigned b[" + n + "] = {" + words(b) +
-                          "};\nfloat q[" + n + "];\nint main(void) {\n  int i;\n  float *fa = (float *)a, *fb = (float *)b;\n"
-                          "  for (i = 0; i < " + n + "; i++) q[i] = " + call + ";\n  return 0;\n}\n";
-  c30::cc::Options o;
-  o.preprocess = false;
-  auto bp = c30::cc::build_program({{"mathlib.c", src}}, o, kMap);
-  for (const auto& d : bp.diagnostics.all()) UNSCOPED_INFO(c30::format_diagnostic(d));
-  REQUIRE(bp.executable);
-  c30::sim::MachineConfig cfg;
-  cfg.mode = c30::sim::Mode::kFunctional;
-  c30::sim::Machine m(cfg);
-  std::string err;
-  REQUIRE(m.load(*bp.executable, err));
-  REQUIRE(m.run_until(200'000'000) == c30::sim::RunEnd::kHalted);
-  const uint32_t base = symbol_address(*bp.executable, "_q");
-  std::vector<uint32_t> out;
-  for (size_t i = 0; i < a.size(); ++i) out.push_back(m.bus().peek(base + static_cast<uint32_t>(i)));
-  return out;
+  return run_over_pairs(decl, "q[i] = " + call + ";", a, b, c30::cc::Options{}, kMap);
 }
 
 // Position of a single on the ordered line of C30 singles: adjacent singles

@@ -26,29 +26,9 @@ uint32_t random_single(Lcg& r, int lo) {
 // Runs `body` (which fills the global float array q from a and b) and returns q.
 std::vector<uint32_t> run_pairs(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b, const std::string& body,
                                 int opt = 1) {
-  const size_t n = a.size();
-  std::string src = "unsigned a[" + std::to_string(n) + "] = {";
-  for (size_t i = 0; i < n; ++i) src += (i ? "," : "") + std::to_string(a[i]) + "u";
-  src += "};\nunsigned b[" + std::to_string(n) + "] = {";
-  for (size_t i = 0; i < n; ++i) src += (i ? "," : "") + std::to_string(b[i]) + "u";
-  src += "};\nfloat q[" + std::to_string(n) + "];\nint main(void) {\n  int i;\n  float *fa = (float *)a, *fb = (float *)b;\n"
-         "  for (i = 0; i < " + std::to_string(n) + "; i++) " + body + "\n  return 0;\n}\n";
   c30::cc::Options o;
   o.opt_level = opt;
-  o.preprocess = false;
-  auto bp = c30::cc::build_program({{"div.c", src}}, o);
-  for (const auto& d : bp.diagnostics.all()) UNSCOPED_INFO(c30::format_diagnostic(d));
-  REQUIRE(bp.executable);
-  c30::sim::MachineConfig cfg;
-  cfg.mode = c30::sim::Mode::kFunctional;
-  c30::sim::Machine m(cfg);
-  std::string err;
-  REQUIRE(m.load(*bp.executable, err));
-  REQUIRE(m.run_until(200'000'000) == c30::sim::RunEnd::kHalted);
-  const uint32_t base = symbol_address(*bp.executable, "_q");
-  std::vector<uint32_t> out;
-  for (size_t i = 0; i < n; ++i) out.push_back(m.bus().peek(base + static_cast<uint32_t>(i)));
-  return out;
+  return run_over_pairs("", body, a, b, o);
 }
 
 double ulps(double got, double exact) {
