@@ -12,7 +12,7 @@
 //    (one cycle, one word); a store first only to a surely different address.
 // 3. delayed branches: up to three instructions before a branch that the
 //    branch (and its compare) does not depend on move behind it, into the
-//    slots of BcondD (1 cycle instead of 4); empty slots get NOPs. Only when at
+//    slots of BcondD or DBD (1 cycle instead of 4); empty slots get NOPs. Only when at
 //    least one slot is filled, and never inside a RPTB block (RE may not be in
 //    the slots; TI-UG 7-6).
 //
@@ -169,15 +169,24 @@ Ins parse(const std::string& line, const std::string* second) {
     in.parallel = true;
   }
   in.barrier = !known;
+  // DB ARn,label (DBU): reads and decrements ARn, reads no flags
+  const bool db = !second && in.mn == "DB" && in.ops.size() == 2 && in.ops[1].size() > 1 && in.ops[1][0] == 'L' &&
+                  reg_bit(in.ops[0]) >= 8 && reg_bit(in.ops[0]) <= 15;
+  if (db) {
+    in.reads |= 1u << reg_bit(in.ops[0]);
+    in.writes |= 1u << reg_bit(in.ops[0]);
+    in.exec_writes |= kGroup1;
+  }
   if (in.barrier) {  // which barriers read the flags (conditional branches, calls, returns; unknown ones)
     const std::string& m = in.mn;
     const bool plain = m == "B" || m == "BR" || m == "BD" || m == "BRD" || m == "BU" || m == "BUD" || m == "CALL" ||
                        m == "RETS" || m == "RETI" || m == "PUSH" || m == "POP" || m == "PUSHF" || m == "POPF" ||
-                       m == "RPTS" || m == "RPTB" || m == "LDP" || m == "NOP";
+                       m == "RPTS" || m == "RPTB" || m == "LDP" || m == "NOP" || db;
     if (!plain) in.reads |= 1u << kFlags;
   }
   in.is_branch = !second && in.ops.size() == 1 && in.ops[0].size() > 1 && in.ops[0][0] == 'L' && in.mn.size() <= 3 &&
                  in.mn[0] == 'B' && in.mn != "BR";
+  if (db) in.is_branch = true;
   return in;
 }
 
@@ -415,7 +424,7 @@ void schedule(std::vector<std::string>& lines) {
   // ---- 3. delayed branches
   for (size_t k = 0; k < v.size(); ++k) {
     if (!v[k].is_branch || in_block[k]) continue;
-    const bool cond = v[k].mn != "B";
+    const bool cond = v[k].mn != "B" && v[k].mn != "DB";  // (DB reads no flags)
     std::vector<size_t> stay{k}, moved;
     for (size_t j = k; j-- > 0 && moved.size() < 3;) {
       const Ins& x = v[j];
@@ -440,7 +449,9 @@ void schedule(std::vector<std::string>& lines) {
     for (size_t j : moved) slots.push_back(v[j]);
     while (slots.size() < 3) slots.push_back(parse("\tNOP", nullptr));
     for (Ins& x : slots) x.barrier = true;  // the slots belong to this branch now
-    v[k].lines.back() = "\t" + v[k].mn + "D\t" + v[k].ops[0];
+    std::string ops = v[k].ops[0];
+    for (size_t o = 1; o < v[k].ops.size(); ++o) ops += "," + v[k].ops[o];
+    v[k].lines.back() = "\t" + v[k].mn + "D\t" + ops;
     v[k].is_branch = false;
     v.insert(v.begin() + static_cast<std::ptrdiff_t>(k + 1), slots.begin(), slots.end());
     in_block.insert(in_block.begin() + static_cast<std::ptrdiff_t>(k + 1), slots.size(), false);

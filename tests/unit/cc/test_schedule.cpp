@@ -59,6 +59,16 @@ TEST_CASE("schedule: independent instructions before a branch fill its delay slo
              "BLTD"));
 }
 
+TEST_CASE("schedule: DB takes its slots like a branch, never its own AR's users", "[opt][schedule][delayed][dbcond]") {
+  // DB reads no flags: a compare may go into its slots, the stores after it
+  CHECK(run({"\tSTF\tR2,*AR1++", "\tCMPI\t4,R3", "\tDB\tAR4,L5"}) ==
+        "\tDBD\tAR4,L5\n\tSTF\tR2,*AR1++\n\tCMPI\t4,R3\n\tNOP\n");
+  // an instruction reading or stepping the counter's AR stays before the decrement
+  CHECK(run({"\tLDI\t*AR4,R2", "\tDB\tAR4,L5"}) == "\tLDI\t*AR4,R2\n\tDB\tAR4,L5\n");
+  CHECK(run({"\tLDI\t*AR4++,R2", "\tDB\tAR4,L5"}) == "\tLDI\t*AR4++,R2\n\tDB\tAR4,L5\n");
+  CHECK(run({"\tLDI\tAR4,R2", "\tDB\tAR4,L5"}) == "\tLDI\tAR4,R2\n\tDB\tAR4,L5\n");
+}
+
 TEST_CASE("schedule: an address register is written well before it addresses memory", "[opt][schedule]") {
   // LDI @LC0,AR1 then *AR1 stalls 2 cycles: the independent LDF goes between
   CHECK(run({"\tLDI\t@LC0,AR1", "\tLDF\t*AR1,R3", "\tLDF\t0.0,R2", "\tRETS"}) ==
