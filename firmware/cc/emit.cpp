@@ -520,6 +520,28 @@ class Emitter {
         else commit(i.d, "R0", Cls::kInt);
         return;
       }
+      case Op::kDb: {
+        // DBU: ARn -= 1 (24 bits), branch while ARn >= 0; schedule() makes it DBD
+        const int r = phys(i.a);
+        const std::string l = label_name(i.label);
+        if (r >= kAR0 && r <= kAR7) {
+          ins("DB", std::string(reg_name(r)) + "," + l);
+        } else {
+          // no AR was free: the count in its frame slot (it stays below 2^23, so the
+          // 32-bit SUBI and BGE agree with DB's 24-bit test)
+          const std::string sl = r >= 0 ? reg_name(r) : slot(spill_obj(i.a.reg));
+          if (r >= 0) {
+            ins("SUBI", "1," + sl);
+          } else {
+            ins("LDI", sl + ",R0");
+            ins("SUBI", "1,R0");
+            ins("STI", "R0," + sl);
+            ins("CMPI", "0,R0");
+          }
+          ins("BGE", l);
+        }
+        return;
+      }
       case Op::kBr: {
         compare(i);
         ins(std::string("B") + cond_name(static_cast<Cond>(i.sub)), label_name(i.label));

@@ -44,6 +44,7 @@ enum class Op : uint8_t {
   kRptbEnd,// the block's last IR instruction was the one before; label = the block's first label
            // (the back edge, for liveness), nargs = the end label
   kLine,   // source line comment (text)
+  kDb,     // -O2 counted loop: d = a = the counter; a -= 1, then goto label if a >= 0 (DBU ARn)
 };
 
 enum class Bin : uint8_t { kAdd, kSub, kMul24, kMul, kDiv, kMod, kDivU, kModU, kAnd, kOr, kXor, kShl, kSar, kShr,
@@ -71,12 +72,22 @@ struct Inst {
 struct VReg {
   Cls cls = Cls::kInt;
   bool ptr = false;  // holds an address: prefer an AR
+  bool counter = false;  // a kDb counter: an AR or the frame, never R0-R7
 };
 
 struct FrameObj {
   int size = 1;
   int offset = 0;      // from AR3 (params negative)
   bool fixed = false;  // a parameter slot
+};
+
+// A `for (i = c0; i < c1; i++)` loop lowering could count: `counter = c1 - c0 - 1` was
+// set right after `i = c0`; decrement_branches may turn the back branch into kDb.
+struct CountedLoop {
+  int body = -1;     // the body's label (the back branch's target)
+  int index = -1;    // i's vreg
+  int64_t bound = 0; // c1
+  int counter = -1;  // the counter's vreg
 };
 
 struct IrFunc {
@@ -89,6 +100,7 @@ struct IrFunc {
   Loc loc;
   bool has_call = false;
   bool schedule = false;  // -O2: emit.cpp runs schedule() over the function's lines
+  std::vector<CountedLoop> counted;  // -O2: set by lower.cpp
 };
 
 struct IrUnit {
@@ -115,6 +127,7 @@ void propagate_constants(IrFunc& f);
 void remove_dead_counters(IrFunc& f);
 void rematerialize(IrFunc& f);
 void drop_empty(IrFunc& f);  // the kLine instructions with no text the passes left
+void decrement_branches(IrFunc& f);  // counted branching loops -> kDb (DBU ARn)
 
 // Register allocation: for each virtual register, a physical register or a
 // spill frame object (the function gains frame objects for spills).

@@ -13,6 +13,9 @@
 // propagate_constants: a register known to hold a constant in a basic block
 //   is replaced by the immediate (`p = base + 0` becomes `p = base`).
 // remove_dead_counters: a variable only read by its own increments is dropped.
+// decrement_branches: a counted loop lowering marked (CountedLoop) whose back
+//   branch `if (i < c1) goto body` is still the loop's only test becomes
+//   `DB ARn, body` on the counter set to c1 - c0 - 1 before the loop.
 #include <cstdint>
 #include <vector>
 
@@ -139,6 +142,7 @@ bool hoist_loop(IrFunc& f, const Loop& l) {
     if (!movable(x)) continue;
     const size_t d = static_cast<size_t>(x.d.reg);
     if (defs[d] != 1 || defs_in[d] != 1) continue;  // (a pointer stepped in the loop is no invariant)
+    if (f.vregs[d].counter) continue;                // set again on each entry of its own loop
     bool inv = true;
     each_use(x, [&](Opnd& o) { if (defs_in[static_cast<size_t>(o.reg)] != 0) inv = false; });
     if (!inv) continue;
@@ -321,7 +325,7 @@ void remove_dead_once(IrFunc& f) {
   std::vector<bool> impure(nv, false);
   for (Inst& i : f.code) {
     const int d = def_of(i);
-    each_use(i, [&](Opnd& o) { if (o.reg != d || o.kind != Opnd::kReg) ++other[static_cast<size_t>(o.reg)]; });
+    each_use(i, [&](Opnd& o) { if (o.reg != d || o.kind != Opnd::kReg || i.op == Op::kDb) ++other[static_cast<size_t>(o.reg)]; });
     bool steps = false;
     for (const Opnd* o : {&i.a, &i.b}) if (o->kind == Opnd::kInd && o->post != 0) steps = true;
     if (d >= 0 && (steps || !(movable(i) || (i.op == Op::kMov && !i.vol)))) impure[static_cast<size_t>(d)] = true;
@@ -525,6 +529,100 @@ void remove_dead_counters(IrFunc& f) {
   for (size_t before = SIZE_MAX; before != f.code.size();) {
     before = f.code.size();
     remove_dead_once(f);
+  }
+}
+
+namespace {
+
+// Is the loop of cl still as lowering left it, its back branch testing i < c1 once per
+// pass with i stepped by 1 just before? Then the k-th test (k = 1, 2, ...) sees
+// i = c0 + k, so it branches exactly while the counter, decremented from c1 - c0 - 1,
+// stays >= 0. Returns the back branch's position, or SIZE_MAX.
+size_t counted_back_branch(const IrFunc& f, const CountedLoop& cl, const std::vector<bool>& rep) {
+  const auto& code = f.code;
+  size_t m = SIZE_MAX, h = SIZE_MAX, b = SIZE_MAX;
+  int counter_defs = 0;
+  for (size_t k = 0; k < code.size(); ++k) {
+    if (def_of(code[k]) == cl.counter) { ++counter_defs; m = k; }
+    if (uses(code[k], cl.counter)) return SIZE_MAX;
+    if (code[k].op == Op::kLabel && code[k].label == cl.body) h = k;
+  }
+  if (counter_defs != 1 || h == SIZE_MAX || m > h || rep[h]) return SIZE_MAX;
+  const Inst& init = code[m];
+  if (init.op != Op::kMov || init.a.kind != Opnd::kImm) return SIZE_MAX;
+  // entry: only past the counter's set (no label between), i unchanged since i = c0
+  for (size_t k = m + 1; k < h; ++k) {
+    const Inst& x = code[k];
+    if (x.op == Op::kLabel || x.op == Op::kAsm || x.op == Op::kRptb || x.op == Op::kRptbEnd || x.op == Op::kCall) return SIZE_MAX;
+    bool writes_i = false;
+    each_write(x, [&](int v) { if (v == cl.index) writes_i = true; });
+    if (writes_i) return SIZE_MAX;
+  }
+  // the one branch to the body from below it
+  for (size_t k = 0; k < code.size(); ++k) {
+    const Inst& x = code[k];
+    if ((x.op != Op::kBr && x.op != Op::kJmp && x.op != Op::kDb) || x.label != cl.body) continue;
+    if (k > m && k < h) continue;  // the entry test
+    if (k < h || b != SIZE_MAX) return SIZE_MAX;
+    b = k;
+  }
+  if (b == SIZE_MAX) return SIZE_MAX;
+  const Inst& br = code[b];
+  if (br.op != Op::kBr || br.fcmp || br.a.kind != Opnd::kReg || br.a.reg != cl.index || br.b.kind != Opnd::kImm ||
+      br.b.imm != cl.bound || (static_cast<Cond>(br.sub) != Cond::kLt && static_cast<Cond>(br.sub) != Cond::kLo))
+    return SIZE_MAX;
+  // nothing outside [h, b] branches into it past the body label
+  std::vector<int> inside;
+  for (size_t k = h + 1; k <= b; ++k) {
+    if (code[k].op == Op::kLabel) inside.push_back(code[k].label);
+    if (code[k].op == Op::kAsm) return SIZE_MAX;
+  }
+  for (size_t k = 0; k < code.size(); ++k) {
+    if (k >= h && k <= b) continue;
+    const Inst& x = code[k];
+    if (x.op != Op::kBr && x.op != Op::kJmp && x.op != Op::kDb) continue;
+    for (int lb : inside) if (x.label == lb) return SIZE_MAX;
+  }
+  // i's one write in the loop: i = i + 1, in the straight run that ends at the branch
+  size_t q = SIZE_MAX;
+  for (size_t k = h; k < b; ++k) {
+    bool w = false;
+    each_write(code[k], [&](int v) { if (v == cl.index) w = true; });
+    if (!w) continue;
+    if (q != SIZE_MAX) return SIZE_MAX;
+    q = k;
+  }
+  if (q == SIZE_MAX) return SIZE_MAX;
+  const Inst& inc = code[q];
+  if (inc.op != Op::kBin || static_cast<Bin>(inc.sub) != Bin::kAdd || inc.d.kind != Opnd::kReg || inc.a.kind != Opnd::kReg ||
+      inc.a.reg != cl.index || inc.b.kind != Opnd::kImm || inc.b.imm != 1)
+    return SIZE_MAX;
+  // (lowering's `top` label between them is no target)
+  auto aimed_at = [&](int lb) {
+    for (const Inst& x : code)
+      if ((x.op == Op::kBr || x.op == Op::kJmp || x.op == Op::kDb || x.op == Op::kRptbEnd) && x.label == lb) return true;
+    return false;
+  };
+  for (size_t k = q + 1; k < b; ++k) {
+    if (code[k].op == Op::kLabel && !aimed_at(code[k].label)) continue;
+    if (flow_break(code[k]) || code[k].op == Op::kDb) return SIZE_MAX;
+  }
+  return b;
+}
+
+}  // namespace
+
+void decrement_branches(IrFunc& f) {
+  for (const CountedLoop& cl : f.counted) {
+    const std::vector<bool> rep = in_repeat(f.code, 0, f.code.size());  // DB inside RPTB: no (TI-UG 7-6)
+    const size_t b = counted_back_branch(f, cl, rep);
+    if (b == SIZE_MAX) continue;
+    Inst db;
+    db.op = Op::kDb;
+    db.d = reg(cl.counter);
+    db.a = reg(cl.counter);
+    db.label = cl.body;
+    f.code[b] = db;
   }
 }
 

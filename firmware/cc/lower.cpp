@@ -315,6 +315,20 @@ class Lowerer {
         if (opt_.opt_level >= 2 && repeat_block_loop(s)) return;
         const int top = new_label(), body = new_label(), next = new_label(), end = new_label();
         stmt(s->init);
+        // a counted loop the RPTB path refused: its counter for DBU (decrement_branches),
+        // counting in ARn's 24 bits; a counter it does not use is dead code
+        const Var* cv = nullptr;
+        int64_t c0 = 0, c1 = 0;
+        if (opt_.opt_level >= 2 && counted_for(s, cv, c0, c1) && c1 - c0 <= 0x800000) {
+          CountedLoop cl;
+          cl.body = body;
+          cl.index = var_reg_[cv];
+          cl.bound = imm(c1).imm;
+          cl.counter = vreg(Cls::kInt);
+          f_->vregs[static_cast<size_t>(cl.counter)].counter = true;
+          mov(cl.counter, imm(c1 - c0 - 1));
+          f_->counted.push_back(cl);
+        }
         // rotated loop: test once before, then at the bottom
         if (s->cond) cond(s->cond, body, end);
         label(body);
@@ -372,35 +386,15 @@ class Lowerer {
   // c1 - c0 - 1, the block is the body and the increment, no compare and no
   // branch per iteration. Returns false (having emitted nothing) otherwise.
   bool repeat_block_loop(const NodeP& s) {
-    if (fn_->is_interrupt || !s->cond || !s->inc || !s->init) return false;
-    // the loop variable and its start value
     const Var* v = nullptr;
-    int64_t c0 = 0;
-    if (s->init->kind == NK::kExprStmt && s->init->lhs->kind == NK::kAssign && s->init->lhs->lhs->kind == NK::kVar &&
-        s->init->lhs->rhs->kind == NK::kNum) {
-      v = s->init->lhs->lhs->var.get();
-      c0 = s->init->lhs->rhs->ival;
-    } else if (s->init->kind == NK::kBlock && s->init->list.size() == 1 && s->init->list[0]->kind == NK::kDecl) {
-      v = s->init->list[0]->var.get();
-      if (!v->has_init || v->init.is_list || !v->init.expr || v->init.expr->kind != NK::kNum) return false;
-      c0 = v->init.expr->ival;
-    }
-    if (!v || !promoted(*v) || !is_integer(*v->type)) return false;
-    const NodeP& c = s->cond;
-    if (c->kind != NK::kBinary || c->op != "<" || c->lhs->kind != NK::kVar || c->lhs->var.get() != v || c->rhs->kind != NK::kNum)
-      return false;
-    const int64_t c1 = c->rhs->ival;
-    const NodeP& inc = s->inc;
-    const bool step1 = ((inc->kind == NK::kPostInc || inc->kind == NK::kPreInc) && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v) ||
-                       (inc->kind == NK::kCompound && inc->op == "+" && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v &&
-                        inc->rhs->kind == NK::kNum && inc->rhs->ival == 1);
+    int64_t c0 = 0, c1 = 0;
+    if (!counted_for(s, v, c0, c1)) return false;
     const int64_t n = c1 - c0;
-    if (!step1 || n <= 0 || n > 0x7FFFFFFF || (v->type->is_unsigned && (c0 < 0 || c1 < 0))) return false;
-    if (assigns(s->body, v)) return false;
     // lower the body first; keep the result only if the block is self-contained
     const size_t mark = f_->code.size();
     const int saved_labels = label_count_;
     const uint32_t saved_line = last_line_;
+    const size_t saved_counted = f_->counted.size();
     stmt(s->init);
     const size_t rpt_at = f_->code.size();
     const int body = new_label(), next = new_label(), end = new_label();
@@ -421,6 +415,7 @@ class Lowerer {
     }
     if (!ok) {
       f_->code.resize(mark);
+      f_->counted.resize(saved_counted);  // (the inner loops' entries name discarded code)
       label_count_ = saved_labels;
       last_line_ = saved_line;
       return false;
@@ -436,6 +431,35 @@ class Lowerer {
     e.nargs = end;
     add(e);
     return true;
+  }
+  // `for (i = c0; i < c1; i++)` with c1 > c0 constants, i an integer in a register
+  // that the body does not assign: the body runs c1 - c0 times.
+  bool counted_for(const NodeP& s, const Var*& v, int64_t& c0, int64_t& c1) {
+    if (fn_->is_interrupt || !s->cond || !s->inc || !s->init) return false;
+    // the loop variable and its start value
+    v = nullptr;
+    c0 = 0;
+    if (s->init->kind == NK::kExprStmt && s->init->lhs->kind == NK::kAssign && s->init->lhs->lhs->kind == NK::kVar &&
+        s->init->lhs->rhs->kind == NK::kNum) {
+      v = s->init->lhs->lhs->var.get();
+      c0 = s->init->lhs->rhs->ival;
+    } else if (s->init->kind == NK::kBlock && s->init->list.size() == 1 && s->init->list[0]->kind == NK::kDecl) {
+      v = s->init->list[0]->var.get();
+      if (!v->has_init || v->init.is_list || !v->init.expr || v->init.expr->kind != NK::kNum) return false;
+      c0 = v->init.expr->ival;
+    }
+    if (!v || !promoted(*v) || !is_integer(*v->type)) return false;
+    const NodeP& c = s->cond;
+    if (c->kind != NK::kBinary || c->op != "<" || c->lhs->kind != NK::kVar || c->lhs->var.get() != v || c->rhs->kind != NK::kNum)
+      return false;
+    c1 = c->rhs->ival;
+    const NodeP& inc = s->inc;
+    const bool step1 = ((inc->kind == NK::kPostInc || inc->kind == NK::kPreInc) && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v) ||
+                       (inc->kind == NK::kCompound && inc->op == "+" && inc->lhs->kind == NK::kVar && inc->lhs->var.get() == v &&
+                        inc->rhs->kind == NK::kNum && inc->rhs->ival == 1);
+    const int64_t n = c1 - c0;
+    if (!step1 || n <= 0 || n > 0x7FFFFFFF || (v->type->is_unsigned && (c0 < 0 || c1 < 0))) return false;
+    return !assigns(s->body, v);
   }
   // Does statement/expression `n` assign (or increment) the variable v?
   static bool assigns(const NodeP& n, const Var* v) {

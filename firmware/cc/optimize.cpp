@@ -119,7 +119,11 @@ void remove_dead(IrFunc& f) {
     std::vector<Inst> out;
     out.reserve(f.code.size());
     for (Inst& i : f.code) {
-      if (pure(i) && uses[static_cast<size_t>(i.d.reg)] == 0) { changed = true; continue; }
+      // (a loop counter's set waits for decrement_branches, which may give it its use)
+      if (pure(i) && uses[static_cast<size_t>(i.d.reg)] == 0 && !f.vregs[static_cast<size_t>(i.d.reg)].counter) {
+        changed = true;
+        continue;
+      }
       out.push_back(std::move(i));
     }
     f.code = std::move(out);
@@ -410,6 +414,7 @@ void optimize(IrFunc& f, int opt_level) {
     propagate_constants(f);
     merge_pointers(f);
     rematerialize(f);
+    decrement_branches(f);
     remove_dead_counters(f);
     drop_empty(f);
   }

@@ -44,7 +44,7 @@ Allocation allocate(IrFunc& f, int opt_level) {
     if (i == 0 || f.code[i].op == Op::kLabel) starts.push_back(i);
     else {
       const Op p = f.code[i - 1].op;
-      if (p == Op::kBr || p == Op::kJmp || p == Op::kRet || p == Op::kRptbEnd) starts.push_back(i);
+      if (p == Op::kBr || p == Op::kJmp || p == Op::kRet || p == Op::kRptbEnd || p == Op::kDb) starts.push_back(i);
     }
   }
   starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
@@ -68,7 +68,7 @@ Allocation allocate(IrFunc& f, int opt_level) {
       // a kRet inside the body is followed by a jump to the epilogue
       succ[b].push_back(b + 1);
     } else {
-      if (last.op == Op::kBr || last.op == Op::kRptbEnd) to_label(last.label);  // RPTB: the back edge
+      if (last.op == Op::kBr || last.op == Op::kRptbEnd || last.op == Op::kDb) to_label(last.label);  // RPTB: the back edge
       if (b + 1 < nb) succ[b].push_back(b + 1);
     }
   }
@@ -142,7 +142,7 @@ Allocation allocate(IrFunc& f, int opt_level) {
   std::vector<int> depth(n + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     const Inst& ci = f.code[i];
-    if (ci.op != Op::kBr && ci.op != Op::kJmp && ci.op != Op::kRptbEnd) continue;
+    if (ci.op != Op::kBr && ci.op != Op::kJmp && ci.op != Op::kRptbEnd && ci.op != Op::kDb) continue;
     auto it = label_at.find(ci.label);
     if (it == label_at.end() || it->second > i) continue;
     for (size_t k = it->second; k <= i; ++k) ++depth[k];
@@ -179,6 +179,10 @@ Allocation allocate(IrFunc& f, int opt_level) {
     if (vr.cls == Cls::kFloat) {
       if (!across) append(Target::kCallerFloat);
       append(Target::kCalleeFloat);
+    } else if (vr.counter) {
+      // DB counts in an AR only (else emit.cpp falls back to SUBI and BGE on the frame slot)
+      if (!across) append(Target::kCallerAr);
+      append(Target::kCalleeAr);
     } else if (vr.ptr) {
       // an address belongs in an AR (*+ARn(d) needs no copy to AR0): every AR before any R
       if (!across) append(Target::kCallerAr);

@@ -14,6 +14,7 @@ add_executable(test_cc
   test_mathlib.cpp
   test_opt.cpp
   test_loops.cpp
+  test_dbcond.cpp
   test_schedule.cpp)
 target_link_libraries(test_cc PRIVATE c30_cc c30_cc_diffgen c30_sim c30_catch_main c30_warnings)
 target_compile_definitions(test_cc PRIVATE C30CC_TEST_PROGRAMS="${PROJECT_SOURCE_DIR}/tests/cc")

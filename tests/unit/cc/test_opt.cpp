@@ -62,7 +62,7 @@ TEST_CASE("opt: loops RPTB cannot run stay ordinary loops at -O2", "[opt]") {
   }
 }
 
-TEST_CASE("opt: nested counted loops: the inner one repeats, the outer one branches", "[opt]") {
+TEST_CASE("opt: nested counted loops: the inner one repeats, the outer one counts with DB", "[opt]") {
   const char* src =
       "float m[4][4], v[4] = {1, 2, 3, 4}, out[4];\n"
       "int main(void) { int i, j; for (i = 0; i < 4; i++) for (j = 0; j < 4; j++) m[i][j] = (float)(i == j) * 2.0f;\n"
@@ -71,7 +71,7 @@ TEST_CASE("opt: nested counted loops: the inner one repeats, the outer one branc
   const std::string a = assembly_of(src, 2);
   INFO(a);
   CHECK(has(a, "RPTB"));
-  CHECK(has(a, "BLT"));
+  CHECK(has(a, "\tDBD\tAR"));  // RPTB cannot nest: the outer loops decrement an AR
   Outcome o = run_c(src, 2, c30::sim::Mode::kCycle);
   INFO(o.log);
   CHECK(o.exit_code == 0);

@@ -87,7 +87,7 @@ TEST_CASE("schedule: an address register is written well before it addresses mem
       "  matvec(); return (mv[0] == -20.0f && mv[1] == -10.0f && mv[2] == 0.0f && mv[3] == 10.0f) ? 0 : 1; }\n";
   const std::string f = function_text(assembly_of(src, 2), "_matvec");
   INFO(f);
-  CHECK(has(f, ",AR4\n\tLDF\t0.0,R"));
+  CHECK((has(f, ",AR4\n\tLDF\t0.0,R") || has(f, ",AR5\n\tLDF\t0.0,R")));
   check_runs(src);
 }
 
@@ -112,6 +112,7 @@ TEST_CASE("schedule: adjacent loads (or a load then a store) in parallel form", 
   const std::string f = function_text(assembly_of(kDivLoop, 2), "_divloop");
   INFO(f);
   CHECK(has(f, "\n||\tLDF\t*AR"));
-  CHECK(has(f, "\tCMPI\t6,R4\n\tBLTD\tL"));
+  CHECK(has(f, "\tCALL\t__divf\n\tDBD\tAR"));  // the counted loop's DB, delayed
+  CHECK(!has(f, "CMPI"));
   check_runs(kDivLoop);
 }
