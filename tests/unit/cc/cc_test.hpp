@@ -72,6 +72,29 @@ inline Outcome run_c(const std::string& src, int opt_level = 1, sim::Mode mode =
   return out;
 }
 
+// Assembly-text helpers for the optimisation tests.
+inline bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+inline int count(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (size_t p = text.find(part); p != std::string::npos; p = text.find(part, p + 1)) ++n;
+  return n;
+}
+// One function's assembly: from its label to its RETS ("" if not found).
+inline std::string function_text(const std::string& a, const std::string& name) {
+  const size_t b = a.find("\n" + name + ":");
+  const size_t e = a.find("RETS", b);
+  return b == std::string::npos || e == std::string::npos ? "" : a.substr(b, e - b);
+}
+// The program halts with main returning 0 at every level given (cycle mode).
+inline void check_runs(const std::string& src, std::initializer_list<int> levels = {1, 2}) {
+  for (int level : levels) {
+    Outcome o = run_c(src, level, sim::Mode::kCycle, 2'000'000);
+    INFO("-O" << level << "\n" << o.log);
+    CHECK(o.end == sim::RunEnd::kHalted);
+    CHECK(o.exit_code == 0);
+  }
+}
+
 // "1u,2u,..." for a C initialiser of unsigned words (8 a line).
 inline std::string c_words(const std::vector<uint32_t>& v) {
   std::string s;

@@ -3,8 +3,7 @@
 #include "cc_test.hpp"
 
 using c30::cc::test::assembly_of;
-
-static bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using c30::cc::test::has;
 
 TEST_CASE("codegen: leaf arithmetic stays in registers with 3-operand forms", "[codegen]") {
   const std::string a = assembly_of("int f(int a, int b) { return (a + b) - (a & 7); }");

@@ -8,22 +8,6 @@ using namespace c30::cc::test;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-int count(const std::string& text, const std::string& part) {
-  int n = 0;
-  for (size_t p = text.find(part); p != std::string::npos; p = text.find(part, p + 1)) ++n;
-  return n;
-}
-std::string function_text(const std::string& a, const std::string& name) {
-  const size_t b = a.find("\n" + name + ":");
-  const size_t e = a.find("RETS", b);
-  return b == std::string::npos || e == std::string::npos ? "" : a.substr(b, e - b);
-}
-void check_runs(const char* src, int level = 2) {
-  Outcome o = run_c(src, level, c30::sim::Mode::kCycle);
-  INFO(o.log);
-  CHECK(o.exit_code == 0);
-}
 
 }  // namespace
 
@@ -43,7 +27,7 @@ TEST_CASE("dbcond: the outer loop around a RPTB loop counts down an AR", "[opt][
   // -O1 keeps the compare and branch
   const std::string f1 = function_text(assembly_of(src, 1), "_matvec");
   CHECK(!has(f1, "\tDB"));
-  check_runs(src, 1);
+  check_runs(src, {1});
 }
 
 TEST_CASE("dbcond: a loop with a call counts in a saved AR, its index stays right", "[opt][dbcond]") {

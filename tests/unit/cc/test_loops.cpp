@@ -8,26 +8,6 @@ using namespace c30::cc::test;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-int count(const std::string& text, const std::string& part) {
-  int n = 0;
-  for (size_t p = text.find(part); p != std::string::npos; p = text.find(part, p + 1)) ++n;
-  return n;
-}
-std::string function_text(const std::string& a, const std::string& name) {
-  const size_t b = a.find("\n" + name + ":");
-  const size_t e = a.find("RETS", b);
-  return b == std::string::npos || e == std::string::npos ? "" : a.substr(b, e - b);
-}
-void check_runs(const std::string& src) {
-  for (int level : {1, 2}) {
-    Outcome o = run_c(src, level, c30::sim::Mode::kCycle, 2'000'000);
-    INFO("-O" << level << "\n" << o.log);
-    CHECK(o.end == c30::sim::RunEnd::kHalted);
-    CHECK(o.exit_code == 0);
-  }
-}
-
 // mv = m v with rows of W floats, the inner loop over the first N of them.
 std::string matvec(int w, int n) {
   const std::string W = std::to_string(w), N = std::to_string(n);

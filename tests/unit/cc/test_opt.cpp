@@ -4,7 +4,6 @@
 
 using namespace c30::cc::test;
 
-static bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 static const char* const kDot =
     "float x[64], y[64];\n"
@@ -109,12 +108,6 @@ static const std::string kLaw =
     "  if (z.S[5] != 1.5f || z.S[0] != 1.5f || z.S[2] != 3.0f || z.S[4] != 0.375f) return 1;\n"
     "  return t == 3.5f + (0.125f + 2.25f * 1.5f) * 1.0f + (0.125f + 2.25f * 1.5f) * 1.0f + (0.125f + 2.25f * 3.0f) * 2.0f\n"
     "              + (0.125f + 2.25f * 2.25f) * 1.5f + (0.125f + 2.25f * 0.375f) * 0.25f ? 0 : 2; }\n";
-
-static std::string function_text(const std::string& a, const std::string& name) {
-  const size_t b = a.find("\n" + name + ":");
-  const size_t e = a.find("RETS", b);
-  return b == std::string::npos || e == std::string::npos ? "" : a.substr(b, e - b);
-}
 
 TEST_CASE("opt: long-lived floats of a leaf stay in registers (no frame spill)", "[opt][regalloc]") {
   for (int level : {1, 2}) {

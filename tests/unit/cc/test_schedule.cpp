@@ -9,28 +9,12 @@ using namespace c30::cc::test;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 std::string run(std::vector<std::string> lines) {
   c30::cc::schedule(lines);
   std::string out;
   for (const auto& l : lines) out += l + "\n";
   return out;
-}
-
-std::string function_text(const std::string& a, const std::string& name) {
-  const size_t b = a.find("\n" + name + ":");
-  const size_t e = a.find("RETS", b);
-  return b == std::string::npos || e == std::string::npos ? "" : a.substr(b, e - b);
-}
-
-void check_runs(const std::string& src) {
-  for (int level : {1, 2}) {
-    Outcome o = run_c(src, level, c30::sim::Mode::kCycle, 2'000'000);
-    INFO("-O" << level << "\n" << o.log);
-    CHECK(o.end == c30::sim::RunEnd::kHalted);
-    CHECK(o.exit_code == 0);
-  }
 }
 
 const char* const kDivLoop =
