@@ -305,11 +305,12 @@ def netns():
         subprocess.run(["ip", "netns", "del", name], capture_output=True)
 
 
-def _wait_for(proc, pattern, timeout):
+def _wait_for(proc, pattern, timeout, stream=None):
     end = time.monotonic() + timeout
     seen = ""
+    stream = stream or proc.stderr
     while time.monotonic() < end:
-        line = proc.stderr.readline()
+        line = stream.readline()
         if not line:
             if proc.poll() is not None:
                 break
@@ -327,11 +328,13 @@ def test_bridge_across_processes_over_udp_multicast(netns, firmware, tmp_path):
                                  "--capture", str(tmp_path / "udp.log")],
                                 stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, env=ENV)
     watch = subprocess.Popen([*inns, PY, "-m", "can.logger", "-i", "udp_multicast", "-c", "239.74.163.2", "--fd",
-                              "-f", str(tmp_path / "watch.log")], stdout=subprocess.DEVNULL,
-                             stderr=subprocess.DEVNULL, env=ENV)
+                              "-f", str(tmp_path / "watch.log")], stdout=subprocess.PIPE,
+                             stderr=subprocess.DEVNULL, text=True, env=dict(ENV, PYTHONUNBUFFERED="1"))
     try:
         _wait_for(bridge_p, "DSP asleep", 60)
-        time.sleep(1.0)  # can.logger joins the group
+        # can.logger prints this once its bus (the group membership) is up; a
+        # fixed sleep was too short on a loaded CI machine (it missed replies).
+        _wait_for(watch, "Can Logger", 60, stream=watch.stdout)
         host = subprocess.run([*inns, PY, "-m", "c30lab.bus_host", "--interface", "udp_multicast", "--samples",
                                "150"], capture_output=True, text=True, env=ENV, timeout=120)
         assert host.returncode == 0, host.stderr
@@ -339,6 +342,7 @@ def test_bridge_across_processes_over_udp_multicast(netns, firmware, tmp_path):
         bridge_p.send_signal(signal.SIGINT)
         bridge_p.wait(30)
         assert bridge_p.returncode == 0
+        time.sleep(2.0)  # can.logger reads the last frames before it is stopped (slow on a loaded machine)
     finally:
         for p in (bridge_p, watch):
             if p.poll() is None:
