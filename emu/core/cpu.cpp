@@ -415,7 +415,6 @@ void Cpu::report_bus_faults() {
 
 void Cpu::hold_instruction() { held_ = true; }
 
-// Clears what step() fills in (the access log is only valid up to access_count).
 // An RPTS repetition executes the word fetched for the first iteration (UG
 // 7-2: fetched once), even if memory has changed since (the body or the DMA
 // wrote it): the record of that word, decoded again apart if need be.
@@ -428,6 +427,7 @@ const Predecoded& Cpu::held_repeat_record(uint32_t pc) {
   return *held_record_;
 }
 
+// Clears what step() fills in (the access log is only valid up to access_count).
 void Cpu::reset_step_info() {
   info_.pc = 0;
   info_.word = 0;
