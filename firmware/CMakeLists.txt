@@ -57,6 +57,7 @@ add_library(c30_cc STATIC
   cc/loops.cpp
   cc/schedule.cpp
   cc/regalloc.cpp
+  cc/select.cpp
   cc/emit.cpp
   cc/driver.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/runtime_sources.cpp)
