@@ -195,6 +195,10 @@ def cmd_diff(args):
               f"{protocol.type_name(int(x['direction']), int(x['type']))} seq {int(x['sequence'])}: "
               f"cycle {int(x['cycle'])} vs {int(y['cycle'])} ({int(y['cycle']) - int(x['cycle']):+d})")
     print(f"messages: {len(ma)} vs {len(mb)}; {differing} of {n} compared differ; {cycles} at other cycles")
+    if cycles:
+        for name, t in ((args.a, a), (args.b, b)):
+            if not t.has_sidecar:
+                print(f"note: {name} has no sidecar: its cycles come from the 1 us timestamps, so they differ from exact ones")
     # As c30replay: timing alone is not a difference unless asked for.
     timing = cycles and args.strict_timing
     if differing or len(ma) != len(mb) or timing:
@@ -295,6 +299,9 @@ def main(argv=None):
     except TraceError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # `c30trace ... | head`: the reader left; not an error of ours
+        sys.stdout = None
+        return 0
     except OSError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2
