@@ -457,6 +457,13 @@ StopReason Cpu::step() {
     info_.interrupt_taken = take_interrupt();
   }
   info_.interrupt_accesses = info_.access_count;
+  // A debugger breakpoint on the handler: stop with the entry done (PC pushed,
+  // GIE cleared, PC = the handler) and its first instruction not yet run.
+  if (info_.interrupt_taken && entry_breakpoints_ &&
+      std::find(entry_breakpoints_->begin(), entry_breakpoints_->end(), s_.pc) != entry_breakpoints_->end()) {
+    info_.pc = s_.pc;
+    return StopReason::kBreakpoint;
+  }
   // An RPTS repetition runs the held word again without a fetch (UG 7-2).
   info_.fetched = !(repeat_single_ && repeat_pending_);
   repeat_pending_ = false;

@@ -130,6 +130,11 @@ class Cpu {
   bool interrupt_pending() const;
 
   void set_unmapped_policy(UnmappedPolicy p) { unmapped_policy_ = p; }
+  // Addresses at which a step that enters an interrupt stops right after the
+  // entry, before the handler's first instruction (step() returns
+  // kBreakpoint with last_step().interrupt_taken and retired = false); the
+  // debugger's breakpoints. nullptr: none.
+  void set_entry_breakpoints(const std::vector<uint32_t>* pcs) { entry_breakpoints_ = pcs; }
   void set_silicon(isa::Silicon s) {
     decode_options_.silicon = s;
     invalidate_decode_cache();
@@ -258,6 +263,7 @@ class Cpu {
   uint32_t pin_mask_ = 0;  // INT0-3 pins asserted (bit n = INTn)
   std::array<bool, 2> xf_inputs_{};
 
+  const std::vector<uint32_t>* entry_breakpoints_ = nullptr;
   PredecodeStore store_;
   uint32_t held_word_ = 0;                   // the word an RPTS loop repeats
   std::unique_ptr<Predecoded> held_record_;  // its record when memory no longer holds it

@@ -36,6 +36,7 @@ Machine::Machine(MachineConfig config)
         [this](core::Resource r, uint64_t t, uint32_t length) { return pipeline_.first_free(r, t, length); });
   }
   cpu_.set_unmapped_policy(config_.on_unmapped);
+  cpu_.set_entry_breakpoints(&breakpoints_);  // a breakpoint on a handler stops after the interrupt entry
   cpu_.reset();
 }
 
@@ -76,9 +77,16 @@ RunEnd Machine::step() {
     const core::StepInfo& info = cpu_.last_step();
     if (info.retired) {
       cpu_.set_cycle(pipeline_.retire(info, st_at_fetch));
+    } else if (why == core::StopReason::kBreakpoint && info.interrupt_taken) {
+      cpu_.set_cycle(pipeline_.enter_interrupt(info, st_at_fetch));
     } else if (why == core::StopReason::kNone) {
       pipeline_.idle_until(cpu_.cycle());  // an interlocked instruction waited a cycle
     }
+  }
+  if (why == core::StopReason::kBreakpoint) {  // stopped inside an interrupt entry, at a breakpoint
+    sync_peripherals();
+    resume_from_breakpoint_ = true;
+    return RunEnd::kBreakpoint;
   }
   if (observer_ && why != core::StopReason::kIdle && why != core::StopReason::kIllegal) {
     observer_(observer_user_, cpu_);

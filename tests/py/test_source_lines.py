@@ -205,3 +205,28 @@ def test_debugger_steps_by_source_line(run_tool, program):
     p = run_tool("c30run", program, "--debug", stdin="b loop.c:9\ndelete loop.c:9\nc\nq\n")
     assert "breakpoint removed at loop.c:9" in p.stdout and "stopped: halted" in p.stdout
     assert stops_at(p.stdout) == []
+
+
+ISR = """#include <c30.h>
+volatile int ticks;
+__interrupt(C30_VECTOR_TINT0) void tick(void) { ticks = ticks + 1; }
+int main(void) {
+  *(volatile unsigned *)0x808028 = 50;     /* timer 0 period */
+  *(volatile unsigned *)0x808020 = 0x2C0;  /* GO | HLD | CLKSRC */
+  c30_set_ie(1u << 8);                     /* ETINT0 */
+  c30_enable_interrupts();
+  while (ticks < 3) { }
+  c30_disable_interrupts();
+  return ticks;
+}
+"""
+
+
+def test_debugger_stops_at_an_interrupt_handler_before_its_first_instruction(run_tool, tmp_path):
+    (tmp_path / "isr.c").write_text(ISR)
+    out = tmp_path / "isr.out"
+    assert run_tool("c30cc", "-O2", "-g", tmp_path / "isr.c", "-o", out).returncode == 0
+    p = run_tool("c30run", out, "--debug", stdin="b _tick\nc\nc\nc\nc\nq\n", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.count("stopped: breakpoint") == 3  # once per tick; the fourth `c` runs to the halt
+    assert p.stdout.count("at isr.c:3 (_tick)") >= 3

@@ -44,6 +44,37 @@ TEST_CASE("an interrupt wakes IDLE, runs its ISR and returns", "[core][interrupt
   CHECK((m.cpu().state().r[7].mantissa & 1u) == 0u);
 }
 
+TEST_CASE("a breakpoint on a handler stops after the entry, before its first instruction", "[core][interrupts]") {
+  const auto exe = build(kIsrProgram);
+  const uint32_t isr0 = static_cast<uint32_t>(exe.find_symbol("isr0")->value);
+  for (auto mode : {c30::sim::Mode::kCycle, c30::sim::Mode::kFunctional}) {
+    INFO((mode == c30::sim::Mode::kCycle ? "cycle" : "functional"));
+    c30::sim::MachineConfig cfg;
+    cfg.mode = mode;
+    c30::sim::Machine plain(cfg), debugged(cfg);
+    std::string error;
+    REQUIRE(plain.load(exe, error));
+    REQUIRE(debugged.load(exe, error));
+    for (auto* m : {&plain, &debugged}) {
+      m->run_until(200);
+      m->cpu().raise_interrupt(c30::core::kInt0);
+    }
+    debugged.add_breakpoint(isr0);
+    REQUIRE(debugged.run_until(10'000) == c30::sim::RunEnd::kBreakpoint);
+    const auto& s = debugged.cpu().state();
+    CHECK(s.pc == isr0);
+    CHECK(s.r[5].mantissa == 0u);         // `addi 1, r5` has not run
+    CHECK((s.st & st::kGIE) == 0u);       // the entry cleared GIE
+    CHECK(s.sp == 0x809F01u);             // and pushed the return address
+    debugged.clear_breakpoints();
+    REQUIRE(debugged.run_until(10'000) == c30::sim::RunEnd::kHalted);
+    REQUIRE(plain.run_until(10'000) == c30::sim::RunEnd::kHalted);
+    CHECK(debugged.cpu().state().r[6].mantissa == 1u);
+    CHECK(debugged.cycle() == plain.cycle());  // stopping inside the entry costs no cycle
+    CHECK(debugged.cpu().instructions() == plain.cpu().instructions());
+  }
+}
+
 TEST_CASE("the lowest-numbered pending interrupt is taken first", "[core][interrupts]") {
   c30::sim::Machine m;
   std::string error;
