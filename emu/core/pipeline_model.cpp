@@ -132,6 +132,11 @@ void PipelineModel::idle_until(uint64_t cycle) {
   last_.fetch = last_.decode = last_.read = last_.execute = last_.done = cycle;
 }
 
+uint64_t PipelineModel::enter_interrupt(const StepInfo& step, uint32_t st_at_fetch) {
+  last_stalls_.fill(0);
+  return account<true>(step, st_at_fetch);
+}
+
 uint64_t PipelineModel::retire(const StepInfo& step, uint32_t st_at_fetch) {
   last_stalls_.fill(0);
   if (step.interrupt_taken) account<true>(step, st_at_fetch);

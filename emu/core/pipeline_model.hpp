@@ -53,10 +53,7 @@ class PipelineModel {
   // Accounts only the interrupt entry of a step that stopped after it (a
   // breakpoint on the handler); the handler's first instruction retires in the
   // next step. entry + that instruction time exactly as retire() does both.
-  uint64_t enter_interrupt(const StepInfo& step, uint32_t st_at_fetch) {
-    last_stalls_.fill(0);
-    return account<true>(step, st_at_fetch);
-  }
+  uint64_t enter_interrupt(const StepInfo& step, uint32_t st_at_fetch);
   // Time passed outside the pipeline (IDLE): nothing is fetched before `cycle`.
   void idle_until(uint64_t cycle);
   void clear_cache() { cache_.clear(); }
