@@ -169,12 +169,18 @@ std::vector<BusFault> Bus::take_faults() {
 }
 
 uint32_t Bus::device_read(Device* d, uint32_t address, uint64_t cycle, Access* access) {
-  if (access) access->device = true;
+  if (access) {
+    access->device = true;
+    access->synchronise = d->synchronises(address, false);
+  }
   return d->read(address, cycle);
 }
 
 void Bus::device_write(Device* d, uint32_t address, uint32_t value, uint64_t cycle, Access* access) {
-  if (access) access->device = true;
+  if (access) {
+    access->device = true;
+    access->synchronise = d->synchronises(address, true);
+  }
   d->write(address, value, cycle);
 }
 

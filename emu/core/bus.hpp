@@ -26,6 +26,9 @@ struct Access {
   Resource resource = Resource::kNone;
   uint8_t wait_states = 0;
   bool device = false;  // read()/write() served it from an attached Device
+  // The device said the access may make something happen outside the CPU
+  // (Device::synchronises): the run loop must look before the next instruction.
+  bool synchronise = false;
 };
 
 // A memory-mapped device: peripherals and the mailbox. `cycle` is the CPU
@@ -37,6 +40,10 @@ class Device {
   virtual void write(uint32_t address, uint32_t value, uint64_t cycle) = 0;
   // Extra wait states beyond the bus's own (e.g. a slow host port); 0 default.
   virtual uint8_t ready_wait_states() const { return 0; }
+  // Whether an access may change something the run loop or the host must see
+  // before the CPU goes on (start a transfer, call the host, raise a pin).
+  // The CPU ends a batch after such an access. Default: every access.
+  virtual bool synchronises(uint32_t /*address*/, bool /*write*/) const { return true; }
 };
 
 struct AddressRange {

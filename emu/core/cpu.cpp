@@ -252,7 +252,7 @@ uint32_t Cpu::read_bus(uint32_t address) {
   attention_ = true;
   Access a;
   const uint32_t v = bus_.read(address, cycle_, &a);
-  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.synchronise;
   if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, v, false, a};
   return v;
 }
@@ -261,7 +261,7 @@ void Cpu::write_bus(uint32_t address, uint32_t value) {
   attention_ = true;
   Access a;
   bus_.write(address, value, cycle_, &a);
-  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.device;
+  peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.synchronise;
   if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, value, true, a};
 }
 

@@ -88,12 +88,13 @@ class Cpu {
   // handler instruction). Returns kNone normally.
   StopReason step();
   // Retires instructions until cycle() >= `limit` (at least one), an
-  // instruction touched the peripheral bus or a device such as the mailbox
-  // (take_peripheral_touched()), or a step stops (the StopReason step() would
+  // instruction touched the peripheral bus or made a device access that
+  // synchronises (the mailbox's doorbell: Device::synchronises;
+  // take_peripheral_touched()), or a step stops (the StopReason step() would
   // return, kIdle included).
   // last_step() keeps only pc, word and row of instructions run this way.
   StopReason run_fast(uint64_t limit);
-  // A data access to the peripheral bus or to a device happened since the last take.
+  // A data access to the peripheral bus, or a device access that synchronises, happened since the last take.
   bool peripheral_touched() const { return peripheral_touched_; }
   bool take_peripheral_touched() {
     const bool t = peripheral_touched_;

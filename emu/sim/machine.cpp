@@ -153,7 +153,8 @@ void Machine::fast_forward_idle(uint64_t limit) {
 
 // Steps nobody watches, up to the next peripheral event or `cycle`: the CPU
 // runs them as one batch and stops early when an instruction touched the
-// peripheral bus or a device (the mailbox: a host's on_reply may post), so
+// peripheral bus or rang the mailbox's doorbell (a host's on_reply may post:
+// Device::synchronises; the mailbox's other registers wait for the host), so
 // the peripherals and the mailbox's interrupt pulses are synchronised exactly
 // where step() by step() would have done it.
 // In cycle mode each step is recorded and timed by the pipeline model, as

@@ -69,6 +69,11 @@ class Mailbox : public core::Device {
   // ---- the DSP side (bus device) ----
   uint32_t read(uint32_t address, uint64_t cycle) override;
   void write(uint32_t address, uint32_t value, uint64_t cycle) override;
+  // Only the doorbell reaches the host (on_reply may post at once); every
+  // other access changes only the mailbox, which the host reads between runs.
+  bool synchronises(uint32_t address, bool write) const override {
+    return write && address == mailbox_reg::kDoorbell;
+  }
 
   // ---- the host side ----
   enum class PostResult : uint8_t { kAccepted, kOverrun, kTooLong };

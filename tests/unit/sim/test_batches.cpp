@@ -94,3 +94,53 @@ TEST_CASE("posts from on_reply interrupt at the same cycle in batches and step b
     CHECK(fast.instructions == slow.instructions);
   }
 }
+
+// Only the doorbell reaches the host mid-run, so only it ends a batch; reading
+// the IN window, STATUS and writing the OUT window do not (they cost a batch
+// end per access before: most of a DSP-in-the-loop sample's overhead).
+TEST_CASE("only the mailbox doorbell ends a batch", "[sim][batches]") {
+  const char* kReads = R"(
+        .text
+start:  ldp   mbox
+        ldi   @mbox, ar7
+        ldi   @inw, ar0
+        ldi   @outw, ar1
+        ldi   *ar7, r0            ; STATUS
+        ldi   *ar0, r1            ; IN window
+        sti   r1, *ar1            ; OUT window
+        sti   r1, *+ar7(5)        ; OUT_TYPE
+        ldi   1, r2
+        sti   r2, *+ar7(6)        ; DOORBELL
+        addi  1, r3
+        addi  1, r3
+self:   br    self
+mbox:   .word 0804000h
+inw:    .word 0804100h
+outw:   .word 0804200h
+)";
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(c30::test::build(kReads), error));
+  const uint32_t w[] = {42};
+  m.post(7, w);
+  unsigned replies_seen = 0;
+  m.mailbox().on_reply = [&](uint64_t) { ++replies_seen; };
+  SECTION("an unrecorded run (functional batches) stops right after the doorbell") {
+    CHECK(m.cpu().run_fast(1000) == c30::core::StopReason::kNone);
+    CHECK(m.cpu().instructions() == 10);
+    CHECK(m.cpu().take_peripheral_touched());
+    CHECK(m.cpu().state().r[3].mantissa == 0);
+  }
+  SECTION("a recorded step (cycle-mode batches) flags only the doorbell") {
+    for (int i = 1; i <= 12; ++i) {
+      INFO("instruction " << i);
+      REQUIRE(m.cpu().step() == c30::core::StopReason::kNone);
+      CHECK(m.cpu().take_peripheral_touched() == (i == 10));
+    }
+  }
+  CHECK(replies_seen == 1);
+  const auto replies = m.take_replies();
+  REQUIRE(replies.size() == 1);
+  CHECK(replies[0].type == 42u);
+  CHECK(replies[0].words == std::vector<uint32_t>{42});
+}
