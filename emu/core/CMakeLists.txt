@@ -1,6 +1,7 @@
 # c30_core: the emulated TMS320C30: bus and memory map, CPU and instruction handlers.
 add_library(c30_core STATIC
   addressing.cpp
+  batch_run.cpp
   bus.cpp
   cpu.cpp
   handlers/control.cpp

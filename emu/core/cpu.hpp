@@ -23,6 +23,8 @@
 
 namespace c30::core {
 
+class PipelineModel;
+
 // Interrupt flag bits (IF/IE bits 0-10, c30-facts.md §1.4) and vectors (§3.7).
 enum InterruptBit : unsigned {
   kInt0 = 0, kInt1, kInt2, kInt3, kXint0, kRint0, kXint1, kRint1, kTint0, kTint1, kDint,
@@ -94,6 +96,11 @@ class Cpu {
   // return, kIdle included).
   // last_step() keeps only pc, word and row of instructions run this way.
   StopReason run_fast(uint64_t limit);
+  // Cycle mode's batch: the instructions run_fast() would run, each recorded
+  // as step() records it and timed by `model` at once (cycle() = when it
+  // completed), exactly as Machine::step() times a step; the same end
+  // conditions as run_fast().
+  StopReason run_timed(uint64_t limit, PipelineModel& model);
   // A data access to the peripheral bus, or a device access that synchronises, happened since the last take.
   bool peripheral_touched() const { return peripheral_touched_; }
   bool take_peripheral_touched() {
@@ -273,6 +280,10 @@ class Cpu {
   // memory (Bus::plain_external), an interrupt request.
   bool attention_ = false;
   uint64_t run_repeat_single(uint64_t limit);
+  template <bool kTimed>
+  StopReason run_batch(uint64_t limit, PipelineModel* model);  // batch_run.cpp
+  void begin_timed_record(const Predecoded& p, uint32_t pc);
+  void time_step(PipelineModel& model, uint32_t st_at_fetch);
   // The record of the next PC when the last instruction went on sequentially
   // or repeated itself (saves the page lookup); checked like any record.
   const Predecoded* hint_ = nullptr;

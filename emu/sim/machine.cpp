@@ -157,29 +157,13 @@ void Machine::fast_forward_idle(uint64_t limit) {
 // Device::synchronises; the mailbox's other registers wait for the host), so
 // the peripherals and the mailbox's interrupt pulses are synchronised exactly
 // where step() by step() would have done it.
-// In cycle mode each step is recorded and timed by the pipeline model, as
-// step() does, without step()'s per-instruction checks for observers,
-// breakpoints and the mailbox (none can change inside a batch).
+// In cycle mode the CPU records each step and the pipeline model times it at
+// once, as step() does, without step()'s per-instruction checks for
+// observers, breakpoints and the mailbox (none can change inside a batch).
 RunEnd Machine::run_batch(uint64_t cycle) {
   const uint64_t limit = std::min(cycle, next_peripheral_event_);
-  if (config_.mode == Mode::kFunctional) {
-    const core::StopReason why = cpu_.run_fast(limit);
-    sync_peripherals();
-    return finish_step(why);
-  }
-  core::StopReason why;
-  do {
-    const uint32_t st_at_fetch = cpu_.state().st;
-    why = cpu_.step();
-    if (cpu_.take_cache_clear()) pipeline_.clear_cache();
-    const core::StepInfo& info = cpu_.last_step();
-    if (info.retired) {
-      cpu_.set_cycle(pipeline_.retire(info, st_at_fetch));
-    } else if (why == core::StopReason::kNone) {
-      pipeline_.idle_until(cpu_.cycle());  // an interlocked instruction waited a cycle
-    }
-  } while (why == core::StopReason::kNone && cpu_.cycle() < limit && !cpu_.peripheral_touched() &&
-           !cpu_.idle());
+  const core::StopReason why =
+      config_.mode == Mode::kFunctional ? cpu_.run_fast(limit) : cpu_.run_timed(limit, pipeline_);
   sync_peripherals();
   return finish_step(why);
 }

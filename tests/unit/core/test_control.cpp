@@ -74,6 +74,17 @@ seven:  .word 7
     const auto r = run_source(src, mode);
     CHECK(r.state.r[2].mantissa == 70u);
     CHECK(r.state.r[5].mantissa == r.state.r[4].mantissa);
+    // The same with a batch boundary after every cycle: a batch that starts
+    // inside the loop, after the overwrite, still runs the held word.
+    c30::sim::MachineConfig cfg;
+    cfg.mode = mode;
+    c30::sim::Machine m(cfg);
+    std::string error;
+    REQUIRE(m.load(c30::test::build(src), error));
+    for (uint64_t c = 1; c < 200 && m.run_until(c) == c30::sim::RunEnd::kCycleLimit; ++c) {
+    }
+    CHECK(m.cpu().state().r[2].mantissa == 70u);
+    CHECK(m.cpu().state().r[5].mantissa == m.cpu().state().r[4].mantissa);
   }
 }
 

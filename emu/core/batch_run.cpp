@@ -1,0 +1,217 @@
+// Batches of instructions nobody observes: Cpu::run_fast (functional mode)
+// and Cpu::run_timed (cycle mode). Both retire what step() would, with the
+// same handlers and results; the common instructions skip step()'s checks
+// for interrupts, delay slots, repeats, interlocks and breakpoints when the
+// state says none can apply, and everything else goes through step() itself.
+// run_timed records each instruction as step() does (what the pipeline
+// model reads) and has the model time it at once, as Machine::step() does.
+// Equality with step-by-step running: tests/unit/core/test_fast_path.cpp.
+#include "arith/status.hpp"
+#include "core/cpu.hpp"
+#include "core/handlers/exec_context.hpp"
+#include "core/pipeline_model.hpp"
+
+namespace c30::core {
+
+namespace {
+constexpr uint32_t kLow24 = 0x00FFFFFFu;
+constexpr uint32_t kInterruptMask = 0x7FF;
+}  // namespace
+
+// The repetitions of an RPTS loop (no interrupt is taken inside one, UG 7-2):
+// the same single-cycle record again and again, RC counted down as
+// finish_instruction() does at RE. Returns the instructions retired.
+uint64_t Cpu::run_repeat_single(uint64_t limit) {
+  const uint32_t pc = s_.pc;
+  if (!repeat_single_ || idle_ || delay_slots_ != 0 || !(s_.st & st::kRM) || pc != s_.re || pc != s_.rs) return 0;
+  const Predecoded* p = fast_lookup(pc);
+  if (!p || !p->fast || !p->single_cycle) return 0;
+  if (!repeat_pending_) {
+    held_word_ = p->word;  // the first iteration fetches it
+  } else if (p->word != held_word_) {
+    return 0;  // memory changed under the loop: step() runs the held word
+  }
+  attention_ = false;
+  uint64_t n = 0;
+  for (;;) {  // p decodes the held word: what memory holds now does not matter (UG 7-2)
+    info_.pc = pc;
+    info_.word = p->word;
+    info_.row = p->decoded.row;
+    repeat_pending_ = false;
+    next_pc_ = (pc + 1) & kLow24;
+    jumped_ = false;
+    delay_armed_ = false;
+    {
+      ExecContext ctx(*this, *p);
+      p->handler(ctx);
+    }
+    ++cycle_;
+    ++instructions_;
+    ++n;
+    if (attention_) {
+      finish_instruction(next_pc_);
+      break;
+    }
+    s_.rc -= 1;  // finish_instruction() at RE with RM set (RS = RE = this PC)
+    if (static_cast<int32_t>(s_.rc) < 0) {
+      s_.st &= ~st::kRM;
+      repeat_single_ = false;
+      s_.pc = next_pc_;
+      break;
+    }
+    repeat_pending_ = true;
+    if (cycle_ >= limit) break;
+  }
+  set_hint(*p, pc);
+  return n;
+}
+
+// What step() records of an instruction that retires without an interrupt
+// entry, a wait or a repeat fetch: the fields the pipeline model reads, and
+// none left from the previous step.
+void Cpu::begin_timed_record(const Predecoded& p, uint32_t pc) {
+  info_.pc = pc;
+  info_.word = p.word;
+  info_.row = p.decoded.row;
+  info_.access_count = 0;
+  info_.registers_written = 0;
+  info_.decode_writes = 0;
+  info_.address_registers_used = 0;
+  info_.interrupt_accesses = 0;
+  info_.fetched = true;
+  info_.retired = true;
+  info_.took_branch = false;
+  info_.interrupt_taken = false;
+  info_.repeated = false;
+  info_.wait_cycles = 0;
+  if (p.fetch_version != bus_.timing_version()) {
+    p.fetch_where = bus_.classify(pc);
+    p.fetch_version = bus_.timing_version();
+  }
+  info_.fetch_where = p.fetch_where;
+}
+
+// As Machine::step() times a step: the cache cleared first if ST.CC was
+// written, then the pipeline model says when the instruction completed.
+void Cpu::time_step(PipelineModel& model, uint32_t st_at_fetch) {
+  if (take_cache_clear()) model.clear_cache();
+  cycle_ = model.retire(info_, st_at_fetch);
+}
+
+template <bool kTimed>
+StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
+  stop_ = StopReason::kNone;
+  if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
+  // `plain`: known not idle, no pin asserted, no interrupt GIE would take, no
+  // delay slots, RM clear. A single-cycle instruction cannot change that
+  // without setting attention_ (it neither branches nor repeats), so a run
+  // of them skips the checks below.
+  bool plain = false;
+  do {
+    // RPTS repetitions: the tight loop (functional mode); cycle mode times
+    // each repetition through step(), which records it as not fetched.
+    if (!kTimed && repeat_single_ && run_repeat_single(limit) != 0) {
+      if (bus_.has_faults()) report_bus_faults();  // as after each instruction below
+      if (stop_ != StopReason::kNone) return stop_;
+      if (cycle_ >= limit || peripheral_touched_) break;
+    }
+    const uint32_t pc = s_.pc;
+    const Predecoded* p = nullptr;
+    if (!plain) {
+      const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
+      plain = !idle_ && !may_interrupt && delay_slots_ == 0 && !(s_.st & st::kRM);
+      attention_ = false;
+      // An RPTS iteration the tight loop did not run (cycle mode, or memory
+      // changed under the loop) goes through step(), which holds the word.
+      if (!idle_ && !may_interrupt && !repeat_single_) p = fast_lookup(pc);
+    } else {
+      p = fast_lookup(pc);
+    }
+    if (plain && p && p->fast && p->single_cycle) {
+      const uint32_t st_at_fetch = s_.st;
+      if constexpr (kTimed) {
+        begin_timed_record(*p, pc);
+      } else {
+        info_.pc = pc;  // handlers read it (Cpu::pc())
+        info_.word = p->word;
+        info_.row = p->decoded.row;
+      }
+      repeat_pending_ = false;
+      next_pc_ = (pc + 1) & kLow24;
+      jumped_ = false;
+      delay_armed_ = false;
+      {
+        ExecContext ctx(*this, *p);
+        p->handler(ctx);
+      }
+      ++cycle_;  // base_cycles(kSingleCycle)
+      ++instructions_;
+      if (attention_) {  // the general finish: faults, and ST, RS, RE or RC may have changed
+        plain = false;
+        if (bus_.has_faults()) report_bus_faults();
+        finish_instruction(next_pc_);
+        if constexpr (kTimed) time_step(*model, st_at_fetch);
+        if (stop_ != StopReason::kNone) return stop_;
+      } else {
+        s_.pc = next_pc_;
+        if constexpr (kTimed) time_step(*model, st_at_fetch);
+      }
+      set_hint(*p, pc);
+      continue;
+    }
+    plain = false;
+    if (!p || !p->fast || (!p->single_cycle && (delay_slots_ != 0 || (s_.st & st::kRM)))) {
+      const uint32_t st_at_fetch = s_.st;
+      const StopReason why = step();
+      if constexpr (kTimed) {  // as Machine::step()
+        if (info_.retired) {
+          time_step(*model, st_at_fetch);
+        } else {
+          if (take_cache_clear()) model->clear_cache();
+          if (why == StopReason::kNone) model->idle_until(cycle_);  // an interlocked instruction waited a cycle
+        }
+      }
+      if (why != StopReason::kNone) return why;
+      continue;
+    }
+    const uint32_t st_at_fetch = s_.st;
+    if constexpr (kTimed) {
+      begin_timed_record(*p, pc);
+    } else {
+      info_.pc = pc;
+      info_.word = p->word;
+      info_.row = p->decoded.row;
+    }
+    repeat_pending_ = false;
+    next_pc_ = (pc + 1) & kLow24;
+    jumped_ = false;
+    delay_armed_ = false;
+    {
+      ExecContext ctx(*this, *p);
+      p->handler(ctx);
+    }
+    cycle_ += p->base_cycles;
+    ++instructions_;
+    if (bus_.has_faults()) report_bus_faults();
+    const bool halted = p->may_halt && halts_here(p->decoded);
+    if (delay_slots_ != 0 || delay_armed_ || (s_.st & st::kRM)) {
+      finish_instruction(next_pc_);
+    } else {  // what finish_instruction() does outside delay slots and repeats
+      info_.took_branch = jumped_;
+      s_.pc = next_pc_;
+    }
+    if constexpr (kTimed) time_step(*model, st_at_fetch);
+    if (stop_ != StopReason::kNone) return stop_;
+    if (halted) return StopReason::kHalted;
+    set_hint(*p, pc);
+    // An IDLE ends the batch: the machine fast-forwards the wait (to the next
+    // event) instead of spinning here a cycle at a time.
+  } while (cycle_ < limit && !peripheral_touched_ && !idle_);
+  return StopReason::kNone;
+}
+
+StopReason Cpu::run_fast(uint64_t limit) { return run_batch<false>(limit, nullptr); }
+
+StopReason Cpu::run_timed(uint64_t limit, PipelineModel& model) { return run_batch<true>(limit, &model); }
+
+}  // namespace c30::core
