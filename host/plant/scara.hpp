@@ -12,7 +12,6 @@
 // item 4). Every reading of the OCR taken here is listed in docs/experiments.md.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <array>
@@ -78,11 +77,13 @@ double coriolis_coefficient(const ScaraModel& model);   // K = m2 l1 lc2 + m34 l
 Vector4d reflected_rotor_inertia(const ScaraModel& model);  // N² J_m (zero if excluded)
 
 // The mutable workspace of forward_dynamics (no allocation; fixed-size types).
+// forward_dynamics writes only the entries of M and L that are not zero by the
+// arm's structure; the others keep the zeros they start with.
 struct ScaraData {
-  Matrix4d M = Matrix4d::Zero();   // mass matrix at the last q
+  Matrix4d M = Matrix4d::Zero();     // mass matrix at the last q
+  Matrix4d L = Matrix4d::Zero();     // its lower Cholesky factor, M = L Lᵀ
   Vector4d bias = Vector4d::Zero();  // C q' + g + F at the last (q, q')
   Vector4d qdd = Vector4d::Zero();   // last result
-  Eigen::LLT<Matrix4d> llt;        // Cholesky factor of M
 };
 
 // M(q), symmetric positive definite; includes N² J_m if include_rotor_inertia.
@@ -100,7 +101,7 @@ Vector4d friction(const ScaraModel& model, const Vector4d& qd);
 // tau = M q'' + C q' + g + F.
 Vector4d inverse_dynamics(const ScaraModel& model, const Vector4d& q, const Vector4d& qd,
                           const Vector4d& qdd);
-// q'' = M⁻¹ (tau − C q' − g − F); fills data.M, data.bias, data.llt, data.qdd.
+// q'' = M⁻¹ (tau − C q' − g − F); fills data.M, data.L, data.bias, data.qdd.
 Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector4d& q,
                           const Vector4d& qd, const Vector4d& tau);
 

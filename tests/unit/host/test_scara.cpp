@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "host/plant/scara.hpp"
@@ -167,6 +168,36 @@ TEST_CASE("forward and inverse dynamics are inverse to each other", "[host][scar
       const Vector4d tau2 = s.qd(50.0);
       REQUIRE(max_abs(inverse_dynamics(m, q, qd, forward_dynamics(m, data, q, qd, tau2)) - tau2) <
               1e-10);
+    }
+  }
+}
+
+TEST_CASE("forward dynamics' closed-form factor is the Cholesky factor of M", "[host][scara]") {
+  // forward_dynamics factors M without a general solver, using its zeros; a
+  // general 4×4 Cholesky factorisation of mass_matrix must give the same L and
+  // q'' to rounding, for every model flag.
+  StateSampler s(19);
+  ScaraData data;
+  for (double payload : kPaperPayloadsKg) {
+    for (bool rotor : {false, true}) {
+      for (bool i3 : {false, true}) {
+        ScaraModel m = with_payload(ScaraModel{}, payload);
+        m.include_rotor_inertia = rotor;
+        m.include_i3 = i3;
+        for (int k = 0; k < 100; ++k) {
+          const Vector4d q = s.q(), qd = s.qd(), tau = s.qd(50.0);
+          const Vector4d qdd = forward_dynamics(m, data, q, qd, tau);
+          const Matrix4d M = mass_matrix(m, q);
+          REQUIRE(data.M == M);
+          const Eigen::LLT<Matrix4d> llt(M);
+          const Matrix4d L = llt.matrixL();
+          REQUIRE(max_abs(data.L - L) < 1e-14 * max_abs(L));
+          REQUIRE(data.L.triangularView<Eigen::StrictlyUpper>().toDenseMatrix() == Matrix4d::Zero());
+          const Vector4d expect = llt.solve(tau - data.bias);
+          REQUIRE(max_abs(qdd - expect) < 1e-12 * (1.0 + max_abs(expect)));
+          REQUIRE(data.bias == coriolis(m, q, qd) + gravity(m, q) + friction(m, qd));
+        }
+      }
     }
   }
 }
