@@ -122,37 +122,23 @@ Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector
   data.bias = coriolis(model, q, qd) + gravity(model, q) + friction(model, qd);
   const Vector4d b = tau - data.bias;
 
-  // M = L Lᵀ in closed form. The zeros of M are zeros of L (L31 = L32 = L43 = 0):
-  // joint 3 is a 1×1 factor of its own, joints 1, 2, 4 a dense 3×3 one. Column
-  // by column and in the order of a general 4×4 Cholesky factorisation and
-  // substitution (Eigen's LLT, which this replaced), only without the terms that
-  // are products with a structural zero, so q'' is the same to the bit.
-  Matrix4d& L = data.L;
-  const double l11 = std::sqrt(e.m11);
-  const double l21 = e.m12 / l11;
-  const double l41 = e.m14 / l11;
-  const double l22 = std::sqrt(e.m22 - l21 * l21);
-  const double l42 = (e.m14 - l41 * l21) / l22;
-  const double l33 = std::sqrt(e.m33);
-  const double l44 = std::sqrt(e.m44 - (l41 * l41 + l42 * l42));
-  L(0, 0) = l11;
-  L(1, 0) = l21;
-  L(3, 0) = l41;
-  L(1, 1) = l22;
-  L(3, 1) = l42;
-  L(2, 2) = l33;
-  L(3, 3) = l44;
-
-  // L y = b, then Lᵀ q'' = y.
-  const double y1 = b[0] / l11;
-  const double y2 = (b[1] - l21 * y1) / l22;
-  const double y3 = b[2] / l33;
-  const double y4 = (b[3] - (l41 * y1 + l42 * y2)) / l44;
+  // M q'' = b by symmetric Gaussian elimination on M's zeros (M13 = M23 = M34 =
+  // 0), pivoting on joint 3, 4, 2, then 1. M is symmetric positive definite, so
+  // every pivot order is stable; in this one only the last pivot depends on q.
+  // Joint 4 is coupled to joints 1 and 2 by the same I4: eliminating it lowers
+  // their whole 2×2 block by sigma = I4²/m44.
+  const double r44 = 1.0 / e.m44;
+  const double l4 = e.m14 * r44;
+  const double sigma = e.m14 * l4;
+  const double a11 = e.m11 - sigma, a12 = e.m12 - sigma, a22 = e.m22 - sigma;
+  const double r22 = 1.0 / a22;
+  const double b1 = b[0] - l4 * b[3], b2 = b[1] - l4 * b[3];
+  const double t = a12 * r22;
   Vector4d& qdd = data.qdd;
-  qdd[3] = y4 / l44;
-  qdd[2] = y3 / l33;
-  qdd[1] = (y2 - l42 * qdd[3]) / l22;
-  qdd[0] = (y1 - (l21 * qdd[1] + l41 * qdd[3])) / l11;
+  qdd[0] = (b1 - t * b2) / (a11 - t * a12);
+  qdd[1] = (b2 - a12 * qdd[0]) * r22;
+  qdd[2] = b[2] / e.m33;
+  qdd[3] = (b[3] - e.m14 * (qdd[0] + qdd[1])) * r44;
   return qdd;
 }
 

@@ -77,11 +77,10 @@ double coriolis_coefficient(const ScaraModel& model);   // K = m2 l1 lc2 + m34 l
 Vector4d reflected_rotor_inertia(const ScaraModel& model);  // N² J_m (zero if excluded)
 
 // The mutable workspace of forward_dynamics (no allocation; fixed-size types).
-// forward_dynamics writes only the entries of M and L that are not zero by the
-// arm's structure; the others keep the zeros they start with.
+// forward_dynamics writes only the entries of M that are not zero by the arm's
+// structure; the others keep the zeros they start with.
 struct ScaraData {
   Matrix4d M = Matrix4d::Zero();     // mass matrix at the last q
-  Matrix4d L = Matrix4d::Zero();     // its lower Cholesky factor, M = L Lᵀ
   Vector4d bias = Vector4d::Zero();  // C q' + g + F at the last (q, q')
   Vector4d qdd = Vector4d::Zero();   // last result
 };
@@ -101,7 +100,7 @@ Vector4d friction(const ScaraModel& model, const Vector4d& qd);
 // tau = M q'' + C q' + g + F.
 Vector4d inverse_dynamics(const ScaraModel& model, const Vector4d& q, const Vector4d& qd,
                           const Vector4d& qdd);
-// q'' = M⁻¹ (tau − C q' − g − F); fills data.M, data.L, data.bias, data.qdd.
+// q'' = M⁻¹ (tau − C q' − g − F); fills data.M, data.bias, data.qdd.
 Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector4d& q,
                           const Vector4d& qd, const Vector4d& tau);
 

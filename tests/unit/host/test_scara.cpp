@@ -172,10 +172,10 @@ TEST_CASE("forward and inverse dynamics are inverse to each other", "[host][scar
   }
 }
 
-TEST_CASE("forward dynamics' closed-form factor is the Cholesky factor of M", "[host][scara]") {
-  // forward_dynamics factors M without a general solver, using its zeros; a
-  // general 4×4 Cholesky factorisation of mass_matrix must give the same L and
-  // q'' to rounding, for every model flag.
+TEST_CASE("forward dynamics' elimination on M's zeros agrees with a general solver", "[host][scara]") {
+  // forward_dynamics solves M q'' = b without a general solver, using M's
+  // zeros; a general 4×4 Cholesky solve of mass_matrix must give the same q''
+  // to rounding, for every model flag.
   StateSampler s(19);
   ScaraData data;
   for (double payload : kPaperPayloadsKg) {
@@ -187,15 +187,10 @@ TEST_CASE("forward dynamics' closed-form factor is the Cholesky factor of M", "[
         for (int k = 0; k < 100; ++k) {
           const Vector4d q = s.q(), qd = s.qd(), tau = s.qd(50.0);
           const Vector4d qdd = forward_dynamics(m, data, q, qd, tau);
-          const Matrix4d M = mass_matrix(m, q);
-          REQUIRE(data.M == M);
-          const Eigen::LLT<Matrix4d> llt(M);
-          const Matrix4d L = llt.matrixL();
-          REQUIRE(max_abs(data.L - L) < 1e-14 * max_abs(L));
-          REQUIRE(data.L.triangularView<Eigen::StrictlyUpper>().toDenseMatrix() == Matrix4d::Zero());
-          const Vector4d expect = llt.solve(tau - data.bias);
-          REQUIRE(max_abs(qdd - expect) < 1e-12 * (1.0 + max_abs(expect)));
+          REQUIRE(data.M == mass_matrix(m, q));
           REQUIRE(data.bias == coriolis(m, q, qd) + gravity(m, q) + friction(m, qd));
+          const Vector4d expect = Eigen::LLT<Matrix4d>(data.M).solve(tau - data.bias);
+          REQUIRE(max_abs(qdd - expect) < 1e-13 * max_abs(expect));
         }
       }
     }
