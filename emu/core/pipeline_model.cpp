@@ -52,10 +52,8 @@ void PipelineModel::reset() {
   barrier_is_branch_ = false;
   group_ready_.fill(0);
   slots_.fill(Slot{});
-  charged_ = false;
   stats_ = CycleStats{};
   previous_repeat_single_ = false;
-  pending_.fill(0);
   retired_any_ = false;
 }
 
@@ -102,26 +100,16 @@ uint64_t PipelineModel::reserve_search(Resource r, uint64_t t, uint32_t length) 
   }
 }
 
-// Candidate causes are noted as the stages are computed; commit_charges()
-// then gives the instruction's real stall cycles to them in that order, so
-// the stall counts always add up to the cycles actually lost.
-void PipelineModel::charge(StallCause c, uint64_t cycles) {
-  if (cycles) {
-    pending_[static_cast<size_t>(c)] += cycles;
-    charged_ = true;
-  }
-}
-
-void PipelineModel::commit_charges(uint64_t stall_cycles) {
-  if (!charged_) return;  // nothing to give (and then no stall cycles either)
-  charged_ = false;
-  for (size_t i = 0; i < pending_.size() && stall_cycles; ++i) {
-    const uint64_t n = std::min(pending_[i], stall_cycles);
+// Candidate causes are noted as the stages are computed (in a local record,
+// Charges); commit() then gives the instruction's real stall cycles to them
+// in cause order, so the stall counts always add up to the cycles actually lost.
+void PipelineModel::commit(const Charges& pending, uint64_t stall_cycles) {
+  for (size_t i = 0; i < pending.size() && stall_cycles; ++i) {
+    const uint64_t n = std::min(pending[i], stall_cycles);
     stats_.stalls[i] += n;
     last_stalls_[i] = static_cast<uint16_t>(last_stalls_[i] + n);
     stall_cycles -= n;
   }
-  pending_.fill(0);
 }
 
 // While the CPU idles or waits, nothing moves: the pipeline restarts at `cycle`.
@@ -149,6 +137,8 @@ template <bool pseudo_interrupt>
 uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   const Timing prev = last_;
   Timing t;
+  Charges pending{};
+  auto charge = [&pending](StallCause c, uint64_t cycles) { pending[static_cast<size_t>(c)] += cycles; };
   const TimingClass timing = pseudo_interrupt ? TimingClass::kTrap
                                               : (step.row ? step.row->timing : TimingClass::kSingleCycle);
   const uint8_t first_access = pseudo_interrupt ? 0 : step.interrupt_accesses;
@@ -228,7 +218,7 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   // The cycles this instruction completed later than one after its predecessor
   // (the pipeline fill before the very first one is not a stall).
   const uint64_t expected = retired_any_ ? prev.done + 1 : 4;
-  commit_charges(t.done > expected ? t.done - expected : 0);
+  if (t.done > expected) commit(pending, t.done - expected);
   retired_any_ = true;
   if (drains_pipeline(timing) || pseudo_interrupt) {
     fetch_barrier_ = t.done;

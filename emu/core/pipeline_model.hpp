@@ -101,8 +101,8 @@ class PipelineModel {
   // Internal RAM blocks are dual-access (c30-facts.md §3.1, TI C31 data sheet);
   // the ROM, the peripheral bus and each external bus serve one access a cycle.
   static constexpr uint8_t capacity(Resource r) { return (r == Resource::kRam0 || r == Resource::kRam1) ? 2 : 1; }
-  void charge(StallCause c, uint64_t cycles);
-  void commit_charges(uint64_t stall_cycles);
+  using Charges = std::array<uint64_t, static_cast<size_t>(StallCause::kCount)>;
+  void commit(const Charges& pending, uint64_t stall_cycles);
   template <bool pseudo_interrupt>
   uint64_t account(const StepInfo& step, uint32_t st);
 
@@ -120,11 +120,9 @@ class PipelineModel {
     std::array<uint8_t, 8> use{};  // by Resource
   };
   std::array<Slot, kWindow> slots_{};
-  bool charged_ = false;  // pending_ holds a charge
   CycleStats stats_;
   std::array<uint16_t, static_cast<size_t>(StallCause::kCount)> last_stalls_{};
   bool previous_repeat_single_ = false;
-  std::array<uint64_t, static_cast<size_t>(StallCause::kCount)> pending_{};
   bool retired_any_ = false;
 };
 
