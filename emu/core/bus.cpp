@@ -184,8 +184,32 @@ void Bus::device_write(Device* d, uint32_t address, uint32_t value, uint64_t cyc
   d->write(address, value, cycle);
 }
 
+void Bus::remember_window(uint32_t address, const Access& where) {
+  const Attached* mine = nullptr;  // the range device_at() found
+  for (const Attached& a : devices_) {
+    if (a.range.contains(address)) {
+      mine = &a;
+      break;
+    }
+  }
+  if (!mine) return;
+  const AddressRange r = mine->range;
+  if ((r.first >> kPageShift) != (r.last >> kPageShift)) return;
+  if (r.contains(kPrimaryBusControl) || r.contains(kExpansionBusControl)) return;
+  for (const Attached& a : devices_) {
+    if (&a != mine && a.range.first <= r.last && a.range.last >= r.first) return;
+  }
+  const Access first = classify(r.first), last = classify(r.last);
+  if (first.resource != where.resource || last.resource != where.resource || first.wait_states != where.wait_states ||
+      last.wait_states != where.wait_states) {
+    return;
+  }
+  window_ = {r, mine->device, timing_version_, where};
+}
+
 uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {
   address &= kAddressMask;
+  if (Device* d = window_device(address, access)) return device_read(d, address, cycle, access);
   const Access where = classify(address);
   if (access) *access = where;
   switch (where.resource) {
@@ -195,18 +219,27 @@ uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {
     case Resource::kPeripheralBus:
       if (address == kPrimaryBusControl) return primary_control_;
       if (address == kExpansionBusControl) return expansion_control_;
-      if (Device* d = device_at(address)) return device_read(d, address, cycle, access);
+      if (Device* d = device_at(address)) {
+        remember_window(address, where);
+        return device_read(d, address, cycle, access);
+      }
       fault(FaultKind::kReserved, address, false, 0);
       return 0;
     case Resource::kExpansionBus:
-      if (Device* d = device_at(address)) return device_read(d, address, cycle, access);
+      if (Device* d = device_at(address)) {
+        remember_window(address, where);
+        return device_read(d, address, cycle, access);
+      }
       if (!external_populated(config_.expansion_memory, address)) {
         fault(expansion_fault(address), address, false, 0);
         return 0;
       }
       break;
     case Resource::kPrimaryBus:
-      if (Device* d = device_at(address)) return device_read(d, address, cycle, access);
+      if (Device* d = device_at(address)) {
+        remember_window(address, where);
+        return device_read(d, address, cycle, access);
+      }
       if (!external_populated(config_.primary_memory, address)) {
         fault(FaultKind::kUnmapped, address, false, 0);
         return 0;
@@ -220,6 +253,7 @@ uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {
 
 void Bus::write(uint32_t address, uint32_t value, uint64_t cycle, Access* access) {
   address &= kAddressMask;
+  if (Device* d = window_device(address, access)) return device_write(d, address, value, cycle, access);
   const Access where = classify(address);
   if (access) *access = where;
   switch (where.resource) {
@@ -237,18 +271,27 @@ void Bus::write(uint32_t address, uint32_t value, uint64_t cycle, Access* access
         ++timing_version_;
         return;
       }
-      if (Device* d = device_at(address)) return device_write(d, address, value, cycle, access);
+      if (Device* d = device_at(address)) {
+        remember_window(address, where);
+        return device_write(d, address, value, cycle, access);
+      }
       fault(FaultKind::kReserved, address, true, value);
       return;
     case Resource::kExpansionBus:
-      if (Device* d = device_at(address)) return device_write(d, address, value, cycle, access);
+      if (Device* d = device_at(address)) {
+        remember_window(address, where);
+        return device_write(d, address, value, cycle, access);
+      }
       if (!external_populated(config_.expansion_memory, address)) {
         fault(expansion_fault(address), address, true, value);
         return;
       }
       break;
     case Resource::kPrimaryBus:
-      if (Device* d = device_at(address)) return device_write(d, address, value, cycle, access);
+      if (Device* d = device_at(address)) {
+        remember_window(address, where);
+        return device_write(d, address, value, cycle, access);
+      }
       if (!external_populated(config_.primary_memory, address)) {
         fault(FaultKind::kUnmapped, address, true, value);
         return;

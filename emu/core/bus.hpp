@@ -38,7 +38,8 @@ class Device {
   virtual ~Device() = default;
   virtual uint32_t read(uint32_t address, uint64_t cycle) = 0;
   virtual void write(uint32_t address, uint32_t value, uint64_t cycle) = 0;
-  // Extra wait states beyond the bus's own (e.g. a slow host port); 0 default.
+  // Extra wait states beyond the bus's own (e.g. a slow host port); 0
+  // default. Constant for the device's lifetime (the bus caches its timing).
   virtual uint8_t ready_wait_states() const { return 0; }
   // Whether an access may change something the run loop or the host must see
   // before the CPU goes on (start a transfer, call the host, raise a pin).
@@ -157,6 +158,24 @@ class Bus {
     Access where{};
   };
   uint32_t* plain_external_miss(uint32_t address, Access& where);
+  // The device reached last and how every access to its range is timed, so
+  // that the next access there skips classify() and the device search (a
+  // controller reads the mailbox's IN window word by word). Valid while
+  // `version` is timing_version(); only for a range that lies in one 4K page,
+  // is timed alike at both ends, overlaps no other device and holds no
+  // bus-control register.
+  struct DeviceWindow {
+    AddressRange range{1, 0};
+    Device* device = nullptr;
+    uint32_t version = 0;
+    Access where{};
+  };
+  Device* window_device(uint32_t address, Access* access) {
+    if (window_.version != timing_version_ || !window_.range.contains(address)) return nullptr;
+    if (access) *access = window_.where;
+    return window_.device;
+  }
+  void remember_window(uint32_t address, const Access& where);
   bool plain_page(uint32_t first) const;
 
   uint32_t* external_word(uint32_t address, bool allocate);
@@ -176,7 +195,8 @@ class Bus {
   uint32_t devices_first_ = 0xFFFFFFFF, devices_last_ = 0;  // the span of all attached ranges
   uint32_t map_version_ = 0;
   uint32_t timing_version_ = 1;  // PlainPage entries start stale (version 0)
-  std::array<PlainPage, 16> plain_pages_{};  // by page & 15: code, constants, the mailbox and the peripherals apart
+  std::array<PlainPage, 16> plain_pages_{};
+  DeviceWindow window_{};  // by page & 15: code, constants, the mailbox and the peripherals apart
   uint32_t primary_control_ = kPrimaryControlReset;
   uint32_t expansion_control_ = kExpansionControlReset;
   std::vector<BusFault> faults_;

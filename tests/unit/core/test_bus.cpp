@@ -62,3 +62,81 @@ TEST_CASE("pages with a device, unpopulated words or other resources are not pla
   CHECK(expansion.plain_external(0x800010, where) == nullptr);
   CHECK(expansion.read(0x800FF0, 0) == 0x1234);
 }
+
+namespace {
+
+// Answers its own address and a tag, and counts accesses; wait states as given.
+struct TaggedDevice : c30::core::Device {
+  TaggedDevice(uint32_t tag_bits, uint8_t ready_states) : tag(tag_bits), ready(ready_states) {}
+  uint32_t read(uint32_t address, uint64_t) override {
+    ++reads;
+    return tag | (address & 0xFFFF);
+  }
+  void write(uint32_t address, uint32_t value, uint64_t) override {
+    ++writes;
+    last_write = address ^ value;
+  }
+  uint8_t ready_wait_states() const override { return ready; }
+  uint32_t tag;
+  uint8_t ready;
+  unsigned reads = 0, writes = 0;
+  uint32_t last_write = 0;
+};
+
+}  // namespace
+
+// The device window (the last device reached, for the next access in its
+// range) must answer exactly as the device search and classify() do.
+TEST_CASE("repeated device accesses reach the same device with the same timing", "[core][bus]") {
+  Bus bus;
+  TaggedDevice mailbox(0xA0000000u, 0), slow(0xB0000000u, 3), wide(0xC0000000u, 0);
+  bus.attach({0x804000, 0x8042FF}, &mailbox);  // the expansion bus, one page
+  bus.attach({0x804300, 0x8043FF}, &slow);     // next to it, own wait states
+  bus.attach({0x700FF0, 0x701010}, &wide);     // across a page boundary: never windowed
+  for (int round = 0; round < 3; ++round) {
+    for (uint32_t a : {0x804000u, 0x804100u, 0x8042FFu, 0x804300u, 0x8043FFu, 0x804400u, 0x700FF0u, 0x701010u,
+                       0x804001u}) {
+      INFO("address " << std::hex << a << " round " << round);
+      Access where;
+      const uint32_t v = bus.read(a, 0, &where);
+      const Access expected = bus.classify(a);
+      CHECK(where.resource == expected.resource);
+      CHECK(where.wait_states == expected.wait_states);
+      if (a == 0x804400u) {  // past both devices: unmapped, reported
+        CHECK(v == 0);
+        CHECK_FALSE(where.device);
+        CHECK(bus.has_faults());
+        bus.take_faults();
+        continue;
+      }
+      CHECK(where.device);
+      const uint32_t tag = a >= 0x804300u && a <= 0x8043FFu ? 0xB0000000u : a >= 0x804000u ? 0xA0000000u : 0xC0000000u;
+      CHECK(v == (tag | (a & 0xFFFF)));
+    }
+    // Writes take the same way.
+    bus.write(0x804200, 0x55, 0);
+    CHECK(mailbox.last_write == (0x804200u ^ 0x55u));
+    bus.write(0x804310, 0x66, 0);
+    CHECK(slow.last_write == (0x804310u ^ 0x66u));
+  }
+  CHECK(mailbox.reads == 12);
+  CHECK(slow.reads == 6);
+  CHECK(wide.reads == 6);
+  // A bus-control write changes the timing the window reports. SWW = 00:
+  // the device's RDY alone; SWW = 01, WTCNT = 2: the count alone.
+  Access where;
+  bus.write(Bus::kExpansionBusControl, 0, 0);
+  bus.read(0x804000, 0, &where);
+  CHECK(where.wait_states == 0);
+  bus.read(0x804310, 0, &where);
+  CHECK(where.wait_states == 3);
+  bus.read(0x804311, 0, &where);
+  CHECK(where.wait_states == 3);
+  bus.write(Bus::kExpansionBusControl, (2u << 5) | (1u << 3), 0);
+  bus.read(0x804000, 0, &where);
+  CHECK(where.wait_states == 2);
+  bus.read(0x804001, 0, &where);
+  CHECK(where.wait_states == 2);
+  bus.read(0x804310, 0, &where);
+  CHECK(where.wait_states == 2);
+}
