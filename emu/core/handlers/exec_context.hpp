@@ -21,7 +21,8 @@ namespace c30::core {
 
 class ExecContext {
  public:
-  ExecContext(Cpu& c, const Predecoded& record) : cpu(c), s(c.state()), d(record.decoded), p(record) {
+  // Inline at every call site (the run loops): out of line it cost a call per instruction.
+  [[gnu::always_inline]] ExecContext(Cpu& c, const Predecoded& record) : cpu(c), s(c.state()), d(record.decoded), p(record) {
     if (p.has_memory) decode_stage();
     cpu.note_address_registers(p.address_registers);
   }
@@ -81,7 +82,7 @@ class ExecContext {
   // Decode stage: every address from the old ARs, then the AR updates (in the
   // record's order when one ARn is involved twice: decode_stage_ordered()).
   // AR arithmetic is 24-bit: bits 31-24 of ARn are kept (docs/fidelity.md G1).
-  void decode_stage() {
+  [[gnu::always_inline]] void decode_stage() {
     if (!p.independent_updates) return decode_stage_ordered();
     using F = Predecoded::AddressForm;
     constexpr uint32_t kLow24 = 0x00FFFFFFu;
