@@ -6,6 +6,7 @@ add_executable(test_arith
   test_float_ops.cpp
   test_int_ops.cpp
   test_property.cpp
+  test_branch_light.cpp
   oracle.cpp
 )
 target_link_libraries(test_arith PRIVATE c30_arith c30_catch_main c30_warnings)
