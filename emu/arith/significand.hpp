@@ -5,6 +5,12 @@
 // with 31 fraction bits: bits `s, ~s . f`, so a normalised value lies in
 // [2^31, 2^32) (positive) or [-2^32, -2^31) (negative), and
 //   value = significand * 2^(exponent - 31).
+//
+// These run once or twice per emulated float instruction, on data whose signs
+// and exponent differences a branch predictor may not guess, so the common
+// path is written without data-dependent branches (shifts, masks and
+// selects); only the rare results (zero, exponent over- and underflow) take a
+// branch, to a function of their own.
 #pragma once
 
 #include <bit>
@@ -18,9 +24,18 @@ namespace c30::detail {
 inline constexpr int64_t kOne = int64_t{1} << 31;  // 1.0 in significand units
 
 // The significand of a non-zero extended value: restore the implied bit.
+// Sign-extending the mantissa word gives `s, s . f`; flipping bit 31 makes it
+// `s, ~s . f` (for s = 1: frac - 2^31 becomes frac - 2^32).
 constexpr int64_t significand(Extended x) {
-  const int64_t frac = x.mantissa & 0x7FFFFFFFu;
-  return (x.mantissa & 0x80000000u) ? frac - 2 * kOne : frac + kOne;
+  return static_cast<int64_t>(static_cast<int32_t>(x.mantissa)) ^ kOne;
+}
+
+// The significand, or 0 for a zero operand (exponent -128), which is an exact 0
+// whatever its mantissa bits (fidelity F1). Masked, not selected, so that no
+// compiler makes it a branch: exponent + 127 is negative only for -128.
+constexpr int64_t significand_or_zero(Extended x) {
+  const int64_t zero_mask = (x.exponent + 127) >> 31;  // all ones for a zero, else 0
+  return significand(x) & ~zero_mask;
 }
 
 // Packs a normalised significand: the implied bit is replaced by the sign.
@@ -28,44 +43,95 @@ constexpr uint32_t pack_mantissa(int64_t sig) {
   return static_cast<uint32_t>(sig) ^ 0x80000000u;
 }
 
-// Arithmetic right shift that discards bits (floor), for any count >= 0.
-constexpr int64_t floor_shift(int64_t v, int count) {
-  if (count >= 63) return v < 0 ? -1 : 0;
-  return v >> count;
-}
+// Arithmetic right shift that discards bits (floor), for any count >= 0: a
+// count of 63 already leaves only copies of the sign (0 or -1).
+constexpr int64_t floor_shift(int64_t v, int count) { return v >> (count < 63 ? count : 63); }
+
+// max(0, n), as a mask rather than a comparison the compiler may turn into a branch.
+constexpr int positive_part(int n) { return n & ~(n >> 31); }
 
 // Flags of a result whose exact value is non-zero with the given sign (over-
 // and underflow cases take N and Z from the infinitely precise result, UG 13-28).
 constexpr uint32_t sign_flag(bool negative) { return negative ? st::kN : 0u; }
 
-struct Packed {
-  Extended value;
-  uint32_t flags;  // N, Z, V, UF of the result
-};
+// Where normalise() saturates: to the largest extended values, or (RND) to
+// the largest *single* values.
+enum class Saturation { kExtended, kSingle };
 
-// Normalises `sig * 2^(exp - 31)` and applies the exponent range (TI-UG 5-32..33):
+// The results normalise() leaves its common path for: an exact zero (Z), and
+// a normalised exponent outside -127..127 (saturation with V, or zero with UF).
+[[gnu::cold, gnu::noinline]] inline Extended normalise_edge(bool zero, bool negative, int exp, uint32_t& st,
+                                                            uint32_t mask, Saturation sat) {
+  if (zero) {
+    st = st::update(st, mask, st::kZ);
+    return kZero;
+  }
+  if (exp > 127) {
+    st = st::update(st, mask, st::kV | sign_flag(negative));
+    if (negative) return kMostNegative;  // the same in both formats
+    return sat == Saturation::kSingle ? Extended{127, 0x7FFFFF00u} : kMostPositive;
+  }
+  st = st::update(st, mask, st::kUF | sign_flag(negative));
+  return kZero;
+}
+
+// Normalises `sig * 2^(exp - 31)`, applies the exponent range (TI-UG 5-32..33)
+// and writes the result's flags into the `mask` bits of `st` (st::update):
 // an over-wide significand shifts right (discarding bits, i.e. floor), a short one
 // shifts left until normalised; exponent > 127 saturates with V, exponent <= -128
-// becomes zero with UF. `max_*` are the saturation values (RND saturates to the
-// largest *single* value instead of the largest extended one).
-[[gnu::always_inline]] constexpr Packed normalise(int64_t sig, int exp, Extended max_pos = kMostPositive,
-                           Extended max_neg = kMostNegative) {
-  if (sig == 0) return {kZero, st::kZ};
+// becomes zero with UF. With `zero` set the exact result is 0 whatever `sig`
+// is (an operation on a zero operand that skipped masking it).
+[[gnu::always_inline]] inline Extended normalise(int64_t sig, int exp, uint32_t& st, bool zero = false,
+                                                 uint32_t mask = st::kNZVUF,
+                                                 Saturation sat = Saturation::kExtended) {
   const bool negative = sig < 0;
-  // The first non-sign bit must end at bit 31: a positive shift count moves it
-  // left (exact), a negative one right, discarding bits (floor), which keeps a
-  // value inside the normalised interval because its bounds are powers of two.
-  const uint64_t bits = static_cast<uint64_t>(negative ? ~sig : sig);
-  const int shift = std::countl_zero(bits) - 32;
-  if (shift >= 0) {
-    sig = static_cast<int64_t>(static_cast<uint64_t>(sig) << shift);
-  } else {
-    sig >>= -shift;
+  // The sign bits are the leading bits equal to bit 63; lz counts them
+  // (>= 1; 64 for 0 and -1). The first non-sign bit must end at bit 31. In
+  // both directions at once: shift it to bit 62, which is exact (only copies of
+  // the sign leave at the top), then arithmetically right by 31, which discards
+  // the bits below (floor) when the value was over-wide; that keeps a value
+  // inside the normalised interval because its bounds are powers of two.
+  // `up` = lz - 1 is counted on the bits moved up by one with a 1 below, which
+  // never is 0: no special case for a zero count input.
+  const auto bits = static_cast<uint64_t>(sig ^ (sig >> 63));
+  const int up = std::countl_zero((bits << 1) | 1u);
+  const int64_t normalised = static_cast<int64_t>(static_cast<uint64_t>(sig) << up) >> 31;
+  exp -= up - 31;
+  // One test for the rare cases: zero, exp > 127, exp <= -128.
+  zero |= sig == 0;
+  if (zero | (static_cast<unsigned>(exp + 127) > 254u)) [[unlikely]] {
+    return normalise_edge(zero, negative, exp, st, mask, sat);
   }
-  exp -= shift;
-  if (exp > 127) return {negative ? max_neg : max_pos, st::kV | sign_flag(negative)};
-  if (exp <= -128) return {kZero, st::kUF | sign_flag(negative)};
-  return {Extended{static_cast<int8_t>(exp), pack_mantissa(sig)}, sign_flag(negative)};
+  st = st::update(st, mask, sign_flag(negative));
+  return Extended{static_cast<int8_t>(exp), pack_mantissa(normalised)};
+}
+
+// ADDF/SUBF core (TI-UG 5-32, Figure 5-17): align the operand with the smaller
+// exponent by an arithmetic right shift (discarding LSBs), add, normalise.
+// `kNegateB` selects a - b; b is aligned before it is subtracted (fidelity A6).
+// Without branches: both operands are shifted, the one with the larger
+// exponent by 0. A zero operand is an exact 0 (fidelity F1): its significand is
+// taken as 0, and its exponent -128 is below every other, so it never sets the
+// result exponent; the sum is then the other operand, exactly, or its negation.
+template <bool kNegateB>
+[[gnu::always_inline]] inline Extended add_core(Extended a, Extended b, uint32_t& st) {
+  const int ea = a.exponent;
+  const int eb = b.exponent;
+  const int d = ea - eb;
+  const int64_t sa = floor_shift(significand_or_zero(a), positive_part(-d));
+  const int64_t sb = floor_shift(significand_or_zero(b), positive_part(d));
+  return normalise(kNegateB ? sa - sb : sa + sb, ea + positive_part(-d), st);
+}
+
+// MPYF (TI-UG 5-27..5-31, Figure 5-16): 24-bit mantissas (the 8 LSBs of an
+// extended operand do not take part), a 50-bit product with 46 fraction bits,
+// extra bits discarded, then at most a 2-bit right shift to normalise. A zero
+// operand makes the result zero with Z, whatever its mantissa bits.
+[[gnu::always_inline]] inline Extended mpy_core(Extended dst, Extended src, uint32_t& st) {
+  const int64_t a = significand(dst) >> 8;  // 25-bit: sign, implied, 23 fraction
+  const int64_t b = significand(src) >> 8;
+  const int64_t product = (a * b) >> 15;  // back to 31 fraction bits (floor)
+  return normalise(product, dst.exponent + src.exponent, st, is_zero(dst) | is_zero(src));
 }
 
 }  // namespace c30::detail

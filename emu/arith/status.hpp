@@ -27,11 +27,11 @@ inline constexpr uint32_t kNZVUF = kN | kZ | kV | kUF;
 
 // Replaces the flags in `mask` by `flags`, and latches V into LV and UF into LUF
 // (LV/LUF are only ever set by an instruction, never cleared: TI-UG 13-29).
+// The latches are the written V and UF bits moved up to LV and LUF (no branch).
+static_assert(kLV == kV << 4 && kLUF == kUF << 2, "update() moves V to LV and UF to LUF by shifts");
 constexpr uint32_t update(uint32_t st, uint32_t mask, uint32_t flags) {
-  st = (st & ~mask) | (flags & mask);
-  if (flags & mask & kV) st |= kLV;
-  if (flags & mask & kUF) st |= kLUF;
-  return st;
+  const uint32_t written = flags & mask;
+  return (st & ~mask) | written | ((written & kV) << 4) | ((written & kUF) << 2);
 }
 
 }  // namespace c30::st
