@@ -14,13 +14,6 @@ constexpr uint32_t kFloatFlags = st::kNZVUF;
 
 }  // namespace
 
-// ADDF/SUBF and MPYF: add_core and mpy_core in significand.hpp.
-Extended addf(Extended dst, Extended src, uint32_t& st) { return detail::add_core<false>(dst, src, st); }
-Extended subf(Extended dst, Extended src, uint32_t& st) { return detail::add_core<true>(dst, src, st); }
-Extended subrf(Extended dst, Extended src, uint32_t& st) { return detail::add_core<true>(src, dst, st); }
-Extended mpyf(Extended dst, Extended src, uint32_t& st) { return detail::mpy_core(dst, src, st); }
-void cmpf(Extended dst, Extended src, uint32_t& st) { detail::add_core<true>(dst, src, st); }
-
 // NEGF: the exact negation; powers of two move their exponent (fidelity N1, N2).
 // A zero operand gives the zero result with Z.
 Extended negf(Extended src, uint32_t& st) {

@@ -12,21 +12,38 @@
 // second src; for SUBF `dst - src`, for SUBRF `src - dst`.
 //
 // Deliberate choices where TI's text leaves room are listed in docs/fidelity.md.
+//
+// ADDF, SUBF, SUBRF, CMPF and MPYF are defined inline (below, on the internal
+// significand.hpp) so that the emulator's instruction handlers, which name
+// them as template arguments, compile them into their own code.
 #pragma once
 
 #include <cstdint>
 
 #include "arith/formats.hpp"
+#include "arith/significand.hpp"
 
 namespace c30 {
 
-Extended addf(Extended dst, Extended src, uint32_t& st);   // dst + src
-Extended subf(Extended dst, Extended src, uint32_t& st);   // dst - src
-Extended subrf(Extended dst, Extended src, uint32_t& st);  // src - dst
-Extended mpyf(Extended dst, Extended src, uint32_t& st);   // dst * src (24-bit mantissas)
+[[gnu::always_inline]] inline Extended addf(Extended dst, Extended src, uint32_t& st) {  // dst + src
+  return detail::add_core<false>(dst, src, st);
+}
+[[gnu::always_inline]] inline Extended subf(Extended dst, Extended src, uint32_t& st) {  // dst - src
+  return detail::add_core<true>(dst, src, st);
+}
+[[gnu::always_inline]] inline Extended subrf(Extended dst, Extended src, uint32_t& st) {  // src - dst
+  return detail::add_core<true>(src, dst, st);
+}
+// dst * src (24-bit mantissas)
+[[gnu::always_inline]] inline Extended mpyf(Extended dst, Extended src, uint32_t& st) {
+  return detail::mpy_core(dst, src, st);
+}
+[[gnu::always_inline]] inline void cmpf(Extended dst, Extended src, uint32_t& st) {  // flags of dst - src
+  detail::add_core<true>(dst, src, st);
+}
+
 Extended negf(Extended src, uint32_t& st);                 // -src
 Extended absf(Extended src, uint32_t& st);                 // |src|
-void cmpf(Extended dst, Extended src, uint32_t& st);       // flags of dst - src
 
 Extended float_(uint32_t src, uint32_t& st);  // FLOAT: 32-bit integer -> extended (exact)
 uint32_t fix(Extended src, uint32_t& st);     // FIX: floor to a 32-bit integer, saturating
