@@ -34,7 +34,7 @@ constexpr int64_t significand(Extended x) {
 // whatever its mantissa bits (fidelity F1). Masked, not selected, so that no
 // compiler makes it a branch: exponent + 127 is negative only for -128.
 constexpr int64_t significand_or_zero(Extended x) {
-  const int64_t zero_mask = (x.exponent + 127) >> 31;  // all ones for a zero, else 0
+  const int64_t zero_mask = (int64_t{x.exponent} + 127) >> 63;  // all ones for a zero, else 0
   return significand(x) & ~zero_mask;
 }
 
@@ -46,9 +46,6 @@ constexpr uint32_t pack_mantissa(int64_t sig) {
 // Arithmetic right shift that discards bits (floor), for any count >= 0: a
 // count of 63 already leaves only copies of the sign (0 or -1).
 constexpr int64_t floor_shift(int64_t v, int count) { return v >> (count < 63 ? count : 63); }
-
-// max(0, n), as a mask rather than a comparison the compiler may turn into a branch.
-constexpr int positive_part(int n) { return n & ~(n >> 31); }
 
 // Flags of a result whose exact value is non-zero with the given sign (over-
 // and underflow cases take N and Z from the infinitely precise result, UG 13-28).
@@ -109,18 +106,18 @@ enum class Saturation { kExtended, kSingle };
 // ADDF/SUBF core (TI-UG 5-32, Figure 5-17): align the operand with the smaller
 // exponent by an arithmetic right shift (discarding LSBs), add, normalise.
 // `kNegateB` selects a - b; b is aligned before it is subtracted (fidelity A6).
-// Without branches: both operands are shifted, the one with the larger
-// exponent by 0. A zero operand is an exact 0 (fidelity F1): its significand is
+// Without branches: both operands are shifted, each by the larger exponent
+// minus its own (so the one with the larger exponent by 0). A zero operand is an exact 0 (fidelity F1): its significand is
 // taken as 0, and its exponent -128 is below every other, so it never sets the
 // result exponent; the sum is then the other operand, exactly, or its negation.
 template <bool kNegateB>
 [[gnu::always_inline]] inline Extended add_core(Extended a, Extended b, uint32_t& st) {
   const int ea = a.exponent;
   const int eb = b.exponent;
-  const int d = ea - eb;
-  const int64_t sa = floor_shift(significand_or_zero(a), positive_part(-d));
-  const int64_t sb = floor_shift(significand_or_zero(b), positive_part(d));
-  return normalise(kNegateB ? sa - sb : sa + sb, ea + positive_part(-d), st);
+  const int exp = ea > eb ? ea : eb;
+  const int64_t sa = floor_shift(significand_or_zero(a), exp - ea);
+  const int64_t sb = floor_shift(significand_or_zero(b), exp - eb);
+  return normalise(kNegateB ? sa - sb : sa + sb, exp, st);
 }
 
 // MPYF (TI-UG 5-27..5-31, Figure 5-16): 24-bit mantissas (the 8 LSBs of an
