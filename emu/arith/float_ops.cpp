@@ -17,13 +17,13 @@ constexpr uint32_t kFloatFlags = st::kNZVUF;
 // NEGF: the exact negation; powers of two move their exponent (fidelity N1, N2).
 // A zero operand gives the zero result with Z.
 Extended negf(Extended src, uint32_t& st) {
-  return normalise(-significand(src), src.exponent, st, is_zero(src));
+  return detail::normalise_unless(is_zero(src), -significand(src), src.exponent, st);
 }
 
 // ABSF: the exact magnitude; -2 * 2^127 saturates with V (fidelity N2, N3).
 Extended absf(Extended src, uint32_t& st) {
   const int64_t s = significand(src);
-  return normalise(s < 0 ? -s : s, src.exponent, st, is_zero(src));
+  return detail::normalise_unless(is_zero(src), s < 0 ? -s : s, src.exponent, st);
 }
 
 // FLOAT: every 32-bit integer is exact in the 32-bit mantissa.
@@ -72,7 +72,7 @@ Extended rnd(Extended src, uint32_t& st) {
   }
   const int64_t s = significand(src);
   const int64_t rounded = (s + 0x80) & ~int64_t{0xFF};
-  return normalise(rounded, src.exponent, st, false, kMask, detail::Saturation::kSingle);
+  return normalise(rounded, src.exponent, st, kMask, detail::Saturation::kSingle);
 }
 
 Extended lde(Extended dst, Extended src) {

@@ -76,11 +76,9 @@ enum class Saturation { kExtended, kSingle };
 // and writes the result's flags into the `mask` bits of `st` (st::update):
 // an over-wide significand shifts right (discarding bits, i.e. floor), a short one
 // shifts left until normalised; exponent > 127 saturates with V, exponent <= -128
-// becomes zero with UF. With `zero` set the exact result is 0 whatever `sig`
-// is (an operation on a zero operand that skipped masking it).
-[[gnu::always_inline]] inline Extended normalise(int64_t sig, int exp, uint32_t& st, bool zero = false,
-                                                 uint32_t mask = st::kNZVUF,
-                                                 Saturation sat = Saturation::kExtended) {
+// becomes zero with UF; `zero` says the exact result is 0 (`sig` is then ignored).
+[[gnu::always_inline]] inline Extended normalise_as(bool zero, int64_t sig, int exp, uint32_t& st,
+                                                    uint32_t mask, Saturation sat) {
   const bool negative = sig < 0;
   // The sign bits are the leading bits equal to bit 63; lz counts them
   // (>= 1; 64 for 0 and -1). The first non-sign bit must end at bit 31. In
@@ -95,7 +93,6 @@ enum class Saturation { kExtended, kSingle };
   const int64_t normalised = static_cast<int64_t>(static_cast<uint64_t>(sig) << up) >> 31;
   exp -= up - 31;
   // One test for the rare cases: zero, exp > 127, exp <= -128.
-  zero |= sig == 0;
   if (zero | (static_cast<unsigned>(exp + 127) > 254u)) [[unlikely]] {
     return normalise_edge(zero, negative, exp, st, mask, sat);
   }
@@ -103,13 +100,29 @@ enum class Saturation { kExtended, kSingle };
   return Extended{static_cast<int8_t>(exp), pack_mantissa(normalised)};
 }
 
+// The result is 0 exactly when the significand is.
+[[gnu::always_inline]] inline Extended normalise(int64_t sig, int exp, uint32_t& st,
+                                                 uint32_t mask = st::kNZVUF,
+                                                 Saturation sat = Saturation::kExtended) {
+  return normalise_as(sig == 0, sig, exp, st, mask, sat);
+}
+
+// For operations whose significand is non-zero for every non-zero operand
+// (MPYF, NEGF, ABSF): the result is 0 exactly when an operand is, whatever
+// the significand computed from its mantissa bits.
+[[gnu::always_inline]] inline Extended normalise_unless(bool zero_operand, int64_t sig, int exp,
+                                                        uint32_t& st) {
+  return normalise_as(zero_operand, sig, exp, st, st::kNZVUF, Saturation::kExtended);
+}
+
 // ADDF/SUBF core (TI-UG 5-32, Figure 5-17): align the operand with the smaller
 // exponent by an arithmetic right shift (discarding LSBs), add, normalise.
 // `kNegateB` selects a - b; b is aligned before it is subtracted (fidelity A6).
 // Without branches: both operands are shifted, each by the larger exponent
-// minus its own (so the one with the larger exponent by 0). A zero operand is an exact 0 (fidelity F1): its significand is
-// taken as 0, and its exponent -128 is below every other, so it never sets the
-// result exponent; the sum is then the other operand, exactly, or its negation.
+// minus its own (so the one with the larger exponent by 0). A zero operand is
+// an exact 0 (fidelity F1): its significand is taken as 0, and its exponent
+// -128 is below every other, so it never sets the result exponent; the sum is
+// then the other operand, exactly, or its negation.
 template <bool kNegateB>
 [[gnu::always_inline]] inline Extended add_core(Extended a, Extended b, uint32_t& st) {
   const int ea = a.exponent;
@@ -128,7 +141,7 @@ template <bool kNegateB>
   const int64_t a = significand(dst) >> 8;  // 25-bit: sign, implied, 23 fraction
   const int64_t b = significand(src) >> 8;
   const int64_t product = (a * b) >> 15;  // back to 31 fraction bits (floor)
-  return normalise(product, dst.exponent + src.exponent, st, is_zero(dst) | is_zero(src));
+  return normalise_unless(is_zero(dst) | is_zero(src), product, dst.exponent + src.exponent, st);
 }
 
 }  // namespace c30::detail
