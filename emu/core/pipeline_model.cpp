@@ -18,10 +18,16 @@ constexpr uint32_t kAnyGroup = kGroup1 | kGroup2 | kGroup3;
 
 // Instructions that change the PC the standard way: the next fetch waits for
 // their execute stage (UG 7-9: branches, calls, returns, traps, repeats).
-bool drains_pipeline(TimingClass t) {
-  return t == TimingClass::kStandardBranch || t == TimingClass::kTrap || t == TimingClass::kRepeatSetup ||
-         t == TimingClass::kSoftwareInterruptEntry;
-}
+// A table by timing class (the rule is asked once per instruction).
+constexpr auto kDrains = [] {
+  std::array<bool, 16> d{};
+  for (TimingClass t : {TimingClass::kStandardBranch, TimingClass::kTrap, TimingClass::kRepeatSetup,
+                        TimingClass::kSoftwareInterruptEntry}) {
+    d[static_cast<size_t>(t)] = true;
+  }
+  return d;
+}();
+static_assert(static_cast<size_t>(TimingClass::kInterlockedSignal) < kDrains.size());
 
 }  // namespace
 
@@ -137,8 +143,8 @@ template <bool pseudo_interrupt>
 uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   const Timing prev = last_;
   Timing t;
-  Charges pending{};
-  auto charge = [&pending](StallCause c, uint64_t cycles) { pending[static_cast<size_t>(c)] += cycles; };
+  // Candidate stall causes, by StallCause (locals: most instructions have none).
+  uint64_t branch = 0, registers = 0, memory = 0, wait = 0, miss = 0, interlock = 0;
   const TimingClass timing = pseudo_interrupt ? TimingClass::kTrap
                                               : (step.row ? step.row->timing : TimingClass::kSingleCycle);
   const uint8_t first_access = pseudo_interrupt ? 0 : step.interrupt_accesses;
@@ -148,7 +154,7 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   // decode; after a pipeline-draining instruction, not before it executed.
   const uint64_t stage_free = prev.decode;
   t.fetch = std::max(stage_free, fetch_barrier_);
-  if (fetch_barrier_ > stage_free && barrier_is_branch_) charge(StallCause::kBranch, fetch_barrier_ - stage_free);
+  if (fetch_barrier_ > stage_free && barrier_is_branch_) branch = fetch_barrier_ - stage_free;
   uint64_t fetched = t.fetch;
   if (!pseudo_interrupt && step.fetched) {
     const Access where = step.fetch_where;  // classified once per record (Cpu::step)
@@ -161,8 +167,8 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
     } else {
       if (c != CacheOutcome::kBypass) ++stats_.cache_misses;
       const uint64_t start = reserve(where.resource, t.fetch, 1u + where.wait_states);
-      charge(StallCause::kMemory, start - t.fetch);
-      charge(c == CacheOutcome::kBypass ? StallCause::kWaitState : StallCause::kCacheMiss, where.wait_states);
+      memory += start - t.fetch;
+      (c == CacheOutcome::kBypass ? wait : miss) += where.wait_states;
       fetched = start + 1 + where.wait_states;
     }
   } else {
@@ -179,7 +185,7 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
     }
   }
   if (!pseudo_interrupt && registers_ready > t.decode) {
-    charge(StallCause::kRegister, registers_ready - t.decode);
+    registers = registers_ready - t.decode;
     t.decode = registers_ready;
   }
 
@@ -190,8 +196,8 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
     const MemoryAccess& a = step.accesses[i];
     if (a.write) continue;
     const uint64_t start = reserve(a.where.resource, t.read, 1u + a.where.wait_states);
-    charge(StallCause::kMemory, start - t.read);
-    charge(StallCause::kWaitState, a.where.wait_states);
+    memory += start - t.read;
+    wait += a.where.wait_states;
     read_done = std::max(read_done, start + 1 + a.where.wait_states);
   }
 
@@ -199,14 +205,14 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   t.execute = std::max(read_done, prev.done);
   uint64_t execute_cycles = timing == TimingClass::kTrap ? 2 : 1;  // TRAP: 5 cycles (UG 13-243)
   if (!pseudo_interrupt) execute_cycles += step.wait_cycles;
-  if (!pseudo_interrupt) charge(StallCause::kInterlock, step.wait_cycles);
+  if (!pseudo_interrupt) interlock = step.wait_cycles;
   t.done = t.execute + execute_cycles;
   for (uint8_t i = first_access; i < end_access; ++i) {
     const MemoryAccess& a = step.accesses[i];
     if (!a.write) continue;
     const uint64_t start = reserve(a.where.resource, t.execute, 1u + a.where.wait_states);
-    charge(StallCause::kMemory, start - t.execute);
-    charge(StallCause::kWaitState, a.where.wait_states);
+    memory += start - t.execute;
+    wait += a.where.wait_states;
     t.done = std::max(t.done, start + 1 + a.where.wait_states);
   }
 
@@ -218,9 +224,10 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   // The cycles this instruction completed later than one after its predecessor
   // (the pipeline fill before the very first one is not a stall).
   const uint64_t expected = retired_any_ ? prev.done + 1 : 4;
-  if (t.done > expected) commit(pending, t.done - expected);
+  static_assert(static_cast<size_t>(StallCause::kCount) == 7, "one local per cause above");
+  if (t.done > expected) commit({branch, registers, memory, wait, miss, interlock, 0}, t.done - expected);
   retired_any_ = true;
-  if (drains_pipeline(timing) || pseudo_interrupt) {
+  if (pseudo_interrupt || kDrains[static_cast<size_t>(timing)]) {
     fetch_barrier_ = t.done;
     barrier_is_branch_ = true;
   }
