@@ -20,8 +20,11 @@ constexpr uint32_t kInterruptMask = 0x7FF;
 
 // The repetitions of an RPTS loop (no interrupt is taken inside one, UG 7-2):
 // the same single-cycle record again and again, RC counted down as
-// finish_instruction() does at RE. Returns the instructions retired.
-uint64_t Cpu::run_repeat_single(uint64_t limit) {
+// finish_instruction() does at RE; in cycle mode each one recorded as step()
+// records it (fetched only the first time) and timed. Returns the
+// instructions retired.
+template <bool kTimed>
+uint64_t Cpu::run_repeat_single(uint64_t limit, PipelineModel* model) {
   const uint32_t pc = s_.pc;
   if (!repeat_single_ || idle_ || delay_slots_ != 0 || !(s_.st & st::kRM) || pc != s_.re || pc != s_.rs) return 0;
   const Predecoded* p = fast_lookup(pc);
@@ -34,9 +37,15 @@ uint64_t Cpu::run_repeat_single(uint64_t limit) {
   attention_ = false;
   uint64_t n = 0;
   for (;;) {  // p decodes the held word: what memory holds now does not matter (UG 7-2)
-    info_.pc = pc;
-    info_.word = p->word;
-    info_.row = p->decoded.row;
+    const uint32_t st_at_fetch = s_.st;
+    if constexpr (kTimed) {
+      begin_timed_record(*p, pc);
+      info_.fetched = !repeat_pending_;
+    } else {
+      info_.pc = pc;
+      info_.word = p->word;
+      info_.row = p->decoded.row;
+    }
     repeat_pending_ = false;
     next_pc_ = (pc + 1) & kLow24;
     jumped_ = false;
@@ -49,7 +58,9 @@ uint64_t Cpu::run_repeat_single(uint64_t limit) {
     ++instructions_;
     ++n;
     if (attention_) {
+      if (bus_.has_faults()) report_bus_faults();  // at the cycle step() reports them
       finish_instruction(next_pc_);
+      if constexpr (kTimed) time_step(*model, st_at_fetch);
       break;
     }
     s_.rc -= 1;  // finish_instruction() at RE with RM set (RS = RE = this PC)
@@ -57,7 +68,12 @@ uint64_t Cpu::run_repeat_single(uint64_t limit) {
       s_.st &= ~st::kRM;
       repeat_single_ = false;
       s_.pc = next_pc_;
+      if constexpr (kTimed) time_step(*model, st_at_fetch);
       break;
+    }
+    if constexpr (kTimed) {
+      info_.repeated = true;
+      time_step(*model, st_at_fetch);
     }
     repeat_pending_ = true;
     if (cycle_ >= limit) break;
@@ -108,9 +124,8 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
   // of them skips the checks below.
   bool plain = false;
   do {
-    // RPTS repetitions: the tight loop (functional mode); cycle mode times
-    // each repetition through step(), which records it as not fetched.
-    if (!kTimed && repeat_single_ && run_repeat_single(limit) != 0) {
+    // RPTS repetitions: a tight loop.
+    if (repeat_single_ && run_repeat_single<kTimed>(limit, model) != 0) {
       if (bus_.has_faults()) report_bus_faults();  // as after each instruction below
       if (stop_ != StopReason::kNone) return stop_;
       if (cycle_ >= limit || peripheral_touched_) break;
@@ -121,8 +136,8 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
       plain = !idle_ && !may_interrupt && delay_slots_ == 0 && !(s_.st & st::kRM);
       attention_ = false;
-      // An RPTS iteration the tight loop did not run (cycle mode, or memory
-      // changed under the loop) goes through step(), which holds the word.
+      // An RPTS iteration the tight loop did not run (memory changed under
+      // the loop, say) goes through step(), which holds the word.
       if (!idle_ && !may_interrupt && !repeat_single_) p = fast_lookup(pc);
     } else {
       p = fast_lookup(pc);

@@ -279,7 +279,8 @@ class Cpu {
   // RS, RE or RC, a data access other than internal RAM or plain external
   // memory (Bus::plain_external), an interrupt request.
   bool attention_ = false;
-  uint64_t run_repeat_single(uint64_t limit);
+  template <bool kTimed>
+  uint64_t run_repeat_single(uint64_t limit, PipelineModel* model);
   template <bool kTimed>
   StopReason run_batch(uint64_t limit, PipelineModel* model);  // batch_run.cpp
   void begin_timed_record(const Predecoded& p, uint32_t pc);

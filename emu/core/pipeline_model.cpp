@@ -71,7 +71,7 @@ uint64_t PipelineModel::first_free(Resource r, uint64_t t, uint32_t length) cons
     bool free = true;
     for (uint64_t c = start; c < start + length; ++c) {
       const Slot& slot = slots_[c % kWindow];
-      if (slot.cycle == c && slot.use[ri] >= capacity(r)) {
+      if (slot.cycle == c && slot.count(ri) >= capacity(r)) {
         free = false;
         break;
       }
@@ -88,7 +88,7 @@ uint64_t PipelineModel::reserve_search(Resource r, uint64_t t, uint32_t length) 
     bool free = true;
     for (uint64_t c = start; c < start + length; ++c) {
       const Slot& slot = slots_[c % kWindow];
-      if (slot.cycle == c && slot.use[ri] >= cap) {
+      if (slot.cycle == c && slot.count(ri) >= cap) {
         free = false;
         break;
       }
@@ -98,9 +98,9 @@ uint64_t PipelineModel::reserve_search(Resource r, uint64_t t, uint32_t length) 
       Slot& slot = slots_[c % kWindow];
       if (slot.cycle != c) {
         slot.cycle = c;
-        slot.use = {};
+        slot.use = 0;
       }
-      ++slot.use[ri];
+      slot.use += Slot::one(ri);
     }
     return start;
   }

@@ -86,12 +86,11 @@ class PipelineModel {
       const auto ri = static_cast<size_t>(r);
       if (slot.cycle != t) {
         slot.cycle = t;
-        slot.use = {};
-        slot.use[ri] = 1;
+        slot.use = Slot::one(ri);
         return t;
       }
-      if (slot.use[ri] < capacity(r)) {
-        ++slot.use[ri];
+      if (slot.count(ri) < capacity(r)) {
+        slot.use += Slot::one(ri);
         return t;
       }
     }
@@ -115,10 +114,15 @@ class PipelineModel {
   std::array<uint64_t, 3> group_ready_{};
   // Resource use per cycle: ring buffer indexed by cycle % kWindow; a slot
   // whose `cycle` is not the cycle asked about is empty.
+  // (`use` packs one 8-bit count per Resource, so a new cycle's slot is
+  // one store, not eight.)
   struct Slot {
     uint64_t cycle = UINT64_MAX;
-    std::array<uint8_t, 8> use{};  // by Resource
+    uint64_t use = 0;
+    static constexpr uint64_t one(size_t resource) { return uint64_t{1} << (8 * resource); }
+    unsigned count(size_t resource) const { return static_cast<unsigned>((use >> (8 * resource)) & 0xFFu); }
   };
+  static_assert(static_cast<size_t>(Resource::kNone) < 8, "one count byte per resource");
   std::array<Slot, kWindow> slots_{};
   CycleStats stats_;
   std::array<uint16_t, static_cast<size_t>(StallCause::kCount)> last_stalls_{};
