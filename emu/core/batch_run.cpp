@@ -212,7 +212,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
     if (delay_slots_ != 0 || delay_armed_ || (s_.st & st::kRM)) {
       finish_instruction(next_pc_);
     } else {  // what finish_instruction() does outside delay slots and repeats
-      info_.took_branch = jumped_;
+      if constexpr (kTimed) info_.took_branch = jumped_;
       s_.pc = next_pc_;
     }
     if constexpr (kTimed) time_step(*model, st_at_fetch);
