@@ -11,7 +11,10 @@
 
 namespace {
 
-constexpr size_t kTable = 4096;  // a power of two: cheap wrap-around
+// A power of two (cheap wrap-around), and large enough that the host's
+// branch predictor cannot learn the sequence: with 4096 entries an AMD EPYC
+// did, and data-dependent branches looked free (2026-12-14).
+constexpr size_t kTable = 65536;
 
 struct Operands {
   std::array<c30::Extended, kTable> f;
