@@ -18,6 +18,49 @@ constexpr uint32_t kLow24 = 0x00FFFFFFu;
 constexpr uint32_t kInterruptMask = 0x7FF;
 }  // namespace
 
+// What step() records of an instruction that retires without an interrupt
+// entry or a wait: the fields the pipeline model reads, none left from the
+// previous step.
+[[gnu::always_inline]] inline void Cpu::begin_timed_record(const Predecoded& p, uint32_t pc, bool fetched) {
+  reset_step_info();
+  info_.pc = pc;
+  info_.word = p.word;
+  info_.row = p.decoded.row;
+  info_.fetched = fetched;
+  info_.retired = true;
+  if (p.fetch_version != bus_.timing_version()) {
+    p.fetch_where = bus_.classify(pc);
+    p.fetch_version = bus_.timing_version();
+  }
+  info_.fetch_where = p.fetch_where;
+}
+
+// Executes a record the batch has checked (no interrupt, interlock or
+// special case applies), recorded for the pipeline model in cycle mode.
+template <bool kTimed>
+[[gnu::always_inline]] inline void Cpu::execute_checked(const Predecoded& p, uint32_t pc, bool fetched) {
+  if constexpr (kTimed) {
+    begin_timed_record(p, pc, fetched);
+  } else {
+    info_.pc = pc;  // handlers read it (Cpu::pc())
+    info_.word = p.word;
+    info_.row = p.decoded.row;
+  }
+  repeat_pending_ = false;
+  next_pc_ = (pc + 1) & kLow24;
+  jumped_ = false;
+  delay_armed_ = false;
+  ExecContext ctx(*this, p);
+  p.handler(ctx);
+}
+
+// As Machine::step() times a step: the cache cleared first if ST.CC was
+// written, then the pipeline model says when the instruction completed.
+[[gnu::always_inline]] inline void Cpu::time_step(PipelineModel& model, uint32_t st_at_fetch) {
+  if (take_cache_clear()) model.clear_cache();
+  cycle_ = model.retire(info_, st_at_fetch);
+}
+
 // The repetitions of an RPTS loop (no interrupt is taken inside one, UG 7-2):
 // the same single-cycle record again and again, RC counted down as
 // finish_instruction() does at RE; in cycle mode each one recorded as step()
@@ -38,22 +81,7 @@ uint64_t Cpu::run_repeat_single(uint64_t limit, PipelineModel* model) {
   uint64_t n = 0;
   for (;;) {  // p decodes the held word: what memory holds now does not matter (UG 7-2)
     const uint32_t st_at_fetch = s_.st;
-    if constexpr (kTimed) {
-      begin_timed_record(*p, pc);
-      info_.fetched = !repeat_pending_;
-    } else {
-      info_.pc = pc;
-      info_.word = p->word;
-      info_.row = p->decoded.row;
-    }
-    repeat_pending_ = false;
-    next_pc_ = (pc + 1) & kLow24;
-    jumped_ = false;
-    delay_armed_ = false;
-    {
-      ExecContext ctx(*this, *p);
-      p->handler(ctx);
-    }
+    execute_checked<kTimed>(*p, pc, !repeat_pending_);  // fetched the first time only
     ++cycle_;
     ++instructions_;
     ++n;
@@ -80,38 +108,6 @@ uint64_t Cpu::run_repeat_single(uint64_t limit, PipelineModel* model) {
   }
   set_hint(*p, pc);
   return n;
-}
-
-// What step() records of an instruction that retires without an interrupt
-// entry, a wait or a repeat fetch: the fields the pipeline model reads, and
-// none left from the previous step.
-void Cpu::begin_timed_record(const Predecoded& p, uint32_t pc) {
-  info_.pc = pc;
-  info_.word = p.word;
-  info_.row = p.decoded.row;
-  info_.access_count = 0;
-  info_.registers_written = 0;
-  info_.decode_writes = 0;
-  info_.address_registers_used = 0;
-  info_.interrupt_accesses = 0;
-  info_.fetched = true;
-  info_.retired = true;
-  info_.took_branch = false;
-  info_.interrupt_taken = false;
-  info_.repeated = false;
-  info_.wait_cycles = 0;
-  if (p.fetch_version != bus_.timing_version()) {
-    p.fetch_where = bus_.classify(pc);
-    p.fetch_version = bus_.timing_version();
-  }
-  info_.fetch_where = p.fetch_where;
-}
-
-// As Machine::step() times a step: the cache cleared first if ST.CC was
-// written, then the pipeline model says when the instruction completed.
-void Cpu::time_step(PipelineModel& model, uint32_t st_at_fetch) {
-  if (take_cache_clear()) model.clear_cache();
-  cycle_ = model.retire(info_, st_at_fetch);
 }
 
 template <bool kTimed>
@@ -144,21 +140,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
     }
     if (plain && p && p->fast && p->single_cycle) {
       const uint32_t st_at_fetch = s_.st;
-      if constexpr (kTimed) {
-        begin_timed_record(*p, pc);
-      } else {
-        info_.pc = pc;  // handlers read it (Cpu::pc())
-        info_.word = p->word;
-        info_.row = p->decoded.row;
-      }
-      repeat_pending_ = false;
-      next_pc_ = (pc + 1) & kLow24;
-      jumped_ = false;
-      delay_armed_ = false;
-      {
-        ExecContext ctx(*this, *p);
-        p->handler(ctx);
-      }
+      execute_checked<kTimed>(*p, pc, true);
       ++cycle_;  // base_cycles(kSingleCycle)
       ++instructions_;
       if (attention_) {  // the general finish: faults, and ST, RS, RE or RC may have changed
@@ -190,21 +172,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       continue;
     }
     const uint32_t st_at_fetch = s_.st;
-    if constexpr (kTimed) {
-      begin_timed_record(*p, pc);
-    } else {
-      info_.pc = pc;
-      info_.word = p->word;
-      info_.row = p->decoded.row;
-    }
-    repeat_pending_ = false;
-    next_pc_ = (pc + 1) & kLow24;
-    jumped_ = false;
-    delay_armed_ = false;
-    {
-      ExecContext ctx(*this, *p);
-      p->handler(ctx);
-    }
+    execute_checked<kTimed>(*p, pc, true);
     cycle_ += p->base_cycles;
     ++instructions_;
     if (bus_.has_faults()) report_bus_faults();

@@ -427,24 +427,6 @@ const Predecoded& Cpu::held_repeat_record(uint32_t pc) {
   return *held_record_;
 }
 
-// Clears what step() fills in (the access log is only valid up to access_count).
-void Cpu::reset_step_info() {
-  info_.pc = 0;
-  info_.word = 0;
-  info_.row = nullptr;
-  info_.access_count = 0;
-  info_.registers_written = 0;
-  info_.decode_writes = 0;
-  info_.address_registers_used = 0;
-  info_.interrupt_accesses = 0;
-  info_.fetched = true;
-  info_.retired = false;
-  info_.took_branch = false;
-  info_.interrupt_taken = false;
-  info_.repeated = false;
-  info_.wait_cycles = 0;
-}
-
 StopReason Cpu::step() {
   stop_ = StopReason::kNone;
   reset_step_info();

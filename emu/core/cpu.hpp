@@ -240,7 +240,23 @@ class Cpu {
   bool take_interrupt();
   void finish_instruction(uint32_t next_pc);
   void report_bus_faults();
-  void reset_step_info();
+  // Clears what step() fills in (the access log is only valid up to access_count).
+  void reset_step_info() {
+    info_.pc = 0;
+    info_.word = 0;
+    info_.row = nullptr;
+    info_.access_count = 0;
+    info_.registers_written = 0;
+    info_.decode_writes = 0;
+    info_.address_registers_used = 0;
+    info_.interrupt_accesses = 0;
+    info_.fetched = true;
+    info_.retired = false;
+    info_.took_branch = false;
+    info_.interrupt_taken = false;
+    info_.repeated = false;
+    info_.wait_cycles = 0;
+  }
   bool halts_here(const isa::DecodedInstruction& d) const;
   const char* forbidden_here(const isa::DecodedInstruction& d) const;
 
@@ -283,7 +299,9 @@ class Cpu {
   uint64_t run_repeat_single(uint64_t limit, PipelineModel* model);
   template <bool kTimed>
   StopReason run_batch(uint64_t limit, PipelineModel* model);  // batch_run.cpp
-  void begin_timed_record(const Predecoded& p, uint32_t pc);
+  void begin_timed_record(const Predecoded& p, uint32_t pc, bool fetched);
+  template <bool kTimed>
+  void execute_checked(const Predecoded& p, uint32_t pc, bool fetched);
   void time_step(PipelineModel& model, uint32_t st_at_fetch);
   // The record of the next PC when the last instruction went on sequentially
   // or repeated itself (saves the page lookup); checked like any record.
