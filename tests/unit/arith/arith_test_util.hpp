@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <sstream>
 #include <string>
 
@@ -28,6 +29,20 @@ inline std::string flags(uint32_t st) {
     if (st & bit) s += s.empty() ? name : std::string(" ") + name;
   }
   return s;
+}
+
+// For failure messages: ee:mmmmmmmm of a value, 0xXXXXXXXX of a word.
+inline std::string text(Extended x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02X:%08X", static_cast<unsigned>(static_cast<uint8_t>(x.exponent)),
+                static_cast<unsigned>(x.mantissa));
+  return buf;
+}
+
+inline std::string hex32(uint32_t w) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08X", static_cast<unsigned>(w));
+  return buf;
 }
 
 }  // namespace c30::test

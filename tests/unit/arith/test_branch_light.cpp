@@ -29,11 +29,14 @@
 #include "arith/float_ops.hpp"
 #include "arith/formats.hpp"
 #include "arith/status.hpp"
+#include "arith_test_util.hpp"
 #include "oracle.hpp"
 
 namespace {
 
 using c30::Extended;
+using c30::test::text;
+constexpr auto hex = c30::test::hex32;
 
 // ===========================================================================
 // The straightforward reference
@@ -189,18 +192,6 @@ uint32_t stf(Extended src) {
 // Harness
 // ===========================================================================
 
-std::string text(Extended x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%02X:%08X", static_cast<unsigned>(static_cast<uint8_t>(x.exponent)),
-                static_cast<unsigned>(x.mantissa));
-  return buf;
-}
-
-std::string hex(uint32_t w) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", static_cast<unsigned>(w));
-  return buf;
-}
 
 Extended ext(int exponent, uint32_t mantissa) { return {static_cast<int8_t>(exponent), mantissa}; }
 

@@ -23,11 +23,14 @@
 #include "arith/float_ops.hpp"
 #include "arith/formats.hpp"
 #include "arith/int_ops.hpp"
+#include "arith_test_util.hpp"
 #include "oracle.hpp"
 
 namespace {
 
 using c30::Extended;
+using c30::test::hex32;
+using c30::test::text;
 namespace orc = c30::oracle;
 namespace fl = c30::oracle::flag;
 
@@ -35,18 +38,6 @@ Extended ext(int exponent, uint32_t mantissa) { return {static_cast<int8_t>(expo
 
 // --- Text for failure messages ---
 
-std::string text(Extended x) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%02X:%08X", static_cast<unsigned>(static_cast<uint8_t>(x.exponent)),
-                static_cast<unsigned>(x.mantissa));
-  return buf;
-}
-
-std::string hex32(uint32_t w) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", static_cast<unsigned>(w));
-  return buf;
-}
 
 std::string hex64(uint64_t w) {
   char buf[24];
@@ -79,12 +70,7 @@ std::string value_text(Extended x) {
 
 }  // namespace
 
-namespace Catch {
-template <>
-struct StringMaker<c30::Extended> {
-  static std::string convert(const c30::Extended& x) { return text(x); }
-};
-}  // namespace Catch
+// (Catch prints Extended values as c30::format_extended does: arith_test_util.hpp.)
 
 namespace {
 

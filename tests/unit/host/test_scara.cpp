@@ -31,6 +31,21 @@ bool close6(double a, double b) { return std::abs(a - b) <= 1e-6 * std::abs(b) +
 
 const double kHalfPi = std::numbers::pi / 2.0;
 
+// Calls f(model) for every paper payload with and without rotor inertia and I3.
+template <typename F>
+void for_each_model_variant(F f) {
+  for (double payload : kPaperPayloadsKg) {
+    for (bool rotor : {false, true}) {
+      for (bool i3 : {false, true}) {
+        ScaraModel m = with_payload(ScaraModel{}, payload);
+        m.include_rotor_inertia = rotor;
+        m.include_i3 = i3;
+        f(m);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("derived numbers of controls.md §1.2.3 for 0, 5, 10 kg", "[host][scara]") {
@@ -100,21 +115,14 @@ TEST_CASE("reflected rotor inertia N² J_m and REC2's nominal D̂", "[host][scar
 
 TEST_CASE("M is symmetric positive definite at random states", "[host][scara]") {
   StateSampler s(11);
-  for (double payload : kPaperPayloadsKg) {
-    for (bool rotor : {false, true}) {
-      for (bool i3 : {false, true}) {
-        ScaraModel m = with_payload(ScaraModel{}, payload);
-        m.include_rotor_inertia = rotor;
-        m.include_i3 = i3;
-        for (int k = 0; k < 200; ++k) {
-          const Matrix4d M = mass_matrix(m, s.q());
-          REQUIRE(M == M.transpose());
-          Eigen::SelfAdjointEigenSolver<Matrix4d> eig(M);
-          REQUIRE(eig.eigenvalues().minCoeff() > 1e-4);
-        }
-      }
+  for_each_model_variant([&](const ScaraModel& m) {
+    for (int k = 0; k < 200; ++k) {
+      const Matrix4d M = mass_matrix(m, s.q());
+      REQUIRE(M == M.transpose());
+      Eigen::SelfAdjointEigenSolver<Matrix4d> eig(M);
+      REQUIRE(eig.eigenvalues().minCoeff() > 1e-4);
     }
-  }
+  });
 }
 
 TEST_CASE("Mdot - 2C is skew-symmetric (central difference of M along q')", "[host][scara]") {
@@ -178,23 +186,16 @@ TEST_CASE("forward dynamics' elimination on M's zeros agrees with a general solv
   // to rounding, for every model flag.
   StateSampler s(19);
   ScaraData data;
-  for (double payload : kPaperPayloadsKg) {
-    for (bool rotor : {false, true}) {
-      for (bool i3 : {false, true}) {
-        ScaraModel m = with_payload(ScaraModel{}, payload);
-        m.include_rotor_inertia = rotor;
-        m.include_i3 = i3;
-        for (int k = 0; k < 100; ++k) {
-          const Vector4d q = s.q(), qd = s.qd(), tau = s.qd(50.0);
-          const Vector4d qdd = forward_dynamics(m, data, q, qd, tau);
-          REQUIRE(data.M == mass_matrix(m, q));
-          REQUIRE(data.bias == coriolis(m, q, qd) + gravity(m, q) + friction(m, qd));
-          const Vector4d expect = Eigen::LLT<Matrix4d>(data.M).solve(tau - data.bias);
-          REQUIRE(max_abs(qdd - expect) < 1e-13 * max_abs(expect));
-        }
-      }
+  for_each_model_variant([&](const ScaraModel& m) {
+    for (int k = 0; k < 100; ++k) {
+      const Vector4d q = s.q(), qd = s.qd(), tau = s.qd(50.0);
+      const Vector4d qdd = forward_dynamics(m, data, q, qd, tau);
+      REQUIRE(data.M == mass_matrix(m, q));
+      REQUIRE(data.bias == coriolis(m, q, qd) + gravity(m, q) + friction(m, qd));
+      const Vector4d expect = Eigen::LLT<Matrix4d>(data.M).solve(tau - data.bias);
+      REQUIRE(max_abs(qdd - expect) < 1e-13 * max_abs(expect));
     }
-  }
+  });
 }
 
 TEST_CASE("power balance: dE/dt = q'ᵀ(tau − F)", "[host][scara]") {
