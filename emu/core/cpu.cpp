@@ -50,6 +50,7 @@ void Cpu::reset() {
 
 void Cpu::invalidate_decode_cache() {
   hint_ = nullptr;
+  jump_from_ = nullptr;
   held_record_.reset();
   store_.clear();
   store_map_version_ = bus_.map_version();
@@ -241,10 +242,16 @@ const Predecoded& Cpu::fetch_decoded(uint32_t pc) {
 // The caller has checked the bus map version.
 const Predecoded* Cpu::fast_lookup_store(uint32_t pc) {
   Predecoded& p = store_.at(pc);
-  if (p.source && *p.source == p.word) return &p;
-  const uint32_t* source = bus_.word_storage(pc);
-  if (!source) return nullptr;
-  fill(p, *source, source);
+  if (!(p.source && *p.source == p.word)) {
+    const uint32_t* source = bus_.word_storage(pc);
+    if (!source) return nullptr;
+    fill(p, *source, source);
+  }
+  if (jump_from_) {  // a jump's target: remember it in the record jumped from
+    jump_from_->jump_hint = &p;
+    jump_from_->jump_hint_pc = pc;
+    jump_from_ = nullptr;
+  }
   return &p;
 }
 
@@ -512,6 +519,7 @@ StopReason Cpu::step() {
   }
   if (&p == held_record_.get()) {
     hint_ = nullptr;  // not in the store: the record after it is no neighbour
+    jump_from_ = nullptr;
   } else {
     set_hint(p, pc);
   }

@@ -309,13 +309,21 @@ class Cpu {
   uint32_t hint_pc_ = 0;
   void set_hint(const Predecoded& p, uint32_t pc) {
     constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
+    jump_from_ = nullptr;
     if (s_.pc == pc + 1 && (pc & kPageMask) != kPageMask) {
       hint_ = &p + 1;
+    } else if (s_.pc == pc) {
+      hint_ = &p;
+    } else if (p.jump_hint_pc == s_.pc && p.jump_hint) {
+      hint_ = p.jump_hint;
     } else {
-      hint_ = s_.pc == pc ? &p : nullptr;
+      hint_ = nullptr;
+      jump_from_ = &p;  // the next store lookup tells it where it went
     }
     hint_pc_ = s_.pc;
   }
+  // The record the last instruction jumped from, while its jump_hint is unknown.
+  const Predecoded* jump_from_ = nullptr;
   uint32_t store_map_version_ = 0;  // the bus map the store was filled under
   bool peripheral_touched_ = false;
   bool cache_clear_requested_ = false;  // ST.CC written: the cycle model clears the instruction cache

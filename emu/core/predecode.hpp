@@ -81,6 +81,11 @@ struct Predecoded {
   // states), valid while the bus's timing_version() is `fetch_version`.
   mutable Access fetch_where{};
   mutable uint32_t fetch_version = 0;
+  // The record execution went to last time from here when it did not go on
+  // in sequence (a taken branch's target), and its address: a hint the CPU
+  // checks like any record before use (Cpu::set_hint).
+  mutable const Predecoded* jump_hint = nullptr;
+  mutable uint32_t jump_hint_pc = 0;
 };
 
 // Records by 24-bit address, in pages allocated on the first fetch.
