@@ -124,19 +124,18 @@ TEST_CASE("repeated device accesses reach the same device with the same timing",
   CHECK(wide.reads == 6);
   // A bus-control write changes the timing the window reports. SWW = 00:
   // the device's RDY alone; SWW = 01, WTCNT = 2: the count alone.
-  Access where;
-  bus.write(Bus::kExpansionBusControl, 0, 0);
-  bus.read(0x804000, 0, &where);
-  CHECK(where.wait_states == 0);
-  bus.read(0x804310, 0, &where);
-  CHECK(where.wait_states == 3);
-  bus.read(0x804311, 0, &where);
-  CHECK(where.wait_states == 3);
-  bus.write(Bus::kExpansionBusControl, (2u << 5) | (1u << 3), 0);
-  bus.read(0x804000, 0, &where);
-  CHECK(where.wait_states == 2);
-  bus.read(0x804001, 0, &where);
-  CHECK(where.wait_states == 2);
-  bus.read(0x804310, 0, &where);
-  CHECK(where.wait_states == 2);
+  struct Setting {
+    uint32_t control;
+    uint8_t mailbox, slow;  // wait states expected at each device
+  };
+  for (const Setting& c : {Setting{0, 0, 3}, Setting{(2u << 5) | (1u << 3), 2, 2}}) {
+    INFO("expansion bus control " << std::hex << c.control);
+    bus.read(0x804311, 0, nullptr);  // the window holds the slow device, timed before the write
+    bus.write(Bus::kExpansionBusControl, c.control, 0);
+    for (uint32_t a : {0x804310u, 0x804311u, 0x804000u, 0x804001u}) {
+      Access where;
+      bus.read(a, 0, &where);
+      CHECK(where.wait_states == (a >= 0x804300u ? c.slow : c.mailbox));
+    }
+  }
 }
