@@ -47,6 +47,27 @@ void binary_float(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The dependency the emulator's dot-product kernel (bench_emu (a)) has: each
+// MPYF3 || ADDF3 adds the previous product into one accumulator, so every
+// ADDF waits for the one before it. Time per item is the floor of that
+// kernel's time per emulated instruction with this arithmetic, whatever the
+// emulator around it costs (docs/performance.md, "What bounds the kernels").
+void dot_chain(benchmark::State& state) {
+  const auto& ops = operands();
+  uint32_t st_m = 0, st_a = 0;
+  c30::Extended acc{0, 0}, product{-128, 0};
+  size_t k = 0;
+  for (auto _ : state) {
+    acc = c30::addf(acc, product, st_a);
+    product = c30::mpyf(ops.f[k & (kTable - 1)], ops.f[(k + 1) & (kTable - 1)], st_m);
+    // Keep the sum in range: the kernel's data do not let it overflow either.
+    if ((k & 63) == 63) acc = c30::Extended{-128, 0};
+    ++k;
+  }
+  benchmark::DoNotOptimize(acc);
+  state.SetItemsProcessed(state.iterations());
+}
+
 // One-operand conversions: FLOAT reads the integer table, FIX the float one.
 template <typename Op>
 void conversion(benchmark::State& state, Op op) {
@@ -72,6 +93,7 @@ void fix_conversion(benchmark::State& state) {
 
 BENCHMARK(binary_float<c30::addf>)->Name("ADDF");
 BENCHMARK(binary_float<c30::mpyf>)->Name("MPYF");
+BENCHMARK(dot_chain)->Name("MPYF||ADDF chain");
 BENCHMARK(float_conversion)->Name("FLOAT");
 BENCHMARK(fix_conversion)->Name("FIX");
 

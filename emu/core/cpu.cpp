@@ -205,6 +205,7 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   unsigned updating = 0;
   for (uint8_t k = 0; k < p.memory_count; ++k) updating += updates_ar(p.memory[k]);
   if (updating != p.update_count) p.independent_updates = false;  // a third update is dropped: keep the order
+  if (p.memory_count > 2) p.independent_updates = false;  // ExecContext::decode_stage() forms two
   for (uint8_t u = 0; u < p.update_count; ++u) {
     const Predecoded::MemoryOperand& m = p.memory[p.update_order[u]];
     p.decode_write_mask |= 1u << (isa::reg::kAR0 + m.ar);
@@ -228,7 +229,7 @@ void Cpu::add_memory_operand(Predecoded& p, size_t slot) {
   using F = Predecoded::AddressForm;
   const isa::Operand& o = p.decoded.operands.list[slot];
   Predecoded::MemoryOperand& m = p.memory[p.memory_count++];
-  m = {static_cast<uint8_t>(slot), F::kDirect, static_cast<uint8_t>(o.ar & 7u), 0, nullptr};
+  m = {static_cast<uint8_t>(slot), F::kDirect, static_cast<uint8_t>(o.ar & 7u), 0, 0, 0, nullptr};
   if (o.type == isa::OperandType::kDirect) return;
   m.mode = isa::find_indirect_mode(o.mod);
   m.form = F::kGeneral;
@@ -243,6 +244,9 @@ void Cpu::add_memory_operand(Predecoded& p, size_t slot) {
       default: break;  // circular: the general computation
     }
   }
+  const auto step = static_cast<uint32_t>(m.step);
+  if (m.form == F::kOffset || m.form == F::kPreModify) m.address_step = step;
+  if (m.form == F::kPreModify || m.form == F::kPostModify) m.ar_step = step;
 }
 
 const Predecoded& Cpu::fetch_decoded(uint32_t pc) {

@@ -62,6 +62,11 @@ struct Predecoded {
     AddressForm form = AddressForm::kDirect;
     uint8_t ar = 0;
     int32_t step = 0;
+    // The displacement forms (kPlain, kOffset, kPre/PostModify) as two steps,
+    // so the decode stage forms them alike without a branch: the address is
+    // ARn + address_step, ARn becomes ARn + ar_step (24-bit arithmetic).
+    uint32_t address_step = 0;
+    uint32_t ar_step = 0;
     const isa::IndirectModeRow* mode = nullptr;
   };
   std::array<MemoryOperand, isa::kMaxOperands> memory{};

@@ -59,6 +59,12 @@ void ExecContext::decode_stage_ordered() {
   }
 }
 
+void ExecContext::form_general_address(const Predecoded::MemoryOperand& m) {
+  const IndirectResult r = indirect_address(s, op(m.slot), m.mode);
+  address_[m.slot] = r.address;
+  if (r.updates) s.ar[m.ar] = r.new_value;
+}
+
 bool ExecContext::is_memory(size_t i) const {
   const OperandType t = op(i).type;
   return t == OperandType::kDirect || t == OperandType::kIndirect;

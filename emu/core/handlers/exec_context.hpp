@@ -84,34 +84,25 @@ class ExecContext {
   // AR arithmetic is 24-bit: bits 31-24 of ARn are kept (docs/fidelity.md G1).
   [[gnu::always_inline]] void decode_stage() {
     if (!p.independent_updates) return decode_stage_ordered();
-    using F = Predecoded::AddressForm;
-    constexpr uint32_t kLow24 = 0x00FFFFFFu;
-    for (unsigned k = 0; k < p.memory_count; ++k) {
-      const Predecoded::MemoryOperand& m = p.memory[k];
-      uint32_t& ar = s.ar[m.ar];
-      const uint32_t moved = (ar & ~kLow24) | ((ar + static_cast<uint32_t>(m.step)) & kLow24);
-      switch (m.form) {
-        case F::kDirect: address_[m.slot] = direct_address(s, op(m.slot)); break;
-        case F::kPlain: address_[m.slot] = ar & kLow24; break;
-        case F::kOffset: address_[m.slot] = moved & kLow24; break;
-        case F::kPreModify:
-          address_[m.slot] = moved & kLow24;
-          ar = moved;
-          break;
-        case F::kPostModify:
-          address_[m.slot] = ar & kLow24;
-          ar = moved;
-          break;
-        case F::kGeneral: {
-          const IndirectResult r = indirect_address(s, op(m.slot), m.mode);
-          address_[m.slot] = r.address;
-          if (r.updates) ar = r.new_value;
-          break;
-        }
-      }
-    }
+    form_address(p.memory[0]);  // at most two memory operands (parallel and three-operand forms)
+    if (p.memory_count > 1) form_address(p.memory[1]);
     cpu.note_decode_writes(p.decode_write_mask);
   }
+  [[gnu::always_inline]] void form_address(const Predecoded::MemoryOperand& m) {
+    using F = Predecoded::AddressForm;
+    constexpr uint32_t kLow24 = 0x00FFFFFFu;
+    if (m.form == F::kDirect) {
+      address_[m.slot] = direct_address(s, op(m.slot));
+    } else if (m.form != F::kGeneral) {  // the displacement forms: no branch on which
+      uint32_t& ar = s.ar[m.ar];
+      address_[m.slot] = (ar + m.address_step) & kLow24;
+      ar = (ar & ~kLow24) | ((ar + m.ar_step) & kLow24);
+    } else {
+      form_general_address(m);
+    }
+  }
+  // Index-register, circular and bit-reversed modes: out of line, so the run loops stay small.
+  [[gnu::noinline]] void form_general_address(const Predecoded::MemoryOperand& m);
   void decode_stage_ordered();
 
   std::array<uint32_t, isa::kMaxOperands> address_;  // valid for memory operands only
