@@ -220,6 +220,12 @@ def test_info_counts_and_deadline_misses(lab, tmp_path):
     assert "deadline misses: 1 of 8 samples (first: sample at line 12)" in p.stdout
     p = c30trace("info", tmp_path / "absent.log")
     assert p.returncode == 2 and "cannot read the file" in p.stderr
+    (tmp_path / "empty.log").write_text("")
+    p = c30trace("info", tmp_path / "empty.log")  # shown, and warned about: c30replay refuses it
+    assert p.returncode == 0 and "messages: 0" in p.stdout and "the trace holds no messages" in p.stderr
+    p = c30trace("plot", tmp_path / "empty.log", "-o", tmp_path / "e.png", "TORQUE.tau0")
+    assert p.returncode == 2 and "holds no TORQUE message: nothing to plot" in p.stderr
+    assert not (tmp_path / "e.png").exists()
 
 
 def test_diff_plot_and_replay_subcommands(lab, tmp_path, bin_dir):

@@ -38,6 +38,8 @@ def cmd_info(args):
         out.append(f"firmware: {s['firmware']['path'] or '-'} sha256 {s['firmware']['sha256'] or '-'}")
         out.append(f"c30lab: {s['c30lab_version']}")
     out.append(f"messages: {len(m)}")
+    if not len(m):  # c30replay refuses such a log; say so here too (a capture that never started?)
+        print(f"c30trace: warning: {args.trace}: the trace holds no messages", file=sys.stderr)
     if len(m):
         times = t.times()
         out.append(f"duration: {times[-1] - times[0]:.6f} s (from {times[0]:.6f} s to {times[-1]:.6f} s)")
@@ -141,6 +143,8 @@ def cmd_plot(args):
             raise TraceError(spec, 0, "unknown message name") from None
         if field not in table.dtype.names:
             raise TraceError(spec, 0, f"{mname} has no field '{field}' (fields: {', '.join(table.dtype.names[3:])})")
+        if not len(table):
+            raise TraceError(args.trace, 0, f"{spec}: the trace holds no {mname} message: nothing to plot")
         unit = next((u for n, _, u in protocol.layout(mname)[1] if n == field), "")
         curves.setdefault(unit, []).append((spec, table["time"], table[field]))
     fig, axes = plt.subplots(len(curves), 1, figsize=(10, 3.2 * len(curves) + 0.8), sharex=True, squeeze=False)
