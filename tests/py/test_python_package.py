@@ -255,13 +255,38 @@ def test_bridge_realtime_paces_emulated_time_to_the_wall_clock(firmware):
             answered.append(time.monotonic())
     finally:
         s.close()
-    # The bridge paces from the end of its construction (_wall0). Post k is k periods of emulated
+    # The bridge paces from the end of its construction (pacing_origin). Post k is k periods of emulated
     # time after the first, so it is made no earlier than k periods after that, and answered
     # later still (1 us for rounding). A clock the test read after the construction started
     # late whenever the test thread was descheduled there (by up to 34 ms under load) and failed.
-    step, wall0 = period * s.machine.cycle_seconds, s.bridge._wall0
+    step, wall0 = period * s.machine.cycle_seconds, s.bridge.pacing_origin
     early = [(k, round((t - wall0) * 1e3, 3)) for k, t in enumerate(answered) if t < wall0 + k * step - 1e-6]
     assert s.bridge.posts == 40 and not early, f"answered before its time (post, ms since the start): {early[:5]}"
+
+
+def test_bridge_reports_host_messages_lost_on_the_bus(firmware, capfd):
+    # Sequences 0, 1, then 4: two messages never arrived (a UDP buffer that overflowed, say).
+    def fed(sequences):
+        m = c30lab.Machine()
+        m.load(str(firmware))
+        bus = bridge.open_bus("virtual", f"c30-{uuid.uuid4().hex[:8]}")
+        try:
+            b = bridge.Bridge(m, bus, period_cycles=20000)
+            for seq in sequences:
+                for f in bridge.frames_for(protocol.H2D, False, protocol.MSG_RESET, [], seq):
+                    b.handle(f)
+        finally:
+            bus.shutdown()
+        return b
+
+    b = fed((0, 1, 4, 5))
+    assert b.posts == 4 and b.lost_messages == 2
+    assert [(e, r) for _, e, r in b.sequence_gaps] == [(2, 4)]
+    assert "2 host message(s) lost before cycle" in capfd.readouterr().err
+    b = fed((1022, 1023, 1024, 1025))  # across the wrap at 1024 nothing is lost
+    assert b.lost_messages == 0 and not b.sequence_gaps
+    b = fed((0, 0, 0))  # a host that does not number (sequence bits 0): told once, nothing counted
+    assert b.lost_messages == 0 and "does not number its messages" in capfd.readouterr().err
 
 
 def test_bridge_frame_mapping_and_bad_frames():

@@ -110,8 +110,42 @@ class Bridge:
         self._log = []  # (direction, rejected, type, words, sequence, cycle) for the capture
         self._next_in_sequence = 0
         self._overruns_seen = 0
+        # Host messages lost on the way (a UDP receive buffer that overflowed, a
+        # dropped frame): gaps in the sequence numbers of the host's messages,
+        # as (cycle of the post after the gap, sequence expected, sequence received).
+        self.sequence_gaps, self.lost_messages = [], 0
+        self._expect_sequence = None  # None until the first message, False once the host turns out not to number
         self._check(machine.run_until_idle(machine.cycle + int(boot_cycles)), "boot")
         self._wall0, self._cycle0 = time.monotonic(), machine.cycle
+
+    @property
+    def pacing_origin(self):
+        """The wall-clock instant (time.monotonic()) --realtime paces emulated time from: the end of
+        the construction, when the DSP had booted."""
+        return self._wall0
+
+    def _note_sequence(self, received):
+        """Checks the host message's sequence number (mod 1024, docs/traces.md) against the one expected."""
+        expected = self._expect_sequence
+        if expected is False:
+            return
+        if expected is not None and received != expected:
+            if received == (expected - 1) % (T.SEQUENCE_MASK + 1) and not self.sequence_gaps:
+                # The same number again from the start: this host does not number its messages
+                # (e.g. frames with the sequence bits cleared), so losses cannot be seen.
+                self._expect_sequence = False
+                print("c30bridge: warning: the host does not number its messages (the same sequence number "
+                      "twice): lost messages cannot be detected", file=sys.stderr)
+                return
+            missing = (received - expected) % (T.SEQUENCE_MASK + 1)
+            self.sequence_gaps.append((self.machine.cycle, expected, received))
+            self.lost_messages += missing
+            if len(self.sequence_gaps) <= 10:
+                print(f"c30bridge: warning: {missing} host message(s) lost before cycle {self.machine.cycle}: "
+                      f"sequence {received} arrived, {expected} was expected", file=sys.stderr)
+            elif len(self.sequence_gaps) == 11:
+                print("c30bridge: warning: further sequence gaps are counted, not shown", file=sys.stderr)
+        self._expect_sequence = (received + 1) % (T.SEQUENCE_MASK + 1)
 
     def _check(self, end, during):
         if end != "cycle_limit":
@@ -142,7 +176,8 @@ class Bridge:
             if T.decode_id(msg.arbitration_id)[0] != H2D:
                 self.frames_ignored += 1
             return False
-        _, mtype, words, _ = got
+        _, mtype, words, sequence = got
+        self._note_sequence(sequence)
         m = self.machine
         target = m.cycle
         if self.period_cycles and self.last_post_cycle is not None:
@@ -279,7 +314,9 @@ def main(argv=None):
     if args.capture:
         b.write_capture()
     print(f"c30bridge: {b.posts} messages posted ({b.rejected_posts} rejected), {b.replies} replies, "
-          f"DSP at cycle {m.cycle} ({m.cycle * m.cycle_seconds:.6f} s emulated)", file=sys.stderr)
+          f"DSP at cycle {m.cycle} ({m.cycle * m.cycle_seconds:.6f} s emulated)"
+          + (f", {b.lost_messages} host messages lost ({len(b.sequence_gaps)} sequence gaps)"
+             if b.lost_messages else ""), file=sys.stderr)
     return 0
 
 
