@@ -1,6 +1,6 @@
 """The golden traces of traces/ replayed against the firmware built from this tree.
 
-Identical replies, bit for bit, for every golden trace; and a deliberately changed
+Identical replies, bit for bit and at their recorded cycles, for every golden trace; and a deliberately changed
 firmware (tests/traces/scara_perturbed_a_law.c: P_a(0) 1 % larger) is caught at the
 right message: the TORQUE reply to sample 1, the first sample of trajectory A whose
 q_r'' is not zero (q_r''(0) = 0 for the quintic).
@@ -32,10 +32,12 @@ def test_there_are_golden_traces_for_both_controllers():
 
 @pytest.mark.parametrize("trace", TRACES, ids=lambda p: p.name)
 def test_golden_trace_replays_identically(run_tool, firmware, trace):
-    r = run_tool("c30replay", trace, "--firmware", firmware)
+    # At the recorded cycles too: the traces pin the cycle model as well as the outputs.
+    r = run_tool("c30replay", trace, "--firmware", firmware, "--strict-timing")
     assert r.returncode == 0, r.stdout + r.stderr
     assert "result: identical" in r.stdout
     assert " 0 differing, 0 missing, 0 extra" in r.stdout
+    assert " 0 differ" in r.stdout.split("reply cycles:")[1].splitlines()[0]
 
 
 def test_a_changed_firmware_is_caught_at_the_first_affected_message(run_tool, bin_dir, tmp_path):
