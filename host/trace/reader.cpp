@@ -331,6 +331,9 @@ void apply_sidecar(Trace& t, const Parsed& parsed, std::string_view log_text, co
   };
   info.inbound_depth = small("inbound_depth");
   info.outbound_depth = small("outbound_depth");
+  // A mailbox holds at least one message each way (docs/mailbox.md): 0 is not a setup that was run.
+  if (info.inbound_depth == 0) throw TraceError(file, 0, "sidecar machine.inbound_depth is 0 (at least 1)");
+  if (info.outbound_depth == 0) throw TraceError(file, 0, "sidecar machine.outbound_depth is 0 (at least 1)");
   info.interrupt_pin = small("interrupt_pin");
   if (info.interrupt_pin > 3) throw TraceError(file, 0, "sidecar machine.interrupt_pin over 3");
   if (machine.contains("bus")) info.setup = read_setup(machine, file);

@@ -293,6 +293,41 @@ def test_replay_refuses_an_empty_trace_and_a_negative_tail(tmp_path, bin_dir, la
     assert p.returncode == 2 and "--bus-view applies to frame formats" in p.stderr
 
 
+def test_replay_options_are_checked_and_record_never_overwrites_its_input(tmp_path, bin_dir, lab):
+    def replay(*args):
+        return subprocess.run([str(bin_dir / "c30replay"), *map(str, args)], capture_output=True, text=True)
+
+    for opt, value, said in (("--tolerance", "nan", "expected a finite number >= 0, got 'nan'"),
+                             ("--tolerance", "-1", "expected a finite number >= 0, got '-1'"),
+                             ("--clock-mhz", "-5", "above 0 and at most 1000, got '-5'"),
+                             ("--clock-mhz", "0", "above 0 and at most 1000, got '0'")):
+        p = replay(lab / "golden.log", "--firmware", lab / "echo.out", "--no-sidecar", opt, value)
+        assert p.returncode == 2 and said in p.stderr, (opt, value, p.stderr)
+    p = replay(lab / "golden.log", "--firmware", lab / "echo.out", "--clock-mhz", "33", "-q")
+    assert p.returncode == 0 and "--clock-mhz is ignored: the sidecar gives the clock (40 MHz)" in p.stderr
+    # --record onto the trace itself (or onto its sidecar) would replace the recording being compared.
+    log, side = tmp_path / "g.log", tmp_path / "g.json"
+    log.write_bytes((lab / "golden.log").read_bytes())
+    side.write_bytes((lab / "golden.json").read_bytes())
+    for target in (log, tmp_path / "sub" / ".." / "g.log"):
+        p = replay(log, "--firmware", lab / "alt.out", "--record", target)
+        assert p.returncode == 2 and "would overwrite the trace being replayed" in p.stderr, p.stderr
+    assert log.read_bytes() == (lab / "golden.log").read_bytes() and side.read_bytes() == (lab / "golden.json").read_bytes()
+
+
+def test_python_reader_checks_the_machine_like_the_cpp_one(lab, tmp_path):
+    import json as _json
+    for key, value, said in (("mode", "turbo", "machine.mode is neither cycle nor functional"),
+                             ("inbound_depth", 0, "machine.inbound_depth is 0 (at least 1)"),
+                             ("interrupt_pin", 4, "machine.interrupt_pin over 3")):
+        (tmp_path / "m.log").write_bytes((lab / "golden.log").read_bytes())
+        j = _json.loads((lab / "golden.json").read_text())
+        j["machine"][key] = value
+        (tmp_path / "m.json").write_text(_json.dumps(j))
+        with pytest.raises(T.TraceError, match=re.escape(said)):
+            T.read_trace(tmp_path / "m.log")
+
+
 def test_diff_of_messages_of_different_lengths_says_so():
     p = c30trace("diff", ROOT / "traces" / "scara_adaptive_5kg_A.log", ROOT / "traces" / "scara_pid_5kg_A.log")
     assert p.returncode == 1

@@ -242,6 +242,18 @@ def _apply_sidecar(msgs, channel, side_text, side_name, log_name, log_sha256, wh
         _get(j, key, "str", side_name)
     for key in ("machine.inbound_depth", "machine.outbound_depth", "machine.interrupt_pin", "messages.count"):
         _get(j, key, "uint", side_name)
+    # The same machine checks as the C++ reader (host/trace/reader.cpp), so both tools refuse the same sidecars.
+    machine = j["machine"]
+    if machine["mode"] not in ("cycle", "functional"):
+        raise TraceError(side_name, 0, "sidecar machine.mode is neither cycle nor functional")
+    for key in ("inbound_depth", "outbound_depth", "interrupt_pin"):
+        if machine[key] > 1024:
+            raise TraceError(side_name, 0, f"sidecar machine.{key} out of range")
+    for key in ("inbound_depth", "outbound_depth"):
+        if machine[key] == 0:
+            raise TraceError(side_name, 0, f"sidecar machine.{key} is 0 (at least 1)")
+    if machine["interrupt_pin"] > 3:
+        raise TraceError(side_name, 0, "sidecar machine.interrupt_pin over 3")
     count = j["messages"]["count"]
     cycles, seqs = _get(j, "messages.cycle", "list", side_name), _get(j, "messages.sequence", "list", side_name)
     if len(cycles) != count or len(seqs) != count:

@@ -2,9 +2,12 @@
 // emulator and compares its replies with the recording. docs/traces.md.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "coff/coff.hpp"
 #include "host/trace/reader.hpp"
@@ -27,8 +30,23 @@ int main(int argc, char** argv) {
   std::string record_path;
   app.add_option("TRACE", trace_path, "candump .log or .log.gz written by the capture (its .json sidecar is read too)")->required();
   app.add_option("--firmware", firmware_path, "COFF executable to run (.out)")->required();
+  // A finite number >= 0 (NaN or a negative value would quietly turn the comparison off).
+  const CLI::Validator finite_non_negative(
+      [](std::string& v) {
+        double d = 0;
+        size_t used = 0;
+        try {
+          d = std::stod(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || !std::isfinite(d) || d < 0) return "expected a finite number >= 0, got '" + v + "'";
+        return std::string();
+      },
+      "NUMBER>=0");
   app.add_option("--tolerance", tolerance,
-                 "compare float fields numerically: pass when |actual - expected| <= this; prints RMS/max per signal");
+                 "compare float fields numerically: pass when |actual - expected| <= this; prints RMS/max per signal")
+      ->check(finite_non_negative);
   app.add_flag("--strict-timing", strict_timing, "a reply at another cycle than recorded is a divergence too");
   app.add_option("--tail-cycles", tail, "after the last message, cycles to wait for missing replies (default 1000000)")
       ->check(CLI::Validator(
@@ -38,7 +56,23 @@ int main(int argc, char** argv) {
           },
           "CYCLES"));
   app.add_flag("--no-sidecar", no_sidecar, "ignore the sidecar: cycles from the 1 us timestamps (inexact)");
-  app.add_option("--clock-mhz", clock_mhz, "CLKIN in MHz when there is no sidecar (default 40)");
+  CLI::Option* clock_option =
+      app.add_option("--clock-mhz", clock_mhz, "CLKIN in MHz when there is no sidecar (default 40)")
+          ->check(CLI::Validator(
+              [](std::string& v) {  // a C30 runs at tens of MHz; 0 or less has no cycle length
+                double d = 0;
+                size_t used = 0;
+                try {
+                  d = std::stod(v, &used);
+                } catch (const std::exception&) {
+                  used = 0;
+                }
+                if (used != v.size() || !std::isfinite(d) || d <= 0 || d > 1000) {
+                  return "expected a CLKIN in MHz, above 0 and at most 1000, got '" + v + "'";
+                }
+                return std::string();
+              },
+              "MHZ"));
   app.add_option("--record", record_path,
                  "also write the replayed run (the posts and the firmware's actual replies) as a new trace: "
                  "re-records a golden trace for a changed firmware");
@@ -53,6 +87,19 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "c30replay: error: " << e.what() << " (see c30replay --help)\n";
     return kBadInput;
+  }
+  if (!record_path.empty()) {  // the recording must not replace what is being replayed
+    std::error_code ec1, ec2;
+    const auto same = [&](const std::string& a, const std::string& b) {
+      const auto ca = std::filesystem::weakly_canonical(a, ec1), cb = std::filesystem::weakly_canonical(b, ec2);
+      return !ec1 && !ec2 && ca == cb;
+    };
+    const auto sidecar_of = [](const std::string& log) { return c30::trace::sidecar_path(log).string(); };
+    if (same(record_path, trace_path) || same(sidecar_of(record_path), sidecar_of(trace_path))) {
+      std::cerr << "c30replay: error: --record " << record_path << " would overwrite the trace being replayed ("
+                << trace_path << " or its sidecar): record to another file, compare, then copy it over\n";
+      return kBadInput;
+    }
   }
   c30::trace::Trace trace;
   try {
@@ -75,7 +122,11 @@ int main(int argc, char** argv) {
   }
   if (!trace.has_sidecar) {
     std::cerr << "c30replay: warning: no sidecar: cycles come from 1 us timestamps, replies may shift\n";
-  } else if (!trace.info.firmware_sha256.empty()) {
+  } else if (clock_option->count() > 0) {
+    std::cerr << "c30replay: warning: --clock-mhz is ignored: the sidecar gives the clock ("
+              << static_cast<double>(trace.info.clkin_hz) / 1e6 << " MHz)\n";
+  }
+  if (trace.has_sidecar && !trace.info.firmware_sha256.empty()) {
     try {
       if (c30::trace::sha256_file(firmware_path) != trace.info.firmware_sha256) {
         std::cout << "firmware: differs from the recorded image (sha256 " << trace.info.firmware_sha256.substr(0, 12)

@@ -121,6 +121,12 @@ TEST_CASE("a sidecar that does not match its log is an error", "[trace][reader][
   CHECK(error(log, side.substr(0, side.size() / 2)).find("run.json: sidecar is not valid JSON") == 0);
   CHECK(error(log, edit([](json& j) { j["machine"]["mode"] = 3; })) == "run.json: sidecar 'machine.mode' is not a string");
   CHECK(error(log, edit([](json& j) { j.erase("machine"); })) == "run.json: sidecar lacks 'machine'");
+  CHECK(error(log, edit([](json& j) { j["machine"]["mode"] = "turbo"; })) ==
+        "run.json: sidecar machine.mode is neither cycle nor functional");
+  CHECK(error(log, edit([](json& j) { j["machine"]["inbound_depth"] = 0; })) ==
+        "run.json: sidecar machine.inbound_depth is 0 (at least 1)");
+  CHECK(error(log, edit([](json& j) { j["machine"]["outbound_depth"] = 0; })) ==
+        "run.json: sidecar machine.outbound_depth is 0 (at least 1)");
   CHECK(error(log, edit([](json& j) { j["messages"]["cycle"][2] = -5; })) ==
         "run.json: sidecar messages entry 2 is not an unsigned integer");
   // A word changed in the log (timestamps and IDs still agree): the log's hash catches it.
