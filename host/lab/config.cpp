@@ -336,7 +336,15 @@ void apply_override(ExperimentConfig& config, const std::string& assignment) {
   auto is_toml_literal = [](const std::string& v) {
     if (v.empty()) return false;
     if (v == "true" || v == "false" || v.front() == '[' || v.front() == '"' || v.front() == '\'') return true;
-    return v.find_first_not_of("0123456789+-.eE_") == std::string::npos;
+    if (v.find_first_not_of("0123456789+-.eE_") != std::string::npos) return false;
+    // Made of number characters but not a TOML number ("E", "e", "-", "1e"): a bare word,
+    // so the key's own check says what it expects (trajectory "E": one of A, B, C, D).
+    try {
+      (void)toml::parse("x = " + v);
+      return true;
+    } catch (const toml::parse_error&) {
+      return false;
+    }
   };
   if (!is_toml_literal(value)) value = "\"" + value + "\"";
   else if (value.front() == '[') value = quote_bare_words(value);

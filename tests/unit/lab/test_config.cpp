@@ -116,6 +116,10 @@ TEST_CASE("command-line overrides: bare words are strings, TOML values as writte
   CHECK_THROWS_WITH(apply_override(c, "payload=10"), Catch::Contains("expected section.key=value"));
   CHECK_THROWS_WITH(apply_override(c, "plant.mass=3"), "--set plant.mass=3: unknown key 'mass' in [plant]");
   CHECK_THROWS_WITH(apply_override(c, "plant.payload=abc"), "--set plant.payload=abc: plant.payload must be a number");
+  // Words made of number characters that are no TOML number are words too: the key's check speaks.
+  CHECK_THROWS_WITH(apply_override(c, "experiment.trajectory=E"),
+                    "--set experiment.trajectory=E: experiment.trajectory = \"E\": expected one of A, B, C, D");
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=1e"), "--set plant.payload=1e: plant.payload must be a number");
   apply_override(c, "experiment.controllers=[pid, adaptive]");  // bare words in an array are strings too
   CHECK(c.controllers == std::vector<std::string>{"pid", "adaptive"});
   apply_override(c, "plant.payload=-3");  // ranges are checked once every override is in
