@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <vector>
 
 #include "arith/number_text.hpp"
 #include "coff/coff.hpp"
@@ -41,23 +42,33 @@ int disassemble_file(const std::string& path) {
     return 2;
   }
   const c30::coff::File& f = *r.file;
-  // Symbols with a section become labels; in an object, addresses are section-relative.
-  Labels labels;
+  // Symbols with a section become labels of that section. In an object every
+  // section starts at 0, so a label belongs to its own section's words only;
+  // in an executable addresses are absolute and a branch may name a label of
+  // another section.
+  const bool executable = (f.flags & c30::coff::kExecutable) != 0;
+  std::vector<Labels> by_section(f.sections.size());
+  Labels all;
   for (const auto& s : f.symbols) {
     if (s.section <= 0 || s.storage_class == c30::coff::kClassFile) continue;
     if (s.storage_class == c30::coff::kClassFunction) continue;  // .bf/.ef line markers
     if (static_cast<size_t>(s.section) > f.sections.size()) continue;
     if (s.name == f.sections[static_cast<size_t>(s.section) - 1].name) continue;  // section symbols
-    labels.emplace(static_cast<uint32_t>(s.value) & 0xFFFFFFu, s.name);
+    const uint32_t address = static_cast<uint32_t>(s.value) & 0xFFFFFFu;
+    by_section[static_cast<size_t>(s.section) - 1].emplace(address, s.name);
+    all.emplace(address, s.name);
   }
-  for (const auto& sec : f.sections) {
+  for (size_t k = 0; k < f.sections.size(); ++k) {
+    const auto& sec = f.sections[k];
     if (!sec.loadable()) continue;
+    const Labels& own = by_section[k];
+    const Labels& operands = executable ? all : own;
     std::printf("; section %s at 0x%06X, %u words\n", sec.name.c_str(), sec.run_address, sec.size);
     for (uint32_t i = 0; i < sec.data.size(); ++i) {
       const uint32_t address = sec.run_address + i;
-      auto [lo, hi] = labels.equal_range(address);
+      auto [lo, hi] = own.equal_range(address);
       for (auto it = lo; it != hi; ++it) std::printf("%s:\n", it->second.c_str());
-      print_line(address, sec.data[i], disassemble_at(sec.data[i], address, &labels));
+      print_line(address, sec.data[i], disassemble_at(sec.data[i], address, &operands));
     }
   }
   return 0;
