@@ -318,6 +318,19 @@ def test_bridge_cli_help_and_bad_firmware(tmp_path):
     assert p.returncode == 2 and "c30bridge: error:" in p.stderr
 
 
+@pytest.mark.parametrize("args, said", [
+    (["--interface", "nosuch"], "cannot open the nosuch bus"),
+    (["--clkin", "0"], "--clkin 0.0: expected a CLKIN in Hz above 0"),
+    (["--period", "-1"], "--period -1.0: expected 0 or more seconds"),
+    (["--period", "nan"], "--period nan: expected 0 or more seconds"),
+    (["--max-messages", "0"], "--max-messages 0: expected at least 1"),
+])
+def test_bridge_cli_bad_options_exit_2_with_a_message(firmware, args, said):
+    p = subprocess.run([PY, "-m", "c30lab.bridge", "--firmware", str(firmware), *args], capture_output=True,
+                       text=True, env=ENV, timeout=60)
+    assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, p.stderr
+
+
 @pytest.mark.parametrize("how", ["SIGTERM", "SIGINT while ignored at start"])
 def test_the_bridge_stops_on_a_signal_and_still_writes_its_capture(firmware, tmp_path, how):
     # `kill PID` ends it like its limits do; so does SIGINT for a background job, which
@@ -607,6 +620,29 @@ def test_map_reports_bad_input_with_lines_and_keys(drive_log):
     (d / "m3.toml").write_text(_mapping_text().replace("JointState.pos2", "JointState.pos7"))
     p = c30trace("map", d / "drive.log", "--mapping", d / "m3.toml", "-o", d / "x.log")
     assert p.returncode == 2 and "has no signal 'pos7'" in p.stderr
+
+
+def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmware, tmp_path):
+    d = ROOT / "traces" / "foreign"
+    shipped = (d / "drive_map.toml").read_text()
+    (tmp_path / "drive.dbc").write_bytes((d / "drive.dbc").read_bytes())
+
+    def mapped(text, *more):
+        (tmp_path / "m.toml").write_text(text)
+        return c30trace("map", d / "drive.log", "--mapping", tmp_path / "m.toml", "-o", tmp_path / "o.log", *more)
+
+    for old, new, said in (("Kp = 100.0", 'Kp = "abc"', "prelude[0].Kp: 'abc' is not a finite number"),
+                           ("qr0 = 0.0", "qr0 = 1e50", "words.qr0: 1e+50 is beyond the C30 single-precision range"),
+                           ("qr0 = 0.0", "qr0 = nan", "words.qr0: nan is not a finite number"),
+                           ("scale = 1.0", 'scale = "x"', "words.qd3.scale: 'x' is not a finite number"),
+                           ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 0',
+                            "clkin_hz: 0 is not a whole number >= 1")):
+        p = mapped(shipped.replace(old, new, 1))
+        assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (new, p.stderr)
+    # A CONFIG for joint 7: the firmware answers BAD_JOINT; the trace is written, and that is said.
+    p = mapped(shipped.replace("joint = 0,", "joint = 7,", 1), "--firmware", firmware)
+    assert p.returncode == 0, p.stderr
+    assert "1 ACK(s) with an error code; the first: BAD_JOINT answering CONFIG (0x11), joint 7" in p.stderr
 
 
 def test_the_shipped_foreign_log_example_maps_and_replays(firmware, bin_dir, tmp_path):

@@ -328,6 +328,15 @@ def test_python_reader_checks_the_machine_like_the_cpp_one(lab, tmp_path):
             T.read_trace(tmp_path / "m.log")
 
 
+def test_sidecar_options_after_the_subcommand_and_missing_output_folders(lab, tmp_path):
+    p = c30trace("info", lab / "golden.log", "--no-sidecar")
+    assert p.returncode == 0 and "sidecar: no" in p.stdout
+    p = c30trace("--no-sidecar", "info", lab / "golden.log")
+    assert p.returncode == 0 and "sidecar: no" in p.stdout
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "absent" / "x.asc")
+    assert p.returncode == 2 and p.stderr == f"c30trace: error: {tmp_path / 'absent' / 'x.asc'}: No such file or directory\n"
+
+
 def test_diff_of_messages_of_different_lengths_says_so():
     p = c30trace("diff", ROOT / "traces" / "scara_adaptive_5kg_A.log", ROOT / "traces" / "scara_pid_5kg_A.log")
     assert p.returncode == 1

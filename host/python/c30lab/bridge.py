@@ -266,6 +266,18 @@ def main(argv=None):
     p.add_argument("--duration", type=float, default=None, help="stop after this many wall-clock seconds")
     p.add_argument("--capture", default=None, help="write the traffic as a c30lab trace (X.log + X.json)")
     args = p.parse_args(argv)
+    for name, value, ok, need in (("--clkin", args.clkin, 0 < args.clkin <= 1e9, "a CLKIN in Hz above 0"),
+                                  ("--period", args.period, args.period >= 0, "0 or more seconds"),
+                                  ("--max-cycles", args.max_cycles, args.max_cycles > 0, "at least 1"),
+                                  ("--max-messages", args.max_messages,
+                                   args.max_messages is None or args.max_messages > 0, "at least 1"),
+                                  ("--idle-timeout", args.idle_timeout,
+                                   args.idle_timeout is None or args.idle_timeout > 0, "more than 0 seconds"),
+                                  ("--duration", args.duration, args.duration is None or args.duration > 0,
+                                   "more than 0 seconds")):
+        if not ok or (isinstance(value, float) and value != value):  # NaN compares false both ways
+            print(f"c30bridge: error: {name} {value}: expected {need}", file=sys.stderr)
+            return 2
 
     from . import _emu
 
@@ -276,7 +288,12 @@ def main(argv=None):
         print(f"c30bridge: error: {e}", file=sys.stderr)
         return 2
     kwargs = {"port": args.port} if args.port and args.interface == "udp_multicast" else {}
-    bus = open_bus(args.interface, args.channel, **kwargs)
+    try:
+        bus = open_bus(args.interface, args.channel, **kwargs)
+    except Exception as e:  # python-can: unknown interface, no such device, no multicast route, ...
+        print(f"c30bridge: error: cannot open the {args.interface} bus"
+              f"{' ' + args.channel if args.channel else ''}: {e}", file=sys.stderr)
+        return 2
     period = int(round(args.period / m.cycle_seconds))
     if args.period and abs(period * m.cycle_seconds - args.period) > 1e-12:
         print(f"c30bridge: error: --period {args.period} is not a whole number of DSP cycles", file=sys.stderr)

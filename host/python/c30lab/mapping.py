@@ -22,6 +22,7 @@ Unmapped words are 0, except a layout's `index` word, which counts the emitted
 messages (0, 1, ...). C30 float words get the C30 single nearest to the value.
 """
 import gzip
+import math
 import pathlib
 import re
 import tomllib
@@ -40,12 +41,34 @@ class Source:
         self.const, self.message, self.signal, self.scale, self.offset = const, message, signal, scale, offset
 
 
-def _word(kind, value, where, file):
+# The largest C30 single, (2 - 2^-23) * 2^127: a value beyond it would saturate without a word said.
+_C30_SINGLE_MAX = (2.0 - 2.0 ** -23) * 2.0 ** 127
+
+
+def _number(value, where, file, line=0):
+    """A finite int or float from the mapping or the log, else a TraceError naming it."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise TraceError(file, line, f"{where}: {value!r} is not a finite number")
+    return value
+
+
+def _whole(doc, key, default, file, minimum):
+    v = doc.get(key, default)
+    if isinstance(v, bool) or not isinstance(v, int) or v < minimum:
+        raise TraceError(file, 0, f"{key}: {v!r} is not a whole number >= {minimum}")
+    return v
+
+
+def _word(kind, value, where, file, line=0):
+    value = _number(value, where, file, line)
     if kind == "f":
+        if abs(value) > _C30_SINGLE_MAX:
+            raise TraceError(file, line, f"{where}: {value} is beyond the C30 single-precision range "
+                                         f"(|x| <= {_C30_SINGLE_MAX:.7g})")
         return int(c30float.from_float64([float(value)])[0])
     v = round(float(value))
     if v < 0 or v > 0xFFFFFFFF:
-        raise TraceError(file, 0, f"{where}: {value} does not fit an unsigned 32-bit word")
+        raise TraceError(file, line, f"{where}: {value} does not fit an unsigned 32-bit word")
     return int(v)
 
 
@@ -86,9 +109,9 @@ class Mapping:
             raise TraceError(f, 0, f"message: {doc['message']} is not a host->DSP message")
         self.message = doc["message"]
         self.trigger = self._dbc_message(doc["trigger"], "trigger")
-        self.clkin_hz = int(doc.get("clkin_hz", 40_000_000))
-        self.start_cycle = int(doc.get("start_cycle", 10_000))
-        self.prelude_gap = int(doc.get("prelude_gap_cycles", 200_000))
+        self.clkin_hz = _whole(doc, "clkin_hz", 40_000_000, f, 1)
+        self.start_cycle = _whole(doc, "start_cycle", 10_000, f, 0)
+        self.prelude_gap = _whole(doc, "prelude_gap_cycles", 200_000, f, 0)
         names = [n for n, _, _ in self.layout]
         self.sources = {}
         words = doc.get("words", {})
@@ -101,6 +124,8 @@ class Mapping:
             if isinstance(spec, bool):
                 raise TraceError(f, 0, f"{where}: a number, 'MESSAGE.SIGNAL' or {{signal = ...}} expected")
             if isinstance(spec, (int, float)):
+                kind = next(k for n, k, _ in self.layout if n == name)
+                _word(kind, spec, where, f)  # out of range or not finite: said now, not at the first frame
                 self.sources[name] = Source(const=float(spec))
                 continue
             if isinstance(spec, str):
@@ -112,8 +137,9 @@ class Mapping:
             msg = self._dbc_message(msg_name, where)
             if sig_name not in [s.name for s in msg.signals]:
                 raise TraceError(f, 0, f"{where}: DBC message {msg.name} has no signal '{sig_name}'")
-            self.sources[name] = Source(message=msg.name, signal=sig_name, scale=float(spec.get("scale", 1.0)),
-                                        offset=float(spec.get("offset", 0.0)))
+            self.sources[name] = Source(message=msg.name, signal=sig_name,
+                                        scale=float(_number(spec.get("scale", 1.0), f"{where}.scale", f)),
+                                        offset=float(_number(spec.get("offset", 0.0), f"{where}.offset", f)))
         self.prelude = []
         for i, entry in enumerate(doc.get("prelude", [])):
             where = f"prelude[{i}]"
@@ -208,7 +234,7 @@ def convert(mapping, frames, log_name="log", strict=False):
                 v = s.const
             else:
                 v = float(latest[(s.message, s.signal)]) * s.scale + s.offset
-            words.append(_word(kind, v, f"line {line}: {name}", log_name))
+            words.append(_word(kind, v, f"{mapping.message}.{name}", log_name, line))
         cycle = first + (us - us0) * mapping.clkin_hz // 2_000_000
         out.append((mapping.type, words, cycle))
         stats["emitted"] += 1

@@ -256,6 +256,16 @@ def cmd_map(args):
         capture.write_trace(args.output, events, mp.clkin_hz, args.mode, args.firmware, note)
         replies = sum(1 for e in events if e[0] == 1)
         rejected = sum(1 for e in events if e[1])
+        # An ACK with a code other than OK: the firmware refused a message (a prelude's joint
+        # out of range, say); the trace is written all the same, but say so.
+        refused = [e for e in events if e[0] == protocol.D2H and e[2] == protocol.MSG_ACK and len(e[3]) >= 3
+                   and int(e[3][2]) != 0]
+        if refused:
+            w = refused[0][3]
+            print(f"c30trace: warning: {len(refused)} ACK(s) with an error code; the first: "
+                  f"{protocol.ACK_CODES.get(int(w[2]), int(w[2]))} answering {protocol.type_name(protocol.H2D, int(w[0]))} "
+                  f"(0x{int(w[0]):02X}), "
+                  f"joint {int(w[1])}", file=sys.stderr)
     else:
         capture.write_trace(args.output, mapping.host_events(msgs), mp.clkin_hz, "cycle", "", note)
         replies = rejected = 0
@@ -273,28 +283,39 @@ def main(argv=None):
     p = argparse.ArgumentParser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--no-sidecar", action="store_true", help="ignore the sidecar (cycles from the 1 us timestamps)")
     p.add_argument("--require-sidecar", action="store_true", help="a missing sidecar is an error")
+    # The same two options after the subcommand too (`c30trace info X --require-sidecar`);
+    # SUPPRESS keeps a subcommand that does not name them from resetting the ones given before it.
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--no-sidecar", action="store_true", default=argparse.SUPPRESS,
+                        help="ignore the sidecar (cycles from the 1 us timestamps)")
+    common.add_argument("--require-sidecar", action="store_true", default=argparse.SUPPRESS,
+                        help="a missing sidecar is an error")
     sub = p.add_subparsers(dest="command", required=True)
-    s = sub.add_parser("info", help="duration, message counts, sample gaps, deadline misses")
+
+    def command(name, help):
+        return sub.add_parser(name, help=help, parents=[common])
+
+    s = command("info", "duration, message counts, sample gaps, deadline misses")
     s.add_argument("trace")
-    s = sub.add_parser("export", help="CSV/Parquet of decoded signals, or ASC/BLF/candump via python-can")
+    s = command("export", "CSV/Parquet of decoded signals, or ASC/BLF/candump via python-can")
     s.add_argument("trace")
     s.add_argument("-o", "--output", required=True)
     s.add_argument("--message", help="CSV/Parquet: one message kind (SAMPLE, TORQUE, ACK, CONFIG_PID, ...)")
     s.add_argument("--bus-view", action="store_true",
                    help="ASC/BLF/log: IEEE floats and sequence bits 0, as c30lab_mailbox.dbc describes")
-    s = sub.add_parser("plot", help="PNG of signals over emulated time")
+    s = command("plot", "PNG of signals over emulated time")
     s.add_argument("trace")
     s.add_argument("-o", "--output", required=True)
     s.add_argument("signals", nargs="+", metavar="SIGNAL", help="MESSAGE.FIELD, e.g. TORQUE.tau0 SAMPLE.q0")
-    s = sub.add_parser("diff", help="compare two traces message by message (exit 1 if they differ)")
+    s = command("diff", "compare two traces message by message (exit 1 if they differ)")
     s.add_argument("a")
     s.add_argument("b")
     s.add_argument("--strict-timing", action="store_true",
                    help="a message at another cycle is a difference too (as c30replay --strict-timing)")
-    s = sub.add_parser("replay", help="run c30replay (further options are passed on)")
+    s = command("replay", "run c30replay (further options are passed on)")
     s.add_argument("trace")
     s.add_argument("--firmware", required=True)
-    s = sub.add_parser("map", help="a foreign CAN log (DBC signals) -> host->DSP messages, via a mapping file")
+    s = command("map", "a foreign CAN log (DBC signals) -> host->DSP messages, via a mapping file")
     s.add_argument("log", help="a candump -L log (.log or .log.gz)")
     s.add_argument("--mapping", required=True, help="the mapping file (TOML; docs/python.md)")
     s.add_argument("-o", "--output", required=True, help="the trace to write (X.log + X.json)")
@@ -315,8 +336,9 @@ def main(argv=None):
     except BrokenPipeError:  # `c30trace ... | head`: the reader left; not an error of ours
         sys.stdout = None
         return 0
-    except OSError as e:
-        print(f"{PROG}: error: {e}", file=sys.stderr)
+    except OSError as e:  # say which file and why, not Python's "[Errno 2]"
+        where = e.filename if e.filename else ""
+        print(f"{PROG}: error: {where}{': ' if where else ''}{e.strerror or e}", file=sys.stderr)
         return 2
 
 
