@@ -24,6 +24,10 @@ uint32_t Assembly::operand_column(const Half& h, std::size_t operand) const {
   if (operand < h.operand_tokens.size() && !h.operand_tokens[operand].empty()) {
     return h.operand_tokens[operand].front().column;
   }
+  // An empty operand (`.word 1,,2`): the column just after the operand before it, the comma.
+  if (operand > 0 && operand - 1 < h.operand_tokens.size() && !h.operand_tokens[operand - 1].empty()) {
+    return h.operand_tokens[operand - 1].back().end_column();
+  }
   return h.mnemonic.end_column();
 }
 
@@ -53,7 +57,7 @@ bool Assembly::constant(const Half& h, std::size_t operand, int64_t& value, std:
   if (!expression(h, operand, v)) return false;
   const uint32_t column = operand_column(h, operand);
   if (!v.known) {
-    error(h.line, column, std::string(what) + " must be known here (it uses a symbol defined later)");
+    error(h.line, column, std::string(what) + " must be known here: it uses a symbol not defined before this line");
     return false;
   }
   if (v.is_float || v.relocatable()) {

@@ -96,7 +96,9 @@ TEST_CASE("each error class: message and location", "[asm][errors]") {
       // symbols, sections, directives
       {"a: nop\na: nop", "test.asm:2:1: error: 'a' is already defined at test.asm:1"},
       {"a .set 1\na .set 2", "test.asm:2:1: error: 'a' is already defined at test.asm:1"},
-      {" .space n\nn .set 4", "test.asm:1:9: error: the .space size must be known here (it uses a symbol defined later)"},
+      {" .space n\nn .set 4", "test.asm:1:9: error: the .space size must be known here: it uses a symbol not defined before this line"},
+      {" .space nowhere", "test.asm:1:9: error: the .space size must be known here: it uses a symbol not defined before this line"},
+      {" .word 1,,2", "test.asm:1:9: error: missing operand 2 of .WORD"},
       {" .def nowhere", "test.asm:1:7: error: 'nowhere' is declared with .def but never defined"},
       {" .bss buf,4\n .sect \".bss\"", "test.asm:2:8: error: '.bss' is an uninitialized section (.usect); .sect cannot switch to it"},
       {"b .usect \"ram\",4\n .sect \"ram\"", "test.asm:2:8: error: 'ram' is an uninitialized section (.usect); .sect cannot switch to it"},
