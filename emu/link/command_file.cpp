@@ -313,9 +313,27 @@ CommandFile parse_command_file(const std::string& text, const std::string& file_
   Lexer lexer(text, file_name, diags);
   Parser parser(lexer.run(), file_name, diags);
   CommandFile cf = parser.run();
-  for (const SectionRule& s : cf.sections) {
+  for (size_t k = 0; k < cf.sections.size(); ++k) {
+    const SectionRule& s = cf.sections[k];
     if (!s.region.empty() && !cf.region(s.region)) {
       diags.error(s.where, "section '" + s.name + "' is placed in unknown region '" + s.region + "'");
+    }
+    for (size_t j = 0; j < k; ++j) {  // one rule per output section: a second would be ignored or conflict
+      if (cf.sections[j].name == s.name) {
+        diags.error(s.where, "section '" + s.name + "' is already placed at " + cf.sections[j].where.file + ":" +
+                                 std::to_string(cf.sections[j].where.line));
+        break;
+      }
+    }
+  }
+  for (size_t k = 0; k < cf.memory.size(); ++k) {
+    for (size_t j = 0; j < k; ++j) {  // two names for the same words: sections placed in both would collide
+      const MemoryRegion& a = cf.memory[j];
+      const MemoryRegion& b = cf.memory[k];
+      if (uint64_t{a.origin} < uint64_t{b.origin} + b.length && uint64_t{b.origin} < uint64_t{a.origin} + a.length) {
+        diags.warning(b.where, "region '" + b.name + "' overlaps region '" + a.name + "' (defined at " + a.where.file +
+                                   ":" + std::to_string(a.where.line) + ")");
+      }
     }
   }
   return cf;

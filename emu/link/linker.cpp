@@ -175,13 +175,21 @@ class Linker {
     std::sort(placed.begin(), placed.end(), [](auto* a, auto* b) { return a->address < b->address; });
     for (size_t k = 1; k < placed.size(); ++k) {
       if (uint64_t{placed[k - 1]->address} + placed[k - 1]->size > placed[k]->address) {
-        diags_.error({}, "sections '" + placed[k - 1]->name + "' and '" + placed[k]->name + "' overlap at " +
-                             hex(placed[k]->address));
+        // At the rule that placed the later one (the command file), with the regions involved.
+        auto placement = [](const OutputSection& o) {
+          return o.rule && !o.rule->region.empty() ? " (in region '" + o.rule->region + "')" : std::string();
+        };
+        const SourceLocation where = placed[k]->rule ? placed[k]->rule->where
+                                     : placed[k - 1]->rule ? placed[k - 1]->rule->where
+                                                           : SourceLocation{};
+        diags_.error(where, "sections '" + placed[k - 1]->name + "'" + placement(*placed[k - 1]) + " and '" +
+                                placed[k]->name + "'" + placement(*placed[k]) + " overlap at " + hex(placed[k]->address));
       }
     }
     if (uint64_t max_end = placed.empty() ? 0 : uint64_t{placed.back()->address} + placed.back()->size;
         max_end > 0x1000000) {
-      diags_.error({}, "section '" + placed.back()->name + "' extends past the 24-bit address space");
+      diags_.error(placed.back()->rule ? placed.back()->rule->where : SourceLocation{},
+                   "section '" + placed.back()->name + "' extends past the 24-bit address space");
     }
   }
 

@@ -157,6 +157,33 @@ TEST_CASE("link errors are reported, not written", "[link]") {
   auto r4 = lk::link({{"far.obj", far}, {"there.obj", there}}, opt);  // 0x1000 -> 0x809800
   CHECK_FALSE(r4.executable);
   CHECK(r4.diagnostics.all().front().message.find("does not fit in 16 bits") != std::string::npos);
+
+  // Two regions over the same words: a warning at the second; the sections placed in them
+  // collide, an error at the rule of the later one, naming both regions.
+  coff::File two;
+  two.sections = {section(".text", {0x0C800000}), section(".data", {1}, coff::kStyData)};
+  lk::Options overlap;
+  overlap.command_file_name = "o.cmd";
+  overlap.command_file =
+      "MEMORY {\n  ROM: origin = 0x809800, length = 0x100\n  RAM: origin = 0x809800, length = 0x400\n}\n"
+      "SECTIONS {\n  .text: > ROM\n  .data: > RAM\n}\n";
+  auto r5 = lk::link({{"two.obj", two}}, overlap);
+  CHECK_FALSE(r5.executable);
+  std::vector<std::string> said;
+  for (const auto& d : r5.diagnostics.all()) said.push_back(c30::format_diagnostic(d));
+  CHECK(said == std::vector<std::string>{
+                    "o.cmd:3:3: warning: region 'RAM' overlaps region 'ROM' (defined at o.cmd:2)",
+                    "o.cmd:7:3: error: sections '.text' (in region 'ROM') and '.data' (in region 'RAM') overlap at "
+                    "0x809800"});
+}
+
+TEST_CASE("a section placed twice in SECTIONS is an error at the second rule", "[link]") {
+  c30::DiagnosticList d;
+  lk::parse_command_file("MEMORY { RAM: origin = 0x809800, length = 0x400 }\nSECTIONS {\n  .text: > RAM\n"
+                         "  .text: > RAM\n}\n",
+                         "twice.cmd", d);
+  REQUIRE(d.has_errors());
+  CHECK(c30::format_diagnostic(d.all().front()) == "twice.cmd:4:3: error: section '.text' is already placed at twice.cmd:3");
 }
 
 TEST_CASE("default map and entry rules", "[link]") {
