@@ -8,7 +8,9 @@
 namespace c30::trace {
 namespace {
 
-std::string joint(const char* name, size_t j) { return std::string(name) + "[" + std::to_string(j) + "]"; }
+// Joint fields are named as the DBC and the Python package name them (q0, tau3): one name per
+// signal wherever a user meets it (c30replay, c30trace, CAN tools).
+std::string joint(const char* name, size_t j) { return std::string(name) + std::to_string(j); }
 
 }  // namespace
 
@@ -42,7 +44,7 @@ Field message_field(Direction d, uint32_t type, const std::vector<uint32_t>& wor
     if ((kind == SCARA_CTRL_ADAPTIVE || kind == SCARA_CTRL_ADAPTIVE_CENTRAL) && p < SCARA_ADAPTIVE_PARAMS) {
       static const char* kBlocks[] = {"w1", "w2", "k1", "k2T", "P0"};
       static const char* kLaws = "pvcbaf";
-      return {std::string(kBlocks[p / SCARA_ADAPTIVE_LAWS]) + "." + kLaws[p % SCARA_ADAPTIVE_LAWS], FieldKind::kFloat};
+      return {std::string(kBlocks[p / SCARA_ADAPTIVE_LAWS]) + "_" + kLaws[p % SCARA_ADAPTIVE_LAWS], FieldKind::kFloat};
     }
     if (kind == SCARA_CTRL_PID && p < SCARA_PID_PARAMS) {
       static const char* kPid[] = {"Kp", "KiT", "Kd", "clamp"};

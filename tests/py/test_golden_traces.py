@@ -55,5 +55,5 @@ def test_a_changed_firmware_is_caught_at_the_first_affected_message(run_tool, bi
     assert r.returncode == 1, r.stdout + r.stderr
     # Replies 0-4 acknowledge the four CONFIGs and the RESET, 5 answers sample 0, 6 sample 1.
     assert "first divergence: message 13 (line 20), DSP->host TORQUE seq 6" in r.stdout
-    assert "word 1 (tau[0])" in r.stdout
+    assert "word 1 (tau0)" in r.stdout
     assert "result: DIVERGED" in r.stdout

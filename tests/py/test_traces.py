@@ -89,10 +89,10 @@ def test_replay_identical_and_a_changed_gain_caught_at_the_right_message(lab, ru
     # CONFIG, ACK, then SAMPLE/TORQUE pairs: sample 3 (q_0 = 1.5) is message 8, its TORQUE message 9.
     first = p.stdout.split("first divergence: ", 1)[1].splitlines()
     assert first[0].startswith("message 9 (line 14), DSP->host TORQUE seq 4, t = 0.000")
-    assert first[1] == "  word 1 (tau[0]): expected 0x01400000 (3), actual 0x01700000 (3.75)"
+    assert first[1] == "  word 1 (tau0): expected 0x01400000 (3), actual 0x01700000 (3.75)"
     p = run_tool("c30replay", lab / "golden.log", "--firmware", lab / "alt.out", "--tolerance", "2")
     assert p.returncode == 0, p.stdout
-    assert re.search(r"^TORQUE.tau\[0\]\s+8\s+\S+\s+1.75\s+\(17\)$", p.stdout, re.M)
+    assert re.search(r"^TORQUE\.tau0\s+8\s+\S+\s+1.75\s+\(17\)$", p.stdout, re.M)
 
 
 def test_replay_bad_input_exits_2(lab, run_tool, tmp_path):

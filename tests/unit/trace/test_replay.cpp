@@ -156,10 +156,10 @@ TEST_CASE("a changed gain is caught at the first reply it changes", "[trace][rep
   const ReplayResult r = replay(t, changed);
   REQUIRE(r.diverged);
   // Samples 0-2 have q_0 = 0, and q_1..3 give tau_1..3 that also change... so
-  // the first TORQUE already differs in tau[1]: message 3 (CONFIG, ACK, SAMPLE 0, TORQUE 0).
+  // the first TORQUE already differs in tau1: message 3 (CONFIG, ACK, SAMPLE 0, TORQUE 0).
   CHECK(r.first_message == 3u);
   CHECK_THAT(r.first_divergence, Catch::Contains("DSP->host TORQUE seq 1"));
-  CHECK_THAT(r.first_divergence, Catch::Contains("word 2 (tau[1]): expected 0xFF000000 (0.5), actual 0xFF200000 (0.625)"));
+  CHECK_THAT(r.first_divergence, Catch::Contains("word 2 (tau1): expected 0xFF000000 (0.5), actual 0xFF200000 (0.625)"));
   CHECK(r.replies_differing == 8u);
   CHECK(r.replies_identical == 1u);  // the ACK
   // Tolerance mode: per-signal RMS and max of the differences.
@@ -167,7 +167,7 @@ TEST_CASE("a changed gain is caught at the first reply it changes", "[trace][rep
   CHECK_FALSE(tol.diverged);
   bool seen = false;
   for (const auto& s : tol.signals) {
-    if (s.name == "TORQUE.tau[0]") {
+    if (s.name == "TORQUE.tau0") {
       seen = true;
       CHECK(s.count == 8u);
       CHECK(s.max_abs == Approx(0.5 * 0.5 * 7));  // q = 3.5 at sample 7
@@ -202,7 +202,7 @@ TEST_CASE("a divergence only in joint 0 is caught at the sample where q_0 leaves
   // Message 9 = the TORQUE answering sample 3 (CONFIG, ACK, then SAMPLE/TORQUE pairs).
   CHECK(r.first_message == 9u);
   CHECK_THAT(r.first_divergence, Catch::Contains("TORQUE seq 4"));
-  CHECK_THAT(r.first_divergence, Catch::Contains("word 1 (tau[0])"));
+  CHECK_THAT(r.first_divergence, Catch::Contains("word 1 (tau0)"));
   CHECK(r.replies_differing == 5u);  // samples 3-7
 }
 
