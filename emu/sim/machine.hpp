@@ -96,6 +96,10 @@ class Machine {
   void remove_breakpoint(uint32_t address) {
     std::erase(breakpoints_, address & 0xFFFFFFu);
   }
+  // The next step() runs the instruction at PC even if a breakpoint is there:
+  // a debugger resuming where it stopped, also when the stop was not reported
+  // as a breakpoint (a step that ended on one), steps off it.
+  void step_over_breakpoint() { resume_from_breakpoint_ = true; }
 
  private:
   MachineConfig config_;

@@ -221,7 +221,11 @@ def test_corrupt_line_numbers_are_errors(run_tool, program, tmp_path):
 
 
 def stops_at(stdout):
-    return [int(n) for n in re.findall(r"^(?:\(c30\) )?at loop\.c:(\d+) ", stdout, re.M)]
+    return stops_at_line(stdout, "loop.c")
+
+
+def stops_at_line(stdout, name):
+    return [int(n) for n in re.findall(rf"^(?:\(c30\) )?at {re.escape(name)}:(\d+) ", stdout, re.M)]
 
 
 def test_debugger_steps_by_source_line(run_tool, program):
@@ -235,6 +239,52 @@ def test_debugger_steps_by_source_line(run_tool, program):
     p = run_tool("c30run", program, "--debug", stdin="b loop.c:9\ndelete loop.c:9\nc\nq\n")
     assert "breakpoint removed at loop.c:9" in p.stdout and "stopped: halted" in p.stdout
     assert stops_at(p.stdout) == []
+
+
+FIR = """int coef[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+int samples[8] = {8, 7, 6, 5, 4, 3, 2, 1};
+volatile int result;
+
+int fir(const int *x, const int *h, int n)
+{
+    int acc = 0;
+    int i;
+    for (i = 0; i < n; i++) {
+        int p;
+        p = x[i] * h[i];
+
+        acc += p;
+    }
+    return acc;
+}
+
+int main(void)
+{
+    result = fir(samples, coef, 8);
+    return 0;
+}
+"""
+
+
+def stop_cycles(stdout):
+    return [int(n) for n in re.findall(r"^(?:\(c30\) )?cycle (\d+)  PC ", stdout, re.M)]
+
+
+@pytest.mark.parametrize("level", ["-O0", "-O1"])
+def test_debugger_steps_off_a_breakpoint_a_step_ended_on(run_tool, tmp_path, level):
+    # A `n` or `s` that ends on a breakpoint (line 13, once per pass) stops there
+    # quietly; the command after it runs on from it instead of reporting it again.
+    (tmp_path / "fir.c").write_text(FIR)
+    out = tmp_path / "fir.out"
+    assert run_tool("c30cc", level, "-g", tmp_path / "fir.c", "-o", out).returncode == 0
+    p = run_tool("c30run", out, "--debug", stdin="b fir.c:13\nc\nn\nn\nn\nn\ns\nc\ns\ns 3\nc\nq\n", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    cycles = stop_cycles(p.stdout)
+    assert len(cycles) == 11  # reset, then one stop per command
+    assert all(a < b for a, b in zip(cycles, cycles[1:])), cycles
+    # Each `n` goes on to the next line: 11, then the breakpoint's line 13 again, not reported as a stop.
+    assert stops_at_line(p.stdout, "fir.c")[:5] == [13, 11, 13, 11, 13]
+    assert p.stdout.count("stopped: breakpoint") == 3  # one per `c`, each a whole pass
 
 
 NESTED = """volatile int out;

@@ -167,6 +167,9 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       size_t depth = calls.depth();
       sim::RunEnd end = sim::RunEnd::kCycleLimit;
       uint64_t done = 0;  // instructions, or lines with `n`
+      // Each command moves on from PC, also from a breakpoint that the last
+      // step ended on without stopping there (as `c` from a breakpoint does).
+      m.step_over_breakpoint();
       while (done < count && m.cycle() < max_cycles) {
         end = m.step();
         if (end == sim::RunEnd::kBreakpoint || end == sim::RunEnd::kIllegal) calls.follow_stop(m.cpu().last_step());

@@ -320,6 +320,33 @@ TEST_CASE("unobserved runs stop at breakpoints as observed ones do", "[core][fas
   CHECK(m.run_until(m.cycle() + 1000) == RunEnd::kCycleLimit);
 }
 
+TEST_CASE("a step that ended on a breakpoint can step off it", "[core][fast]") {
+  const auto exe = c30::test::build(R"(
+        .text
+start:  ldi   1, r0
+next:   ldi   2, r0
+        br    $
+)");
+  Machine m;
+  std::string error;
+  REQUIRE(m.load(exe, error));
+  const uint32_t next = exe.find_symbol("next")->value;
+  m.add_breakpoint(next);
+  CHECK(m.step() == RunEnd::kCycleLimit);  // onto the breakpoint: not reported yet
+  REQUIRE(m.cpu().state().pc == next);
+  const uint64_t cycle = m.cycle();
+  CHECK(m.step() == RunEnd::kBreakpoint);  // reported now, nothing run
+  CHECK(m.cycle() == cycle);
+  CHECK(m.step() == RunEnd::kCycleLimit);  // then run
+  CHECK(m.cpu().state().r[0].mantissa == 2u);
+  REQUIRE(m.load(exe, error));
+  CHECK(m.step() == RunEnd::kCycleLimit);
+  m.step_over_breakpoint();  // a debugger resuming from there
+  CHECK(m.step() == RunEnd::kCycleLimit);
+  CHECK(m.cpu().state().pc == next + 1);
+  CHECK(m.cpu().state().r[0].mantissa == 2u);
+}
+
 TEST_CASE("a program running through memory keeps a bounded store of predecoded records", "[core][fast]") {
   // Zero words decode as ABSF R0, R0: from 0x1000 the CPU walks 300 K words of
   // external memory, 290 pages of records, more than the store keeps (one word
