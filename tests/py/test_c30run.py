@@ -97,6 +97,31 @@ def test_debugger_session(run_tool, program):
     assert "R0 " in long.stdout or "R0=" in long.stdout or "r0" in long.stdout.lower()
 
 
+def test_debugger_counts_from_1_only(run_tool, program):
+    # Negative, zero and non-numbers are refused, as --dump's COUNT is, and do nothing.
+    script = "x result -1\nx result 0\nd start -2\nd start 0\ns -1\ns 0\ns 2x\nd start 16777217\ns 4294967296\n" \
+             "x result 0x2\ns 3\nq\n"
+    p = run_tool("c30run", program, "--debug", stdin=script)
+    assert p.returncode == 0, p.stderr
+    out = p.stdout.replace("(c30) ", "").splitlines()
+    assert out[2:11] == [
+        "error: count '-1' is not a number from 1 to 16777216",
+        "error: count '0' is not a number from 1 to 16777216",
+        "error: count '-2' is not a number from 1 to 16777216",
+        "error: count '0' is not a number from 1 to 16777216",
+        "error: count '-1' is not a number from 1 to 4294967295",
+        "error: count '0' is not a number from 1 to 4294967295",
+        "error: count '2x' is not a number from 1 to 4294967295",
+        "error: count '16777217' is not a number from 1 to 16777216",
+        "error: count '4294967296' is not a number from 1 to 4294967295"]
+    assert len(out[11:13]) == 2 and all(re.match(r"^0x[0-9A-F]{6}: 0x[0-9A-F]{8}$", l) for l in out[11:13])
+    assert re.match(r"^cycle \d+  PC 000043  CALL ", out[13])  # s 3: three instructions from reset, none before
+    assert len(out) == 14
+    # COUNT is decimal or 0x-hex: 010 is ten words, not eight (octal).
+    p = run_tool("c30run", program, "--dump", "coef:010")
+    assert p.returncode == 0 and len(p.stdout.splitlines()) == 10
+
+
 def assemble(run_tool, tmp_path, text, name):
     src = tmp_path / f"{name}.asm"
     src.write_text(text)

@@ -239,6 +239,10 @@ def test_debugger_steps_by_source_line(run_tool, program):
     p = run_tool("c30run", program, "--debug", stdin="b loop.c:9\ndelete loop.c:9\nc\nq\n")
     assert "breakpoint removed at loop.c:9" in p.stdout and "stopped: halted" in p.stdout
     assert stops_at(p.stdout) == []
+    # A count from 1 only; a refused one runs nothing.
+    p = run_tool("c30run", program, "--debug", stdin="n -1\nn 0\nq\n")
+    assert p.stdout.replace("(c30) ", "").splitlines()[2:] == [
+        "error: count '-1' is not a number from 1 to 4294967295", "error: count '0' is not a number from 1 to 4294967295"]
 
 
 FIR = """int coef[8] = {1, 2, 3, 4, 5, 6, 7, 8};

@@ -19,6 +19,9 @@ namespace c30::tools {
 
 namespace {
 
+// The most instructions or lines one `s N` or `n N` runs.
+constexpr uint64_t kMaxSteps = 0xFFFFFFFFu;
+
 struct Watch {
   uint32_t address;
   uint32_t value;
@@ -139,7 +142,14 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
         out << "error: " << unresolved(a) << "\n";
         continue;
       }
-      if (!b.empty()) n = static_cast<uint32_t>(std::strtoul(b.c_str(), nullptr, 0));
+      if (!b.empty()) {
+        const auto count = parse_count(b, kAddressSpaceWords);
+        if (!count) {
+          out << "error: " << count_error("count", b, kAddressSpaceWords) << "\n";
+          continue;
+        }
+        n = static_cast<uint32_t>(*count);
+      }
       if (cmd == "x") {
         print_dump(out, m.bus(), {address, n});
         continue;
@@ -161,7 +171,15 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       continue;
     }
     if (cmd == "s" || cmd == "c" || by_line) {
-      const uint64_t count = cmd == "c" ? UINT64_MAX : a.empty() ? 1 : std::strtoull(a.c_str(), nullptr, 0);
+      uint64_t count = cmd == "c" ? UINT64_MAX : 1;
+      if (cmd != "c" && !a.empty()) {
+        const auto n = parse_count(a, kMaxSteps);
+        if (!n) {
+          out << "error: " << count_error("count", a, kMaxSteps) << "\n";
+          continue;
+        }
+        count = *n;
+      }
       // `n`: to the start of a source line, not inside a call or interrupt
       // entered meanwhile, also after returning to a caller that calls again.
       size_t depth = calls.depth();

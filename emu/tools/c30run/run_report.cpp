@@ -8,19 +8,41 @@
 
 namespace c30::tools {
 
+std::optional<uint64_t> parse_count(const std::string& text, uint64_t max) {
+  const bool hex = text.rfind("0x", 0) == 0 || text.rfind("0X", 0) == 0;
+  const std::string digits = hex ? text.substr(2) : text;
+  const unsigned base = hex ? 16 : 10;
+  if (digits.empty()) return std::nullopt;
+  uint64_t n = 0;
+  for (const char c : digits) {
+    unsigned d = 0;
+    if (c >= '0' && c <= '9') d = static_cast<unsigned>(c - '0');
+    else if (hex && c >= 'a' && c <= 'f') d = static_cast<unsigned>(c - 'a' + 10);
+    else if (hex && c >= 'A' && c <= 'F') d = static_cast<unsigned>(c - 'A' + 10);
+    else return std::nullopt;
+    if (d > max || n > (max - d) / base) return std::nullopt;  // n * base + d > max
+    n = n * base + d;
+  }
+  if (n == 0) return std::nullopt;
+  return n;
+}
+
+std::string count_error(const std::string& name, const std::string& text, uint64_t max) {
+  return name + " '" + text + "' is not a number from 1 to " + std::to_string(max);
+}
+
 bool parse_dump(const std::string& text, const coff::File& program, DumpRequest& out, std::string& error) {
   std::string where = text;
   out.count = 1;
   if (const auto colon = text.rfind(':'); colon != std::string::npos) {
     where = text.substr(0, colon);
     const std::string count = text.substr(colon + 1);
-    char* end = nullptr;
-    const unsigned long n = std::strtoul(count.c_str(), &end, 0);
-    if (count.empty() || *end != '\0' || n == 0 || n > 0x1000000) {
-      error = "COUNT '" + count + "' is not a number from 1 to 16777216";
+    const auto n = parse_count(count, kAddressSpaceWords);
+    if (!n) {
+      error = count_error("COUNT", count, kAddressSpaceWords);
       return false;
     }
-    out.count = static_cast<uint32_t>(n);
+    out.count = static_cast<uint32_t>(*n);
   }
   if (const coff::Symbol* s = program.find_symbol(where); s && s->section != coff::kSectionUndefined) {
     out.address = static_cast<uint32_t>(s->value) & 0xFFFFFFu;

@@ -2,6 +2,8 @@
 // trace (a commit log: what each instruction wrote). Formats: docs/tools.md.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -15,6 +17,15 @@ struct DumpRequest {
   uint32_t address = 0;
   uint32_t count = 1;
 };
+
+// Words in the 24-bit address space: the most a dump or a disassembly can show.
+constexpr uint64_t kAddressSpaceWords = 0x1000000;
+
+// A count (--dump's COUNT, the debugger's N): decimal or 0x-hex digits, from 1
+// to `max`; nullopt otherwise (a sign, zero, too big, not a number).
+std::optional<uint64_t> parse_count(const std::string& text, uint64_t max);
+// Why parse_count() refused `text`: "NAME '-1' is not a number from 1 to MAX".
+std::string count_error(const std::string& name, const std::string& text, uint64_t max);
 
 // "ADDR[:COUNT]" (hex address) or "SYMBOL[:COUNT]" (a symbol of the program).
 bool parse_dump(const std::string& text, const coff::File& program, DumpRequest& out, std::string& error);
