@@ -93,9 +93,8 @@ class Machine {
   }
   void add_breakpoint(uint32_t address) { breakpoints_.push_back(address & 0xFFFFFFu); }
   void clear_breakpoints() { breakpoints_.clear(); }
-  void remove_breakpoint(uint32_t address) {
-    std::erase(breakpoints_, address & 0xFFFFFFu);
-  }
+  // False when there was no breakpoint at `address`.
+  bool remove_breakpoint(uint32_t address) { return std::erase(breakpoints_, address & 0xFFFFFFu) != 0; }
   // The next step() runs the instruction at PC even if a breakpoint is there:
   // a debugger resuming where it stopped, also when the stop was not reported
   // as a breakpoint (a step that ended on one), steps off it.

@@ -97,6 +97,16 @@ def test_debugger_session(run_tool, program):
     assert "R0 " in long.stdout or "R0=" in long.stdout or "r0" in long.stdout.lower()
 
 
+def test_debugger_delete_says_when_there_was_no_breakpoint(run_tool, program):
+    p = run_tool("c30run", program, "--debug", stdin="delete 0x67\nb scale\ndelete scale\ndelete scale\nc\nq\n")
+    assert p.returncode == 0, p.stderr
+    out = p.stdout.replace("(c30) ", "").splitlines()
+    scale = out[3].split()[-1]
+    assert out[2:6] == ["error: no breakpoint at 0x000067", f"breakpoint at {scale}",
+                        f"breakpoint at {scale} removed", f"error: no breakpoint at {scale}"]
+    assert "stopped: halted" in p.stdout
+
+
 def test_debugger_counts_from_1_only(run_tool, program):
     # Negative, zero and non-numbers are refused, as --dump's COUNT is, and do nothing.
     script = "x result -1\nx result 0\nd start -2\nd start 0\ns -1\ns 0\ns 2x\nd start 16777217\ns 4294967296\n" \

@@ -239,6 +239,10 @@ def test_debugger_steps_by_source_line(run_tool, program):
     p = run_tool("c30run", program, "--debug", stdin="b loop.c:9\ndelete loop.c:9\nc\nq\n")
     assert "breakpoint removed at loop.c:9" in p.stdout and "stopped: halted" in p.stdout
     assert stops_at(p.stdout) == []
+    # Deleting a line without a breakpoint says so.
+    p = run_tool("c30run", program, "--debug", stdin="delete loop.c:9\nq\n")
+    assert re.search(r"^(?:\(c30\) )?error: no breakpoint at loop\.c:9 \(0x[0-9A-F]{6}\)$", p.stdout, re.M)
+    assert "removed" not in p.stdout
     # A count from 1 only; a refused one runs nothing.
     p = run_tool("c30run", program, "--debug", stdin="n -1\nn 0\nq\n")
     assert p.stdout.replace("(c30) ", "").splitlines()[2:] == [

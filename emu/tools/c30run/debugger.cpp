@@ -104,13 +104,17 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
         out << "error: " << error << "\n";
         continue;
       }
+      std::vector<uint32_t> done;  // the addresses given a breakpoint, or relieved of one
       for (uint32_t pc : at.addresses) {
         if (cmd == "b") m.add_breakpoint(pc);
-        else m.remove_breakpoint(pc);
+        else if (!m.remove_breakpoint(pc)) continue;
+        done.push_back(pc);
       }
       if (!at.note.empty()) out << at.note << "\n";
-      out << (cmd == "b" ? "breakpoint at " : "breakpoint removed at ") << at.name << " (";
-      for (size_t i = 0; i < at.addresses.size(); ++i) out << (i ? " " : "") << format_word(at.addresses[i], 6);
+      const std::vector<uint32_t>& shown = done.empty() ? at.addresses : done;
+      out << (cmd == "b" ? "breakpoint at " : done.empty() ? "error: no breakpoint at " : "breakpoint removed at ")
+          << at.name << " (";
+      for (size_t i = 0; i < shown.size(); ++i) out << (i ? " " : "") << format_word(shown[i], 6);
       out << ")\n";
       continue;
     }
@@ -123,8 +127,8 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
         m.add_breakpoint(address);
         out << "breakpoint at " << format_word(address, 6) << "\n";
       } else if (cmd == "delete") {
-        m.remove_breakpoint(address);
-        out << "breakpoint at " << format_word(address, 6) << " removed\n";
+        if (m.remove_breakpoint(address)) out << "breakpoint at " << format_word(address, 6) << " removed\n";
+        else out << "error: no breakpoint at " << format_word(address, 6) << "\n";
       } else {
         watches.push_back({address, m.bus().peek(address)});
         out << "watching " << format_word(address, 6) << "\n";
