@@ -257,6 +257,28 @@ def test_exit_codes(run_tool, tmp_path):
     assert run_tool("c30run", junk, "--clock", "fast").returncode == 2
 
 
+def test_clock_needs_its_unit_and_a_c30_frequency(run_tool, program):
+    def time(clock):
+        p = run_tool("c30run", program, "--stats", "--clock", clock)
+        assert p.returncode == 0, p.stderr
+        return next(l for l in p.stdout.splitlines() if l.startswith("time: ")).split(" at ")[1]
+
+    assert time("33MHz") == "CLKIN 33.000 MHz"
+    assert time("33.3mhz") == "CLKIN 33.300 MHz"
+    assert time("40000kHz") == time("40000000Hz") == "CLKIN 40.000 MHz"
+    for clock, why in [("33", "give the unit (Hz, kHz or MHz), e.g. 33MHz"),
+                       ("40000000", "give the unit (Hz, kHz or MHz), e.g. 40000000Hz"),
+                       ("0MHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("-40MHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("0", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("33Hz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("1e30MHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("nanMHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("MHz", "expected a frequency with its unit, e.g. 40MHz or 33.3MHz")]:
+        p = run_tool("c30run", program, "--stats", "--clock", clock)
+        assert (p.returncode, p.stdout, p.stderr) == (2, "", f"c30run: error: bad --clock '{clock}': {why}\n")
+
+
 def test_a_c_program_that_spins_is_told_apart_from_one_that_returned(run_tool, tmp_path):
     (tmp_path / "spin.c").write_text("int main(void) { for (;;); }\n")
     (tmp_path / "ret.c").write_text("int main(void) { return 3; }\n")

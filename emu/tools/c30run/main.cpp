@@ -22,9 +22,14 @@ constexpr int kExitUsage = 2;
 constexpr int kExitCycleLimit = 3;
 constexpr int kExitFault = 4;
 
-bool parse_clock(const std::string& text, double& hz) {
+// CLKIN, the range c30lab allows for dsp.clkin_hz (host/lab/config.cpp).
+constexpr double kMinClockHz = 1e6, kMaxClockHz = 100e6;
+
+// "40MHz", "33.3MHz", "8000kHz", "40000000Hz": the unit is required, a bare
+// number (33 Hz or 33 MHz?) is refused. Returns why `text` is no clock, or "".
+std::string parse_clock(const std::string& text, double& hz) {
   std::string t = text;
-  double scale = 1.0;
+  double scale = 0;
   auto ends = [&](const char* suffix) {
     const std::string s(suffix);
     if (t.size() > s.size() && t.compare(t.size() - s.size(), s.size(), s) == 0) {
@@ -38,9 +43,11 @@ bool parse_clock(const std::string& text, double& hz) {
   else if (ends("Hz") || ends("hz")) scale = 1.0;
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || !(v > 0)) return false;
+  if (t.empty() || end != t.c_str() + t.size()) return "expected a frequency with its unit, e.g. 40MHz or 33.3MHz";
+  if (scale == 0 && v > 0) return "give the unit (Hz, kHz or MHz), e.g. " + text + (v >= kMinClockHz ? "Hz" : "MHz");
   hz = v * scale;
-  return true;
+  if (!(hz >= kMinClockHz && hz <= kMaxClockHz)) return "CLKIN must be from 1 MHz to 100 MHz";
+  return "";
 }
 
 }  // namespace
@@ -62,7 +69,8 @@ int main(int argc, char** argv) {
           "CYCLES"));
   app.add_option("--mode", mode, "cycle (pipeline timing) or functional (fastest)")
       ->check(CLI::IsMember({"cycle", "functional"}));
-  app.add_option("--clock", clock, "CLKIN frequency for times, e.g. 40MHz, 33.3MHz (cycle = 2 CLKIN periods)");
+  app.add_option("--clock", clock,
+                 "CLKIN for times, with its unit: 40MHz, 33.3MHz, 8000kHz; 1 MHz to 100 MHz (cycle = 2 CLKIN periods)");
   app.add_option("--on-unmapped", on_unmapped, "warn (report once per address) or stop (exit 4)")
       ->check(CLI::IsMember({"warn", "stop"}));
   app.add_flag("--regs", regs, "print every register at the end");
@@ -90,8 +98,8 @@ int main(int argc, char** argv) {
   c30::sim::MachineConfig config;
   config.mode = mode == "functional" ? c30::sim::Mode::kFunctional : c30::sim::Mode::kCycle;
   config.on_unmapped = on_unmapped == "stop" ? c30::core::UnmappedPolicy::kStop : c30::core::UnmappedPolicy::kWarn;
-  if (!parse_clock(clock, config.clkin_hz)) {
-    std::cerr << "c30run: error: bad --clock '" << clock << "' (expected e.g. 40MHz)\n";
+  if (const std::string why = parse_clock(clock, config.clkin_hz); !why.empty()) {
+    std::cerr << "c30run: error: bad --clock '" << clock << "': " << why << "\n";
     return kExitUsage;
   }
   auto file = c30::coff::read_file(program);
