@@ -320,6 +320,21 @@ def test_unreadable_program_and_out_of_range_addresses_are_named(run_tool, progr
     assert "error: 'nosuch' is neither a symbol nor a hex address" in p.stdout
 
 
+def test_a_range_past_the_address_space_is_refused_not_wrapped(run_tool, program):
+    p = run_tool("c30run", program, "--dump", "0xFFFFFF:3")
+    assert (p.returncode, p.stdout) == (2, "")
+    assert p.stderr == ("c30run: error: bad --dump '0xFFFFFF:3': words 0xFFFFFF to 0x1000001 run past "
+                        "the 24-bit address space (0 to FFFFFF)\n")
+    p = run_tool("c30run", program, "--dump", "0xFFFFFE:2")  # up to the last word is fine
+    assert p.returncode == 0 and p.stdout.splitlines()[-1].startswith("0xFFFFFF: ")
+    p = run_tool("c30run", program, "--debug", stdin="x 0xFFFFFF 3\nd 0xFFFFFE 3\nd 0xFFFFFE\nq\n")
+    out = p.stdout.replace("(c30) ", "").splitlines()
+    assert out[2:4] == ["error: words 0xFFFFFF to 0x1000001 run past the 24-bit address space (0 to FFFFFF)",
+                        "error: words 0xFFFFFE to 0x1000000 run past the 24-bit address space (0 to FFFFFF)"]
+    # d's default window stops at the last word.
+    assert [l.split()[0] for l in out[4:]] == ["FFFFFE", "FFFFFF"]
+
+
 def test_c30dis_words(run_tool):
     p = run_tool("c30dis", "--word", "0x0C800000", "0x6A00FFF9", "0x3FFFFFFF", "--start", "6")
     assert p.stdout.splitlines() == [

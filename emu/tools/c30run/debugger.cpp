@@ -153,13 +153,19 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
           continue;
         }
         n = static_cast<uint32_t>(*count);
+        if (const std::string why = range_error(address, n); !why.empty()) {
+          out << "error: " << why << "\n";
+          continue;
+        }
+      } else {
+        n = static_cast<uint32_t>(std::min<uint64_t>(n, kAddressSpaceWords - address));  // d's window ends there
       }
       if (cmd == "x") {
         print_dump(out, m.bus(), {address, n});
         continue;
       }
       for (uint32_t i = 0; i < n; ++i) {
-        const uint32_t pc = (address + i) & 0xFFFFFFu;
+        const uint32_t pc = address + i;
         isa::DisassemblyOptions opt;
         opt.address = pc;
         char head[40];

@@ -31,6 +31,14 @@ std::string count_error(const std::string& name, const std::string& text, uint64
   return name + " '" + text + "' is not a number from 1 to " + std::to_string(max);
 }
 
+std::string range_error(uint32_t address, uint64_t count) {
+  if (address < kAddressSpaceWords && count <= kAddressSpaceWords - address) return "";
+  char text[96];
+  std::snprintf(text, sizeof text, "words 0x%06llX to 0x%06llX run past the 24-bit address space (0 to FFFFFF)",
+                static_cast<unsigned long long>(address), static_cast<unsigned long long>(address + count - 1));
+  return text;
+}
+
 bool parse_dump(const std::string& text, const coff::File& program, DumpRequest& out, std::string& error) {
   std::string where = text;
   out.count = 1;
@@ -46,17 +54,17 @@ bool parse_dump(const std::string& text, const coff::File& program, DumpRequest&
   }
   if (const coff::Symbol* s = program.find_symbol(where); s && s->section != coff::kSectionUndefined) {
     out.address = static_cast<uint32_t>(s->value) & 0xFFFFFFu;
-    return true;
-  }
-  if (const auto a = parse_hex_word(where, 6, false)) {
+  } else if (const auto a = parse_hex_word(where, 6, false)) {
     out.address = *a;
-    return true;
+  } else {
+    error = "'" + where + "' is neither a symbol of the program nor a hex address of up to 6 digits";
+    // C names carry a leading underscore in the object (c30cc: main -> _main).
+    if (const coff::Symbol* c = program.find_symbol("_" + where); c && c->section != coff::kSectionUndefined)
+      error += " (did you mean the C name '_" + where + "'?)";
+    return false;
   }
-  error = "'" + where + "' is neither a symbol of the program nor a hex address of up to 6 digits";
-  // C names carry a leading underscore in the object (c30cc: main -> _main).
-  if (const coff::Symbol* s = program.find_symbol("_" + where); s && s->section != coff::kSectionUndefined)
-    error += " (did you mean the C name '_" + where + "'?)";
-  return false;
+  error = range_error(out.address, out.count);
+  return error.empty();
 }
 
 void print_registers(std::ostream& out, const core::CpuState& s) {

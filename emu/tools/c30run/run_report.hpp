@@ -27,7 +27,12 @@ std::optional<uint64_t> parse_count(const std::string& text, uint64_t max);
 // Why parse_count() refused `text`: "NAME '-1' is not a number from 1 to MAX".
 std::string count_error(const std::string& name, const std::string& text, uint64_t max);
 
-// "ADDR[:COUNT]" (hex address) or "SYMBOL[:COUNT]" (a symbol of the program).
+// Why `count` words from `address` are no range of the 24-bit address space
+// ("words 0xFFFFFF to 0x1000001 run past ..."), or "" when they are one.
+std::string range_error(uint32_t address, uint64_t count);
+
+// "ADDR[:COUNT]" (hex address) or "SYMBOL[:COUNT]" (a symbol of the program);
+// the words must not run past the end of the address space.
 bool parse_dump(const std::string& text, const coff::File& program, DumpRequest& out, std::string& error);
 
 void print_registers(std::ostream& out, const core::CpuState& s);
