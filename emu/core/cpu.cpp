@@ -502,10 +502,12 @@ StopReason Cpu::step() {
   }
   info_.row = d.row;
   if (const char* why = (delay_slots_ == 0 && !(s_.st & st::kRM)) ? nullptr : forbidden_here(d)) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "%s at PC 0x%06X, cycle %llu: %s", d.row->mnemonic.data(), pc & kLow24,
-                  static_cast<unsigned long long>(cycle_), why);
-    fault_ = {buf, pc, cycle_};
+    isa::DisassemblyOptions options;  // the instruction (CALLEQ 0x000045), not its row (CALL<c>)
+    options.address = pc & kLow24;
+    char where[64];
+    std::snprintf(where, sizeof where, " at PC 0x%06X, cycle %llu: ", pc & kLow24,
+                  static_cast<unsigned long long>(cycle_));
+    fault_ = {isa::disassemble(d, options) + where + why, pc, cycle_};
     return StopReason::kIllegal;
   }
 

@@ -246,6 +246,11 @@ def test_exit_codes(run_tool, tmp_path):
     bad = build("        .text\n        nop\n        .word 03FFFFFFFh\n", "bad")
     p = run_tool("c30run", bad)
     assert p.returncode == 4 and "illegal instruction 0x3FFFFFFF at PC" in p.stderr
+    slot = build("        .text\n        bned done\n        nop\n        callz done\n        nop\ndone:   br $\n", "slot")
+    p = run_tool("c30run", slot)  # the instruction as c30dis shows it, not its table row CALL<c>
+    assert p.returncode == 4 and re.fullmatch(
+        r"c30run: error: CALLEQ 0x([0-9A-F]{6}) at PC 0x[0-9A-F]{6}, cycle \d+: a branch, call, return, trap, "
+        r"repeat or IDLE in the delay slots of a delayed branch \(TI-UG 7-9\)\n", p.stderr), p.stderr
     unmapped = build("        .text\n        ldi @p, ar0\n        ldi *ar0, r0\n        br $\np: .word 0806000h\n", "un")
     p = run_tool("c30run", unmapped, "--on-unmapped", "stop")
     assert p.returncode == 4 and "reserved address" in p.stderr

@@ -1,5 +1,7 @@
 // Program control: branches, delayed branches, repeats, calls, traps
 // (c30-facts.md §4.7, §4.8; TI-UG 7-2, 7-8, 7-9).
+#include <cstdio>
+
 #include "run_program.hpp"
 
 using c30::test::run_source;
@@ -169,6 +171,30 @@ TEST_CASE("a branch in a delay slot is reported, not guessed", "[core][control]"
 done:   br    $
 )");
   CHECK(r.end == c30::sim::RunEnd::kIllegal);
+}
+
+TEST_CASE("a call in a delay slot is named by its disassembly", "[core][control]") {
+  for (auto mode : {c30::sim::Mode::kCycle, c30::sim::Mode::kFunctional}) {
+    c30::sim::MachineConfig cfg;
+    cfg.mode = mode;
+    c30::sim::Machine m(cfg);
+    const auto exe = c30::test::build(R"(
+        .text
+        ldi   1, r0
+        bned  done
+        nop
+        callz done               ; TI-UG 7-9 forbids this
+        nop
+done:   br    $
+)");
+    const auto r = c30::test::run(m, exe);
+    CHECK(r.end == c30::sim::RunEnd::kIllegal);
+    const uint32_t done = exe.find_symbol("done")->value;
+    char want[40];
+    std::snprintf(want, sizeof want, "CALLEQ 0x%06X at PC 0x%06X, cycle ", done, done - 2);
+    CHECK(m.cpu().fault().message.rfind(want, 0) == 0);  // not "CALL<c> at PC"
+    CHECK(m.cpu().fault().message.find("in the delay slots of a delayed branch (TI-UG 7-9)") != std::string::npos);
+  }
 }
 
 TEST_CASE("illegal opcode stops with the PC", "[core][control]") {
