@@ -97,6 +97,41 @@ def test_debugger_session(run_tool, program):
     assert "R0 " in long.stdout or "R0=" in long.stdout or "r0" in long.stdout.lower()
 
 
+def test_debugger_delete_says_when_there_was_no_breakpoint(run_tool, program):
+    p = run_tool("c30run", program, "--debug", stdin="delete 0x67\nb scale\ndelete scale\ndelete scale\nc\nq\n")
+    assert p.returncode == 0, p.stderr
+    out = p.stdout.replace("(c30) ", "").splitlines()
+    scale = out[3].split()[-1]
+    assert out[2:6] == ["error: no breakpoint at 0x000067", f"breakpoint at {scale}",
+                        f"breakpoint at {scale} removed", f"error: no breakpoint at {scale}"]
+    assert "stopped: halted" in p.stdout
+
+
+def test_debugger_counts_from_1_only(run_tool, program):
+    # Negative, zero and non-numbers are refused, as --dump's COUNT is, and do nothing.
+    script = "x result -1\nx result 0\nd start -2\nd start 0\ns -1\ns 0\ns 2x\nd start 16777217\ns 4294967296\n" \
+             "x result 0x2\ns 3\nq\n"
+    p = run_tool("c30run", program, "--debug", stdin=script)
+    assert p.returncode == 0, p.stderr
+    out = p.stdout.replace("(c30) ", "").splitlines()
+    assert out[2:11] == [
+        "error: count '-1' is not a number from 1 to 16777216",
+        "error: count '0' is not a number from 1 to 16777216",
+        "error: count '-2' is not a number from 1 to 16777216",
+        "error: count '0' is not a number from 1 to 16777216",
+        "error: count '-1' is not a number from 1 to 4294967295",
+        "error: count '0' is not a number from 1 to 4294967295",
+        "error: count '2x' is not a number from 1 to 4294967295",
+        "error: count '16777217' is not a number from 1 to 16777216",
+        "error: count '4294967296' is not a number from 1 to 4294967295"]
+    assert len(out[11:13]) == 2 and all(re.match(r"^0x[0-9A-F]{6}: 0x[0-9A-F]{8}$", l) for l in out[11:13])
+    assert re.match(r"^cycle \d+  PC 000043  CALL ", out[13])  # s 3: three instructions from reset, none before
+    assert len(out) == 14
+    # COUNT is decimal or 0x-hex: 010 is ten words, not eight (octal).
+    p = run_tool("c30run", program, "--dump", "coef:010")
+    assert p.returncode == 0 and len(p.stdout.splitlines()) == 10
+
+
 def assemble(run_tool, tmp_path, text, name):
     src = tmp_path / f"{name}.asm"
     src.write_text(text)
@@ -211,6 +246,11 @@ def test_exit_codes(run_tool, tmp_path):
     bad = build("        .text\n        nop\n        .word 03FFFFFFFh\n", "bad")
     p = run_tool("c30run", bad)
     assert p.returncode == 4 and "illegal instruction 0x3FFFFFFF at PC" in p.stderr
+    slot = build("        .text\n        bned done\n        nop\n        callz done\n        nop\ndone:   br $\n", "slot")
+    p = run_tool("c30run", slot)  # the instruction as c30dis shows it, not its table row CALL<c>
+    assert p.returncode == 4 and re.fullmatch(
+        r"c30run: error: CALLEQ 0x([0-9A-F]{6}) at PC 0x[0-9A-F]{6}, cycle \d+: a branch, call, return, trap, "
+        r"repeat or IDLE in the delay slots of a delayed branch \(TI-UG 7-9\)\n", p.stderr), p.stderr
     unmapped = build("        .text\n        ldi @p, ar0\n        ldi *ar0, r0\n        br $\np: .word 0806000h\n", "un")
     p = run_tool("c30run", unmapped, "--on-unmapped", "stop")
     assert p.returncode == 4 and "reserved address" in p.stderr
@@ -220,6 +260,28 @@ def test_exit_codes(run_tool, tmp_path):
     assert p.returncode == 2 and "bad magic" in p.stderr
     assert run_tool("c30run", junk, "--mode", "warp").returncode == 2
     assert run_tool("c30run", junk, "--clock", "fast").returncode == 2
+
+
+def test_clock_needs_its_unit_and_a_c30_frequency(run_tool, program):
+    def time(clock):
+        p = run_tool("c30run", program, "--stats", "--clock", clock)
+        assert p.returncode == 0, p.stderr
+        return next(l for l in p.stdout.splitlines() if l.startswith("time: ")).split(" at ")[1]
+
+    assert time("33MHz") == "CLKIN 33.000 MHz"
+    assert time("33.3mhz") == "CLKIN 33.300 MHz"
+    assert time("40000kHz") == time("40000000Hz") == "CLKIN 40.000 MHz"
+    for clock, why in [("33", "give the unit (Hz, kHz or MHz), e.g. 33MHz"),
+                       ("40000000", "give the unit (Hz, kHz or MHz), e.g. 40000000Hz"),
+                       ("0MHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("-40MHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("0", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("33Hz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("1e30MHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("nanMHz", "CLKIN must be from 1 MHz to 100 MHz"),
+                       ("MHz", "expected a frequency with its unit, e.g. 40MHz or 33.3MHz")]:
+        p = run_tool("c30run", program, "--stats", "--clock", clock)
+        assert (p.returncode, p.stdout, p.stderr) == (2, "", f"c30run: error: bad --clock '{clock}': {why}\n")
 
 
 def test_a_c_program_that_spins_is_told_apart_from_one_that_returned(run_tool, tmp_path):
@@ -261,6 +323,21 @@ def test_unreadable_program_and_out_of_range_addresses_are_named(run_tool, progr
     p = run_tool("c30run", "--debug", program, stdin="b 99999999\nb nosuch\nq\n")
     assert "error: '99999999' is beyond the 24-bit address space (0 to FFFFFF)" in p.stdout
     assert "error: 'nosuch' is neither a symbol nor a hex address" in p.stdout
+
+
+def test_a_range_past_the_address_space_is_refused_not_wrapped(run_tool, program):
+    p = run_tool("c30run", program, "--dump", "0xFFFFFF:3")
+    assert (p.returncode, p.stdout) == (2, "")
+    assert p.stderr == ("c30run: error: bad --dump '0xFFFFFF:3': words 0xFFFFFF to 0x1000001 run past "
+                        "the 24-bit address space (0 to FFFFFF)\n")
+    p = run_tool("c30run", program, "--dump", "0xFFFFFE:2")  # up to the last word is fine
+    assert p.returncode == 0 and p.stdout.splitlines()[-1].startswith("0xFFFFFF: ")
+    p = run_tool("c30run", program, "--debug", stdin="x 0xFFFFFF 3\nd 0xFFFFFE 3\nd 0xFFFFFE\nq\n")
+    out = p.stdout.replace("(c30) ", "").splitlines()
+    assert out[2:4] == ["error: words 0xFFFFFF to 0x1000001 run past the 24-bit address space (0 to FFFFFF)",
+                        "error: words 0xFFFFFE to 0x1000000 run past the 24-bit address space (0 to FFFFFF)"]
+    # d's default window stops at the last word.
+    assert [l.split()[0] for l in out[4:]] == ["FFFFFE", "FFFFFF"]
 
 
 def test_c30dis_words(run_tool):

@@ -19,6 +19,9 @@ namespace c30::tools {
 
 namespace {
 
+// The most instructions or lines one `s N` or `n N` runs.
+constexpr uint64_t kMaxSteps = 0xFFFFFFFFu;
+
 struct Watch {
   uint32_t address;
   uint32_t value;
@@ -101,13 +104,17 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
         out << "error: " << error << "\n";
         continue;
       }
+      std::vector<uint32_t> done;  // the addresses given a breakpoint, or relieved of one
       for (uint32_t pc : at.addresses) {
         if (cmd == "b") m.add_breakpoint(pc);
-        else m.remove_breakpoint(pc);
+        else if (!m.remove_breakpoint(pc)) continue;
+        done.push_back(pc);
       }
       if (!at.note.empty()) out << at.note << "\n";
-      out << (cmd == "b" ? "breakpoint at " : "breakpoint removed at ") << at.name << " (";
-      for (size_t i = 0; i < at.addresses.size(); ++i) out << (i ? " " : "") << format_word(at.addresses[i], 6);
+      const std::vector<uint32_t>& shown = done.empty() ? at.addresses : done;
+      out << (cmd == "b" ? "breakpoint at " : done.empty() ? "error: no breakpoint at " : "breakpoint removed at ")
+          << at.name << " (";
+      for (size_t i = 0; i < shown.size(); ++i) out << (i ? " " : "") << format_word(shown[i], 6);
       out << ")\n";
       continue;
     }
@@ -120,8 +127,8 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
         m.add_breakpoint(address);
         out << "breakpoint at " << format_word(address, 6) << "\n";
       } else if (cmd == "delete") {
-        m.remove_breakpoint(address);
-        out << "breakpoint at " << format_word(address, 6) << " removed\n";
+        if (m.remove_breakpoint(address)) out << "breakpoint at " << format_word(address, 6) << " removed\n";
+        else out << "error: no breakpoint at " << format_word(address, 6) << "\n";
       } else {
         watches.push_back({address, m.bus().peek(address)});
         out << "watching " << format_word(address, 6) << "\n";
@@ -139,13 +146,26 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
         out << "error: " << unresolved(a) << "\n";
         continue;
       }
-      if (!b.empty()) n = static_cast<uint32_t>(std::strtoul(b.c_str(), nullptr, 0));
+      if (!b.empty()) {
+        const auto count = parse_count(b, kAddressSpaceWords);
+        if (!count) {
+          out << "error: " << count_error("count", b, kAddressSpaceWords) << "\n";
+          continue;
+        }
+        n = static_cast<uint32_t>(*count);
+        if (const std::string why = range_error(address, n); !why.empty()) {
+          out << "error: " << why << "\n";
+          continue;
+        }
+      } else {
+        n = static_cast<uint32_t>(std::min<uint64_t>(n, kAddressSpaceWords - address));  // d's window ends there
+      }
       if (cmd == "x") {
         print_dump(out, m.bus(), {address, n});
         continue;
       }
       for (uint32_t i = 0; i < n; ++i) {
-        const uint32_t pc = (address + i) & 0xFFFFFFu;
+        const uint32_t pc = address + i;
         isa::DisassemblyOptions opt;
         opt.address = pc;
         char head[40];
@@ -161,12 +181,23 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       continue;
     }
     if (cmd == "s" || cmd == "c" || by_line) {
-      const uint64_t count = cmd == "c" ? UINT64_MAX : a.empty() ? 1 : std::strtoull(a.c_str(), nullptr, 0);
+      uint64_t count = cmd == "c" ? UINT64_MAX : 1;
+      if (cmd != "c" && !a.empty()) {
+        const auto n = parse_count(a, kMaxSteps);
+        if (!n) {
+          out << "error: " << count_error("count", a, kMaxSteps) << "\n";
+          continue;
+        }
+        count = *n;
+      }
       // `n`: to the start of a source line, not inside a call or interrupt
       // entered meanwhile, also after returning to a caller that calls again.
       size_t depth = calls.depth();
       sim::RunEnd end = sim::RunEnd::kCycleLimit;
       uint64_t done = 0;  // instructions, or lines with `n`
+      // Each command moves on from PC, also from a breakpoint that the last
+      // step ended on without stopping there (as `c` from a breakpoint does).
+      m.step_over_breakpoint();
       while (done < count && m.cycle() < max_cycles) {
         end = m.step();
         if (end == sim::RunEnd::kBreakpoint || end == sim::RunEnd::kIllegal) calls.follow_stop(m.cpu().last_step());
