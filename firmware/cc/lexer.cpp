@@ -4,6 +4,7 @@
 // again in the original line (read from disk when available): a first guess
 // here, searching from the end of the previous token, used for the lexer's own
 // errors; columns.cpp then places every token, macro expansions included.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -289,56 +290,123 @@ class Lexer {
     ++pos_;
   }
 
+  // A number is a pp-number (C 6.4.8): a digit, or '.' and a digit, then digits, letters,
+  // '_', '.', and a sign after e E p P. cpp has made these tokens already; each must be one
+  // whole constant (C 6.4.4.1 integer: decimal, octal, hex, suffix u/l/ll; 6.4.4.2 floating:
+  // decimal or hexadecimal, suffix f/l), else it is an error here, never a silent value.
   void number(size_t start) {
+    auto digit = [](char ch) { return ch >= '0' && ch <= '9'; };
+    auto xdigit = [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; };
+    size_t p = start + 1;
+    while (p < s_.size()) {
+      const char ch = s_[p];
+      const char prev = s_[p - 1];
+      if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.') ++p;
+      else if ((ch == '+' || ch == '-') && (prev == 'e' || prev == 'E' || prev == 'p' || prev == 'P')) ++p;
+      else break;
+    }
     Token t;
-    size_t p = pos_;
+    t.text = s_.substr(start, p - start);
+    pos_ = p;
+    t.loc = here(start, t.text);
+    const std::string& s = t.text;
+    const size_t n = s.size();
+    auto fail = [&](const std::string& message, Tok kind) {
+      ctx_.error(t.loc, message);
+      t.kind = kind;
+      push(std::move(t));
+    };
+    size_t i = 0;
     bool is_float = false;
-    if (s_[p] == '0' && (peek(1) == 'x' || peek(1) == 'X')) {
-      p += 2;
-      while (p < s_.size() && std::isxdigit(static_cast<unsigned char>(s_[p]))) ++p;
-    } else {
-      while (p < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p]))) ++p;
-      if (p < s_.size() && s_[p] == '.') { is_float = true; ++p; while (p < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p]))) ++p; }
-      if (p < s_.size() && (s_[p] == 'e' || s_[p] == 'E')) {
-        size_t q = p + 1;
-        if (q < s_.size() && (s_[q] == '+' || s_[q] == '-')) ++q;
-        if (q < s_.size() && std::isdigit(static_cast<unsigned char>(s_[q]))) {
-          is_float = true;
-          p = q;
-          while (p < s_.size() && std::isdigit(static_cast<unsigned char>(s_[p]))) ++p;
+    const bool hex = n >= 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+    if (std::count(s.begin(), s.end(), '.') > 1) return fail("too many decimal points in number '" + s + "'", Tok::kFloat);
+    if (hex) {
+      i = 2;
+      while (i < n && xdigit(s[i])) ++i;
+      bool digits = i > 2;
+      if (i < n && (s[i] == '.' || s[i] == 'p' || s[i] == 'P')) {  // hexadecimal floating constant: 0x1.8p3
+        is_float = true;
+        if (s[i] == '.') {
+          const size_t f = ++i;
+          while (i < n && xdigit(s[i])) ++i;
+          digits = digits || i > f;
         }
+        if (!digits) return fail("missing digits in hexadecimal constant '" + s + "'", Tok::kFloat);
+        if (i >= n || (s[i] != 'p' && s[i] != 'P'))
+          return fail("missing exponent in hexadecimal floating constant '" + s + "' (C requires 'p', as in 0x1.8p0)", Tok::kFloat);
+        ++i;
+        if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+        const size_t e = i;
+        while (i < n && digit(s[i])) ++i;
+        if (i == e) return fail("missing digits in the exponent of floating constant '" + s + "'", Tok::kFloat);
+      } else if (!digits) {
+        return fail("missing digits in hexadecimal constant '" + s + "'", Tok::kInt);
+      }
+    } else {
+      while (i < n && digit(s[i])) ++i;
+      if (i < n && s[i] == '.') {
+        is_float = true;
+        ++i;
+        while (i < n && digit(s[i])) ++i;
+      }
+      if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        size_t e = i + 1;
+        if (e < n && (s[e] == '+' || s[e] == '-')) ++e;
+        if (e >= n || !digit(s[e])) return fail("missing digits in the exponent of floating constant '" + s + "'", Tok::kFloat);
+        is_float = true;
+        i = e;
+        while (i < n && digit(s[i])) ++i;
       }
     }
-    const std::string body = s_.substr(start, p - start);
-    size_t sfx = p;
-    while (p < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[p])) || s_[p] == '_')) ++p;
-    std::string suffix = s_.substr(sfx, p - sfx);
-    pos_ = p;
-    t.text = s_.substr(start, p - start);
-    t.loc = here(start, t.text);
-    for (char& ch : suffix) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    const std::string body = s.substr(0, i);
+    const std::string suffix = s.substr(i);
     if (is_float) {
       t.kind = Tok::kFloat;
-      t.fval = std::strtod(body.c_str(), nullptr);
-      if (suffix == "f") t.is_float_suffix = true;
-      else if (suffix == "l") t.is_long = true;  // long double: rejected by the parser
-      else if (!suffix.empty()) ctx_.error(t.loc, "invalid suffix '" + suffix + "' on floating constant");
-    } else {
-      t.kind = Tok::kInt;
-      const bool octal = body.size() > 1 && body[0] == '0' && body[1] != 'x' && body[1] != 'X';
-      errno = 0;
-      const unsigned long long v = std::strtoull(body.c_str(), nullptr, octal ? 8 : 0);
-      t.ival = static_cast<int64_t>(v);
-      if (v > 0xFFFFFFFFull) ctx_.error(t.loc, "integer constant '" + body + "' does not fit in 32 bits");
-      if (suffix == "u") t.is_unsigned = true;
-      else if (suffix == "l") t.is_long = true;
-      else if (suffix == "ul" || suffix == "lu") { t.is_unsigned = true; t.is_long = true; }
-      else if (suffix == "ll" || suffix == "ull" || suffix == "llu") t.is_long_long = true;
-      else if (!suffix.empty()) ctx_.error(t.loc, "invalid suffix '" + suffix + "' on integer constant");
-      // C: a decimal constant too big for int is long (here: 32 bits, so unsigned);
-      // a hex/octal one that does not fit int is unsigned.
-      if (v > 0x7FFFFFFFull) t.is_unsigned = true;
+      t.fval = std::strtod(body.c_str(), nullptr);  // decimal and hexadecimal forms alike
+      if (suffix == "f" || suffix == "F") t.is_float_suffix = true;
+      else if (suffix == "l" || suffix == "L") t.is_long = true;  // long double: rejected by the parser
+      else if (!suffix.empty()) return fail("invalid suffix '" + suffix + "' on floating constant", Tok::kFloat);
+      push(std::move(t));
+      return;
     }
+    t.kind = Tok::kInt;
+    const bool octal = !hex && n > 1 && s[0] == '0';
+    if (octal) {
+      for (size_t k = 1; k < i; ++k)
+        if (s[k] == '8' || s[k] == '9') return fail(std::string("invalid digit '") + s[k] + "' in octal constant '" + s + "'", Tok::kInt);
+    }
+    // u/U, then l/L or ll/LL (one case), or the other order; nothing else (C 6.4.4.1).
+    size_t k = 0;
+    bool u = false, l = false, ll = false;
+    auto take_u = [&] {
+      if (!u && k < suffix.size() && (suffix[k] == 'u' || suffix[k] == 'U')) { u = true; ++k; }
+    };
+    take_u();
+    if (k < suffix.size() && (suffix[k] == 'l' || suffix[k] == 'L')) {
+      if (k + 1 < suffix.size() && suffix[k + 1] == suffix[k]) { ll = true; k += 2; }
+      else { l = true; ++k; }
+    }
+    take_u();
+    if (k != suffix.size()) {
+      std::string message = "invalid suffix '" + suffix + "' on integer constant";
+      if (suffix[0] == '+' || suffix[0] == '-')  // 0x1e+1: e is a hex digit, and the sign is part of the number
+        message += " (C reads '" + s + "' as one number: write '" + body + " " + suffix[0] + " " + suffix.substr(1) + "')";
+      return fail(message, Tok::kInt);
+    }
+    const unsigned base = hex ? 16 : octal ? 8 : 10;
+    uint64_t v = 0;
+    for (size_t d = hex ? 2 : 0; d < i && v <= 0xFFFFFFFFull; ++d) {
+      const char ch = s[d];
+      v = v * base + static_cast<uint64_t>(digit(ch) ? ch - '0' : std::tolower(static_cast<unsigned char>(ch)) - 'a' + 10);
+    }
+    if (v > 0xFFFFFFFFull) return fail("integer constant '" + s + "' does not fit in 32 bits", Tok::kInt);
+    t.ival = static_cast<int64_t>(v);
+    t.is_unsigned = u;
+    t.is_long = l;
+    t.is_long_long = ll;
+    // C: a decimal constant too big for int is long (here: 32 bits, so unsigned);
+    // a hex/octal one that does not fit int is unsigned.
+    if (v > 0x7FFFFFFFull) t.is_unsigned = true;
     push(std::move(t));
   }
 

@@ -45,6 +45,73 @@ TEST_CASE("lexer: errors", "[lexer]") {
   CHECK(test::diagnostics_of("/* open") == "t.c:1:1: error: unterminated comment\n");
 }
 
+TEST_CASE("lexer: a malformed number is an error at its first character, never a silent value", "[lexer]") {
+  using test::diagnostics_of;
+  // These compiled (exit 0) as a = 0, b = 0, c = 1.
+  CHECK(diagnostics_of("int a = 0x; int b = 08; int c = 019;") ==
+        "t.c:1:9: error: missing digits in hexadecimal constant '0x'\n"
+        "t.c:1:21: error: invalid digit '8' in octal constant '08'\n"
+        "t.c:1:33: error: invalid digit '9' in octal constant '019'\n");
+  CHECK(diagnostics_of("int a = 0xg;") == "t.c:1:9: error: missing digits in hexadecimal constant '0xg'\n");
+  CHECK(diagnostics_of("int a = 1x2;") == "t.c:1:9: error: invalid suffix 'x2' on integer constant\n");
+  CHECK(diagnostics_of("int a = 0x1g;") == "t.c:1:9: error: invalid suffix 'g' on integer constant\n");
+  CHECK(diagnostics_of("int a = 0b101;") == "t.c:1:9: error: invalid suffix 'b101' on integer constant\n");
+  // Suffixes: u and l or ll (one case) in either order, once each.
+  CHECK(diagnostics_of("int a = 1uu;") == "t.c:1:9: error: invalid suffix 'uu' on integer constant\n");
+  CHECK(diagnostics_of("int a = 1lL;") == "t.c:1:9: error: invalid suffix 'lL' on integer constant\n");
+  CHECK(diagnostics_of("int a = 1ulu;") == "t.c:1:9: error: invalid suffix 'ulu' on integer constant\n");
+  CHECK(diagnostics_of("int a = 1LLu;") == "t.c:1:9: error: long long is not supported by c30cc\n");
+  // A sign after e is part of a number (C 6.4.8), so 0x1e+1 is one malformed constant.
+  CHECK(diagnostics_of("int a = 0x1e+1;") ==
+        "t.c:1:9: error: invalid suffix '+1' on integer constant (C reads '0x1e+1' as one number: write '0x1e + 1')\n");
+  CHECK(diagnostics_of("int a = 4294967296;") == "t.c:1:9: error: integer constant '4294967296' does not fit in 32 bits\n");
+  CHECK(diagnostics_of("int a = 0x100000000u;") == "t.c:1:9: error: integer constant '0x100000000u' does not fit in 32 bits\n");
+  CHECK(diagnostics_of("int a = 99999999999999999999999;") ==
+        "t.c:1:9: error: integer constant '99999999999999999999999' does not fit in 32 bits\n");
+  // Floating constants.
+  CHECK(diagnostics_of("float a = 1e;") == "t.c:1:11: error: missing digits in the exponent of floating constant '1e'\n");
+  CHECK(diagnostics_of("float a = 1.5e+;") == "t.c:1:11: error: missing digits in the exponent of floating constant '1.5e+'\n");
+  CHECK(diagnostics_of("float a = 1.2.3;") == "t.c:1:11: error: too many decimal points in number '1.2.3'\n");
+  CHECK(diagnostics_of("float a = 1.5q;") == "t.c:1:11: error: invalid suffix 'q' on floating constant\n");
+  CHECK(diagnostics_of("float a = 1.5ff;") == "t.c:1:11: error: invalid suffix 'ff' on floating constant\n");
+  CHECK(diagnostics_of("float a = 0x1.8;") ==
+        "t.c:1:11: error: missing exponent in hexadecimal floating constant '0x1.8' (C requires 'p', as in 0x1.8p0)\n");
+  CHECK(diagnostics_of("float a = 0x.p1;") == "t.c:1:11: error: missing digits in hexadecimal constant '0x.p1'\n");
+  CHECK(diagnostics_of("float a = 0x1p;") == "t.c:1:11: error: missing digits in the exponent of floating constant '0x1p'\n");
+}
+
+TEST_CASE("lexer: every valid form of constant keeps its C value", "[lexer]") {
+  Context ctx;
+  ctx.lines["t.c"] = {"0 00 017 0x1F 0XaBu 4294967295 0xFFFFFFFF 10L 7ul 7LU 08.5 09e1 1. .5 .5e+3f 1e-2L 0x1p3 "
+                      "0x1.8p1f 0x.4P+2 2147483648"};
+  const auto t = lex(ctx, ctx.lines["t.c"][0], "t.c");
+  for (const auto& d : ctx.diags.all()) UNSCOPED_INFO(format_diagnostic(d));
+  REQUIRE_FALSE(ctx.diags.has_errors());
+  REQUIRE(t.size() == 21u);  // 20 constants and the end
+  const int64_t ints[] = {0, 0, 017, 0x1F, 0xAB, 4294967295, 0xFFFFFFFF, 10, 7, 7};
+  for (size_t i = 0; i < 10; ++i) {
+    INFO(t[i].text);
+    CHECK(t[i].kind == Tok::kInt);
+    CHECK(t[i].ival == ints[i]);
+  }
+  CHECK(t[4].is_unsigned);
+  CHECK(t[5].is_unsigned);  // does not fit int
+  CHECK(t[7].is_long);
+  CHECK((t[8].is_unsigned && t[8].is_long && t[9].is_unsigned && t[9].is_long));
+  const double floats[] = {8.5, 90, 1, 0.5, 500, 0.01, 8, 3, 1};
+  for (size_t i = 0; i < 9; ++i) {
+    INFO(t[10 + i].text);
+    CHECK(t[10 + i].kind == Tok::kFloat);
+    CHECK(t[10 + i].fval == floats[i]);
+  }
+  CHECK(t[14].is_float_suffix);
+  CHECK(t[15].is_long);
+  CHECK(t[17].is_float_suffix);
+  CHECK(t[19].kind == Tok::kInt);
+  CHECK(t[19].ival == 2147483648);
+  CHECK(t[19].is_unsigned);
+}
+
 TEST_CASE("lexer: columns stay inside their line for any original text and expansion", "[lexer][columns]") {
   // Random original lines (comments, strings with escapes, unterminated ones, punctuation,
   // macro-like words) against random preprocessed text: every token keeps a column within
