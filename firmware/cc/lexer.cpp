@@ -177,8 +177,9 @@ class Lexer {
 
   void push(Token t) { out_.push_back(std::move(t)); }
 
-  int escape(size_t& p, Loc at) {
-    // at s_[p] == '\\'
+  // The value of the escape sequence at s_[p] == '\\' (C 6.4.4.4); p moves past it.
+  // A character is a 32-bit word on the C30, so an escape may give up to 0xFFFFFFFF.
+  uint32_t escape(size_t& p, Loc at) {
     ++p;
     if (p >= s_.size()) return 0;
     char c = s_[p++];
@@ -187,24 +188,30 @@ class Lexer {
       case 't': return '\t';
       case 'r': return '\r';
       case '0': case '1': case '2': case '3': case '4': case '5': case '6': case '7': {
-        int v = c - '0';
-        for (int k = 0; k < 2 && p < s_.size() && s_[p] >= '0' && s_[p] <= '7'; ++k) v = v * 8 + (s_[p++] - '0');
+        uint32_t v = static_cast<uint32_t>(c - '0');
+        for (int k = 0; k < 2 && p < s_.size() && s_[p] >= '0' && s_[p] <= '7'; ++k) v = v * 8 + static_cast<uint32_t>(s_[p++] - '0');
         return v;
       }
       case 'x': {
-        int v = 0;
+        const size_t first = p;
+        uint64_t v = 0;
         while (p < s_.size() && std::isxdigit(static_cast<unsigned char>(s_[p]))) {
           const char h = s_[p++];
-          v = v * 16 + (std::isdigit(static_cast<unsigned char>(h)) ? h - '0' : (std::tolower(h) - 'a' + 10));
+          if (v <= 0xFFFFFFFFull) v = v * 16 + static_cast<uint64_t>(std::isdigit(static_cast<unsigned char>(h)) ? h - '0' : (std::tolower(h) - 'a' + 10));
         }
-        return v;
+        if (p == first) { ctx_.error(at, "\\x used with no following hex digits"); return 0; }
+        if (v > 0xFFFFFFFFull) {
+          ctx_.error(at, "hex escape sequence '\\" + s_.substr(first - 1, p - first + 1) + "' does not fit in 32 bits");
+          return 0;
+        }
+        return static_cast<uint32_t>(v);
       }
       case 'a': return 7;
       case 'b': return 8;
       case 'f': return 12;
       case 'v': return 11;
-      case '\\': case '\'': case '"': case '?': return c;
-      default: ctx_.error(at, std::string("unknown escape sequence '\\") + c + "'"); return c;
+      case '\\': case '\'': case '"': case '?': return static_cast<unsigned char>(c);
+      default: ctx_.error(at, std::string("unknown escape sequence '\\") + c + "'"); return static_cast<unsigned char>(c);
     }
   }
 
@@ -226,17 +233,19 @@ class Lexer {
       number(start);
       return;
     }
-    if (c == '\'') {
+    if (c == '\'') {  // one character or escape between quotes; the value is a 32-bit word
       size_t p = pos_ + 1;
       t.loc = here(start, "'");
-      int v = 0;
-      if (p < s_.size() && s_[p] == '\\') v = escape(p, t.loc);
-      else if (p < s_.size()) v = static_cast<unsigned char>(s_[p++]);
-      if (p >= s_.size() || s_[p] != '\'') {
-        ctx_.error(t.loc, "unterminated character constant");
-        while (p < s_.size() && s_[p] != '\n' && s_[p] != '\'') ++p;
+      uint32_t v = 0;
+      int count = 0;
+      while (p < s_.size() && s_[p] != '\'' && s_[p] != '\n') {
+        const uint32_t ch = s_[p] == '\\' ? escape(p, t.loc) : static_cast<unsigned char>(s_[p++]);
+        if (count++ == 0) v = ch;
       }
-      pos_ = p < s_.size() && s_[p] == '\'' ? p + 1 : p;
+      if (p >= s_.size() || s_[p] != '\'') ctx_.error(t.loc, "unterminated character constant");  // the newline stays
+      else if (++p, count == 0) ctx_.error(t.loc, "empty character constant");
+      else if (count > 1) ctx_.unsupported(t.loc, "multi-character character constant " + s_.substr(start, p - start));
+      pos_ = p;
       t.kind = Tok::kChar;
       t.ival = v;
       t.text = s_.substr(start, pos_ - start);
@@ -248,8 +257,16 @@ class Lexer {
       t.loc = here(start, "\"");
       std::string v;
       while (p < s_.size() && s_[p] != '"' && s_[p] != '\n') {
-        if (s_[p] == '\\') v.push_back(static_cast<char>(escape(p, t.loc)));
-        else v.push_back(s_[p++]);
+        if (s_[p] == '\\') {
+          const size_t from = p;
+          const uint32_t ch = escape(p, t.loc);
+          if (ch > 0xFF) {  // the literal's text is kept in 8-bit characters (one word each when emitted)
+            ctx_.unsupported(t.loc, "a string literal character above 0xFF ('" + s_.substr(from, p - from) + "')");
+          }
+          v.push_back(static_cast<char>(ch));
+        } else {
+          v.push_back(s_[p++]);
+        }
       }
       if (p >= s_.size() || s_[p] != '"') ctx_.error(t.loc, "unterminated string literal");
       else ++p;

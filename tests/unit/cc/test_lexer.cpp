@@ -112,6 +112,32 @@ TEST_CASE("lexer: every valid form of constant keeps its C value", "[lexer]") {
   CHECK(t[19].is_unsigned);
 }
 
+TEST_CASE("lexer: character constants and escapes that C does not define are errors", "[lexer]") {
+  using test::diagnostics_of;
+  CHECK(diagnostics_of("int c = '';") == "t.c:1:9: error: empty character constant\n");
+  CHECK(diagnostics_of("int c = '\\q';") == "t.c:1:9: error: unknown escape sequence '\\q'\n");
+  CHECK(diagnostics_of("int c = 'ab';") == "t.c:1:9: error: multi-character character constant 'ab' is not supported by c30cc\n");
+  // These gave 0 and 0x23456789 without a word.
+  CHECK(diagnostics_of("int c = '\\x';") == "t.c:1:9: error: \\x used with no following hex digits\n");
+  CHECK(diagnostics_of("int c = '\\x123456789';") == "t.c:1:9: error: hex escape sequence '\\x123456789' does not fit in 32 bits\n");
+  CHECK(diagnostics_of("char *s = \"a\\x\";") == "t.c:1:11: error: \\x used with no following hex digits\n");
+  // A string keeps 8-bit characters: "\x141" became "A".
+  CHECK(diagnostics_of("char *s = \"\\x141\";") ==
+        "t.c:1:11: error: a string literal character above 0xFF ('\\x141') is not supported by c30cc\n");
+  CHECK(diagnostics_of("int c = 'a;\nint x;") ==
+        "t.c:1:9: error: unterminated character constant\nt.c:1:12: error: expected ';' after declaration, got 'int'\n");
+  // A character is a word: every 32-bit value is one.
+  Context ctx;
+  ctx.lines["t.c"] = {"'\\xFFFFFFFF' '\\377' '\\'' '\"'"};
+  const auto t = lex(ctx, ctx.lines["t.c"][0], "t.c");
+  REQUIRE_FALSE(ctx.diags.has_errors());
+  REQUIRE(t.size() == 5u);
+  CHECK(t[0].ival == 0xFFFFFFFF);
+  CHECK(t[1].ival == 0377);
+  CHECK(t[2].ival == '\'');
+  CHECK(t[3].ival == '"');
+}
+
 TEST_CASE("lexer: columns stay inside their line for any original text and expansion", "[lexer][columns]") {
   // Random original lines (comments, strings with escapes, unterminated ones, punctuation,
   // macro-like words) against random preprocessed text: every token keeps a column within
