@@ -28,7 +28,7 @@ constexpr const char* kPuncts3[] = {"<<=", ">>=", "..."};
 constexpr const char* kPuncts2[] = {"->", "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||",
                                     "*=", "/=", "%=", "+=", "-=", "&=", "^=", "|=", "##"};
 
-bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '$'; }  // as the lexer
 
 // The tokens of one original line, as C sees them (comments and blanks skipped).
 std::vector<OriginalToken> tokens_of(const std::string& s, bool& in_comment) {
@@ -56,10 +56,12 @@ std::vector<OriginalToken> tokens_of(const std::string& s, bool& in_comment) {
       continue;
     }
     if (word_char(c) || (c == '.' && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1])))) {
-      size_t j = i + 1;  // identifiers and pp-numbers (1e-3 and 0x1p+4 included)
-      while (j < s.size() && (word_char(s[j]) || s[j] == '.' ||
-                              ((s[j] == '+' || s[j] == '-') && std::strchr("eEpP", s[j - 1]) &&
-                               std::isdigit(static_cast<unsigned char>(s[i]))))) {
+      // identifiers, and pp-numbers (1e-3, .5e+2 and 0x1p+4 included): only a number goes on
+      // over '.' and a sign after an exponent letter (`v.a` is three tokens, `1.5` one)
+      const bool number = std::isdigit(static_cast<unsigned char>(c)) || c == '.';
+      size_t j = i + 1;
+      while (j < s.size() && (word_char(s[j]) ||
+                              (number && (s[j] == '.' || ((s[j] == '+' || s[j] == '-') && std::strchr("eEpP", s[j - 1])))))) {
         ++j;
       }
       out.push_back({Kind::kWord, s.substr(i, j - i), col});

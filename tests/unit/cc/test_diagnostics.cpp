@@ -107,3 +107,19 @@ TEST_CASE("diagnostics: warnings for code C leaves undefined or the C30 cannot h
         "t.c:1:24: warning: floating constant 1e-45 is below the C30's smallest single: it becomes 0\n");
   CHECK(diagnostics_of("float f(void) { return 3.4e38; }").empty());
 }
+
+TEST_CASE("diagnostics: a member after '.' is found in its line, and only a macro gets the macro note", "[cc][diag]") {
+  // `v.b` was read as one word of the original line, so `v . b` looked like an expansion.
+  CHECK(diagnostics_of("struct s {int a;} v;\nint main(void){ return v.a + v.b; }\n", true) ==
+        "t.c:2:32: error: 'struct s' has no member named 'b'\n");
+  CHECK(diagnostics_of("struct s {int a;} v;\nint main(void){ return v . b; }\n", true) ==
+        "t.c:2:28: error: 'struct s' has no member named 'b'\n");
+  CHECK(diagnostics_of("struct s {int a;} *p;\nint main(void){ return p->a + p->zz; }\n", true) ==
+        "t.c:2:34: error: 'struct s' has no member named 'zz'\n");
+  // Numbers with a sign in the exponent, and '$' in names (as the lexer takes them), are one token too.
+  CHECK(diagnostics_of("float f(void) { return .5e+3 + 1.5E-2f + zz; }\n", true) == "t.c:1:42: error: 'zz' undeclared\n");
+  CHECK(diagnostics_of("int a$b;\nint f(void) { return a$b + zz; }\n", true) == "t.c:2:28: error: 'zz' undeclared\n");
+  // A real macro still says so.
+  CHECK(diagnostics_of("#define M(x) x.b\nstruct s {int a;} v;\nint main(void){ return M(v); }\n", true) ==
+        "t.c:3:24: error: 'struct s' has no member named 'b' (in the expansion of the macro here)\n");
+}
