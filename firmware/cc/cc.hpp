@@ -107,6 +107,10 @@ inline bool is_pointer(const Type& t) { return t.kind == TK::kPtr; }
 inline bool is_scalar(const Type& t) { return is_arith(t) || is_pointer(t); }
 bool is_unsigned_int(const Type& t);
 int size_words(const Type& t);  // every scalar is one 32-bit word
+// A struct not (yet) defined, or an array of one: it has no size (0 words would be a lie).
+bool has_incomplete_struct(const Type& t);
+// Why `sizeof` cannot be applied to t (void, a function, an incomplete type), or "" when it can.
+std::string sizeof_error(const Type& t);
 bool same_type(const Type& a, const Type& b);
 std::string type_name(const Type& t);
 

@@ -159,6 +159,12 @@ class Checker {
   }
   std::string quote(const TypeP& t) { return "'" + type_name(*t) + "'"; }
 
+  // A step of a pointer (p + i, p - q, p++, p[i]) needs the size of what it points to.
+  void check_step(const TypeP& ptr, const Loc& at) {
+    if (is_pointer(*ptr) && has_incomplete_struct(*ptr->base))
+      ctx_.error(at, "arithmetic on a pointer to an incomplete type " + quote(ptr->base));
+  }
+
   NodeP cast_to(NodeP n, const TypeP& to) {
     NodeP c = new_node(NK::kCast, n->loc);
     c->type = unqualified(to);
@@ -293,8 +299,11 @@ class Checker {
         int64_t size = 0;
         if (e.kind == NK::kSizeofExpr) {
           expr(e.lhs);
+          if (e.lhs->kind != NK::kError) {
+            if (const std::string why = sizeof_error(*e.lhs->type); !why.empty()) ctx_.error(e.loc, why);
+          }
           size = size_words(*e.lhs->type);
-        } else {
+        } else {  // sizeof(type): the parser checked the type where it stood
           size = size_words(*e.type);
         }
         n = new_node(NK::kNum, e.loc);
@@ -319,6 +328,7 @@ class Checker {
         TypeP lt = decay(e.lhs->type), rt = decay(e.rhs->type);
         if ((e.op == "+" || e.op == "-") && is_pointer(*lt)) {
           if (!is_integer(*rt)) ctx_.error(e.loc, "invalid operands to binary " + e.op + "= (have " + quote(lt) + " and " + quote(rt) + ")");
+          else check_step(lt, e.loc);
           return;
         }
         const bool int_only = e.op == "%" || e.op == "&" || e.op == "|" || e.op == "^" || e.op == "<<" || e.op == ">>";
@@ -338,6 +348,7 @@ class Checker {
         const bool inc = e.kind == NK::kPreInc || e.kind == NK::kPostInc;
         if (!check_modifiable(*e.lhs, inc ? "increment operand" : "decrement operand")) return;
         if (!is_scalar(*e.type)) ctx_.error(e.loc, std::string("wrong type argument to ") + (inc ? "increment" : "decrement"));
+        else check_step(e.type, e.loc);
         return;
       }
       case NK::kNeg: case NK::kPlus: case NK::kBitNot: {
@@ -394,6 +405,7 @@ class Checker {
         if (!is_pointer(*a)) { ctx_.error(e.loc, "subscripted value is neither array nor pointer"); return; }
         if (!is_integer(*i)) { ctx_.error(e.rhs->loc, "array subscript is not an integer"); return; }
         if (a->base->kind == TK::kVoid) { ctx_.error(e.loc, "dereferencing 'void *' pointer"); return; }
+        check_step(a, e.loc);
         e.type = a->base;
         return;
       }
@@ -511,10 +523,11 @@ class Checker {
       return;
     }
     if (o == "+" || o == "-") {
-      if (is_pointer(*a) && is_integer(*b)) { e.type = a; coerce(e.rhs, int_type(), "pointer arithmetic"); return; }
-      if (o == "+" && is_integer(*a) && is_pointer(*b)) { std::swap(e.lhs, e.rhs); e.type = b; coerce(e.rhs, int_type(), "pointer arithmetic"); return; }
+      if (is_pointer(*a) && is_integer(*b)) { check_step(a, e.loc); e.type = a; coerce(e.rhs, int_type(), "pointer arithmetic"); return; }
+      if (o == "+" && is_integer(*a) && is_pointer(*b)) { check_step(b, e.loc); std::swap(e.lhs, e.rhs); e.type = b; coerce(e.rhs, int_type(), "pointer arithmetic"); return; }
       if (o == "-" && is_pointer(*a) && is_pointer(*b)) {
         if (!same_type(*unqualified(a->base), *unqualified(b->base))) bad();
+        else check_step(a, e.loc);
         e.type = int_type();
         return;
       }
@@ -579,8 +592,7 @@ class Checker {
   void local(Var& v) {
     if (v.type->kind == TK::kVoid) ctx_.error(v.loc, "variable '" + v.name + "' declared void");
     if (v.type->kind == TK::kArray && v.type->len < 0) ctx_.error(v.loc, "array size missing in '" + v.name + "'");
-    if (v.type->kind == TK::kStruct && (!v.type->sdef || !v.type->sdef->complete))
-      ctx_.error(v.loc, "storage size of '" + v.name + "' isn't known");
+    if (has_incomplete_struct(*v.type)) ctx_.error(v.loc, "storage size of '" + v.name + "' isn't known");
     if (v.has_init) init(v.init, v.type, false, v.name);
   }
 
@@ -588,8 +600,7 @@ class Checker {
     if (!v.defined) return;
     if (v.type->kind == TK::kVoid) ctx_.error(v.loc, "variable '" + v.name + "' declared void");
     if (v.type->kind == TK::kArray && v.type->len < 0) v.type = array_of(v.type->base, 1);
-    if (v.type->kind == TK::kStruct && (!v.type->sdef || !v.type->sdef->complete))
-      ctx_.error(v.loc, "storage size of '" + v.name + "' isn't known");
+    if (has_incomplete_struct(*v.type)) ctx_.error(v.loc, "storage size of '" + v.name + "' isn't known");
     if (v.has_init) init(v.init, v.type, true, v.name);
   }
 

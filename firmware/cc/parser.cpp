@@ -234,7 +234,7 @@ class Parser {
           Loc nloc = tok().loc;
           TypeP mt = declarator(ds.type, name, nloc);
           if (is(":")) { ctx_.unsupported(tok().loc, "bit-field"); ++p_; assign(); }
-          if (mt->kind == TK::kStruct && (!mt->sdef || !mt->sdef->complete)) ctx_.error(nloc, "field '" + name + "' has incomplete type");
+          if (has_incomplete_struct(*mt)) ctx_.error(nloc, "field '" + name + "' has incomplete type");
           if (def->find(name)) ctx_.error(nloc, "duplicate member '" + name + "'");
           def->members.push_back({name, mt, offset, nloc});
           offset += size_words(*mt);
@@ -351,8 +351,9 @@ class Parser {
       int len = -1;
       if (!is("]")) {
         const Loc at = tok().loc;
+        const size_t errors = ctx_.diags.error_count();
         const int64_t n = const_expr();
-        if (n <= 0) ctx_.error(at, "array size must be positive");
+        if (n <= 0 && ctx_.diags.error_count() == errors) ctx_.error(at, "array size must be positive");
         len = static_cast<int>(n);
       }
       expect("]");
@@ -874,6 +875,8 @@ class Parser {
         ++p_;
         NodeP n = new_node(NK::kSizeofType, at);
         n->type = type_name_();
+        // here, not in the checker: a struct completed later in the file is still incomplete at this point (C 6.2.5)
+        if (const std::string why = sizeof_error(*n->type); !why.empty()) ctx_.error(at, why);
         expect(")");
         return n;
       }

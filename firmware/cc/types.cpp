@@ -54,6 +54,19 @@ int size_words(const Type& t) {
   }
 }
 
+bool has_incomplete_struct(const Type& t) {
+  if (t.kind == TK::kArray) return has_incomplete_struct(*t.base);
+  return t.kind == TK::kStruct && (!t.sdef || !t.sdef->complete);
+}
+
+std::string sizeof_error(const Type& t) {
+  if (t.kind == TK::kVoid) return "invalid application of 'sizeof' to a void type";
+  if (t.kind == TK::kFunc) return "invalid application of 'sizeof' to a function type";
+  if (has_incomplete_struct(t) || (t.kind == TK::kArray && t.len < 0))
+    return "invalid application of 'sizeof' to incomplete type '" + type_name(t) + "'";
+  return "";
+}
+
 bool same_type(const Type& a, const Type& b) {
   if (a.kind != b.kind) {
     return false;

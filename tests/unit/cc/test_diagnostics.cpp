@@ -123,3 +123,36 @@ TEST_CASE("diagnostics: a member after '.' is found in its line, and only a macr
   CHECK(diagnostics_of("#define M(x) x.b\nstruct s {int a;} v;\nint main(void){ return M(v); }\n", true) ==
         "t.c:3:24: error: 'struct s' has no member named 'b' (in the expansion of the macro here)\n");
 }
+
+TEST_CASE("diagnostics: sizeof and pointer steps need a complete type", "[cc][diag]") {
+  // sizeof(struct nosuch) was 0.
+  CHECK(diagnostics_of("int f(void) { return sizeof(struct nosuch); }") ==
+        "t.c:1:22: error: invalid application of 'sizeof' to incomplete type 'struct nosuch'\n");
+  CHECK(diagnostics_of("extern struct nosuch v; int f(void) { return sizeof v; }") ==
+        "t.c:1:46: error: invalid application of 'sizeof' to incomplete type 'struct nosuch'\n");
+  CHECK(diagnostics_of("int f(void) { return sizeof(struct nosuch[4]); }") ==
+        "t.c:1:22: error: invalid application of 'sizeof' to incomplete type 'struct nosuch[4]'\n");
+  CHECK(diagnostics_of("extern int q[]; int f(void) { return sizeof q; }") ==
+        "t.c:1:38: error: invalid application of 'sizeof' to incomplete type 'int[]'\n");
+  // Incomplete where the sizeof stands, even if defined further down (C 6.2.5).
+  CHECK(diagnostics_of("int f(void) { return sizeof(struct s); }\nstruct s { int a; };") ==
+        "t.c:1:22: error: invalid application of 'sizeof' to incomplete type 'struct s'\n");
+  CHECK(diagnostics_of("int n[sizeof(struct nosuch)];") ==
+        "t.c:1:7: error: invalid application of 'sizeof' to incomplete type 'struct nosuch'\n");
+  CHECK(diagnostics_of("int f(void) { return sizeof(void); }") == "t.c:1:22: error: invalid application of 'sizeof' to a void type\n");
+  CHECK(diagnostics_of("int g(void); int f(void) { return sizeof g; }") ==
+        "t.c:1:35: error: invalid application of 'sizeof' to a function type\n");
+  CHECK(diagnostics_of("struct s; struct s { int a, b; }; int f(void) { return sizeof(struct s); }").empty());
+  // Objects and members of an array of an incomplete struct had no size either.
+  CHECK(diagnostics_of("struct nosuch a[3];") == "t.c:1:15: error: storage size of 'a' isn't known\n");
+  CHECK(diagnostics_of("int f(void) { struct nosuch a[3]; return 0; }") == "t.c:1:29: error: storage size of 'a' isn't known\n");
+  CHECK(diagnostics_of("struct t { struct nosuch m[2]; };") == "t.c:1:26: error: field 'm' has incomplete type\n");
+  // A step of a pointer to one was a step of 0 words.
+  const std::string step = "error: arithmetic on a pointer to an incomplete type 'struct nosuch'\n";
+  CHECK(diagnostics_of("struct nosuch *p; struct nosuch *f(void) { return p + 1; }") == "t.c:1:53: " + step);
+  CHECK(diagnostics_of("struct nosuch *p; struct nosuch *f(void) { return 2 + p; }") == "t.c:1:53: " + step);
+  CHECK(diagnostics_of("struct nosuch *p, *q; int f(void) { return p - q; }") == "t.c:1:46: " + step);
+  CHECK(diagnostics_of("struct nosuch *p; void f(void) { p++; }") == "t.c:1:35: " + step);
+  CHECK(diagnostics_of("struct nosuch *p; void f(void) { p += 2; }") == "t.c:1:36: " + step);
+  CHECK(diagnostics_of("struct s *p; struct s { int a; }; void f(void) { p++; }").empty());
+}
