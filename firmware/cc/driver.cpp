@@ -2,8 +2,10 @@
 // emit; then c30as's library and c30ld's library for objects and executables.
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -37,7 +39,54 @@ std::string read_all(const std::string& path) {
   return s.str();
 }
 
-// Runs `cpp -nostdinc -I firmware/include ...` on `path`; false (and errors) on failure.
+// Line `line` (1-based) of `file` as cpp named it, for the caret excerpt ("" when unknown).
+std::string line_of(const std::string& file, unsigned line) {
+  std::ifstream in(file);
+  std::string l;
+  for (unsigned i = 0; i < line && std::getline(in, l); ++i) {
+    if (i + 1 == line) return l;
+  }
+  return {};
+}
+
+// One line of cpp's stderr as a diagnostic: "file:line:col: error: text", "file:line: error:
+// text" (cpp gives no column for some, e.g. "unterminated #if"), "<command-line>: error: text";
+// "fatal error", "warning" and "note" likewise. The excerpt lines that follow each message
+// ("    1 | #if 1") and "In file included from ..." are not diagnostics of their own.
+bool parse_cpp_message(const std::string& l, Diagnostic& d, std::string& file) {
+  if (l.empty() || std::isspace(static_cast<unsigned char>(l[0]))) return false;
+  static const std::pair<const char*, Severity> kMarks[] = {{": fatal error: ", Severity::kError},
+                                                            {": error: ", Severity::kError},
+                                                            {": warning: ", Severity::kWarning},
+                                                            {": note: ", Severity::kNote}};
+  size_t at = std::string::npos, mark = 0;
+  for (const auto& [m, sev] : kMarks) {
+    const size_t f = l.find(m);
+    if (f != std::string::npos && f < at) { at = f; mark = std::strlen(m); d.severity = sev; }
+  }
+  if (at == std::string::npos) return false;
+  d.message = l.substr(at + mark);
+  std::string where = l.substr(0, at);  // file, file:line or file:line:col
+  unsigned numbers[2] = {0, 0};
+  int found = 0;
+  for (; found < 2; ++found) {
+    const size_t colon = where.rfind(':');
+    if (colon == std::string::npos || colon + 1 == where.size() ||
+        where.find_first_not_of("0123456789", colon + 1) != std::string::npos) {
+      break;
+    }
+    numbers[found] = static_cast<unsigned>(std::strtoul(where.c_str() + colon + 1, nullptr, 10));
+    where.resize(colon);
+  }
+  file = where;
+  d.where.line = found == 2 ? numbers[1] : found == 1 ? numbers[0] : 0;
+  d.where.column = found == 2 ? numbers[0] : 0;
+  return true;
+}
+
+// Runs `cpp -nostdinc -I firmware/include ...` on `path`; false (and errors) on failure. cpp's
+// messages become ours, as "file:line:col: error: text" with the excerpt and caret (`path` is
+// shown as `shown_name`); its warnings are kept in `diags` too when it succeeds.
 bool preprocess(const std::string& path, const Options& opt, std::string& out, DiagnosticList& diags,
                 const std::string& shown_name) {
   char out_name[] = "/tmp/c30cc-cpp-XXXXXX";
@@ -56,33 +105,35 @@ bool preprocess(const std::string& path, const Options& opt, std::string& out, D
   std::string err = read_all(err_name);
   std::remove(out_name);
   std::remove(err_name);
-  if (rc != 0) {
-    // cpp's own messages are already "file:line:col: error: ..."
-    std::istringstream lines(err);
-    std::string l;
-    bool any = false;
-    while (std::getline(lines, l)) {
-      if (l.find("error") == std::string::npos) continue;
-      Diagnostic d;
-      d.severity = Severity::kError;
-      d.message = l;
-      // "file:line:col: [fatal ]error: text" -> our own location and message.
-      unsigned line = 0, col = 0;
-      const size_t e = l.find(": error: ") != std::string::npos ? l.find(": error: ") : l.find(": fatal error: ");
-      if (e != std::string::npos) {
-        const size_t c2 = l.rfind(':', e - 1), c1 = c2 == std::string::npos || c2 == 0 ? std::string::npos : l.rfind(':', c2 - 1);
-        if (c1 != std::string::npos && std::sscanf(l.c_str() + c1, ":%u:%u", &line, &col) == 2) {
-          d.where = {l.substr(0, c1), line, col};
-          d.message = l.substr(l.find("error: ", e) + 7);
-        }
+  std::istringstream lines(err);
+  std::string l;
+  bool any_error = false;
+  while (std::getline(lines, l)) {
+    Diagnostic d;
+    std::string file;
+    if (!parse_cpp_message(l, d, file)) continue;
+    // cpp also warns of an unterminated ' or ": the lexer reports that as an error in code that
+    // is compiled, and in a skipped #if 0 block (`don't`) it is no mistake.
+    if (d.severity != Severity::kError && d.message.rfind("missing terminating ", 0) == 0) continue;
+    if (d.where.line) {
+      d.source_line = line_of(file, d.where.line);
+      // A directive's error without a column ("unterminated #if") points at its '#'.
+      const size_t hash = d.source_line.find_first_not_of(" \t");
+      if (!d.where.column && hash != std::string::npos && d.source_line[hash] == '#') {
+        d.where.column = static_cast<uint32_t>(hash + 1);
       }
-      diags.report(d);
-      any = true;
     }
-    if (!any) diags.error({shown_name, 0, 0}, "the preprocessor (cpp) failed");
-    return false;
+    d.where.file = file == path ? shown_name : file;
+    any_error = any_error || d.severity == Severity::kError;
+    diags.report(std::move(d));
   }
-  return true;
+  if (rc != 0 && !any_error) {
+    std::string first;
+    std::istringstream again(err);
+    std::getline(again, first);
+    diags.error({shown_name, 0, 0}, "the preprocessor (cpp) failed" + (first.empty() ? std::string() : ": " + first));
+  }
+  return rc == 0;
 }
 
 CompileResult compile_text(Context& ctx, const std::string& text, const std::string& name, const Options& opt) {
@@ -139,6 +190,7 @@ CompileResult compile_source(const std::string& text, const std::string& name, c
     r.diagnostics = d;
     return r;
   }
+  for (const Diagnostic& w : d.all()) ctx.diags.report(w);  // cpp's warnings
   // the temporary file's name in line markers is the source's name
   const std::string tmp = std::string("\"") + in_name + "\"";
   const std::string shown = "\"" + name + "\"";
@@ -162,6 +214,7 @@ CompileResult compile_file(const std::string& path, const Options& opt) {
     r.diagnostics = d;
     return r;
   }
+  for (const Diagnostic& w : d.all()) ctx.diags.report(w);  // cpp's warnings
   return compile_text(ctx, out, path, opt);
 }
 

@@ -47,3 +47,12 @@ def test_link_errors_name_the_c_function(run_tool, tmp_path):
     nomain.write_text("int f(void) { return 1; }\n")
     r = run_tool("c30cc", nomain, "-o", tmp_path / "n.out")
     assert r.returncode == 1 and "crt0.asm: error: the program has no function 'main' (the start-up code calls it)" in r.stderr
+
+
+def test_a_preprocessor_error_is_one_line_of_ours(run_tool, tmp_path):
+    # Was "<input>: error: pp2.c:1: error: unterminated #if".
+    src = tmp_path / "pp2.c"
+    src.write_text("int x;\n  #if 1\nint y;\n")
+    r = run_tool("c30cc", "-S", src, "-o", tmp_path / "pp2.asm")
+    assert r.returncode == 1
+    assert r.stderr == f"{src}:2:3: error: unterminated #if\n      #if 1\n      ^\n"

@@ -156,3 +156,26 @@ TEST_CASE("diagnostics: sizeof and pointer steps need a complete type", "[cc][di
   CHECK(diagnostics_of("struct nosuch *p; void f(void) { p += 2; }") == "t.c:1:36: " + step);
   CHECK(diagnostics_of("struct s *p; struct s { int a; }; void f(void) { p++; }").empty());
 }
+
+TEST_CASE("diagnostics: cpp's messages come out once, as ours", "[cc][diag]") {
+  // Was "<input>: error: t.c:1: error: unterminated #if": cpp gives no column; its '#' is it.
+  CHECK(diagnostics_of("#if 1\nint x;\n", true) == "t.c:1:1: error: unterminated #if\n");
+  CHECK(diagnostics_of("int x;\n  #ifdef A\n", true) == "t.c:2:3: error: unterminated #ifdef\n");
+  // cpp's excerpt line ("    1 | #error boom") was a second error.
+  CHECK(diagnostics_of("#error boom\nint x;\n", true) == "t.c:1:2: error: #error boom\n");
+  CHECK(diagnostics_of("#define F(a) a\nint x = F(1;\n", true) == "t.c:2:13: error: unterminated argument list invoking macro \"F\"\n");
+  // Its warnings were dropped; now they are shown, with their notes.
+  CHECK(diagnostics_of("#define X 1\n#define X 2\nint x = X;\n", true) ==
+        "t.c:2:1: warning: \"X\" redefined\nt.c:1:1: note: this is the location of the previous definition\n");
+  CHECK(diagnostics_of("#warning look\nint x;\n", true) == "t.c:1:2: warning: #warning look [-Wcpp]\n");
+  // An apostrophe in a skipped block is no mistake; an unterminated literal is the lexer's error, once.
+  CHECK(diagnostics_of("#if 0\ndon't\n#endif\nint x;\n", true).empty());
+  CHECK(diagnostics_of("char *s = \"abc;\nint x;\n", true) ==
+        "t.c:1:11: error: unterminated string literal\nt.c:1:17: error: expected ';' after declaration, got 'int'\n");
+  // A bad -D given to the library (the tool refuses it first, exit 2).
+  c30::cc::Options o;
+  o.defines = {"=5"};
+  auto r = c30::cc::compile_source("int x;\n", "t.c", o);
+  REQUIRE(r.diagnostics.all().size() == 1u);
+  CHECK(c30::format_diagnostic(r.diagnostics.all()[0]) == "<command-line>: error: macro names must be identifiers");
+}
