@@ -49,6 +49,20 @@ def test_link_errors_name_the_c_function(run_tool, tmp_path):
     assert r.returncode == 1 and "crt0.asm: error: the program has no function 'main' (the start-up code calls it)" in r.stderr
 
 
+def test_a_define_without_a_macro_name_is_a_usage_error(run_tool, tmp_path):
+    # cpp's "<command-line>: error: macro names must be identifiers" was a compile error (exit 1).
+    src = tmp_path / "x.c"
+    src.write_text("int main(void) { return 0; }\n")
+    for bad in ("=5", "", "1X=2", "A-B"):
+        r = run_tool("c30cc", f"-D{bad}" if bad else "-D", *([] if bad else [""]), src, "-o", tmp_path / "x.out")
+        assert r.returncode == 2, (bad, r.stderr)
+        assert f"c30cc: error: -D '{bad}': expected a macro name (-D NAME or -D NAME=VALUE)" in r.stderr
+        assert "<command-line>" not in r.stderr
+    for good in ("N", "N=5", "F(x)=x", "_n1="):
+        r = run_tool("c30cc", "-S", f"-D{good}", src, "-o", tmp_path / "x.asm")
+        assert r.returncode == 0, (good, r.stderr)
+
+
 def test_a_preprocessor_error_is_one_line_of_ours(run_tool, tmp_path):
     # Was "<input>: error: pp2.c:1: error: unterminated #if".
     src = tmp_path / "pp2.c"

@@ -4,6 +4,7 @@
 //   c30cc a.c b.c -o p.out  compile, assemble, link with the runtime
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,15 @@
 namespace {
 std::string with_extension(const std::string& p, const char* e) { return std::filesystem::path(p).replace_extension(e).string(); }
 bool ends_with(const std::string& s, const std::string& x) { return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0; }
+// -D NAME, NAME=VALUE or NAME(ARGS)=VALUE: true when the text starts with a macro name (an identifier).
+bool starts_with_macro_name(const std::string& d) {
+  auto ident = [](char c, bool first) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || (!first && std::isdigit(static_cast<unsigned char>(c)));
+  };
+  size_t i = 0;
+  while (i < d.size() && ident(d[i], i == 0)) ++i;
+  return i > 0 && (i == d.size() || d[i] == '=' || d[i] == '(');
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,6 +52,12 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "c30cc: error: " << e.what() << " (see c30cc --help)\n";
     return 2;
+  }
+  for (const auto& d : defines) {  // cpp would say "<command-line>: error: ..." and fail as a compile error
+    if (!starts_with_macro_name(d)) {
+      std::cerr << "c30cc: error: -D '" << d << "': expected a macro name (-D NAME or -D NAME=VALUE)\n";
+      return 2;
+    }
   }
   c30::cc::Options opt;
   opt.opt_level = level;
