@@ -107,3 +107,75 @@ TEST_CASE("diagnostics: warnings for code C leaves undefined or the C30 cannot h
         "t.c:1:24: warning: floating constant 1e-45 is below the C30's smallest single: it becomes 0\n");
   CHECK(diagnostics_of("float f(void) { return 3.4e38; }").empty());
 }
+
+TEST_CASE("diagnostics: a member after '.' is found in its line, and only a macro gets the macro note", "[cc][diag]") {
+  // `v.b` was read as one word of the original line, so `v . b` looked like an expansion.
+  CHECK(diagnostics_of("struct s {int a;} v;\nint main(void){ return v.a + v.b; }\n", true) ==
+        "t.c:2:32: error: 'struct s' has no member named 'b'\n");
+  CHECK(diagnostics_of("struct s {int a;} v;\nint main(void){ return v . b; }\n", true) ==
+        "t.c:2:28: error: 'struct s' has no member named 'b'\n");
+  CHECK(diagnostics_of("struct s {int a;} *p;\nint main(void){ return p->a + p->zz; }\n", true) ==
+        "t.c:2:34: error: 'struct s' has no member named 'zz'\n");
+  // Numbers with a sign in the exponent, and '$' in names (as the lexer takes them), are one token too.
+  CHECK(diagnostics_of("float f(void) { return .5e+3 + 1.5E-2f + zz; }\n", true) == "t.c:1:42: error: 'zz' undeclared\n");
+  CHECK(diagnostics_of("int a$b;\nint f(void) { return a$b + zz; }\n", true) == "t.c:2:28: error: 'zz' undeclared\n");
+  // A real macro still says so.
+  CHECK(diagnostics_of("#define M(x) x.b\nstruct s {int a;} v;\nint main(void){ return M(v); }\n", true) ==
+        "t.c:3:24: error: 'struct s' has no member named 'b' (in the expansion of the macro here)\n");
+}
+
+TEST_CASE("diagnostics: sizeof and pointer steps need a complete type", "[cc][diag]") {
+  // sizeof(struct nosuch) was 0.
+  CHECK(diagnostics_of("int f(void) { return sizeof(struct nosuch); }") ==
+        "t.c:1:22: error: invalid application of 'sizeof' to incomplete type 'struct nosuch'\n");
+  CHECK(diagnostics_of("extern struct nosuch v; int f(void) { return sizeof v; }") ==
+        "t.c:1:46: error: invalid application of 'sizeof' to incomplete type 'struct nosuch'\n");
+  CHECK(diagnostics_of("int f(void) { return sizeof(struct nosuch[4]); }") ==
+        "t.c:1:22: error: invalid application of 'sizeof' to incomplete type 'struct nosuch[4]'\n");
+  CHECK(diagnostics_of("extern int q[]; int f(void) { return sizeof q; }") ==
+        "t.c:1:38: error: invalid application of 'sizeof' to incomplete type 'int[]'\n");
+  // Incomplete where the sizeof stands, even if defined further down (C 6.2.5).
+  CHECK(diagnostics_of("int f(void) { return sizeof(struct s); }\nstruct s { int a; };") ==
+        "t.c:1:22: error: invalid application of 'sizeof' to incomplete type 'struct s'\n");
+  CHECK(diagnostics_of("int n[sizeof(struct nosuch)];") ==
+        "t.c:1:7: error: invalid application of 'sizeof' to incomplete type 'struct nosuch'\n");
+  CHECK(diagnostics_of("int f(void) { return sizeof(void); }") == "t.c:1:22: error: invalid application of 'sizeof' to a void type\n");
+  CHECK(diagnostics_of("int g(void); int f(void) { return sizeof g; }") ==
+        "t.c:1:35: error: invalid application of 'sizeof' to a function type\n");
+  CHECK(diagnostics_of("struct s; struct s { int a, b; }; int f(void) { return sizeof(struct s); }").empty());
+  // Objects and members of an array of an incomplete struct had no size either.
+  CHECK(diagnostics_of("struct nosuch a[3];") == "t.c:1:15: error: storage size of 'a' isn't known\n");
+  CHECK(diagnostics_of("int f(void) { struct nosuch a[3]; return 0; }") == "t.c:1:29: error: storage size of 'a' isn't known\n");
+  CHECK(diagnostics_of("struct t { struct nosuch m[2]; };") == "t.c:1:26: error: field 'm' has incomplete type\n");
+  // A step of a pointer to one was a step of 0 words.
+  const std::string step = "error: arithmetic on a pointer to an incomplete type 'struct nosuch'\n";
+  CHECK(diagnostics_of("struct nosuch *p; struct nosuch *f(void) { return p + 1; }") == "t.c:1:53: " + step);
+  CHECK(diagnostics_of("struct nosuch *p; struct nosuch *f(void) { return 2 + p; }") == "t.c:1:53: " + step);
+  CHECK(diagnostics_of("struct nosuch *p, *q; int f(void) { return p - q; }") == "t.c:1:46: " + step);
+  CHECK(diagnostics_of("struct nosuch *p; void f(void) { p++; }") == "t.c:1:35: " + step);
+  CHECK(diagnostics_of("struct nosuch *p; void f(void) { p += 2; }") == "t.c:1:36: " + step);
+  CHECK(diagnostics_of("struct s *p; struct s { int a; }; void f(void) { p++; }").empty());
+}
+
+TEST_CASE("diagnostics: cpp's messages come out once, as ours", "[cc][diag]") {
+  // Was "<input>: error: t.c:1: error: unterminated #if": cpp gives no column; its '#' is it.
+  CHECK(diagnostics_of("#if 1\nint x;\n", true) == "t.c:1:1: error: unterminated #if\n");
+  CHECK(diagnostics_of("int x;\n  #ifdef A\n", true) == "t.c:2:3: error: unterminated #ifdef\n");
+  // cpp's excerpt line ("    1 | #error boom") was a second error.
+  CHECK(diagnostics_of("#error boom\nint x;\n", true) == "t.c:1:2: error: #error boom\n");
+  CHECK(diagnostics_of("#define F(a) a\nint x = F(1;\n", true) == "t.c:2:13: error: unterminated argument list invoking macro \"F\"\n");
+  // Its warnings were dropped; now they are shown, with their notes.
+  CHECK(diagnostics_of("#define X 1\n#define X 2\nint x = X;\n", true) ==
+        "t.c:2:1: warning: \"X\" redefined\nt.c:1:1: note: this is the location of the previous definition\n");
+  CHECK(diagnostics_of("#warning look\nint x;\n", true) == "t.c:1:2: warning: #warning look [-Wcpp]\n");
+  // An apostrophe in a skipped block is no mistake; an unterminated literal is the lexer's error, once.
+  CHECK(diagnostics_of("#if 0\ndon't\n#endif\nint x;\n", true).empty());
+  CHECK(diagnostics_of("char *s = \"abc;\nint x;\n", true) ==
+        "t.c:1:11: error: unterminated string literal\nt.c:1:17: error: expected ';' after declaration, got 'int'\n");
+  // A bad -D given to the library (the tool refuses it first, exit 2).
+  c30::cc::Options o;
+  o.defines = {"=5"};
+  auto r = c30::cc::compile_source("int x;\n", "t.c", o);
+  REQUIRE(r.diagnostics.all().size() == 1u);
+  CHECK(c30::format_diagnostic(r.diagnostics.all()[0]) == "<command-line>: error: macro names must be identifiers");
+}
