@@ -70,6 +70,22 @@ result: .word 0
 """
 
 
+def test_machine_step_runs_the_instruction_at_a_breakpoint(bin_dir, tmp_path):
+    # step() executes one instruction, also the one a breakpoint sits on: stepping onto a
+    # breakpoint and stepping again moves on (it had reported the breakpoint, running nothing).
+    (tmp_path / "p.asm").write_text(PROGRAM)
+    assert subprocess.run([str(bin_dir / "c30as"), "-o", str(tmp_path / "p.out"), str(tmp_path / "p.asm")]).returncode == 0
+    m = c30lab.Machine(mode="functional")
+    m.load(str(tmp_path / "p.out"))
+    start = m.pc
+    m.add_breakpoint(start + 1)
+    assert m.step() == "stepped" and m.pc == start + 1
+    assert m.step() == "stepped" and m.pc == start + 2 and m.instructions == 2
+    m.reset()
+    assert m.run_until(10_000) == "breakpoint" and m.pc == start + 1 and m.instructions == 1
+    assert m.step() == "stepped" and m.pc == start + 2
+
+
 def test_machine_runs_a_program_and_shows_registers_and_memory(bin_dir, tmp_path):
     (tmp_path / "p.asm").write_text(PROGRAM)
     p = subprocess.run([str(bin_dir / "c30as"), "-o", str(tmp_path / "p.out"), str(tmp_path / "p.asm")],

@@ -265,9 +265,11 @@ NB_MODULE(_emu, mod) {
       .def("run_until", [](PyMachine& p, uint64_t cycle) { return run_end_key(p.m().run_until(cycle)); },
            "cycle"_a, "Runs until the cycle count reaches `cycle` or the program stops; returns why it ended.")
       .def("step", [](PyMachine& p) {
+            p.m().step_over_breakpoint();  // one instruction: also the one a breakpoint sits on
             const RunEnd e = p.m().step();  // kCycleLimit here only means "go on"
             return e == RunEnd::kCycleLimit ? "stepped" : run_end_key(e);
-          }, "Executes one instruction: 'stepped', or why it stopped ('halted', 'illegal', 'bus_fault', ...).")
+          }, "Executes the instruction at PC (a breakpoint there does not hold it): 'stepped', or why it "
+             "stopped ('halted', 'illegal', 'bus_fault', ...).")
       .def("run_until_idle", [](PyMachine& p, uint64_t limit) { return run_end_key(p.run_until_idle(limit)); },
            "limit"_a, "Runs until the DSP sleeps in IDLE with nothing pending, or cycle `limit`.")
       .def_prop_ro("sleeping", &PyMachine::sleeping)
