@@ -3,6 +3,8 @@
 // drive the chip only through this class.
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -91,7 +93,13 @@ class Machine {
     observer_ = observer;
     observer_user_ = user;
   }
-  void add_breakpoint(uint32_t address) { breakpoints_.push_back(address & 0xFFFFFFu); }
+  // False when `address` has a breakpoint already (one per address).
+  bool add_breakpoint(uint32_t address) {
+    address &= 0xFFFFFFu;
+    if (std::find(breakpoints_.begin(), breakpoints_.end(), address) != breakpoints_.end()) return false;
+    breakpoints_.push_back(address);
+    return true;
+  }
   void clear_breakpoints() { breakpoints_.clear(); }
   // False when there was no breakpoint at `address`.
   bool remove_breakpoint(uint32_t address) { return std::erase(breakpoints_, address & 0xFFFFFFu) != 0; }

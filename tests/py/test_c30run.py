@@ -107,6 +107,24 @@ def test_debugger_delete_says_when_there_was_no_breakpoint(run_tool, program):
     assert "stopped: halted" in p.stdout
 
 
+def test_debugger_refuses_extra_words_and_keeps_one_breakpoint_and_watch_per_address(run_tool, program):
+    script = "c 5\nx result 3 junk\nr now\nb scale\nb scale\nw result\nw result\nunwatch result\nunwatch result\n" \
+             "delete scale\ndelete scale\nc\nq\n"
+    p = run_tool("c30run", program, "--debug", stdin=script)
+    assert p.returncode == 0, p.stderr
+    out = p.stdout.replace("(c30) ", "").splitlines()
+    scale, result = out[5].split()[-1], out[7].split()[-1]
+    assert out[2:13] == [
+        "error: unexpected '5': the command is `c`",
+        "error: unexpected 'junk': the command is `x ADDR|SYMBOL [N]`",
+        "error: unexpected 'now': the command is `r`",
+        f"breakpoint at {scale}", f"breakpoint at {scale} (already set)",
+        f"watching {result}", f"watching {result} (already)",
+        f"no longer watching {result}", f"error: no watchpoint at {result}",
+        f"breakpoint at {scale} removed", f"error: no breakpoint at {scale}"]  # one delete removes it: it was set once
+    assert "stopped: halted" in p.stdout and f"watchpoint {result}:" not in p.stdout  # unwatched: no report
+
+
 def test_debugger_counts_from_1_only(run_tool, program):
     # Negative, zero and non-numbers are refused, as --dump's COUNT is, and do nothing.
     script = "x result -1\nx result 0\nd start -2\nd start 0\ns -1\ns 0\ns 2x\nd start 16777217\ns 4294967296\n" \

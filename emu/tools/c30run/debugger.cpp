@@ -72,8 +72,8 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
   std::string line;
   while (out << "(c30) " << std::flush, std::getline(in, line)) {
     std::istringstream words(line);
-    std::string cmd, a, b;
-    words >> cmd >> a >> b;
+    std::string cmd, a, b, extra;
+    words >> cmd >> a >> b >> extra;
     if (cmd.empty()) continue;
     // gdb's long names for the one-letter commands.
     static const std::map<std::string, std::string> kLong = {
@@ -81,10 +81,26 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
         {"registers", "r"}, {"watch", "w"}, {"examine", "x"}, {"disassemble", "d"}, {"bt", "where"},
         {"backtrace", "where"}};
     if (const auto it = kLong.find(cmd); it != kLong.end()) cmd = it->second;
+    // What each command takes after its name: more is an error, not ignored (`c 5`, `x _x 3 junk`).
+    static const std::map<std::string, std::pair<int, const char*>> kArguments = {
+        {"q", {0, "q"}}, {"quit", {0, "quit"}}, {"help", {0, "help"}}, {"h", {0, "help"}},
+        {"where", {0, "where"}}, {"r", {0, "r"}}, {"c", {0, "c"}}, {"list", {1, "list [FILE:LINE|LINE]"}},
+        {"l", {1, "list [FILE:LINE|LINE]"}}, {"b", {1, "b ADDR|SYMBOL|FILE:LINE"}},
+        {"delete", {1, "delete ADDR|SYMBOL|FILE:LINE"}}, {"w", {1, "w ADDR|SYMBOL"}},
+        {"unwatch", {1, "unwatch ADDR|SYMBOL"}}, {"s", {1, "s [N]"}}, {"n", {1, "n [N]"}}, {"next", {1, "n [N]"}},
+        {"x", {2, "x ADDR|SYMBOL [N]"}}, {"d", {2, "d [ADDR|SYMBOL] [N]"}}};
+    if (const auto it = kArguments.find(cmd); it != kArguments.end()) {
+      const int given = a.empty() ? 0 : b.empty() ? 1 : extra.empty() ? 2 : 3;
+      if (given > it->second.first) {
+        const std::string& unexpected = given == 1 ? a : given == 2 ? b : extra;
+        out << "error: unexpected '" << unexpected << "': the command is `" << it->second.second << "`\n";
+        continue;
+      }
+    }
     if (cmd == "q" || cmd == "quit") return 0;
     if (cmd == "help" || cmd == "h") {
       out << "b ADDR|SYM|FILE:LINE  delete ADDR|FILE:LINE  s [N]  n [N]  c  r  x ADDR|SYM [N]  d [ADDR|SYM] [N]"
-             "  w ADDR|SYM  where  list [FILE:LINE|LINE]  q\n"
+             "  w ADDR|SYM  unwatch ADDR|SYM  where  list [FILE:LINE|LINE]  q\n"
              "(also: break, step, continue, regs, watch, examine, disassemble, bt, backtrace, quit)\n";
       continue;
     }
@@ -106,7 +122,7 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       }
       std::vector<uint32_t> done;  // the addresses given a breakpoint, or relieved of one
       for (uint32_t pc : at.addresses) {
-        if (cmd == "b") m.add_breakpoint(pc);
+        if (cmd == "b") m.add_breakpoint(pc);  // one per address: setting it again changes nothing
         else if (!m.remove_breakpoint(pc)) continue;
         done.push_back(pc);
       }
@@ -118,20 +134,26 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       out << ")\n";
       continue;
     }
-    if (cmd == "b" || cmd == "delete" || cmd == "w") {
+    if (cmd == "b" || cmd == "delete" || cmd == "w" || cmd == "unwatch") {
       if (!resolve(a, program, address)) {
         out << "error: " << unresolved(a) << "\n";
         continue;
       }
+      const auto watched = std::find_if(watches.begin(), watches.end(), [&](const Watch& w) { return w.address == address; });
       if (cmd == "b") {
-        m.add_breakpoint(address);
-        out << "breakpoint at " << format_word(address, 6) << "\n";
+        out << "breakpoint at " << format_word(address, 6) << (m.add_breakpoint(address) ? "" : " (already set)") << "\n";
       } else if (cmd == "delete") {
         if (m.remove_breakpoint(address)) out << "breakpoint at " << format_word(address, 6) << " removed\n";
         else out << "error: no breakpoint at " << format_word(address, 6) << "\n";
+      } else if (cmd == "w") {
+        const bool fresh = watched == watches.end();
+        if (fresh) watches.push_back({address, m.bus().peek(address)});  // (invalidates `watched`)
+        out << "watching " << format_word(address, 6) << (fresh ? "" : " (already)") << "\n";
+      } else if (watched != watches.end()) {
+        watches.erase(watched);
+        out << "no longer watching " << format_word(address, 6) << "\n";
       } else {
-        watches.push_back({address, m.bus().peek(address)});
-        out << "watching " << format_word(address, 6) << "\n";
+        out << "error: no watchpoint at " << format_word(address, 6) << "\n";
       }
       continue;
     }
