@@ -18,6 +18,25 @@ namespace {
 constexpr int kIdentical = 0;
 constexpr int kDiverged = 1;
 constexpr int kBadInput = 2;
+
+// A CLI11 check: the whole text is a finite number that `ok` accepts (NaN, "5x" and
+// out-of-range values are bad input, never a quiet change of mode).
+template <typename Ok>
+CLI::Validator number_in(const char* name, const std::string& expected, Ok ok) {
+  return CLI::Validator(
+      [expected, ok](std::string& v) {
+        double d = 0;
+        size_t used = 0;
+        try {
+          d = std::stod(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || !std::isfinite(d) || !ok(d)) return "expected " + expected + ", got '" + v + "'";
+        return std::string();
+      },
+      name);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,23 +49,9 @@ int main(int argc, char** argv) {
   std::string record_path;
   app.add_option("TRACE", trace_path, "candump .log or .log.gz written by the capture (its .json sidecar is read too)")->required();
   app.add_option("--firmware", firmware_path, "COFF executable to run (.out)")->required();
-  // A finite number >= 0 (NaN or a negative value would quietly turn the comparison off).
-  const CLI::Validator finite_non_negative(
-      [](std::string& v) {
-        double d = 0;
-        size_t used = 0;
-        try {
-          d = std::stod(v, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != v.size() || !std::isfinite(d) || d < 0) return "expected a finite number >= 0, got '" + v + "'";
-        return std::string();
-      },
-      "NUMBER>=0");
   app.add_option("--tolerance", tolerance,
                  "compare float fields numerically: pass when |actual - expected| <= this; prints RMS/max per signal")
-      ->check(finite_non_negative);
+      ->check(number_in("NUMBER>=0", "a finite number >= 0", [](double d) { return d >= 0; }));
   app.add_flag("--strict-timing", strict_timing, "a reply at another cycle than recorded is a divergence too");
   app.add_option("--tail-cycles", tail, "after the last message, cycles to wait for missing replies (default 1000000)")
       ->check(CLI::Validator(
@@ -58,21 +63,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-sidecar", no_sidecar, "ignore the sidecar: cycles from the 1 us timestamps (inexact)");
   CLI::Option* clock_option =
       app.add_option("--clock-mhz", clock_mhz, "CLKIN in MHz when there is no sidecar (default 40)")
-          ->check(CLI::Validator(
-              [](std::string& v) {  // a C30 runs at tens of MHz; 0 or less has no cycle length
-                double d = 0;
-                size_t used = 0;
-                try {
-                  d = std::stod(v, &used);
-                } catch (const std::exception&) {
-                  used = 0;
-                }
-                if (used != v.size() || !std::isfinite(d) || d <= 0 || d > 1000) {
-                  return "expected a CLKIN in MHz, above 0 and at most 1000, got '" + v + "'";
-                }
-                return std::string();
-              },
-              "MHZ"));
+          ->check(number_in("MHZ", "a CLKIN in MHz, above 0 and at most 1000",  // a C30 runs at tens of MHz
+                            [](double d) { return d > 0 && d <= 1000; }));
   app.add_option("--record", record_path,
                  "also write the replayed run (the posts and the firmware's actual replies) as a new trace: "
                  "re-records a golden trace for a changed firmware");
