@@ -389,6 +389,15 @@ bool Cpu::take_interrupt() {
 
 // Program errors TI forbids and whose effect it leaves undefined: stop with
 // a message instead of guessing (TI-UG 7-9 delay slots; 7-6 block ends).
+// Out of line and cold: building the message must not weigh on step(), which the run loops inline around.
+void Cpu::report_forbidden(const isa::DecodedInstruction& d, uint32_t pc, const char* why) {
+  isa::DisassemblyOptions options;  // the instruction (CALLEQ 0x000045), not its row (CALL<c>)
+  options.address = pc & kLow24;
+  char where[64];
+  std::snprintf(where, sizeof where, " at PC 0x%06X, cycle %llu: ", pc & kLow24, static_cast<unsigned long long>(cycle_));
+  fault_ = {isa::disassemble(d, options) + where + why, pc, cycle_};
+}
+
 const char* Cpu::forbidden_here(const isa::DecodedInstruction& d) const {
   if (delay_slots_ == 0 && !(s_.st & st::kRM)) return nullptr;  // the common case
   // Only program-control instructions can break these rules.
@@ -502,12 +511,7 @@ StopReason Cpu::step() {
   }
   info_.row = d.row;
   if (const char* why = (delay_slots_ == 0 && !(s_.st & st::kRM)) ? nullptr : forbidden_here(d)) {
-    isa::DisassemblyOptions options;  // the instruction (CALLEQ 0x000045), not its row (CALL<c>)
-    options.address = pc & kLow24;
-    char where[64];
-    std::snprintf(where, sizeof where, " at PC 0x%06X, cycle %llu: ", pc & kLow24,
-                  static_cast<unsigned long long>(cycle_));
-    fault_ = {isa::disassemble(d, options) + where + why, pc, cycle_};
+    report_forbidden(d, pc, why);
     return StopReason::kIllegal;
   }
 

@@ -270,6 +270,7 @@ class Cpu {
   }
   bool halts_here(const isa::DecodedInstruction& d) const;
   const char* forbidden_here(const isa::DecodedInstruction& d) const;
+  [[gnu::cold, gnu::noinline]] void report_forbidden(const isa::DecodedInstruction& d, uint32_t pc, const char* why);
 
   Bus& bus_;
   CpuState s_;
