@@ -101,6 +101,13 @@ RunResult run_experiment(const ExperimentConfig& config, const std::string& cont
     if (!reply.replied)
       result.incidents.push_back({t, k, reply.post_cycle + result.cycles_per_sample,
                                   "deadline miss: no torque reply before the next sample; the last torque is held"});
+    for (const link::SampleReply::Late& l : reply.late) {
+      std::ostringstream s;
+      s << "late reply: the torque for sample " << l.index << " came at cycle " << l.cycle << ", "
+        << l.cycle - l.deadline << " cycles after its deadline (status 0x" << std::hex << l.status
+        << "); not applied";
+      result.incidents.push_back({t, k, l.cycle, s.str()});
+    }
     if (reply.replied && reply.status != 0) {
       std::ostringstream s;
       s << "the controller reported status 0x" << std::hex << reply.status;

@@ -110,6 +110,8 @@ void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig&
                   static_cast<unsigned long long>(s.cycles_max), 100.0 * s.budget_used_max,
                   static_cast<unsigned long long>(s.cycles_per_sample), config.sample_period * 1e3, s.clock_mhz);
     out << line;
+    // A sample the DSP did not finish is timed to its deadline: the work took longer than shown.
+    if (s.deadline_misses) out << "  (at least: a missed sample's cycles stop at its deadline; incidents.csv has each late reply's cycle)\n";
   }
   std::snprintf(line, sizeof line, "  deadline misses %u%s, mailbox overruns %u, late replies %llu%s\n",
                 s.deadline_misses, s.deadline_misses ? (" (first at " + std::to_string(s.first_miss_t) + " s)").c_str() : "",

@@ -39,6 +39,15 @@ struct SampleReply {
   uint64_t reply_cycle = 0;           // DSP cycle of the doorbell
   uint64_t busy_cycles = 0;           // post to the DSP's return to IDLE
   bool overrun = false;               // the post was rejected: the inbound FIFO was full
+  // TORQUE replies to earlier samples that came during this exchange, after their
+  // deadlines (DspLink): counted and reported, never applied.
+  struct Late {
+    uint32_t index = 0;     // the sample it answers
+    uint64_t cycle = 0;     // its doorbell
+    uint64_t deadline = 0;  // that sample's deadline (the next sample's post)
+    uint32_t status = 0;
+  };
+  std::vector<Late> late;
 };
 
 class ControllerLink {

@@ -1,6 +1,7 @@
 #include "host/link/dsp_link.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,10 +18,11 @@ DspLink::DspLink(const coff::File& firmware, DspLinkConfig config, trace::TraceW
       capture_(*machine_, capture) {
   const double cycles = config_.sample_period / machine_->cycle_seconds();
   cycles_per_sample_ = static_cast<uint64_t>(std::llround(cycles));
-  if (cycles_per_sample_ == 0 || std::fabs(cycles - static_cast<double>(cycles_per_sample_)) > 1e-6 * cycles) {
+  // Exact up to the rounding of the division (1e-12 relative): 30000001 Hz gives 15000.0005 cycles, refused.
+  if (cycles_per_sample_ == 0 || std::fabs(cycles - static_cast<double>(cycles_per_sample_)) > 1e-12 * cycles) {
     std::ostringstream m;
-    m << "the sample period " << config_.sample_period << " s is not a whole number of DSP cycles ("
-      << cycles << " cycles at CLKIN " << config_.machine.clkin_hz / 1e6 << " MHz)";
+    m << std::setprecision(12) << "the sample period " << config_.sample_period
+      << " s is not a whole number of DSP cycles (" << cycles << " cycles at CLKIN " << config_.machine.clkin_hz / 1e6 << " MHz)";
     throw std::runtime_error(m.str());
   }
   std::string error;
@@ -89,10 +91,20 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   SampleReply reply;
   const uint64_t post_cycle = start_cycle_ + uint64_t{input.index} * cycles_per_sample_;
   const uint64_t deadline = post_cycle + cycles_per_sample_;
+  // A TORQUE for an earlier sample comes after that sample's deadline: late.
+  auto late = [&](const sim::MailboxMessage& r) {
+    ++late_replies_;
+    SampleReply::Late l;
+    l.index = r.words.size() > SCARA_TORQUE_INDEX ? r.words[SCARA_TORQUE_INDEX] : 0;
+    l.cycle = r.cycle;
+    l.deadline = start_cycle_ + (uint64_t{l.index} + 1) * cycles_per_sample_;
+    l.status = r.words.size() > SCARA_TORQUE_STATUS ? r.words[SCARA_TORQUE_STATUS] : 0;
+    reply.late.push_back(l);
+  };
   // Finish whatever the DSP still does (an overdue sample), then idle to the post.
   check(machine_->run_until(post_cycle), "the wait for a sample");
   for (const sim::MailboxMessage& r : take())
-    if (r.type == SCARA_MSG_TORQUE) ++late_replies_;
+    if (r.type == SCARA_MSG_TORQUE) late(r);
   std::vector<uint32_t> words(SCARA_SAMPLE_WORDS);
   words[SCARA_SAMPLE_INDEX] = input.index;
   for (size_t i = 0; i < input.joints.size(); ++i) words[SCARA_SAMPLE_JOINT0 + i] = to_c30_word(input.joints[i]);
@@ -101,8 +113,11 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   check(machine_->run_until_idle(deadline), "a sample");
   reply.busy_cycles = machine_->cycle() - post_cycle;
   for (const sim::MailboxMessage& r : take()) {
-    if (r.type != SCARA_MSG_TORQUE || r.words.size() != SCARA_TORQUE_WORDS || r.words[SCARA_TORQUE_INDEX] != input.index)
+    if (r.type != SCARA_MSG_TORQUE || r.words.size() != SCARA_TORQUE_WORDS) continue;
+    if (r.words[SCARA_TORQUE_INDEX] != input.index) {  // the DSP finished an overdue sample first
+      late(r);
       continue;
+    }
     reply.replied = true;
     reply.reply_cycle = r.cycle;
     reply.status = r.words[SCARA_TORQUE_STATUS];

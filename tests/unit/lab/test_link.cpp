@@ -92,6 +92,12 @@ TEST_CASE("a sample period that is not a whole number of DSP cycles is refused",
   link::DspLinkConfig c;
   c.sample_period = 1.00001e-3;
   CHECK_THROWS_WITH(link::DspLink(firmware(), c), Catch::Contains("not a whole number of DSP cycles"));
+  // Half a thousandth of a cycle off is off too (a 1e-6 tolerance had let 15000.0005 through).
+  c.sample_period = 1e-3;
+  c.machine.clkin_hz = 30000001;
+  CHECK_THROWS_WITH(link::DspLink(firmware(), c), Catch::Contains("(15000.0005 cycles at CLKIN 30.000001 MHz)"));
+  c.machine.clkin_hz = 33e6;  // 16500 cycles exactly
+  CHECK_NOTHROW(link::DspLink(firmware(), c));
 }
 
 TEST_CASE("T1.3: the DSP's torques match a float64 reference of §1.3.6 on 3 s of trajectory B", "[lab][link][T1.3]") {
@@ -180,6 +186,20 @@ TEST_CASE("a controller slower than the sample period: deadline misses and overr
   bool saw_miss = false;
   for (const Incident& i : r.run.incidents) saw_miss |= i.what.rfind("deadline miss", 0) == 0 && i.cycle > 0;
   CHECK(saw_miss);
+  // The replies the DSP sends after their deadlines are counted as late, one incident each at
+  // its doorbell's cycle, and never applied (they had been dropped uncounted).
+  CHECK(r.summary.late_replies > 0);
+  size_t late = 0;
+  for (const Incident& i : r.run.incidents) {
+    if (i.what.rfind("late reply: the torque for sample ", 0) != 0) continue;
+    ++late;
+    CHECK(i.what.find("cycles after its deadline") != std::string::npos);
+    CHECK(i.cycle > 0);
+  }
+  CHECK(late == r.summary.late_replies);
+  size_t replied = 0;
+  for (const auto& row : r.run.rows) replied += !row.missed;
+  CHECK(replied + late + r.summary.overruns <= r.run.rows.size() + 1);  // each accepted sample answered once at most
   // A missed sample holds the torque applied before it.
   for (size_t k = 1; k + 1 < r.run.rows.size(); ++k) {
     if (r.run.rows[k].missed && r.run.rows[k - 1].missed) CHECK(r.run.rows[k + 1].tau == r.run.rows[k].tau);
