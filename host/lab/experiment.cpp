@@ -102,6 +102,8 @@ RunResult run_experiment(const ExperimentConfig& config, const std::string& cont
       result.incidents.push_back({t, k, reply.post_cycle + result.cycles_per_sample,
                                   "deadline miss: no torque reply before the next sample; the last torque is held"});
     for (const link::SampleReply::Late& l : reply.late) {
+      // The sample it answers was a miss; its row now says when the doorbell really came.
+      if (l.index < result.rows.size()) result.rows[l.index].reply_cycles = l.cycle - l.post;
       std::ostringstream s;
       s << "late reply: the torque for sample " << l.index << " came at cycle " << l.cycle << ", "
         << l.cycle - l.deadline << " cycles after its deadline (status 0x" << std::hex << l.status

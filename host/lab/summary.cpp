@@ -111,7 +111,14 @@ void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig&
                   static_cast<unsigned long long>(s.cycles_per_sample), config.sample_period * 1e3, s.clock_mhz);
     out << line;
     // A sample the DSP did not finish is timed to its deadline: the work took longer than shown.
-    if (s.deadline_misses) out << "  (at least: a missed sample's cycles stop at its deadline; incidents.csv has each late reply's cycle)\n";
+    if (s.deadline_misses) {
+      std::snprintf(line, sizeof line,
+                    "  (at least: a missed sample's busy cycles stop at its deadline; the slowest reply came %llu cycles "
+                    "after its post, %.2f %% of the period)\n",
+                    static_cast<unsigned long long>(s.reply_cycles_max),
+                    100.0 * static_cast<double>(s.reply_cycles_max) / static_cast<double>(s.cycles_per_sample));
+      out << line;
+    }
   }
   std::snprintf(line, sizeof line, "  deadline misses %u%s, mailbox overruns %u, late replies %llu%s\n",
                 s.deadline_misses, s.deadline_misses ? (" (first at " + std::to_string(s.first_miss_t) + " s)").c_str() : "",

@@ -44,7 +44,8 @@ struct SampleReply {
   struct Late {
     uint32_t index = 0;     // the sample it answers
     uint64_t cycle = 0;     // its doorbell
-    uint64_t deadline = 0;  // that sample's deadline (the next sample's post)
+    uint64_t post = 0;      // that sample's post
+    uint64_t deadline = 0;  // and its deadline (the next sample's post)
     uint32_t status = 0;
   };
   std::vector<Late> late;

@@ -97,7 +97,8 @@ SampleReply DspLink::exchange(const SampleInput& input) {
     SampleReply::Late l;
     l.index = r.words.size() > SCARA_TORQUE_INDEX ? r.words[SCARA_TORQUE_INDEX] : 0;
     l.cycle = r.cycle;
-    l.deadline = start_cycle_ + (uint64_t{l.index} + 1) * cycles_per_sample_;
+    l.post = start_cycle_ + uint64_t{l.index} * cycles_per_sample_;
+    l.deadline = l.post + cycles_per_sample_;
     l.status = r.words.size() > SCARA_TORQUE_STATUS ? r.words[SCARA_TORQUE_STATUS] : 0;
     reply.late.push_back(l);
   };

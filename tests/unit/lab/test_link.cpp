@@ -197,6 +197,16 @@ TEST_CASE("a controller slower than the sample period: deadline misses and overr
     CHECK(i.cycle > 0);
   }
   CHECK(late == r.summary.late_replies);
+  // The missed sample a late reply answers records when its doorbell came: later than a period.
+  size_t late_rows = 0;
+  for (const auto& row : r.run.rows) {
+    if (row.missed && row.reply_cycles > 0) {
+      ++late_rows;
+      CHECK(row.reply_cycles > r.run.cycles_per_sample);
+    }
+  }
+  CHECK(late_rows == late);
+  CHECK(r.summary.reply_cycles_max > r.run.cycles_per_sample);
   size_t replied = 0;
   for (const auto& row : r.run.rows) replied += !row.missed;
   CHECK(replied + late + r.summary.overruns <= r.run.rows.size() + 1);  // each accepted sample answered once at most
