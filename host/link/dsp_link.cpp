@@ -96,6 +96,7 @@ SampleReply DspLink::exchange(const SampleInput& input) {
     ++late_replies_;
     SampleReply::Late l;
     l.index = r.words.size() > SCARA_TORQUE_INDEX ? r.words[SCARA_TORQUE_INDEX] : 0;
+    if (l.index >= input.index) return;  // not an earlier sample's (a firmware's bad index): counted only
     l.cycle = r.cycle;
     l.post = start_cycle_ + uint64_t{l.index} * cycles_per_sample_;
     l.deadline = l.post + cycles_per_sample_;
