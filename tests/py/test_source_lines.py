@@ -274,6 +274,14 @@ int main(void)
 """
 
 
+def debug_c(run_tool, tmp_path, name, source, level, script):
+    """Compiles SOURCE as tmp_path/NAME.c with -g at LEVEL and runs SCRIPT in c30run's debugger there."""
+    (tmp_path / f"{name}.c").write_text(source)
+    out = tmp_path / f"{name}.out"
+    assert run_tool("c30cc", level, "-g", tmp_path / f"{name}.c", "-o", out).returncode == 0
+    return run_tool("c30run", out, "--debug", stdin=script, cwd=tmp_path)
+
+
 def stop_cycles(stdout):
     return [int(n) for n in re.findall(r"^(?:\(c30\) )?cycle (\d+)  PC ", stdout, re.M)]
 
@@ -282,10 +290,7 @@ def stop_cycles(stdout):
 def test_debugger_steps_off_a_breakpoint_a_step_ended_on(run_tool, tmp_path, level):
     # A `n` or `s` that ends on a breakpoint (line 13, once per pass) stops there
     # quietly; the command after it runs on from it instead of reporting it again.
-    (tmp_path / "fir.c").write_text(FIR)
-    out = tmp_path / "fir.out"
-    assert run_tool("c30cc", level, "-g", tmp_path / "fir.c", "-o", out).returncode == 0
-    p = run_tool("c30run", out, "--debug", stdin="b fir.c:13\nc\nn\nn\nn\nn\ns\nc\ns\ns 3\nc\nq\n", cwd=tmp_path)
+    p = debug_c(run_tool, tmp_path, "fir", FIR, level, "b fir.c:13\nc\nn\nn\nn\nn\ns\nc\ns\ns 3\nc\nq\n")
     assert p.returncode == 0, p.stderr
     cycles = stop_cycles(p.stdout)
     assert len(cycles) == 11  # reset, then one stop per command
@@ -315,10 +320,7 @@ int main(void)
 
 @pytest.mark.parametrize("level", ["-O0", "-O1", "-O2"])
 def test_debugger_next_from_a_return_steps_over_the_callers_next_call(run_tool, tmp_path, level):
-    (tmp_path / "nest.c").write_text(NESTED)
-    out = tmp_path / "nest.out"
-    assert run_tool("c30cc", level, "-g", tmp_path / "nest.c", "-o", out).returncode == 0
-    p = run_tool("c30run", out, "--debug", stdin="b nest.c:4\nc\nn\nn\nq\n", cwd=tmp_path)
+    p = debug_c(run_tool, tmp_path, "nest", NESTED, level, "b nest.c:4\nc\nn\nn\nq\n")
     # f returns into the middle of line 12, which then calls g: g's line is inside a call, so 13.
     assert [int(n) for n in re.findall(r"^(?:\(c30\) )?at nest\.c:(\d+) ", p.stdout, re.M)] == [4, 13, 14]
 
@@ -369,10 +371,7 @@ CRT0_FRAME = "00004B  _c_int00+11"
 
 @pytest.mark.parametrize("level", ["-O0", "-O1", "-O2"])
 def test_debugger_where_in_a_recursion_three_deep(run_tool, tmp_path, level):
-    (tmp_path / "rec.c").write_text(RECURSION)
-    out = tmp_path / "rec.out"
-    assert run_tool("c30cc", level, "-g", tmp_path / "rec.c", "-o", out).returncode == 0
-    p = run_tool("c30run", out, "--debug", stdin="b rec.c:6\nc\nwhere\nq\n", cwd=tmp_path)
+    p = debug_c(run_tool, tmp_path, "rec", RECURSION, level, "b rec.c:6\nc\nwhere\nq\n")
     assert p.returncode == 0, p.stderr
     # Line 6 first runs in sum(1), called from sum(2), called from sum(3), called from main.
     [frames] = backtraces(p.stdout)
@@ -402,10 +401,7 @@ int main(void) {
 
 @pytest.mark.parametrize("level", ["-O1", "-O2"])
 def test_debugger_where_shows_an_interrupt_handler_and_its_call(run_tool, tmp_path, level):
-    (tmp_path / "isr.c").write_text(ISR_CALLS)
-    out = tmp_path / "isr.out"
-    assert run_tool("c30cc", level, "-g", tmp_path / "isr.c", "-o", out).returncode == 0
-    p = run_tool("c30run", out, "--debug", stdin="b _tick\nb _bump\nc\nwhere\nc\nwhere\nq\n", cwd=tmp_path)
+    p = debug_c(run_tool, tmp_path, "isr", ISR_CALLS, level, "b _tick\nb _bump\nc\nwhere\nc\nwhere\nq\n")
     assert p.returncode == 0, p.stderr
     tick, bump = (a.upper() for a in re.findall(r"^(?:\(c30\) )?breakpoint at 0x([0-9a-fA-F]{6})$", p.stdout, re.M))
     entry, inside = backtraces(p.stdout)
