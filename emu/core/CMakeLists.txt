@@ -12,6 +12,7 @@ add_library(c30_core STATIC
   instruction_cache.cpp
   loader.cpp
   pipeline_model.cpp
+  timing_memo.cpp
 )
 target_include_directories(c30_core PUBLIC ${PROJECT_SOURCE_DIR}/emu)
 target_link_libraries(c30_core PUBLIC c30_isa c30_arith c30_coff PRIVATE c30_warnings)

@@ -11,27 +11,24 @@ void InstructionCache::clear() {
   mru_ = 0;
 }
 
-CacheOutcome InstructionCache::fetch(uint32_t address, uint32_t st) {
-  if (!(st & st::kCE)) return CacheOutcome::kBypass;
+// Everything but a hit in the most recently used segment (fetch()).
+CacheOutcome InstructionCache::fetch_other(uint32_t address, uint32_t st) {
   const bool frozen = (st & st::kCF) != 0;
-  const uint32_t tag = (address >> 5) & 0x7FFFF;
+  const uint32_t tag = tag_of(address);
   const uint32_t word = 1u << (address & 31u);
   for (int i = 0; i < 2; ++i) {
     Segment& s = segments_[static_cast<std::size_t>(i)];
     if (s.tag != tag) continue;
     if (s.present & word) {
-      ++hits_;
       if (!frozen) mru_ = i;
       return CacheOutcome::kHit;
     }
-    ++misses_;
     if (!frozen) {
       s.present |= word;  // subsegment miss: fetch and keep the word
       mru_ = i;
     }
     return CacheOutcome::kWordMiss;
   }
-  ++misses_;
   if (!frozen) {  // segment miss: replace the least recently used segment
     const int lru = 1 - mru_;
     Segment& s = segments_[static_cast<std::size_t>(lru)];

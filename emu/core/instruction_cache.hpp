@@ -6,7 +6,10 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+
+#include "arith/status.hpp"
 
 namespace c30::core {
 
@@ -16,22 +19,31 @@ class InstructionCache {
  public:
   InstructionCache() { clear(); }
 
+  bool operator==(const InstructionCache&) const = default;
+
   // Reset state: all present flags clear, segment 0 most recently used (UG 4-20).
   void clear();
-  // One fetch from external memory at `address` with the current ST.
-  CacheOutcome fetch(uint32_t address, uint32_t st);
-
-  uint64_t hits() const { return hits_; }
-  uint64_t misses() const { return misses_; }
+  // One fetch from external memory at `address` with the current ST. A hit in
+  // the most recently used segment (the common case: straight-line code and
+  // loops) changes nothing, frozen or not, so it is answered here.
+  CacheOutcome fetch(uint32_t address, uint32_t st) {
+    if (!(st & st::kCE)) return CacheOutcome::kBypass;
+    const Segment& m = segments_[static_cast<std::size_t>(mru_)];
+    if (m.tag == tag_of(address) && ((m.present >> (address & 31u)) & 1u)) return CacheOutcome::kHit;
+    return fetch_other(address, st);
+  }
 
  private:
+  static uint32_t tag_of(uint32_t address) { return (address >> 5) & 0x7FFFF; }
+  CacheOutcome fetch_other(uint32_t address, uint32_t st);
+
   struct Segment {
     uint32_t tag = 0xFFFFFFFF;  // address bits 23-5
     uint32_t present = 0;       // bit n = word n present
+    bool operator==(const Segment&) const = default;
   };
   std::array<Segment, 2> segments_{};
   int mru_ = 0;  // the other segment is the LRU one
-  uint64_t hits_ = 0, misses_ = 0;
 };
 
 }  // namespace c30::core

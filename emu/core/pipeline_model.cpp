@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "isa/registers.hpp"
 
 namespace c30::core {
 
@@ -10,11 +9,8 @@ namespace {
 
 using isa::TimingClass;
 
-constexpr uint32_t kGroup1 = 0xFF00u | (1u << isa::reg::kIR0) | (1u << isa::reg::kIR1) | (1u << isa::reg::kBK);
-constexpr uint32_t kGroup2 = 1u << isa::reg::kDP;
-constexpr uint32_t kGroup3 = 1u << isa::reg::kSP;
-constexpr std::array<uint32_t, 3> kGroups = {kGroup1, kGroup2, kGroup3};
-constexpr uint32_t kAnyGroup = kGroup1 | kGroup2 | kGroup3;
+constexpr const std::array<uint32_t, 3>& kGroups = kRegisterGroups;  // timing_memo.hpp
+constexpr uint32_t kAnyGroup = kAnyRegisterGroup;
 
 // Instructions that change the PC the standard way: the next fetch waits for
 // their execute stage (UG 7-9: branches, calls, returns, traps, repeats).
@@ -59,9 +55,12 @@ void PipelineModel::reset() {
   group_ready_.fill(0);
   slots_.fill(Slot{});
   stats_ = CycleStats{};
-  previous_repeat_single_ = false;
   retired_any_ = false;
   control_changes_ = {};
+  memo_.clear();
+  memo_state_ = MemoState::kOff;
+  memo_enabled_ = memo_allowed_;
+  memo_counts_ = {};
 }
 
 // How a fetch starting at `fetch_cycle` is timed: as the CPU classified it
@@ -74,7 +73,13 @@ Access PipelineModel::fetch_timing(const StepInfo& step, uint64_t fetch_cycle) c
   return step.fetch_where;
 }
 
-uint64_t PipelineModel::first_free(Resource r, uint64_t t, uint32_t length) const {
+uint64_t PipelineModel::first_free(Resource r, uint64_t t, uint32_t length) {
+  // The DMA asks about the reservations themselves, which a memo replay does
+  // not make: the memo stays off from the first question on (until reset).
+  if (memo_enabled_) {
+    leave_memo();
+    memo_enabled_ = false;
+  }
   if (r == Resource::kNone) return t;
   const auto ri = static_cast<size_t>(r);
   for (uint64_t start = t;; ++start) {
@@ -129,23 +134,127 @@ void PipelineModel::commit(const Charges& pending, uint64_t stall_cycles) {
   }
 }
 
-// While the CPU idles or waits, nothing moves: the pipeline restarts at `cycle`.
+// While the CPU idles or waits, nothing moves: the pipeline restarts at `cycle`,
+// empty, and a memo segment starts there.
 void PipelineModel::idle_until(uint64_t cycle) {
   if (cycle <= last_.done) return;
+  if (memo_state_ == MemoState::kReplay) cache_ = memo_[memo_node_].cache;  // what the replay did not keep
+  memo_state_ = MemoState::kOff;
   fetch_barrier_ = cycle;
   barrier_is_branch_ = false;
   last_.fetch = last_.decode = last_.read = last_.execute = last_.done = cycle;
+  if (memo_enabled_ && retired_any_) begin_segment(cycle);
+}
+
+void PipelineModel::clear_cache() {
+  leave_memo();  // a key does not say that the cache was cleared before it
+  cache_.clear();
+}
+
+void PipelineModel::set_memo(bool on) {
+  memo_allowed_ = on;
+  if (!on) {
+    leave_memo();
+    memo_enabled_ = false;
+  }
 }
 
 uint64_t PipelineModel::enter_interrupt(const StepInfo& step, uint32_t st_at_fetch) {
+  leave_memo();
   last_stalls_.fill(0);
   return account<true>(step, st_at_fetch);
 }
 
+// The replay is the common case of a controller's interrupt; everything else
+// is out of line so that it stays short.
 uint64_t PipelineModel::retire(const StepInfo& step, uint32_t st_at_fetch) {
+  if (memo_state_ == MemoState::kOff) return retire_by_rules(step, st_at_fetch);
+  TimingKey key;
+  const bool covered = TimingKey::of(step, st_at_fetch, key);
+  if (memo_state_ == MemoState::kReplay && covered) {
+    const uint32_t next = memo_.child(memo_node_, key);
+    if (next != TimingMemo::kNone) [[likely]] {
+      replay(next);
+      return last_.done;
+    }
+  }
+  return retire_and_record(step, st_at_fetch, covered, key);
+}
+
+uint64_t PipelineModel::retire_and_record(const StepInfo& step, uint32_t st_at_fetch, bool covered,
+                                          const TimingKey& key) {
+  if (!covered) {
+    leave_memo();
+    return retire_by_rules(step, st_at_fetch);
+  }
+  if (memo_state_ == MemoState::kReplay) rebuild();  // a new path from here: the rules take over, the memo records it
+  const uint64_t hits = stats_.cache_hits, misses = stats_.cache_misses;
+  const uint64_t done = retire_by_rules(step, st_at_fetch);
+  record(key, step.row, stats_.cache_hits != hits, stats_.cache_misses != misses);
+  return done;
+}
+
+uint64_t PipelineModel::retire_by_rules(const StepInfo& step, uint32_t st_at_fetch) {
   last_stalls_.fill(0);
   if (step.interrupt_taken) account<true>(step, st_at_fetch);
   return account<false>(step, st_at_fetch);
+}
+
+// ---- The segment memo (timing_memo.hpp) ----
+
+void PipelineModel::begin_segment(uint64_t wake) {
+  const uint32_t root = memo_.root(cache_);
+  if (root == TimingMemo::kNone) return;
+  memo_wake_ = wake;
+  memo_start_ = {last_, fetch_barrier_, barrier_is_branch_, group_ready_, cache_, stats_};
+  memo_node_ = root;
+  memo_state_ = MemoState::kReplay;
+}
+
+// The state the rules would have reached on the path replayed so far: the
+// segment's start state, then the rules over the path's keys.
+void PipelineModel::rebuild() {
+  last_ = memo_start_.last;
+  fetch_barrier_ = memo_start_.fetch_barrier;
+  barrier_is_branch_ = memo_start_.barrier_is_branch;
+  group_ready_ = memo_start_.group_ready;
+  cache_ = memo_start_.cache;
+  stats_ = memo_start_.stats;
+  for (const uint32_t node : memo_.path_to(memo_node_)) {
+    const TimingMemo::Node& n = memo_[node];
+    retire_by_rules(n.key.step_info(n.row), n.key.st());
+  }
+  memo_state_ = MemoState::kRecord;
+  ++memo_counts_.rebuilds;
+}
+
+void PipelineModel::record(const TimingKey& key, const isa::InstructionRow* row, bool hit, bool miss) {
+  const uint64_t w = memo_wake_;
+  // Offsets are 32-bit: a segment longer than that (a program that never
+  // idles for minutes of emulated time) is not remembered further.
+  if (memo_.full() || last_.done - w > UINT32_MAX || fetch_barrier_ < w) {
+    memo_state_ = MemoState::kOff;
+    return;
+  }
+  TimingMemo::Node n;
+  n.key = key;
+  n.row = row;
+  n.decode = static_cast<uint32_t>(last_.decode - w);
+  n.done = static_cast<uint32_t>(last_.done - w);
+  n.barrier = static_cast<uint32_t>(fetch_barrier_ - w);
+  n.cache_hit = hit;
+  n.cache_miss = miss;
+  n.stalls = last_stalls_;
+  n.stalled = std::any_of(n.stalls.begin(), n.stalls.end(), [](uint16_t c) { return c != 0; });
+  n.cache = cache_;
+  memo_node_ = memo_.add(memo_node_, n);
+  ++memo_counts_.recorded;
+}
+
+// Back to the rules alone until the next idle, with the state they would have.
+void PipelineModel::leave_memo() {
+  if (memo_state_ == MemoState::kReplay) rebuild();
+  memo_state_ = MemoState::kOff;
 }
 
 // One instruction (or, with `pseudo_interrupt`, the interrupt entry before it,
@@ -155,9 +264,12 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   const Timing prev = last_;
   Timing t;
   // Candidate stall causes, by StallCause (locals: most instructions have none).
-  uint64_t branch = 0, registers = 0, memory = 0, wait = 0, miss = 0, interlock = 0;
+  uint64_t branch = 0, registers = 0, memory = 0, wait = 0, miss = 0;
   const TimingClass timing = pseudo_interrupt ? TimingClass::kTrap
                                               : (step.row ? step.row->timing : TimingClass::kSingleCycle);
+  // The accesses as locals: reserve() writes this model's slots, which the
+  // compiler cannot tell apart from `step`, so it would reload them.
+  const MemoryAccess* const accesses = step.accesses.data();
   const uint8_t first_access = pseudo_interrupt ? 0 : step.interrupt_accesses;
   const uint8_t end_access = pseudo_interrupt ? step.interrupt_accesses : step.access_count;
 
@@ -166,47 +278,51 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   const uint64_t stage_free = prev.decode;
   t.fetch = std::max(stage_free, fetch_barrier_);
   if (fetch_barrier_ > stage_free && barrier_is_branch_) branch = fetch_barrier_ - stage_free;
-  uint64_t fetched = t.fetch;
+  uint64_t fetched = t.fetch + 1;  // RPTS repetitions and the interrupt entry need no fetch
   if (!pseudo_interrupt && step.fetched) {
     // Classified once per record (Cpu::step), with the bus-control values in force when the fetch began.
     const Access where = t.fetch < control_changes_[1].effective ? fetch_timing(step, t.fetch) : step.fetch_where;
     const bool external = where.resource == Resource::kPrimaryBus || where.resource == Resource::kExpansionBus;
-    CacheOutcome c = CacheOutcome::kBypass;
-    if (external) c = cache_.fetch(step.pc, st);
+    const CacheOutcome c = external ? cache_.fetch(step.pc, st) : CacheOutcome::kBypass;
     if (c == CacheOutcome::kHit) {
       ++stats_.cache_hits;
-      fetched = t.fetch + 1;
     } else {
-      if (c != CacheOutcome::kBypass) ++stats_.cache_misses;
       const uint64_t start = reserve(where.resource, t.fetch, 1u + where.wait_states);
-      memory += start - t.fetch;
-      (c == CacheOutcome::kBypass ? wait : miss) += where.wait_states;
+      memory = start - t.fetch;
+      if (c == CacheOutcome::kBypass) {
+        wait = where.wait_states;
+      } else {
+        ++stats_.cache_misses;
+        miss = where.wait_states;
+      }
       fetched = start + 1 + where.wait_states;
     }
-  } else {
-    fetched = t.fetch + 1;  // RPTS repetitions and the interrupt entry need no fetch
   }
 
   // ---- Decode: after the fetch, once the previous instruction moved on to
   // read, and not before the registers it addresses with are written (UG 8-6).
   t.decode = std::max(fetched, prev.read);
-  uint64_t registers_ready = 0;
-  if (step.address_registers_used & kAnyGroup) {
+  if (!pseudo_interrupt && (step.address_registers_used & kAnyGroup)) {
+    uint64_t registers_ready = 0;
     for (size_t g = 0; g < kGroups.size(); ++g) {
       if (step.address_registers_used & kGroups[g]) registers_ready = std::max(registers_ready, group_ready_[g]);
     }
-  }
-  if (!pseudo_interrupt && registers_ready > t.decode) {
-    registers = registers_ready - t.decode;
-    t.decode = registers_ready;
+    if (registers_ready > t.decode) {
+      registers = registers_ready - t.decode;
+      t.decode = registers_ready;
+    }
   }
 
   // ---- Read: memory operands in program order; each waits for its resource.
   t.read = std::max(t.decode + 1, prev.execute);
   uint64_t read_done = t.read + 1;
+  bool any_write = false;
   for (uint8_t i = first_access; i < end_access; ++i) {
-    const MemoryAccess& a = step.accesses[i];
-    if (a.write) continue;
+    const MemoryAccess& a = accesses[i];
+    if (a.write) {
+      any_write = true;
+      continue;
+    }
     const uint64_t start = reserve(a.where.resource, t.read, 1u + a.where.wait_states);
     memory += start - t.read;
     wait += a.where.wait_states;
@@ -215,20 +331,21 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
 
   // ---- Execute: one instruction at a time; results and memory writes.
   t.execute = std::max(read_done, prev.done);
-  uint64_t execute_cycles = timing == TimingClass::kTrap ? 2 : 1;  // TRAP: 5 cycles (UG 13-243)
-  if (!pseudo_interrupt) execute_cycles += step.wait_cycles;
-  if (!pseudo_interrupt) interlock = step.wait_cycles;
-  t.done = t.execute + execute_cycles;
-  for (uint8_t i = first_access; i < end_access; ++i) {
-    const MemoryAccess& a = step.accesses[i];
-    if (!a.write) continue;
-    const uint64_t start = reserve(a.where.resource, t.execute, 1u + a.where.wait_states);
-    memory += start - t.execute;
-    wait += a.where.wait_states;
-    t.done = std::max(t.done, start + 1 + a.where.wait_states);
-    if (a.address == Bus::kPrimaryBusControl || a.address == Bus::kExpansionBusControl) {
-      control_changes_[0] = control_changes_[1];
-      control_changes_[1] = {start + 1 + a.where.wait_states, bus_.controls_before_write()};
+  // TRAP: 5 cycles (UG 13-243); an interlocked instruction's handshake waits.
+  const uint64_t interlock = pseudo_interrupt ? 0 : step.wait_cycles;
+  t.done = t.execute + (timing == TimingClass::kTrap ? 2 : 1) + interlock;
+  if (any_write) {
+    for (uint8_t i = first_access; i < end_access; ++i) {
+      const MemoryAccess& a = accesses[i];
+      if (!a.write) continue;
+      const uint64_t start = reserve(a.where.resource, t.execute, 1u + a.where.wait_states);
+      memory += start - t.execute;
+      wait += a.where.wait_states;
+      t.done = std::max(t.done, start + 1 + a.where.wait_states);
+      if (a.address == Bus::kPrimaryBusControl || a.address == Bus::kExpansionBusControl) {
+        control_changes_[0] = control_changes_[1];
+        control_changes_[1] = {start + 1 + a.where.wait_states, bus_.controls_before_write()};
+      }
     }
   }
 
@@ -241,7 +358,7 @@ uint64_t PipelineModel::account(const StepInfo& step, uint32_t st) {
   // (the pipeline fill before the very first one is not a stall).
   const uint64_t expected = retired_any_ ? prev.done + 1 : 4;
   static_assert(static_cast<size_t>(StallCause::kCount) == 7, "one local per cause above");
-  if (t.done > expected) commit({branch, registers, memory, wait, miss, interlock, 0}, t.done - expected);
+  if (t.done > expected) [[unlikely]] commit({branch, registers, memory, wait, miss, interlock, 0}, t.done - expected);
   retired_any_ = true;
   if (pseudo_interrupt || kDrains[static_cast<size_t>(timing)]) {
     fetch_barrier_ = t.done;

@@ -29,6 +29,7 @@
 #include "core/bus.hpp"
 #include "core/cpu.hpp"
 #include "core/instruction_cache.hpp"
+#include "core/timing_memo.hpp"
 
 namespace c30::core {
 
@@ -56,7 +57,17 @@ class PipelineModel {
   uint64_t enter_interrupt(const StepInfo& step, uint32_t st_at_fetch);
   // Time passed outside the pipeline (IDLE): nothing is fetched before `cycle`.
   void idle_until(uint64_t cycle);
-  void clear_cache() { cache_.clear(); }
+  void clear_cache();
+  // The segment memo (timing_memo.hpp; on by default): the same answers, bit
+  // for bit, looked up instead of computed when a wake-to-idle path repeats.
+  // Off is for the tests that prove that.
+  void set_memo(bool on);
+  struct MemoCounts {
+    uint64_t replayed = 0;  // instructions answered from the memo
+    uint64_t recorded = 0;  // instructions timed by the rules and remembered
+    uint64_t rebuilds = 0;  // paths that left the memo (the rules re-run over them)
+  };
+  const MemoCounts& memo_counts() const { return memo_counts_; }
 
   uint64_t now() const { return last_.done; }
   // The first cycle >= t at which `r` has room for an access of `length`
@@ -64,7 +75,8 @@ class PipelineModel {
   // kUnsettled if an instruction not yet retired may still use a cycle of
   // [t, t + length): only cycles before settled() are final.
   static constexpr uint64_t kUnsettled = UINT64_MAX - 1;
-  uint64_t first_free(Resource r, uint64_t t, uint32_t length) const;
+  // (Asking turns the memo off until reset(): it does not keep reservations.)
+  uint64_t first_free(Resource r, uint64_t t, uint32_t length);
   // Cycles before this are final: the next instruction's fetch, and so every
   // later access, cannot start before the last one's decode stage (or an idle
   // restart).
@@ -102,6 +114,8 @@ class PipelineModel {
   static constexpr uint8_t capacity(Resource r) { return (r == Resource::kRam0 || r == Resource::kRam1) ? 2 : 1; }
   using Charges = std::array<uint64_t, static_cast<size_t>(StallCause::kCount)>;
   void commit(const Charges& pending, uint64_t stall_cycles);
+  [[gnu::noinline]] uint64_t retire_by_rules(const StepInfo& step, uint32_t st);
+  [[gnu::noinline]] uint64_t retire_and_record(const StepInfo& step, uint32_t st, bool covered, const TimingKey& key);
   template <bool pseudo_interrupt>
   uint64_t account(const StepInfo& step, uint32_t st);
 
@@ -126,7 +140,6 @@ class PipelineModel {
   std::array<Slot, kWindow> slots_{};
   CycleStats stats_;
   std::array<uint16_t, static_cast<size_t>(StallCause::kCount)> last_stalls_{};
-  bool previous_repeat_single_ = false;
   bool retired_any_ = false;
   // The last writes to a bus-control register: from `effective` on the new
   // values hold; a fetch that starts earlier found `before` (the chip had
@@ -137,6 +150,49 @@ class PipelineModel {
   };
   std::array<ControlChange, 2> control_changes_{};  // the most recent last
   Access fetch_timing(const StepInfo& step, uint64_t fetch_cycle) const;
+
+  // The segment memo: kReplay follows remembered answers (only last_.decode,
+  // last_.done, fetch_barrier_, the stalls and the stats are kept then;
+  // rebuild() restores the rest, and idle_until() needs no more), kRecord
+  // runs the rules and remembers their answers, kOff runs the rules alone.
+  enum class MemoState : uint8_t { kOff, kRecord, kReplay };
+  void begin_segment(uint64_t wake);
+  void replay(uint32_t node) {
+    const TimingMemo::Node& n = memo_[node];
+    const uint64_t w = memo_wake_;
+    // Only what is read before the segment ends or rebuild() restores the rest:
+    // now(), settled(), and idle_until()'s test.
+    last_.decode = w + n.decode;
+    last_.done = w + n.done;
+    fetch_barrier_ = w + n.barrier;
+    last_stalls_ = n.stalls;
+    stats_.cache_hits += n.cache_hit;
+    stats_.cache_misses += n.cache_miss;
+    if (n.stalled) [[unlikely]] {
+      for (size_t i = 0; i < n.stalls.size(); ++i) stats_.stalls[i] += n.stalls[i];
+    }
+    memo_node_ = node;
+    ++memo_counts_.replayed;
+  }
+  [[gnu::noinline]] void rebuild();
+  void record(const TimingKey& key, const isa::InstructionRow* row, bool hit, bool miss);
+  void leave_memo();
+  struct SegmentStart {
+    Timing last;
+    uint64_t fetch_barrier = 0;
+    bool barrier_is_branch = false;
+    std::array<uint64_t, 3> group_ready{};
+    InstructionCache cache;
+    CycleStats stats;
+  };
+  TimingMemo memo_;
+  MemoState memo_state_ = MemoState::kOff;
+  bool memo_allowed_ = true;  // set_memo()
+  bool memo_enabled_ = true;  // allowed, and no DMA has asked first_free() since reset
+  uint32_t memo_node_ = TimingMemo::kNone;  // the last instruction's node (or the root)
+  uint64_t memo_wake_ = 0;
+  SegmentStart memo_start_;
+  MemoCounts memo_counts_;
 };
 
 }  // namespace c30::core

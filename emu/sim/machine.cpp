@@ -35,6 +35,7 @@ Machine::Machine(MachineConfig config)
     periph_.dma().set_cpu_resource_use(
         [this](core::Resource r, uint64_t t, uint32_t length) { return pipeline_.first_free(r, t, length); });
   }
+  pipeline_.set_memo(config_.timing_memo);
   cpu_.set_unmapped_policy(config_.on_unmapped);
   cpu_.set_entry_breakpoints(&breakpoints_);  // a breakpoint on a handler stops after the interrupt entry
   cpu_.reset();

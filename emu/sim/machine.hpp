@@ -28,6 +28,9 @@ struct MachineConfig {
   Mode mode = Mode::kCycle;
   double clkin_hz = 40e6;  // CLKIN; one instruction cycle = 2 CLKIN periods (c30-facts.md §5.1)
   core::UnmappedPolicy on_unmapped = core::UnmappedPolicy::kWarn;
+  // Cycle mode: remember the pipeline model's answers per wake-to-idle path
+  // (core/timing_memo.hpp). The same cycles either way; off only to prove it.
+  bool timing_memo = true;
   MailboxConfig mailbox;
   periph::PeripheralsConfig peripherals;
 };

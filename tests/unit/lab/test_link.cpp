@@ -216,6 +216,38 @@ TEST_CASE("a controller slower than the sample period: deadline misses and overr
   }
 }
 
+TEST_CASE("the cycle model's timing memo changes no reply, stamp or stall of the SCARA firmware", "[lab][link][memo]") {
+  ExperimentConfig config = base_config("C", 5.0);
+  config.duration = 1.0;
+  link::NativeLink native;
+  RecordingLink recorder(native);
+  run_experiment(config, "adaptive", recorder);
+  const link::ControllerParameters p = controller_parameters(config, "adaptive");
+  link::DspLinkConfig without;
+  without.machine.timing_memo = false;
+  link::DspLink a(firmware(), {}), b(firmware(), without);
+  a.configure(p);
+  b.configure(p);
+  for (const link::SampleInput& in : recorder.inputs) {
+    const link::SampleReply x = a.exchange(in), y = b.exchange(in);
+    INFO("sample " << in.index);
+    REQUIRE(x.replied == y.replied);
+    REQUIRE(x.tau == y.tau);
+    REQUIRE(x.post_cycle == y.post_cycle);
+    REQUIRE(x.reply_cycle == y.reply_cycle);
+    REQUIRE(x.busy_cycles == y.busy_cycles);
+  }
+  const auto& sa = a.machine().pipeline().stats();
+  const auto& sb = b.machine().pipeline().stats();
+  CHECK(sa.stalls == sb.stalls);
+  CHECK(sa.cache_hits == sb.cache_hits);
+  CHECK(sa.cache_misses == sb.cache_misses);
+  // Nearly every instruction after the first samples is answered from the memo.
+  const auto& counts = a.machine().pipeline().memo_counts();
+  CHECK(counts.replayed > 100 * counts.recorded);
+  CHECK(b.machine().pipeline().memo_counts().replayed == 0);
+}
+
 TEST_CASE("the same configuration gives bit-identical samples", "[lab][link][determinism]") {
   ExperimentConfig config = base_config("B", 3.0);
   config.duration = 0.5;

@@ -1,0 +1,109 @@
+// The cycle model's memo of wake-to-idle segments (docs/cycle-model.md,
+// "Segment memo").
+//
+// After an idle (IDLE, or the wait for an interlock), the pipeline restarts
+// empty at the wake cycle W: every stage time is W, no reservation or
+// register write lies at or after W. From there on, what the model computes
+// for each instruction, relative to W, depends only on the instruction cache's
+// state at W and on each instruction's timing inputs (its key below). A
+// controller woken by the same interrupt every sample runs the same path
+// with the same inputs, so the model's answers can be remembered once and
+// looked up afterwards.
+//
+// The memo is a tree per start state: a node is one instruction, identified
+// by its key, holding what the model answered for it (stage times relative to
+// W, its stalls, the cache after it). Following the tree costs a key
+// comparison per instruction instead of the pipeline rules. When the path
+// leaves the tree (a new key), the PipelineModel rebuilds its exact state by
+// running the rules over the keys of the path so far and records from there.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/cpu.hpp"
+#include "core/instruction_cache.hpp"
+#include "isa/registers.hpp"
+
+namespace c30::core {
+
+// The register groups of TI's register conflicts (UG 8-6): group 1 AR0-7,
+// IR0, IR1, BK; group 2 DP; group 3 SP. The model and the memo's keys see a
+// register only through its group.
+inline constexpr std::array<uint32_t, 3> kRegisterGroups = {
+    0xFF00u | (1u << isa::reg::kIR0) | (1u << isa::reg::kIR1) | (1u << isa::reg::kBK), 1u << isa::reg::kDP,
+    1u << isa::reg::kSP};
+inline constexpr uint32_t kAnyRegisterGroup = kRegisterGroups[0] | kRegisterGroups[1] | kRegisterGroups[2];
+
+// Everything PipelineModel::account() reads of one retired instruction (and
+// of the ST at its fetch), packed so that equal keys mean equal timing given
+// an equal model state. Instructions the memo does not cover (an interlocked
+// wait, a write to a bus-control register, more wait states than the key
+// holds) have no key.
+struct TimingKey {
+  uint64_t head = 0;       // pc, timing class, flags, fetch resource and wait states, ST's cache bits
+  uint64_t accesses = 0;   // up to four accesses: resource, direction, wait states
+  uint32_t registers = 0;  // the group registers addressed with (low half) and written (high half)
+
+  bool operator==(const TimingKey& o) const {
+    return head == o.head && accesses == o.accesses && registers == o.registers;
+  }
+  // Builds the key of `step`; false if the memo cannot cover it.
+  static bool of(const StepInfo& step, uint32_t st, TimingKey& key);
+  // The step info account() would see (the inverse of of(), up to the fields
+  // account() does not read): how the model is re-run over a remembered path.
+  StepInfo step_info(const isa::InstructionRow* row) const;
+  uint32_t st() const;
+};
+
+class TimingMemo {
+ public:
+  static constexpr uint32_t kNone = UINT32_MAX;
+  // Bounds: a program whose wake-to-idle paths never repeat (a loop over
+  // data-dependent branches, say) stops being recorded once these are full;
+  // what is recorded is still used.
+  static constexpr size_t kMaxNodes = 1u << 17;
+  static constexpr size_t kMaxRoots = 16;
+
+  struct Node {
+    TimingKey key;
+    const isa::InstructionRow* row = nullptr;
+    uint32_t parent = kNone, first_child = kNone, next_sibling = kNone;
+    // What the model answered, relative to the segment's wake cycle: its
+    // decode and completion, and the fetch barrier after it.
+    uint32_t decode = 0, done = 0, barrier = 0;
+    bool cache_hit = false, cache_miss = false;
+    bool stalled = false;  // any of `stalls` is not 0
+    std::array<uint16_t, 7> stalls{};  // PipelineModel::last_stalls() after it
+    InstructionCache cache;            // the cache after it
+  };
+
+  void clear() {
+    nodes_.clear();
+    roots_.clear();
+  }
+  bool full() const { return nodes_.size() >= kMaxNodes; }
+  // The root for segments starting with `cache` (kNone if none and no room).
+  uint32_t root(const InstructionCache& cache);
+  // The child of `parent` with `key`, or kNone.
+  uint32_t child(uint32_t parent, const TimingKey& key) const {
+    for (uint32_t c = nodes_[parent].first_child; c != kNone; c = nodes_[c].next_sibling) {
+      if (nodes_[c].key == key) return c;
+    }
+    return kNone;
+  }
+  // Adds a child to `parent` (the caller checked full() and child()).
+  uint32_t add(uint32_t parent, const Node& node);
+  Node& operator[](uint32_t i) { return nodes_[i]; }
+  const Node& operator[](uint32_t i) const { return nodes_[i]; }
+  // The nodes from the root's first instruction down to `node`, in order.
+  std::vector<uint32_t> path_to(uint32_t node) const;
+  size_t size() const { return nodes_.size(); }
+
+ private:
+  std::vector<Node> nodes_;
+  std::vector<std::pair<InstructionCache, uint32_t>> roots_;
+};
+
+}  // namespace c30::core
