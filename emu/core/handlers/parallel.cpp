@@ -126,7 +126,8 @@ void op_store(ExecContext& x) {
   switch (f.shape) {
     case Shape::kIntBinary: {
       const uint32_t a = x.read_int(1), b = x.read_int(0);
-      x.write_int(dst, f.ib(a, b, st), st);
+      const uint32_t v = f.ib(a, b, st);  // before write_int copies st (argument order is unspecified)
+      x.write_int(dst, v, st);
       break;
     }
     case Shape::kIntUnary: {
@@ -136,7 +137,8 @@ void op_store(ExecContext& x) {
     }
     case Shape::kFloatBinary: {
       const Extended a = x.read_float(1), b = x.read_float(0);
-      x.write_float(dst, f.fb(a, b, st), st);
+      const Extended v = f.fb(a, b, st);
+      x.write_float(dst, v, st);
       break;
     }
     case Shape::kFloatUnary: {

@@ -122,6 +122,91 @@ outv:   .word 0
   CHECK(r.state.r[3] == ext(0x02, 0x20000000));  // 5.0
 }
 
+// c30-facts.md §4.6.2: the operation half sets the flags as the instruction
+// alone would (§2.4, §2.5), the store half none. Before a fix the binary
+// forms left ST as it was (the flags were computed, then dropped).
+TEST_CASE("op3 || store sets the operation's flags", "[core][parallel]") {
+  const uint32_t kFlags = st::kN | st::kZ | st::kV | st::kUF | st::kLV | st::kLUF;
+  SECTION("ADDF3 || STF: 3.0 + 2.0 = 5.0 clears the Z and N left by the load before it") {
+    for (const char* before : {"ldi 0, r7", "ldi -1, r7"}) {
+      INFO(before);
+      const auto r = run_source(std::string(R"(
+        .text
+        ldp   p
+        ldi   @p, ar0
+        ldi   @q, ar1
+        ldf   2.0, r3
+        )") + before + R"(
+        addf3 *ar0, r3, r1
+||      stf   r2, *ar1
+        br    $
+p:      .word vals
+q:      .word outv
+vals:   .float 3.0
+outv:   .word 0
+)");
+      CHECK(r.state.r[1] == ext(0x02, 0x20000000));  // 5.0 = 1.25 * 2^2
+      CHECK((r.state.st & kFlags) == 0u);
+    }
+  }
+  SECTION("ADDI3 || STI: 0x7FFFFFFF + 1 overflows: V and the latched LV") {
+    const auto r = run_source(R"(
+        .text
+        ldp   p
+        ldi   @p, ar0
+        ldi   @q, ar1
+        ldi   1, r4
+        addi3 *ar0, r4, r1
+||      sti   r2, *ar1
+        br    $
+p:      .word vals
+q:      .word outv
+vals:   .word 7FFFFFFFh
+outv:   .word 0
+)");
+    CHECK(r.state.r[1].mantissa == 0x80000000u);  // wraps without OVM
+    CHECK((r.state.st & (st::kV | st::kLV)) == (st::kV | st::kLV));
+    CHECK((r.state.st & st::kZ) == 0u);
+  }
+  SECTION("MPYF3 || STF: 2^127 * 2 overflows: saturated to the largest positive value, V and LV") {
+    const auto r = run_source(R"(
+        .text
+        ldp   p
+        ldi   @p, ar0
+        ldi   @q, ar1
+        ldf   2.0, r4
+        mpyf3 *ar0, r4, r1
+||      stf   r2, *ar1
+        br    $
+p:      .word vals
+q:      .word outv
+vals:   .word 7F000000h          ; 1.0 * 2^127
+outv:   .word 0
+)");
+    CHECK(r.state.r[1] == ext(0x7F, 0x7FFFFFFF));
+    CHECK((r.state.st & (st::kV | st::kLV | st::kN | st::kZ)) == (st::kV | st::kLV));
+  }
+  SECTION("AND3 || STI: a zero result sets Z") {
+    const auto r = run_source(R"(
+        .text
+        ldp   p
+        ldi   @p, ar0
+        ldi   @q, ar1
+        ldi   0F0h, r4
+        ldi   1, r7              ; Z = 0 before
+        and3  *ar0, r4, r1
+||      sti   r2, *ar1
+        br    $
+p:      .word vals
+q:      .word outv
+vals:   .word 0Fh
+outv:   .word 0
+)");
+    CHECK(r.state.r[1].mantissa == 0u);
+    CHECK((r.state.st & (st::kZ | st::kN | st::kV)) == st::kZ);
+  }
+}
+
 TEST_CASE("LDF || LDF and STI || STI", "[core]") {
   const auto r = run_source(R"(
         .text
