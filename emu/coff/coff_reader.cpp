@@ -7,6 +7,7 @@
 
 #include "coff/byte_io.hpp"
 #include "coff/coff.hpp"
+#include "diag/input_file.hpp"
 
 namespace c30::coff {
 
@@ -328,10 +329,10 @@ class Reader {
 ReadResult read(std::span<const uint8_t> bytes) { return Reader(bytes).run(); }
 
 ReadResult read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {std::nullopt, {"cannot open '" + path + "'", 0, false}};
-  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return read(bytes);
+  std::string why;
+  const std::optional<std::string> text = diag::read_input_file(path, why);
+  if (!text) return {std::nullopt, {why, 0, false}};  // the callers name the path
+  return read(std::span(reinterpret_cast<const uint8_t*>(text->data()), text->size()));
 }
 
 int32_t File::table_index(size_t i) const {

@@ -15,6 +15,7 @@
 #include "cc/cc.hpp"
 #include "cc/compiler.hpp"
 #include "cc/ir.hpp"
+#include "diag/input_file.hpp"
 
 #ifndef C30CC_INCLUDE_DIR
 #define C30CC_INCLUDE_DIR "firmware/include"
@@ -200,10 +201,9 @@ CompileResult compile_source(const std::string& text, const std::string& name, c
 
 CompileResult compile_file(const std::string& path, const Options& opt) {
   Context ctx;
-  std::ifstream probe(path);
-  if (!probe) {
+  if (const std::string why = diag::unreadable_reason(path); !why.empty()) {
     CompileResult r;
-    r.diagnostics.error({path, 0, 0}, "cannot read the file");
+    r.diagnostics.error({path, 0, 0}, "cannot read the file: " + why);
     return r;
   }
   if (!opt.preprocess) return compile_text(ctx, read_all(path), path, opt);

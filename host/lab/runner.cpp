@@ -39,8 +39,8 @@ coff::File load_firmware(const std::string& path) {
   if (fs::is_directory(path)) throw std::runtime_error(path + ": is a directory, not a C30 COFF image");
   coff::ReadResult r = coff::read_file(path);
   if (!r.file)
-    throw std::runtime_error(path + ": not a valid C30 COFF image: " + r.error.message + " (at byte " +
-                             std::to_string(r.error.offset) + ")");
+    throw std::runtime_error(path + (r.error.in_file ? ": not a valid C30 COFF image: " : ": cannot read it: ") +
+                             r.error.describe());
   return std::move(*r.file);
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "diag/input_file.hpp"
 #include "host/trace/sha256.hpp"
 
 namespace c30::trace {
@@ -422,6 +423,9 @@ std::string read_log_text(const std::filesystem::path& log, const std::string& n
     throw TraceError(name, 0, "the C++ reader reads candump .log and .log.gz files; convert with c30trace (Python) first");
   }
   if (log.extension() == ".gz") {
+    if (const std::string why = diag::unreadable_reason(log.string()); !why.empty()) {
+      throw TraceError(name, 0, "cannot read the file: " + why);
+    }
     gzFile gz = gzopen(log.c_str(), "rb");
     if (!gz) throw TraceError(name, 0, "cannot read the file");
     std::string text;
@@ -438,11 +442,10 @@ std::string read_log_text(const std::filesystem::path& log, const std::string& n
     if (bad) throw TraceError(name, 0, message);
     return text;
   }
-  std::ifstream in(log, std::ios::binary);
-  if (!in) throw TraceError(name, 0, "cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string why;
+  std::optional<std::string> text = diag::read_input_file(log.string(), why);
+  if (!text) throw TraceError(name, 0, "cannot read the file: " + why);
+  return std::move(*text);
 }
 
 }  // namespace

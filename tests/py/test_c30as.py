@@ -140,7 +140,12 @@ def test_bad_usage_exit_2(run_tool, args):
     assert c30as(run_tool, *args).returncode == 2
 
 
-def test_unreadable_input(run_tool, tmp_path):
+def test_unreadable_input_is_a_usage_error(run_tool, tmp_path):
+    # exit 2 as c30cc, c30ld and c30run (it was 1, an assembly error); a
+    # directory is named as one (it opens as a stream and then fails to read)
     p = c30as(run_tool, tmp_path / "nope.asm")
-    assert p.returncode == 1
-    assert "cannot read" in p.stderr
+    assert p.returncode == 2
+    assert p.stderr == f"c30as: error: {tmp_path / 'nope.asm'}: no such file\n"
+    p = c30as(run_tool, tmp_path)
+    assert p.returncode == 2
+    assert p.stderr == f"c30as: error: {tmp_path}: is a directory\n"

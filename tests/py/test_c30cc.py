@@ -27,7 +27,10 @@ def test_an_unreadable_input_is_a_usage_error_and_dash_is_stdout(run_tool, tmp_p
     # (an .asm that did not exist used to assemble as an empty file).
     for name in ("nosuch.c", "nosuch.asm", "nosuch.obj"):
         r = run_tool("c30cc", tmp_path / name, "-o", tmp_path / "a.out")
-        assert r.returncode == 2 and f"c30cc: error: cannot read '{tmp_path / name}'" in r.stderr, name
+        assert r.returncode == 2 and f"c30cc: error: {tmp_path / name}: no such file" in r.stderr, name
+    (tmp_path / "dir.c").mkdir()
+    r = run_tool("c30cc", tmp_path / "dir.c", "-o", tmp_path / "a.out")
+    assert r.returncode == 2 and f"c30cc: error: {tmp_path / 'dir.c'}: is a directory" in r.stderr
     src = tmp_path / "ok.c"
     src.write_text("int main(void) { return 3; }\n")
     r = run_tool("c30cc", "-S", src, "-o", "-", cwd=tmp_path)

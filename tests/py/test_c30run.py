@@ -1,8 +1,11 @@
 """c30run, c30ld and c30dis as a user runs them: formats, exit codes, errors."""
 import json
+import pathlib
 import re
 
 import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 PROGRAM = """
         .global start, fir, scale
@@ -334,10 +337,29 @@ def test_c30ld_with_command_file_and_map(run_tool, tmp_path):
     assert p.returncode == 1 and "undefined symbol 'f'" in p.stderr
 
 
+@pytest.mark.parametrize("argv", [
+    ["c30run", "{dir}"],
+    ["c30dis", "{dir}"],
+    ["c30ld", "-o", "{tmp}/x.out", "{dir}"],
+    ["c30replay", "{trace}", "--firmware", "{dir}"],
+    ["c30replay", "{dir}", "--firmware", "{firmware}"],
+])
+def test_a_directory_given_as_a_file_is_named_not_a_crash(run_tool, tmp_path, argv):
+    # A directory opens as a stream on Linux; reading it threw, and the tools
+    # aborted (exit 134) with libstdc++'s message.
+    d = tmp_path / "d"
+    d.mkdir()
+    fill = {"dir": str(d), "tmp": str(tmp_path), "trace": str(ROOT / "traces" / "scara_pid_5kg_A.log"),
+            "firmware": str(ROOT / "build" / "firmware" / "scara.out")}
+    p = run_tool(*[a.format(**fill) for a in argv])
+    assert p.returncode == 2, p.stderr
+    assert f"{d}: " in p.stderr and "is a directory" in p.stderr
+
+
 def test_unreadable_program_and_out_of_range_addresses_are_named(run_tool, program, tmp_path):
     p = run_tool("c30run", tmp_path / "nosuch.out")
     assert p.returncode == 2
-    assert p.stderr == f"c30run: error: {tmp_path / 'nosuch.out'}: cannot open '{tmp_path / 'nosuch.out'}'\n"
+    assert p.stderr == f"c30run: error: {tmp_path / 'nosuch.out'}: no such file\n"
     p = run_tool("c30run", "--debug", program, stdin="b 99999999\nb nosuch\nq\n")
     assert "error: '99999999' is beyond the 24-bit address space (0 to FFFFFF)" in p.stdout
     assert "error: 'nosuch' is neither a symbol nor a hex address" in p.stdout

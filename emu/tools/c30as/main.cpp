@@ -11,6 +11,7 @@
 #include "asm/listing.hpp"
 #include "asm/object_writer.hpp"
 #include "coff/coff.hpp"
+#include "diag/input_file.hpp"
 #include "link/linker.hpp"
 
 namespace {
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (const std::string why = c30::diag::unreadable_reason(input); !why.empty()) {
+    std::cerr << "c30as: error: " << input << ": " << why << "\n";  // bad usage, as in the other tools
+    return 2;
+  }
   c30::as::Options options;
   options.include_dirs = include_dirs;
   options.silicon_revision = mrev;
@@ -83,14 +88,13 @@ int main(int argc, char** argv) {
   c30::link::Options link_options;
   link_options.entry = entry;
   if (!command_file.empty()) {
-    std::ifstream in(command_file);
-    if (!in) {
-      std::cerr << "c30as: error: cannot read command file '" << command_file << "'\n";
+    std::string why;
+    const std::optional<std::string> text = c30::diag::read_input_file(command_file, why);
+    if (!text) {
+      std::cerr << "c30as: error: cannot read command file '" << command_file << "': " << why << "\n";
       return 2;
     }
-    std::stringstream text;
-    text << in.rdbuf();
-    link_options.command_file = text.str();
+    link_options.command_file = *text;
     link_options.command_file_name = command_file;
   }
   c30::link::Result linked = c30::link::link({{input, std::move(object)}}, link_options);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "coff/coff.hpp"
+#include "diag/input_file.hpp"
 #include "link/linker.hpp"
 #include "link/map_file.hpp"
 
@@ -53,14 +54,13 @@ int main(int argc, char** argv) {
   c30::link::Options options;
   options.entry = entry;
   if (!command_file.empty()) {
-    std::ifstream in(command_file);
-    if (!in) {
-      std::cerr << "c30ld: error: cannot read command file '" << command_file << "'\n";
+    std::string why;
+    const std::optional<std::string> text = c30::diag::read_input_file(command_file, why);
+    if (!text) {
+      std::cerr << "c30ld: error: cannot read command file '" << command_file << "': " << why << "\n";
       return 2;
     }
-    std::stringstream text;
-    text << in.rdbuf();
-    options.command_file = text.str();
+    options.command_file = *text;
     options.command_file_name = command_file;
   }
   c30::link::Result result = c30::link::link(objects, options);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cc/compiler.hpp"
+#include "diag/input_file.hpp"
 
 namespace {
 std::string with_extension(const std::string& p, const char* e) { return std::filesystem::path(p).replace_extension(e).string(); }
@@ -73,8 +74,8 @@ int main(int argc, char** argv) {
   std::vector<c30::link::InputObject> objects;
   bool failed = false;
   for (const auto& in : inputs) {  // an input that cannot be read is bad usage, as in the other tools
-    if (!std::ifstream(in)) {
-      std::cerr << "c30cc: error: cannot read '" << in << "'\n";
+    if (const std::string why = c30::diag::unreadable_reason(in); !why.empty()) {
+      std::cerr << "c30cc: error: " << in << ": " << why << "\n";
       return 2;
     }
   }
@@ -123,11 +124,13 @@ int main(int argc, char** argv) {
   if (asm_only || object_only) return 0;
   std::string cmd_text;
   if (!command_file.empty()) {
-    std::ifstream f(command_file);
-    if (!f) { std::cerr << "c30cc: error: cannot read command file '" << command_file << "'\n"; return 2; }
-    std::stringstream s;
-    s << f.rdbuf();
-    cmd_text = s.str();
+    std::string why;
+    const std::optional<std::string> text = c30::diag::read_input_file(command_file, why);
+    if (!text) {
+      std::cerr << "c30cc: error: cannot read command file '" << command_file << "': " << why << "\n";
+      return 2;
+    }
+    cmd_text = *text;
   }
   auto l = c30::cc::link_with_runtime(objects, cmd_text, command_file);
   c30::print_diagnostics(std::cerr, l.diagnostics);

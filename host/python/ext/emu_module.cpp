@@ -101,8 +101,8 @@ class PyMachine {
   void load(const std::string& path) {
     c30::coff::ReadResult r = c30::coff::read_file(path);
     if (!r.file)
-      throw std::runtime_error(path + ": not a valid C30 COFF image: " + r.error.message + " (at byte " +
-                               std::to_string(r.error.offset) + ")");
+      throw std::runtime_error(path + (r.error.in_file ? ": not a valid C30 COFF image: " : ": cannot read it: ") +
+                               r.error.describe());
     std::string error;
     if (!machine_->load(*r.file, error)) throw std::runtime_error(path + ": " + error);
     symbols_ = r.file->symbols;
