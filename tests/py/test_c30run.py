@@ -387,6 +387,40 @@ def test_c30dis_words(run_tool):
     assert run_tool("c30dis", "--word", "xyz").returncode == 2
 
 
+def test_c30dis_names_relocated_fields_of_an_object(run_tool, tmp_path):
+    # In an object a relocated field holds only its addend: disassembled alone,
+    # `call ext` read as a call of the word's own first label.
+    src = tmp_path / "rel.asm"
+    src.write_text("""        .global start
+        .ref ext
+        .text
+start:  nop
+        call ext
+        bnz ext
+        br start
+        ldi @tbl,r0
+        .data
+tbl:    .word ext
+        .word tbl+2
+""")
+    obj = tmp_path / "rel.obj"
+    assert run_tool("c30as", "-c", src, "-o", obj).returncode == 0
+    lines = run_tool("c30dis", obj).stdout.splitlines()
+    assert "000001  62000000  CALL 0x000000  ; relocated: ext" in lines
+    assert lines[4].startswith("000002  ") and lines[4].endswith("; relocated: ext")
+    assert "000003  60000000  BR 0x000000  ; relocated: start" in lines
+    assert "000004  08200000  LDI @0x0000,R0  ; relocated: tbl" in lines
+    assert lines[-2].endswith("; relocated: ext")
+    assert lines[-1].endswith("; relocated: tbl+2")
+    # linked, nothing is relocated any more: plain lines
+    exe = tmp_path / "rel.out"
+    ext = tmp_path / "ext.asm"
+    ext.write_text("        .global ext\n        .text\next:    rets\n")
+    assert run_tool("c30as", "-c", ext, "-o", tmp_path / "ext.obj").returncode == 0
+    assert run_tool("c30ld", "-o", exe, obj, tmp_path / "ext.obj").returncode == 0
+    assert "relocated" not in run_tool("c30dis", exe).stdout
+
+
 def test_an_empty_program_is_flagged_and_its_wild_run_reported_in_bounds(run_tool, tmp_path):
     # Nothing to run: the linker says so; run anyway, the CPU walks zero words
     # (ABSF R0, R0) through memory into the reserved space. Each address is

@@ -1,6 +1,7 @@
 // c30dis: disassembles C30 COFF files or raw words in TI syntax.
 // Line format (stable, scripts parse it; docs/tools.md):
 //   AAAAAA  WWWWWWWW  TEXT        an instruction (hex address, hex word, TI syntax)
+//   ...  TEXT  ; relocated: T     in an object: the field's relocation target
 //   name:                         a label (a symbol at the next address)
 //   ; section NAME ...            a section header comment
 #include <CLI/CLI.hpp>
@@ -35,6 +36,42 @@ std::string disassemble_at(uint32_t word, uint32_t address, const Labels* labels
   return c30::isa::disassemble(word, opt);
 }
 
+// What a relocated field of an object refers to: the relocation's symbol
+// (plus the addend the field holds), or, when the relocation is relative to a
+// section, that section's label at the field's value. The disassembly of the
+// field alone would name whatever sits at the addend in the word's own section
+// (an external call printed as a call of the first label).
+std::string relocation_target(const c30::coff::File& f, const c30::coff::Relocation& r, uint32_t word,
+                              const std::vector<Labels>& by_section) {
+  namespace coff = c30::coff;
+  int64_t addend = 0;
+  switch (r.type) {
+    case coff::kRelLong: addend = static_cast<int32_t>(word); break;
+    case coff::kRelRel24: addend = word & 0xFFFFFFu; break;
+    case coff::kRelWord:
+    case coff::kRelPartLs16: addend = word & 0xFFFFu; break;
+    case coff::kRelPartMs8: addend = static_cast<int16_t>(word & 0xFFFFu); break;
+    default: break;  // PC-relative: the field is a displacement, not an offset into the target
+  }
+  const bool pc_relative = r.type == coff::kRelPcrWord || r.type == coff::kRelPcr24;
+  const coff::Symbol* sym = r.symbol >= 0 ? f.symbol_at_index(r.symbol) : nullptr;
+  const bool section_symbol = sym && sym->section > 0 && static_cast<size_t>(sym->section) <= f.sections.size() &&
+                              sym->name == f.sections[static_cast<size_t>(sym->section) - 1].name;
+  if (sym && !section_symbol) {
+    if (pc_relative || addend == 0) return sym->name;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%+lld", static_cast<long long>(addend));
+    return sym->name + buf;
+  }
+  if (!sym) return "";  // relative to the word's own section: its labels are the right ones
+  const Labels& labels = by_section[static_cast<size_t>(sym->section) - 1];
+  const auto it = labels.find(static_cast<uint32_t>(addend) & 0xFFFFFFu);
+  if (!pc_relative && it != labels.end()) return it->second;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "+0x%llX", static_cast<unsigned long long>(addend));
+  return sym->name + (pc_relative ? std::string() : std::string(buf));
+}
+
 int disassemble_file(const std::string& path) {
   auto r = c30::coff::read_file(path);
   if (!r.file) {
@@ -64,11 +101,19 @@ int disassemble_file(const std::string& path) {
     const Labels& own = by_section[k];
     const Labels& operands = executable ? all : own;
     std::printf("; section %s at 0x%06X, %u words\n", sec.name.c_str(), sec.run_address, sec.size);
+    std::map<uint32_t, const c30::coff::Relocation*> relocated;  // by word address
+    for (const auto& rel : sec.relocations) relocated[rel.address] = &rel;
     for (uint32_t i = 0; i < sec.data.size(); ++i) {
       const uint32_t address = sec.run_address + i;
       auto [lo, hi] = own.equal_range(address);
       for (auto it = lo; it != hi; ++it) std::printf("%s:\n", it->second.c_str());
-      print_line(address, sec.data[i], disassemble_at(sec.data[i], address, &operands));
+      const auto rel = relocated.find(address);
+      const std::string target = rel == relocated.end() ? "" : relocation_target(f, *rel->second, sec.data[i], by_section);
+      if (target.empty()) {
+        print_line(address, sec.data[i], disassemble_at(sec.data[i], address, &operands));
+      } else {  // the field is only an addend until the link: shown as it is, with what it will be
+        print_line(address, sec.data[i], disassemble_at(sec.data[i], address, nullptr) + "  ; relocated: " + target);
+      }
     }
   }
   return 0;
