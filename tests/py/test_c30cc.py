@@ -28,6 +28,9 @@ def test_an_unreadable_input_is_a_usage_error_and_dash_is_stdout(run_tool, tmp_p
     for name in ("nosuch.c", "nosuch.asm", "nosuch.obj"):
         r = run_tool("c30cc", tmp_path / name, "-o", tmp_path / "a.out")
         assert r.returncode == 2 and f"c30cc: error: {tmp_path / name}: no such file" in r.stderr, name
+    (tmp_path / "both.c").write_text("int main(void) { return 0; }\n")
+    r = run_tool("c30cc", "-S", "-c", tmp_path / "both.c")  # the usage line says [-S | -c]; -S used to win
+    assert r.returncode == 2 and "-S excludes -c" in r.stderr
     (tmp_path / "dir.c").mkdir()
     r = run_tool("c30cc", tmp_path / "dir.c", "-o", tmp_path / "a.out")
     assert r.returncode == 2 and f"c30cc: error: {tmp_path / 'dir.c'}: is a directory" in r.stderr

@@ -385,6 +385,8 @@ def test_c30dis_words(run_tool):
     assert p.stdout.splitlines() == [
         "000006  0C800000  NOP", "000007  6A00FFF9  BU 0x000001", "000008  3FFFFFFF  .word 0x3FFFFFFF"]
     assert run_tool("c30dis", "--word", "xyz").returncode == 2
+    p = run_tool("c30dis", "prog.out", "--word", "1")  # one or the other: the file was ignored
+    assert p.returncode == 2 and "FILE excludes --word" in p.stderr
 
 
 def test_c30dis_names_relocated_fields_of_an_object(run_tool, tmp_path):

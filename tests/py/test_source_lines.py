@@ -243,6 +243,10 @@ def test_debugger_steps_by_source_line(run_tool, program):
     p = run_tool("c30run", program, "--debug", stdin="delete loop.c:9\nq\n")
     assert re.search(r"^(?:\(c30\) )?error: no breakpoint at loop\.c:9 \(0x[0-9A-F]{6}\)$", p.stdout, re.M)
     assert "removed" not in p.stdout
+    # Setting a line breakpoint again says so, as for an address (tools.md).
+    p = run_tool("c30run", program, "--debug", stdin="b loop.c:9\nb loop.c:9\nq\n")
+    lines = re.findall(r"^(?:\(c30\) )?(breakpoint at loop\.c:9 \(0x[0-9A-F]{6}\).*)$", p.stdout, re.M)
+    assert len(lines) == 2 and not lines[0].endswith("(already set)") and lines[1].endswith(" (already set)")
     # A count from 1 only; a refused one runs nothing.
     p = run_tool("c30run", program, "--debug", stdin="n -1\nn 0\nq\n")
     assert p.stdout.replace("(c30) ", "").splitlines()[2:] == [

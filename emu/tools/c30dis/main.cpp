@@ -125,8 +125,8 @@ int main(int argc, char** argv) {
   CLI::App app{"c30dis: disassemble TMS320C30 COFF files or raw instruction words (TI syntax)"};
   std::vector<std::string> files, words;
   std::string start_text = "0";
-  app.add_option("FILE", files, "COFF object or executable (.obj, .out)");
-  app.add_option("--word", words, "disassemble these raw words instead (hex, e.g. 0x0C800000)");
+  auto* file_option = app.add_option("FILE", files, "COFF object or executable (.obj, .out)");
+  app.add_option("--word", words, "disassemble these raw words instead (hex, e.g. 0x0C800000)")->excludes(file_option);
   app.add_option("--start", start_text, "address of the first --word (hex), for PC-relative targets");
   app.footer("Output: one `AAAAAA  WWWWWWWW  TEXT` line per word; labels as `name:` lines; section\n"
              "headers as `; section ...` comments. Illegal words print as `.word 0x...`.\n"

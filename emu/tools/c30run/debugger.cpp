@@ -122,16 +122,17 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       }
       std::vector<uint32_t> done;  // the addresses given a breakpoint, or relieved of one
       for (uint32_t pc : at.addresses) {
-        if (cmd == "b") m.add_breakpoint(pc);  // one per address: setting it again changes nothing
-        else if (!m.remove_breakpoint(pc)) continue;
+        // one per address: setting it again changes nothing, and says so below
+        if (cmd == "b" ? !m.add_breakpoint(pc) : !m.remove_breakpoint(pc)) continue;
         done.push_back(pc);
       }
       if (!at.note.empty()) out << at.note << "\n";
       const std::vector<uint32_t>& shown = done.empty() ? at.addresses : done;
-      out << (cmd == "b" ? "breakpoint at " : done.empty() ? "error: no breakpoint at " : "breakpoint removed at ")
-          << at.name << " (";
+      if (cmd == "b") out << "breakpoint at ";
+      else out << (done.empty() ? "error: no breakpoint at " : "breakpoint removed at ");
+      out << at.name << " (";
       for (size_t i = 0; i < shown.size(); ++i) out << (i ? " " : "") << format_word(shown[i], 6);
-      out << ")\n";
+      out << ")" << (cmd == "b" && done.empty() ? " (already set)" : "") << "\n";
       continue;
     }
     if (cmd == "b" || cmd == "delete" || cmd == "w" || cmd == "unwatch") {

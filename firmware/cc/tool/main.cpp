@@ -34,8 +34,8 @@ int main(int argc, char** argv) {
   bool asm_only = false, object_only = false, fast_mpyi = false, no_comments = false, line_info = false;
   app.add_option("FILES", inputs, "C sources (.c), assembly (.asm) or objects (.obj)")->required();
   app.add_option("-o", output, "output file (default a.out when linking)");
-  app.add_flag("-S", asm_only, "write assembly (FILE.asm) with C source lines as comments");
-  app.add_flag("-c", object_only, "write objects (FILE.obj), do not link");
+  auto* asm_flag = app.add_flag("-S", asm_only, "write assembly (FILE.asm) with C source lines as comments");
+  app.add_flag("-c", object_only, "write objects (FILE.obj), do not link")->excludes(asm_flag);
   int level = 1;
   app.add_option("-O", level, "optimisation level: -O0 every variable and temporary in memory, -O1 (default) register allocation, -O2 also RPTB loops")
       ->check(CLI::Range(0, 2));
