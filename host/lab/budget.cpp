@@ -91,9 +91,11 @@ void BudgetRecorder::write_table(std::ostream& out, uint32_t samples, uint64_t b
   std::snprintf(line, sizeof line, "  %-22s %10s %8s %9s %8s   %s\n", "function", "cycles", "% budget", "instr", "stalls",
                 "stalls by cause");
   out << line;
-  uint64_t total = 0;
+  uint64_t total = 0, instructions = 0, stalled = 0;
   std::array<uint64_t, kCauses> stalls{};
   for (const Row& r : sorted_rows(profiler_.functions())) {
+    instructions += r.stats.instructions;
+    stalled += r.stats.stalls;
     std::string causes;
     for (size_t c = 0; c < kCauses; ++c) {
       stalls[c] += r.stats.stalls_by_cause[c];
@@ -120,6 +122,15 @@ void BudgetRecorder::write_table(std::ostream& out, uint32_t samples, uint64_t b
     causes += b;
   }
   out << "  stalls per sample: " << causes << "\n";
+  // A function's cycles are its instructions (one each), their stalls, and the
+  // interrupt entries that led into it: the entry from IDLE (vector read, PC
+  // push, the pipeline refilling) is neither an instruction nor a stall.
+  if (total > instructions + stalled) {
+    std::snprintf(line, sizeof line,
+                  "  interrupt entries per sample: %.1f cycles (in the handler's cycles: not instructions, not stalls)\n",
+                  as_double(total - instructions - stalled) / n);
+    out << line;
+  }
   std::snprintf(line, sizeof line, "  worst sample: %llu cycles; headroom %llu cycles (%.1f %% of the period)\n",
                 static_cast<unsigned long long>(busy_max),
                 static_cast<unsigned long long>(budget > busy_max ? budget - busy_max : 0),

@@ -1,6 +1,7 @@
 """c30lab as a user runs it: the run folder, plots, errors, every shipped experiment file."""
 import csv
 import json
+import re
 import pathlib
 
 import pytest
@@ -68,6 +69,12 @@ def test_budget_prints_functions_and_stalls(run_tool, tmp_path):
     r = run_tool("c30lab", "budget", "--set", "experiment.duration=0.05", "-o", tmp_path / "b")
     assert r.returncode == 0, r.stderr
     assert "_adaptive_step" in r.stdout and "stalls per sample" in r.stdout and "headroom" in r.stdout
+    # every cycle is accounted for: instructions + stalls + the interrupt entry from IDLE = the total
+    rows = {m[0]: (float(m[1]), float(m[2]), float(m[3])) for m in
+            re.findall(r"^  (_\w+) +([\d.]+) +[\d.]+% +([\d.]+) +([\d.]+)", r.stdout, re.M)}
+    entry = float(re.search(r"interrupt entries per sample: ([\d.]+) cycles", r.stdout).group(1))
+    total = float(re.search(r"^  total +([\d.]+)", r.stdout, re.M).group(1))
+    assert entry > 0 and abs(sum(i + s for _, i, s in rows.values()) + entry - total) < 0.05
 
 
 def test_bad_experiment_file_is_an_error_with_its_position(run_tool, tmp_path):
