@@ -1,8 +1,8 @@
 """c30lab as a user runs it: the run folder, plots, errors, every shipped experiment file."""
 import csv
 import json
-import re
 import pathlib
+import re
 
 import pytest
 
