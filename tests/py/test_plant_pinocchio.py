@@ -161,6 +161,10 @@ def test_help_and_bad_input(run_tool):
     assert "--qd" in p.stderr
     p = run_tool("scara_dynamics", "--payload", "-1", "--q", 0, 0, 0, 0, "--qd", 0, 0, 0, 0)
     assert p.returncode == 2
+    # the range c30lab allows, stated in figures a reader can use (not DBL_MAX's 309 digits)
+    assert "--payload: Value -1 not in range 0.000000 to 50.000000" in p.stderr and len(p.stderr) < 120
+    p = run_tool("scara_dynamics", "--link-scale", "3", "--q", 0, 0, 0, 0, "--qd", 0, 0, 0, 0)
+    assert p.returncode == 2 and "0.500000 to 2.000000" in p.stderr
     p = run_tool("scara_dynamics", stdin="# comment\n\n0 0 0 0 0 0 0 0\n")
     assert p.returncode == 0
     assert len(parse_records(p.stdout)) == 1

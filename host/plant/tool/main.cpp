@@ -66,11 +66,12 @@ int main(int argc, char** argv) {
   double payload = 0.0, link_scale = 1.0;
   bool include_i3 = false, no_rotor = false, no_friction = false, exact_sign = false, matrix = false;
   std::vector<double> q, qd, qdd;
-  app.add_option("--payload", payload, "payload point mass on the joint-4 axis [kg] (default 0)")
-      ->check(CLI::NonNegativeNumber);
+  // The ranges c30lab's experiment files allow (host/lab/config.cpp).
+  app.add_option("--payload", payload, "payload point mass on the joint-4 axis [kg], 0 to 50 (default 0)")
+      ->check(CLI::Range(0.0, 50.0));
   app.add_option("--link-scale", link_scale,
-                 "scale link masses and inertias m1..m4, I1..I4 (e.g. 1.05, 1.10)")
-      ->check(CLI::PositiveNumber);
+                 "scale link masses and inertias m1..m4, I1..I4 (e.g. 1.05, 1.10), 0.5 to 2")
+      ->check(CLI::Range(0.5, 2.0));
   app.add_flag("--include-i3", include_i3, "add I3 to N11, N12, N22 (default: Han's form, no I3)");
   app.add_flag("--no-rotor", no_rotor, "leave out the reflected rotor inertia N^2 J_m");
   app.add_flag("--no-friction", no_friction, "zero viscous and Coulomb friction (affects tau only)");
