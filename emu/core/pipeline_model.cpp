@@ -165,19 +165,11 @@ uint64_t PipelineModel::enter_interrupt(const StepInfo& step, uint32_t st_at_fet
   return account<true>(step, st_at_fetch);
 }
 
-// The replay is the common case of a controller's interrupt; everything else
-// is out of line so that it stays short.
-uint64_t PipelineModel::retire(const StepInfo& step, uint32_t st_at_fetch) {
+// Everything but a replayed instruction (retire()).
+uint64_t PipelineModel::retire_slow(const StepInfo& step, uint32_t st_at_fetch) {
   if (memo_state_ == MemoState::kOff) return retire_by_rules(step, st_at_fetch);
   TimingKey key;
   const bool covered = TimingKey::of(step, st_at_fetch, key);
-  if (memo_state_ == MemoState::kReplay && covered) {
-    const uint32_t next = memo_.child(memo_node_, key);
-    if (next != TimingMemo::kNone) [[likely]] {
-      replay(next);
-      return last_.done;
-    }
-  }
   return retire_and_record(step, st_at_fetch, covered, key);
 }
 

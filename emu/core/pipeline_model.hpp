@@ -50,7 +50,21 @@ class PipelineModel {
   void reset();
   // Accounts one retired instruction (and the interrupt entry before it, if
   // any). Returns the cycle at which its execute stage completes.
-  uint64_t retire(const StepInfo& step, uint32_t st_at_fetch);
+  uint64_t retire(const StepInfo& step, uint32_t st_at_fetch) {
+    // The replay is the common case of a controller's interrupt: inline and
+    // short; everything else is out of line.
+    if (memo_state_ == MemoState::kReplay) {
+      TimingKey key;
+      if (TimingKey::of(step, st_at_fetch, key)) [[likely]] {
+        const uint32_t next = memo_.child(memo_node_, key);
+        if (next != TimingMemo::kNone) [[likely]] {
+          replay(next);
+          return last_.done;
+        }
+      }
+    }
+    return retire_slow(step, st_at_fetch);
+  }
   // Accounts only the interrupt entry of a step that stopped after it (a
   // breakpoint on the handler); the handler's first instruction retires in the
   // next step. entry + that instruction time exactly as retire() does both.
@@ -114,6 +128,7 @@ class PipelineModel {
   static constexpr uint8_t capacity(Resource r) { return (r == Resource::kRam0 || r == Resource::kRam1) ? 2 : 1; }
   using Charges = std::array<uint64_t, static_cast<size_t>(StallCause::kCount)>;
   void commit(const Charges& pending, uint64_t stall_cycles);
+  [[gnu::noinline]] uint64_t retire_slow(const StepInfo& step, uint32_t st);
   [[gnu::noinline]] uint64_t retire_by_rules(const StepInfo& step, uint32_t st);
   [[gnu::noinline]] uint64_t retire_and_record(const StepInfo& step, uint32_t st, bool covered, const TimingKey& key);
   template <bool pseudo_interrupt>

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "arith/status.hpp"
 #include "core/cpu.hpp"
 #include "core/instruction_cache.hpp"
 #include "isa/registers.hpp"
@@ -49,13 +50,60 @@ struct TimingKey {
   bool operator==(const TimingKey& o) const {
     return head == o.head && accesses == o.accesses && registers == o.registers;
   }
-  // Builds the key of `step`; false if the memo cannot cover it.
+  // Builds the key of `step`; false if the memo cannot cover it. (Inline:
+  // it runs for every instruction the memo answers.)
   static bool of(const StepInfo& step, uint32_t st, TimingKey& key);
   // The step info account() would see (the inverse of of(), up to the fields
   // account() does not read): how the model is re-run over a remembered path.
   StepInfo step_info(const isa::InstructionRow* row) const;
   uint32_t st() const;
+
+ private:
+  // head, low bit first.
+  static constexpr unsigned kTimingShift = 24, kFetchedBit = 28, kInterruptBit = 29, kInterruptAccessesShift = 30,
+                            kAccessCountShift = 33, kFetchResourceShift = 36, kFetchWaitShift = 40,
+                            kCacheBitsAt = 48;  // ST's CF (bit 10) and CE (bit 11) at 48-49
+  static constexpr uint32_t kCacheBits = st::kCF | st::kCE;
+  static_assert(kCacheBits == 3u << 10);
+  // accesses: 13 bits an access.
+  static constexpr unsigned kAccessBits = 13, kAccessWriteBit = 4, kAccessWaitShift = 5;
+  // registers: the registers of the conflict groups (bits 8-20 of a register
+  // mask: AR0-7, DP, IR0, IR1, BK, SP) as they are, 16 bits each; the model
+  // only asks for their groups, but keeping them is cheaper than mapping.
+  static constexpr unsigned kGroupRegistersShift = 8;
+  static_assert((kAnyRegisterGroup >> kGroupRegistersShift) <= 0xFFFFu &&
+                (kAnyRegisterGroup & ((1u << kGroupRegistersShift) - 1)) == 0);
 };
+
+inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
+  static_assert(static_cast<size_t>(Resource::kNone) < 16 && std::tuple_size_v<decltype(step.accesses)> == 4);
+  if (step.wait_cycles != 0) return false;
+  const auto timing = step.row ? step.row->timing : isa::TimingClass::kSingleCycle;
+  uint64_t head = step.pc & 0xFFFFFFu;
+  head |= uint64_t{static_cast<uint8_t>(timing)} << kTimingShift;
+  head |= uint64_t{step.fetched} << kFetchedBit;
+  head |= uint64_t{step.interrupt_taken} << kInterruptBit;
+  head |= uint64_t{step.interrupt_accesses} << kInterruptAccessesShift;
+  head |= uint64_t{step.access_count} << kAccessCountShift;
+  head |= uint64_t{static_cast<uint8_t>(step.fetch_where.resource)} << kFetchResourceShift;
+  head |= uint64_t{step.fetch_where.wait_states} << kFetchWaitShift;
+  head |= uint64_t{st & kCacheBits} << (kCacheBitsAt - 10);
+  uint64_t accesses = 0;
+  for (uint8_t i = 0; i < step.access_count; ++i) {
+    const MemoryAccess& a = step.accesses[i];
+    // A bus-control write changes how later fetches are timed from a cycle of
+    // its own (PipelineModel::fetch_timing): not covered.
+    if (a.write && (a.address == Bus::kPrimaryBusControl || a.address == Bus::kExpansionBusControl)) return false;
+    const uint64_t bits = uint64_t{static_cast<uint8_t>(a.where.resource)} | (uint64_t{a.write} << kAccessWriteBit) |
+                          (uint64_t{a.where.wait_states} << kAccessWaitShift);
+    accesses |= bits << (kAccessBits * i);
+  }
+  key.head = head;
+  key.accesses = accesses;
+  key.registers = ((step.address_registers_used & kAnyRegisterGroup) >> kGroupRegistersShift) |
+                  (((step.registers_written & kAnyRegisterGroup) >> kGroupRegistersShift) << 16);
+  return true;
+}
 
 class TimingMemo {
  public:
