@@ -1,5 +1,6 @@
 #include "arith/number_text.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -32,6 +33,21 @@ std::optional<uint64_t> parse_hex_digits(std::string_view digits, int max_digits
     v = (v << 4) | static_cast<uint64_t>(d);
   }
   return v;
+}
+
+// "inf", "infinity" and "nan" with an optional sign, any case (an IEEE value a
+// script may hand over; encode saturates or zeroes it and says so, fidelity.md F4).
+std::optional<double> parse_non_finite(std::string_view text) {
+  bool negative = false;
+  if (!text.empty() && (text[0] == '+' || text[0] == '-')) {
+    negative = text[0] == '-';
+    text.remove_prefix(1);
+  }
+  std::string lower(text);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "inf" || lower == "infinity") return negative ? -HUGE_VAL : HUGE_VAL;
+  if (lower == "nan") return std::nan("");
+  return std::nullopt;
 }
 
 }  // namespace
@@ -101,8 +117,9 @@ std::optional<uint32_t> parse_hex_word(std::string_view text, int max_digits, bo
 
 std::optional<double> parse_decimal(std::string_view text) {
   if (text.empty()) return std::nullopt;
+  if (auto v = parse_non_finite(text)) return v;
   const std::string s(text);
-  // Hex floats, "inf" and "nan" spelled out are not decimal numbers here.
+  // Hex floats and strtod's other spellings ("nan(...)", "0x1p3") are not decimal numbers here.
   for (char c : s) {
     if (!((c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-')) {
       return std::nullopt;

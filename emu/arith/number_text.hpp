@@ -29,7 +29,8 @@ std::optional<Extended> parse_extended(std::string_view text);
 // Parses "0x" + hex digits (or bare hex when `require_prefix` is false) that fit
 // in `max_digits` hex digits; nullopt if malformed or too wide.
 std::optional<uint32_t> parse_hex_word(std::string_view text, int max_digits, bool require_prefix);
-// Parses a decimal floating-point number (as strtod, whole string); nullopt otherwise.
+// Parses a decimal floating-point number (as strtod, whole string), or inf, infinity
+// or nan with an optional sign in any case; nullopt otherwise (hex floats too).
 std::optional<double> parse_decimal(std::string_view text);
 // Parses a decimal integer in -2^31..2^32-1 as a 32-bit word; nullopt otherwise.
 std::optional<uint32_t> parse_int_word(std::string_view text);

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,8 +16,9 @@ namespace {
 
 constexpr const char* kEvalHelp = R"(Operands: 0x + 8 hex digits is a single-precision word for float operations,
 a 32-bit integer for FLOAT and integer operations; ee:mmmmmmmm is a 40-bit
-extended register value (exponent byte : mantissa word); a decimal number is
-converted as `encode` does (nearest single; integers for integer operations).
+extended register value (exponent byte : mantissa word); a decimal number (or
+inf, -inf, nan) is converted as `encode` does: nearest single, out-of-range values
+saturated and NaN as 0 with a warning on stderr; integers for integer operations.
 
 Operand order is the chip's: `OP src dst` as in `OP src, dst`, so
 `eval SUBF 1.0 3.0` computes 3.0 - 1.0 and `eval ASH 3 0x1` shifts 1 by 3.
@@ -47,6 +49,19 @@ bool is_subcommand(CLI::App& app, const std::string& name) {
   }
 }
 
+// The first argument before any `--` that reads as a negative non-finite value
+// (-inf, -nan): CLI11 takes it for an option, so a parse error should say so.
+std::string negative_non_finite(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") break;
+    const auto v = c30::parse_decimal(a);
+    if (a.size() > 1 && a[0] == '-' && !(a[1] >= '0' && a[1] <= '9') && a[1] != '.' && v && !std::isfinite(*v))
+      return a;
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,9 +77,11 @@ int main(int argc, char** argv) {
   encode->add_flag("--short", short_fmt, "16-bit short-immediate format (0xhhhh)");
   encode->add_flag("--single", single, "32-bit single format (0xhhhhhhhh, the default)");
   encode->add_flag("--extended", extended, "40-bit extended register format (ee:mmmmmmmm)");
-  encode->add_option("VALUE", values, "decimal numbers, e.g. 1.0 -0.1 3.4e38")->required();
-  encode->footer("Rounds to nearest, ties away from zero. Out-of-range values saturate, values\n"
-                 "below the least positive become 0, NaN becomes 0: each with a warning on stderr.");
+  encode->add_option("VALUE", values, "decimal numbers, e.g. 1.0 -0.1 3.4e38, or inf, -inf, nan")->required();
+  encode->footer("Rounds to nearest, ties away from zero. Out-of-range values and +-inf saturate to\n"
+                 "the most positive or most negative value, values nearer 0 than the least positive\n"
+                 "become 0, NaN becomes 0: each with a warning on stderr, exit status 0. Write\n"
+                 "-inf and -nan after --, or CLI11 reads them as options: c30float encode -- -inf.");
 
   auto* decode = app.add_subcommand("decode", "print the exact value of each C30 word HEX");
   decode->add_flag("--short", short_fmt, "16-bit short-immediate format");
@@ -101,6 +118,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    const std::string value = negative_non_finite(argc, argv);
+    if (!value.empty()) {
+      std::cerr << "c30float: error: " << value << " reads as an option; write such values after --, e.g. "
+                << "c30float " << argv[1] << " -- " << value << "\n";
+      return 2;
+    }
     std::cerr << "c30float: error: " << e.what() << " (see c30float --help)\n";
     return 2;
   }

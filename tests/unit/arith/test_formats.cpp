@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "arith/formats.hpp"
+#include "arith/number_text.hpp"
 #include "arith_test_util.hpp"
 
 using c30::test::ext;
@@ -127,6 +128,28 @@ TEST_CASE("encode range: saturation, underflow, NaN", "[formats]") {
   CHECK(c30::encode_short(-256.0).word == 0x7800u);
   CHECK(c30::encode_short(0.001).underflow);
   CHECK(c30::encode_extended(1e39).value == c30::kMostPositive);
+}
+
+TEST_CASE("parse_decimal reads the IEEE non-finite spellings encode handles (F4)", "[formats]") {
+  for (const char* t : {"inf", "INF", "+Inf", "infinity", "Infinity"}) {
+    const auto v = c30::parse_decimal(t);
+    REQUIRE(v);
+    CHECK((std::isinf(*v) && *v > 0));
+  }
+  for (const char* t : {"-inf", "-INFINITY"}) {
+    const auto v = c30::parse_decimal(t);
+    REQUIRE(v);
+    CHECK((std::isinf(*v) && *v < 0));
+  }
+  for (const char* t : {"nan", "NaN", "-nan", "+NAN"}) {
+    const auto v = c30::parse_decimal(t);
+    REQUIRE(v);
+    CHECK(std::isnan(*v));
+  }
+  // strtod's other spellings are still refused: they are not decimal numbers.
+  for (const char* t : {"0x1p3", "nan(1)", "infx", "in", "--inf", "", "+"}) CHECK_FALSE(c30::parse_decimal(t));
+  CHECK(c30::parse_decimal("-1e39") == -1e39);
+  CHECK(std::isinf(*c30::parse_decimal("1e999")));  // overflow is kept: encode saturates it
 }
 
 TEST_CASE("to_double is exact", "[formats]") {
