@@ -46,6 +46,45 @@ def test_encode_saturation_warns_but_succeeds(run_tool):
     assert "saturated" in p.stderr
 
 
+@pytest.mark.parametrize("fmt,most_positive,most_negative,zero", [
+    ("--single", "0x7f7fffff", "0x7f800000", "0x80000000"),
+    ("--short", "0x77ff", "0x7800", "0x8000"),
+    ("--extended", "7f:7fffffff", "7f:80000000", "80:00000000"),
+])
+def test_encode_non_finite_and_overflow_as_documented(run_tool, fmt, most_positive, most_negative, zero):
+    # docs/tools.md encode, fidelity.md F4: +-inf and overflow saturate keeping the sign,
+    # NaN becomes zero; each with a warning on stderr, exit 0.
+    name = fmt[2:]
+    p = c30float(run_tool, "encode", fmt, "--", "inf", "-inf", "1e39", "-1e39", "nan", "NaN", "-Infinity")
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.split() == [most_positive, most_negative, most_positive, most_negative, zero, zero,
+                                most_negative]
+    warnings = p.stderr.splitlines()
+    assert warnings == [
+        f"c30float: warning: inf saturated to the most positive {name} value",
+        f"c30float: warning: -inf saturated to the most negative {name} value",
+        f"c30float: warning: 1e39 saturated to the most positive {name} value",
+        f"c30float: warning: -1e39 saturated to the most negative {name} value",
+        "c30float: warning: nan is NaN; encoded as 0",
+        "c30float: warning: NaN is NaN; encoded as 0",
+        f"c30float: warning: -Infinity saturated to the most negative {name} value",
+    ]
+
+
+def test_encode_underflow_warns_for_either_sign(run_tool):
+    p = c30float(run_tool, "encode", "--", "1e-40", "-1e-40")
+    assert p.returncode == 0
+    assert p.stdout.split() == ["0x80000000", "0x80000000"]
+    assert p.stderr.splitlines() == [
+        "c30float: warning: 1e-40 is nearer 0 than any non-zero single value; encoded as 0",
+        "c30float: warning: -1e-40 is nearer 0 than any non-zero single value; encoded as 0"]
+
+
+def test_encode_in_range_values_print_no_warning(run_tool):
+    p = c30float(run_tool, "encode", "--", "3.4e38", "-3.4e38", "-256", "0")
+    assert p.returncode == 0 and p.stderr == ""
+
+
 def test_decode_shortest_and_exact(run_tool):
     p = c30float(run_tool, "decode", "0xFC4CCCCD", "0x81000000", "80000000")
     assert p.stdout.split() == ["0.1", "5.877472e-39", "0"]
@@ -85,6 +124,35 @@ def test_eval_result_lines(run_tool, args, result, flags):
     assert m["r"] == result
     for k, v in flags.items():
         assert m[k] == v, (k, p.stdout)
+
+
+def test_eval_decimal_operands_are_encoded_as_encode_does(run_tool):
+    # docs/tools.md eval: out-of-range decimals saturate with encode's warning and the
+    # operation runs on the saturated single (7f:7fffff00), as on 0x7f7fffff.
+    for big, word in (("1e39", "0x7f7fffff"), ("inf", "0x7f7fffff"), ("-1e39", "0x7f800000")):
+        p = c30float(run_tool, "eval", "ADDF", big, "1")
+        assert p.returncode == 0, p.stderr
+        assert p.stdout == c30float(run_tool, "eval", "ADDF", word, "1").stdout
+        assert p.stderr == c30float(run_tool, "encode", "--", big).stderr
+        assert "saturated to the most" in p.stderr
+    p = c30float(run_tool, "eval", "MPYF", "nan", "2")
+    assert p.returncode == 0
+    assert p.stdout.startswith("result=80:00000000 ")
+    assert p.stderr == "c30float: warning: nan is NaN; encoded as 0\n"
+    p = c30float(run_tool, "eval", "ADDF", "1e-40", "1")
+    assert p.returncode == 0 and p.stdout.startswith("result=00:00000000 ") and "nearer 0" in p.stderr
+
+
+def test_eval_stdin_warnings_name_their_line_and_keep_stdout_aligned(run_tool):
+    p = c30float(run_tool, "eval", "-", stdin="ADDF 1 2\nADDF -1e39 1\nCMPF nan 0\n")
+    assert p.returncode == 0
+    lines = p.stdout.splitlines()
+    assert len(lines) == 3
+    assert lines[1] == c30float(run_tool, "eval", "ADDF", "0x7f800000", "1").stdout.rstrip("\n")
+    assert lines[2] == "N=0 Z=1 V=0 UF=0"
+    assert p.stderr.splitlines() == [
+        "c30float: warning: line 2: -1e39 saturated to the most negative single value",
+        "c30float: warning: line 3: nan is NaN; encoded as 0"]
 
 
 def test_eval_integer_ops_print_carry_float_ops_do_not(run_tool):
@@ -130,13 +198,15 @@ def test_eval_stdin_all_good_exits_zero(run_tool):
     (["eval", "FROB", "1", "2"], "'FROB'"),
     (["eval", "ADDI", "1.5", "2"], "'1.5'"),
     (["eval", "ADDI", "4294967296", "2"], "'4294967296'"),
-    (["eval", "ADDF", "1e39", "1"], "'1e39'"),
+    (["eval", "ADDF", "0x1p3", "1"], "'0x1p3'"),
+    (["eval", "ADDI", "inf", "1"], "'inf'"),
     (["eval", "ADDF", "0g:00000000", "1"], "'0g:00000000'"),
     (["decode", "--short", "0x12345"], "'0x12345'"),
     (["decode", "0x123456789"], "'0x123456789'"),
     (["decode", "--extended", "0x3f800000"], "'0x3f800000'"),
     (["encode", "abc"], "'abc'"),
-    (["encode", "nan"], "'nan'"),
+    (["encode", "0x1p3"], "'0x1p3'"),
+    (["encode", "nan(1)"], "'nan(1)'"),
     (["eval", "--st", "zz", "ADDI", "1", "2"], "'zz'"),
     ([], "subcommand"),
     (["frobnicate"], "frobnicate"),

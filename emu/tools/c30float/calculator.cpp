@@ -38,6 +38,20 @@ Encoded encode_as(double v, FloatFormat f) {
   return encode_extended(v);
 }
 
+// What encode tells the user about a value it could not keep (docs/fidelity.md F4).
+std::vector<std::string> encode_warnings(const std::string& text, const Encoded& e, FloatFormat f) {
+  std::vector<std::string> said;
+  const std::string name = format_name(f);
+  if (e.overflow) {
+    // Saturation keeps the sign: -1e39 becomes the most negative value, not the largest.
+    const bool negative = (e.value.mantissa & 0x80000000u) != 0;
+    said.push_back(text + " saturated to the most " + (negative ? "negative " : "positive ") + name + " value");
+  }
+  if (e.underflow) said.push_back(text + " is nearer 0 than any non-zero " + name + " value; encoded as 0");
+  if (e.nan) said.push_back(text + " is NaN; encoded as 0");
+  return said;
+}
+
 std::string flag_text(uint32_t st, bool with_carry) {
   std::ostringstream s;
   s << "N=" << ((st & st::kN) ? 1 : 0) << " Z=" << ((st & st::kZ) ? 1 : 0)
@@ -46,8 +60,10 @@ std::string flag_text(uint32_t st, bool with_carry) {
   return s.str();
 }
 
-// A float operand: 0x + 8 hex digits (single word), ee:mmmmmmmm, or a decimal.
-bool parse_float_operand(const std::string& text, Extended& value, std::string& error) {
+// A float operand: 0x + 8 hex digits (single word), ee:mmmmmmmm, or a decimal
+// encoded as `encode` does (what it saturated or zeroed is added to `warnings`).
+bool parse_float_operand(const std::string& text, Extended& value, std::string& error,
+                         std::vector<std::string>& warnings) {
   if (text.find(':') != std::string::npos) {
     if (auto x = parse_extended(text)) {
       value = *x;
@@ -66,14 +82,11 @@ bool parse_float_operand(const std::string& text, Extended& value, std::string& 
   }
   if (auto d = parse_decimal(text)) {
     const Encoded e = encode_single(*d);
-    if (e.overflow || e.underflow) {
-      error = "'" + text + "' is out of the single-precision range";
-      return false;
-    }
+    for (std::string& w : encode_warnings(text, e, FloatFormat::Single)) warnings.push_back(std::move(w));
     value = e.value;
     return true;
   }
-  error = "bad float operand '" + text + "' (expected 0xhhhhhhhh, ee:mmmmmmmm or a decimal number)";
+  error = "bad float operand '" + text + "' (expected 0xhhhhhhhh, ee:mmmmmmmm, a decimal number, inf or nan)";
   return false;
 }
 
@@ -117,13 +130,11 @@ int Calculator::encode(const std::vector<std::string>& values, FloatFormat forma
   for (const std::string& text : values) {
     const auto v = parse_decimal(text);
     if (!v) {
-      err_ << "c30float: error: '" << text << "' is not a decimal number\n";
+      err_ << "c30float: error: '" << text << "' is not a decimal number (nor inf or nan)\n";
       return 2;
     }
     const Encoded e = encode_as(*v, format);
-    if (e.overflow) err_ << "c30float: warning: " << text << " saturated to the largest " << format_name(format) << " value\n";
-    if (e.underflow) err_ << "c30float: warning: " << text << " is below the least " << format_name(format) << " value; encoded as 0\n";
-    if (e.nan) err_ << "c30float: warning: NaN encoded as 0\n";
+    for (const std::string& w : encode_warnings(text, e, format)) err_ << "c30float: warning: " << w << "\n";
     if (format == FloatFormat::Extended) {
       out_ << format_extended(e.value) << "\n";
     } else {
@@ -159,7 +170,7 @@ int Calculator::decode(const std::vector<std::string>& words, FloatFormat format
 }
 
 bool Calculator::eval_one(const std::vector<std::string>& args, uint32_t st, std::string& line,
-                          std::string& error) const {
+                          std::string& error, std::vector<std::string>& warnings) const {
   if (args.empty()) {
     error = "missing operation";
     return false;
@@ -181,7 +192,7 @@ bool Calculator::eval_one(const std::vector<std::string>& args, uint32_t st, std
   for (int i = 0; i < op->arity; ++i) {
     const std::string& text = args[static_cast<size_t>(i) + 1];
     const bool ok = op->operands == OperandKind::Float
-                        ? parse_float_operand(text, i == 0 ? fa : fb, error)
+                        ? parse_float_operand(text, i == 0 ? fa : fb, error, warnings)
                         : parse_int_operand(text, i == 0 ? ia : ib, error);
     if (!ok) return false;
   }
@@ -216,18 +227,26 @@ int Calculator::eval(const std::vector<std::string>& args, const std::string& st
     return 2;
   }
   std::string line, error;
+  std::vector<std::string> warnings;
   if (!(args.size() == 1 && args[0] == "-")) {
-    if (!eval_one(args, *st, line, error)) {
+    if (!eval_one(args, *st, line, error, warnings)) {
       err_ << "c30float: error: " << error << "\n";
       return 2;
     }
+    for (const std::string& w : warnings) err_ << "c30float: warning: " << w << "\n";
     out_ << line << "\n";
     return 0;
   }
   int status = 0;
+  int line_number = 0;
   for (std::string input; std::getline(in, input);) {
+    ++line_number;
     const auto words = split_words(input);
-    if (!eval_one(words, *st, line, error)) {
+    warnings.clear();
+    const bool ok = eval_one(words, *st, line, error, warnings);
+    // Warnings go to stderr with their input line, so stdout keeps one line per input line.
+    for (const std::string& w : warnings) err_ << "c30float: warning: line " << line_number << ": " << w << "\n";
+    if (!ok) {
       out_ << "error: " << error << "\n";
       status = 2;
       continue;

@@ -20,9 +20,10 @@ class Calculator {
   int eval(const std::vector<std::string>& args, const std::string& st_text, std::istream& in);
 
  private:
-  // Evaluates one operation; on bad input returns false with `error` set.
+  // Evaluates one operation; on bad input returns false with `error` set. Operands
+  // encode saturated or zeroed are reported in `warnings` (the operation still runs).
   bool eval_one(const std::vector<std::string>& args, uint32_t st, std::string& line,
-                std::string& error) const;
+                std::string& error, std::vector<std::string>& warnings) const;
 
   std::ostream& out_;
   std::ostream& err_;
