@@ -3,6 +3,7 @@ Python reader, the DBC (docs/traces.md)."""
 import os
 import pathlib
 import re
+import shutil
 import subprocess
 import sys
 
@@ -343,3 +344,88 @@ def test_diff_of_messages_of_different_lengths_says_so():
     assert "nwords: 32 vs 6" in p.stdout
     assert "word 6: 0x03200000 vs absent" in p.stdout
     assert "w1_p" not in p.stdout  # no adaptive field names on a PID message
+
+
+# ---- c30trace replay: which c30replay it runs (docs/traces.md, Replay) ----
+
+def _fake_c30replay(path, says):
+    """A stand-in c30replay that prints who it is and what it was given."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f'#!/bin/sh\necho "{says} $*"\n')
+    path.chmod(0o755)
+    return path
+
+
+def _installed_copy(tmp_path):
+    """The package where pip puts it (venv/lib/pythonX.Y/site-packages/c30lab): three levels
+    above trace_cli.py is venv/lib, no checkout, and build/bin is not next to it."""
+    site = tmp_path / "venv" / "lib" / f"python{sys.version_info[0]}.{sys.version_info[1]}" / "site-packages"
+    shutil.copytree(ROOT / "host" / "python" / "c30lab", site / "c30lab",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    return site
+
+
+def _replay(cwd, pythonpath, *args, path_dirs=(), **env_extra):
+    env = {k: v for k, v in os.environ.items() if k not in ("C30_BIN", "PYTHONPATH")}
+    env.update(PYTHONPATH=str(pythonpath), PATH=os.pathsep.join([*map(str, path_dirs), "/usr/bin", "/bin"]),
+               **env_extra)
+    return subprocess.run([sys.executable, "-m", "c30lab.trace_cli", "replay", "t.log", "--firmware", "f.out",
+                           *map(str, args)], cwd=cwd, env=env, capture_output=True, text=True, timeout=60)
+
+
+def test_installed_c30trace_replay_finds_build_bin_of_the_checkout_it_runs_in(tmp_path):
+    # The review's case: `.venv/bin/c30trace replay ...` in the checkout said "c30replay: not
+    # found" (it looked three levels above the installed file, in .venv/lib).
+    site = _installed_copy(tmp_path)
+    checkout = tmp_path / "checkout"
+    _fake_c30replay(checkout / "build" / "bin" / "c30replay", "checkout")
+    (checkout / "traces").mkdir()
+    for cwd in (checkout, checkout / "traces"):  # in the checkout, or somewhere below it
+        p = _replay(cwd, site, "-q")
+        assert p.returncode == 0, p.stderr
+        assert p.stdout == "checkout t.log --firmware f.out -q\n"
+
+
+def test_replay_takes_c30replay_option_then_c30_bin_then_path_then_the_checkout(tmp_path):
+    site = _installed_copy(tmp_path)
+    explicit = _fake_c30replay(tmp_path / "mine" / "my-c30replay", "explicit")
+    env_bin = _fake_c30replay(tmp_path / "envbin" / "c30replay", "c30_bin").parent
+    path_bin = _fake_c30replay(tmp_path / "pathbin" / "c30replay", "path").parent
+    checkout = tmp_path / "checkout"
+    _fake_c30replay(checkout / "build" / "bin" / "c30replay", "checkout")
+
+    def who(*args, **kw):
+        p = _replay(checkout, site, *args, **kw)
+        assert p.returncode == 0, p.stderr
+        return p.stdout.split()[0]
+
+    assert who("--c30replay", explicit, path_dirs=[path_bin], C30_BIN=str(env_bin)) == "explicit"
+    assert who(path_dirs=[path_bin], C30_BIN=str(env_bin)) == "c30_bin"
+    assert who(path_dirs=[path_bin]) == "path"
+    assert who(path_dirs=[path_bin], C30_BIN=str(tmp_path / "nothing-here")) == "path"  # C30_BIN without one
+    assert who() == "checkout"
+
+
+def test_replay_c30replay_option_must_name_a_program(tmp_path):
+    (tmp_path / "plain").write_text("not a program")
+    for given, said in ((tmp_path / "nope", "no such file"), (tmp_path / "plain", "not an executable file")):
+        p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", given)
+        assert p.returncode == 2
+        assert p.stderr == f"c30trace: error: c30replay: --c30replay {given}: {said}\n"
+
+
+def test_replay_not_found_says_where_it_looked_and_how_to_point_at_it(tmp_path, monkeypatch, capsys):
+    from c30lab import trace_cli
+
+    monkeypatch.setattr(trace_cli, "_source_checkouts", lambda: [tmp_path / "src"])
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("PATH", str(tmp_path / "empty"))
+    monkeypatch.setenv("C30_BIN", str(tmp_path / "tools"))
+    assert trace_cli.main(["replay", "t.log", "--firmware", "f.out"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("c30trace: error: c30replay: not found; looked in ")
+    for place in (f"{tmp_path / 'tools' / 'c30replay'} ($C30_BIN)", "PATH",
+                  f"build/bin/c30replay in {tmp_path} and each directory above it",
+                  str(tmp_path / "src" / "build" / "bin" / "c30replay"),
+                  "ninja -C build c30replay", "--c30replay PATH", "C30_BIN=DIR"):
+        assert place in err, (place, err)

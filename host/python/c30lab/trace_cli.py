@@ -4,7 +4,7 @@
     c30trace export TRACE -o OUT.csv|.parquet|.asc|.blf|.log|.log.gz [--message NAME] [--bus-view]
     c30trace plot TRACE -o OUT.png SIGNAL...        (SIGNAL = MESSAGE.FIELD, e.g. TORQUE.tau0)
     c30trace diff A B
-    c30trace replay TRACE --firmware PROG.out [c30replay options]
+    c30trace replay TRACE --firmware PROG.out [--c30replay PATH] [c30replay options]
     c30trace map CANDUMP.log --mapping MAP.toml -o HOST.log [--firmware PROG.out] [--strict]
 
 Exit status: 0 success (diff: identical), 1 diff found differences, 2 bad input.
@@ -221,21 +221,64 @@ def cmd_diff(args):
     return 0
 
 
-def _find_c30replay():
+def _source_checkouts():
+    """Source checkouts this package may come from: the one the compiled module was built
+    from (an installed package lives in .venv/lib/..., far from the checkout's build/), and
+    the one this file sits in when it runs from host/python."""
+    roots = []
+    try:
+        from . import _emu
+        roots.append(pathlib.Path(_emu.source_dir))
+    except ImportError:  # run from the source tree without `pip install .`
+        pass
+    here = pathlib.Path(__file__).resolve()
+    if here.parent.name == "c30lab" and here.parents[1].name == "python" and here.parents[2].name == "host":
+        roots.append(here.parents[3])
+    return roots
+
+
+def _is_program(path):
+    return path.is_file() and os.access(path, os.X_OK)
+
+
+def _find_c30replay(explicit=None):
+    """c30replay, in this order: --c30replay PATH, $C30_BIN/c30replay, PATH, then build/bin of a
+    source checkout: the current directory or one above it, then the package's own checkout
+    (docs/traces.md). Raises TraceError saying where it looked."""
+    if explicit:
+        path = pathlib.Path(explicit)
+        if not _is_program(path):
+            raise TraceError("c30replay", 0, f"--c30replay {explicit}: "
+                             f"{'not an executable file' if path.exists() else 'no such file'}")
+        return str(path)
+    looked = []
     env = os.environ.get("C30_BIN")
-    cands = [pathlib.Path(env) / "c30replay"] if env else []
-    cands.append(pathlib.Path(__file__).resolve().parents[3] / "build" / "bin" / "c30replay")
-    for c in cands:
-        if c.is_file():
-            return str(c)
+    if env:
+        looked.append(str(pathlib.Path(env) / "c30replay") + " ($C30_BIN)")
+        if _is_program(pathlib.Path(env) / "c30replay"):
+            return str(pathlib.Path(env) / "c30replay")
     found = shutil.which("c30replay")
-    if not found:
-        raise TraceError("c30replay", 0, "not found (build it: ninja -C build c30replay; or set C30_BIN)")
-    return found
+    if found:
+        return found
+    looked.append("PATH")
+    cwd = pathlib.Path.cwd()
+    tried = []
+    for root in [cwd, *cwd.parents, *_source_checkouts()]:
+        cand = root / "build" / "bin" / "c30replay"
+        if cand in tried:
+            continue
+        tried.append(cand)
+        if _is_program(cand):
+            return str(cand)
+    looked.append(f"build/bin/c30replay in {cwd} and each directory above it")
+    looked += [str(c) for c in tried[len(cwd.parents) + 1:]]
+    raise TraceError("c30replay", 0, "not found; looked in " + ", ".join(looked) +
+                     ". Build it (ninja -C build c30replay in the source checkout), run from the checkout, "
+                     "or name it: c30trace replay ... --c30replay PATH, or C30_BIN=DIR (the tools' folder)")
 
 
 def cmd_replay(args, rest):
-    return subprocess.call([_find_c30replay(), args.trace, "--firmware", args.firmware, *rest])
+    return subprocess.call([_find_c30replay(args.c30replay), args.trace, "--firmware", args.firmware, *rest])
 
 
 def cmd_map(args):
@@ -315,6 +358,9 @@ def main(argv=None):
     s = command("replay", "run c30replay (further options are passed on)")
     s.add_argument("trace")
     s.add_argument("--firmware", required=True)
+    s.add_argument("--c30replay", metavar="PATH",
+                   help="the c30replay to run (default: $C30_BIN/c30replay, PATH, then build/bin of the source "
+                        "checkout in or above the current directory, or of the one the package was built from)")
     s = command("map", "a foreign CAN log (DBC signals) -> host->DSP messages, via a mapping file")
     s.add_argument("log", help="a candump -L log (.log or .log.gz)")
     s.add_argument("--mapping", required=True, help="the mapping file (TOML; docs/python.md)")
