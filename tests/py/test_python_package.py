@@ -123,6 +123,66 @@ def test_machine_runs_a_program_and_shows_registers_and_memory(bin_dir, tmp_path
         c30lab.Machine(mode="fast")
 
 
+def test_machine_addresses_are_24_bit_and_never_wrap():
+    # The review's cases: each had wrapped silently to address 0 (or truncated the PC).
+    m = c30lab.Machine(mode="functional")
+    ram = 0x809800
+    m.write(ram, [0x11111111])
+    word0 = int(m.read(0)[0])
+    for call, said in (
+            (lambda: m.read(0xFFFFFF, 0x43), "67 words from address 0xffffff run past the end of the 24-bit "
+                                             "address space (its last address is 0xffffff); only 1 fit from there"),
+            (lambda: m.read(0x1000004, 1), "address 0x1000004 is outside the 24-bit address space (0x000000-0xffffff)"),
+            (lambda: m.read(-1), "address -0x1 is outside the 24-bit address space"),
+            (lambda: m.read(2**70), "address 0x400000000000000000 is outside"),
+            (lambda: m.read(ram, -1), "count must be 0 or more, got -1"),
+            (lambda: m.write(0xFFFFFF, [1, 2]), "2 words from address 0xffffff run past the end"),
+            (lambda: m.write(0x1000000, []), "address 0x1000000 is outside"),
+            (lambda: m.add_breakpoint(0x1000000), "address 0x1000000 is outside"),
+    ):
+        with pytest.raises(ValueError) as e:
+            call()
+        assert said in str(e.value)
+    assert int(m.read(0)[0]) == word0 and int(m.read(ram)[0]) == 0x11111111  # nothing was written
+    # The last word and an empty read at the end are fine; numpy integers are integers.
+    assert m.read(0xFFFFFF, 1).shape == (1,) and m.read(0xFFFFFF, 0).shape == (0,)
+    assert int(m.read(np.uint32(ram), np.int64(1))[0]) == 0x11111111
+    with pytest.raises(TypeError, match="address must be an integer, not float"):
+        m.read(1.5)
+
+
+def test_machine_register_values_are_checked_against_the_register():
+    m = c30lab.Machine(mode="functional")
+    for name, value, said in (
+            ("PC", 0x1234567, "PC holds a 24-bit address, 0x000000-0xffffff; got 0x1234567"),
+            ("pc", 0x1000000, "PC holds a 24-bit address"),
+            ("AR0", 2**32, "AR0 holds a 32-bit word, 0x00000000-0xffffffff; got 0x100000000"),
+            ("R3", -1, "R3 holds a 32-bit word, 0x00000000-0xffffffff; got -0x1 (write a negative as its two's "
+                       "complement, v & 0xffffffff)"),
+    ):
+        with pytest.raises(ValueError) as e:
+            m.set(name, value)
+        assert said in str(e.value)
+    with pytest.raises(ValueError, match="PC holds a 24-bit address"):
+        m.pc = 0x1000000
+    m.set("PC", 0xFFFFFF)
+    m.set("RC", 0xFFFFFFFF)
+    assert m.pc == 0xFFFFFF and m.get("RC") == 0xFFFFFFFF
+    m.pc = 0x40
+    assert m.get("PC") == 0x40
+
+
+@pytest.mark.parametrize("hz", [1e12, 0.5e6, 100e6 + 1, 0, -40e6, float("nan"), float("inf")])
+def test_machine_clock_is_1_to_100_mhz_as_c30run_says(hz):
+    with pytest.raises(ValueError, match="CLKIN must be from 1 MHz to 100 MHz"):
+        c30lab.Machine(clkin_hz=hz)
+
+
+def test_machine_clock_limits_are_accepted():
+    assert c30lab.Machine(clkin_hz=1e6).clkin_hz == 1e6
+    assert c30lab.Machine(clkin_hz=100e6).clkin_hz == 100e6
+
+
 def test_mailbox_host_api_posts_and_takes_replies_with_cycles(echo):
     m = c30lab.Machine()
     m.load(str(echo))

@@ -11,6 +11,7 @@
 #include <array>
 #include <cctype>
 #include <cstdint>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -60,6 +61,77 @@ int register_number(std::string_view name) {
   throw nb::key_error(("no C30 register named '" + std::string(name) + "'").c_str());
 }
 
+// ---- range checks: the chip's sizes, said in a ValueError instead of a silent wrap ----
+
+constexpr int64_t kAddressSpace = int64_t{1} << 24;  // 24-bit word addresses (c30-facts.md §0)
+constexpr int64_t kWordLimit = int64_t{1} << 32;
+// CLKIN, the range c30run --clock and c30lab's dsp.clkin_hz allow.
+constexpr double kMinClkinHz = 1e6, kMaxClkinHz = 100e6;
+
+// A Python integer (or anything with __index__) and its hex spelling for messages;
+// values beyond int64 keep their sign and fail every range check below.
+struct PyInt {
+  int64_t value;
+  std::string hex;
+};
+
+PyInt python_int(nb::handle h, const char* what) {
+  nb::object i = nb::steal(PyNumber_Index(h.ptr()));
+  if (!i.is_valid()) {
+    PyErr_Clear();
+    throw nb::type_error((std::string(what) + " must be an integer, not " +
+                          nb::type_name(h.type()).c_str()).c_str());
+  }
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  nb::object hex = nb::steal(PyNumber_ToBase(i.ptr(), 16));
+  const int64_t value = overflow > 0 ? INT64_MAX : overflow < 0 ? INT64_MIN : static_cast<int64_t>(v);
+  return {value, nb::cast<std::string>(hex)};
+}
+
+std::string hex(int64_t v, int digits) {
+  std::ostringstream s;
+  s << "0x" << std::hex << std::setw(digits) << std::setfill('0') << v;
+  return s.str();
+}
+
+// A word address: 0 to 0xffffff.
+uint32_t checked_address(nb::handle h) {
+  const PyInt a = python_int(h, "address");
+  if (a.value < 0 || a.value >= kAddressSpace)
+    throw nb::value_error(("address " + a.hex + " is outside the 24-bit address space (0x000000-0xffffff)").c_str());
+  return static_cast<uint32_t>(a.value);
+}
+
+// `count` words from `address` must end within the address space: no wrap to 0.
+void check_span(uint32_t address, int64_t count, const char* what) {
+  if (count < 0) throw nb::value_error((std::string(what) + " must be 0 or more, got " + std::to_string(count)).c_str());
+  if (address + count > kAddressSpace)
+    throw nb::value_error((std::to_string(count) + " words from address " + hex(address, 6) +
+                           " run past the end of the 24-bit address space (its last address is 0xffffff); only " +
+                           std::to_string(kAddressSpace - address) + " fit from there")
+                              .c_str());
+}
+
+// A value for register `name`: PC is 24 bits, every other register 32.
+uint32_t checked_register_value(const std::string& name, bool is_pc, nb::handle h) {
+  const PyInt v = python_int(h, "value");
+  const int64_t limit = is_pc ? kAddressSpace : kWordLimit;
+  if (v.value < 0 || v.value >= limit)
+    throw nb::value_error((name + " holds " + (is_pc ? "a 24-bit address, 0x000000-0xffffff" : "a 32-bit word, 0x00000000-0xffffffff") +
+                           "; got " + v.hex + (v.value < 0 ? " (write a negative as its two's complement, v & 0xffffffff)" : ""))
+                              .c_str());
+  return static_cast<uint32_t>(v.value);
+}
+
+void check_clkin(double hz) {
+  if (!(hz >= kMinClkinHz && hz <= kMaxClkinHz)) {
+    std::ostringstream s;
+    s << "clkin_hz " << hz << ": CLKIN must be from 1 MHz to 100 MHz (1e6 to 100e6 Hz)";
+    throw nb::value_error(s.str().c_str());
+  }
+}
+
 unsigned extended_index(int n) {
   if (n < 0 || n > 7) throw nb::index_error("extended registers are R0-R7");
   return static_cast<unsigned>(n);
@@ -88,7 +160,7 @@ class PyMachine {
     if (mode == "cycle") c.mode = c30::sim::Mode::kCycle;
     else if (mode == "functional") c.mode = c30::sim::Mode::kFunctional;
     else throw nb::value_error("mode must be 'cycle' or 'functional'");
-    if (!(clkin_hz > 0)) throw nb::value_error("clkin_hz must be positive");
+    check_clkin(clkin_hz);
     if (inbound_depth < 1 || outbound_depth < 1) throw nb::value_error("mailbox depths must be at least 1");
     if (interrupt_pin > 3) throw nb::value_error("interrupt_pin is 0-3 (INT0-INT3)");
     c.clkin_hz = clkin_hz;
@@ -288,16 +360,20 @@ NB_MODULE(_emu, mod) {
       .def("take_warnings", [](PyMachine& p) { return p.m().cpu().take_warnings(); })
       // registers
       .def_prop_rw("pc", [](PyMachine& p) { return p.m().cpu().state().pc; },
-                   [](PyMachine& p, uint32_t v) { p.m().cpu().state().pc = v & 0xFFFFFFu; })
+                   [](PyMachine& p, nb::handle v) { p.m().cpu().state().pc = checked_register_value("PC", true, v); })
       .def("get", [](PyMachine& p, const std::string& name) -> uint32_t {
         const int n = register_number(name);
         return n < 0 ? p.m().cpu().state().pc : p.m().cpu().state().get(static_cast<unsigned>(n));
       }, "name"_a, "A register's 32-bit integer view (R0-R7: bits 31-0).")
-      .def("set", [](PyMachine& p, const std::string& name, uint32_t value) {
+      .def("set", [](PyMachine& p, const std::string& name, nb::handle value) {
         const int n = register_number(name);
-        if (n < 0) p.m().cpu().state().pc = value & 0xFFFFFFu;
-        else p.m().cpu().state().set(static_cast<unsigned>(n), value);
-      }, "name"_a, "value"_a, "Writes a register raw (R0-R7 keep their exponent byte), no side effects.")
+        const std::string shown = n < 0 ? "PC" : std::string(kRegisterNames[static_cast<size_t>(n)]);
+        const uint32_t v = checked_register_value(shown, n < 0, value);
+        if (n < 0) p.m().cpu().state().pc = v;
+        else p.m().cpu().state().set(static_cast<unsigned>(n), v);
+      }, "name"_a, "value"_a, nb::sig("def set(self, name: str, value: int) -> None"),
+         "Writes a register raw (R0-R7 keep their exponent byte), no side effects. PC takes "
+         "0-0xffffff, the others 0-0xffffffff; anything else raises ValueError.")
       .def("registers", [](PyMachine& p) {
         nb::dict d;
         const c30::core::CpuState& s = p.m().cpu().state();
@@ -320,24 +396,33 @@ NB_MODULE(_emu, mod) {
         p.m().cpu().state().r[extended_index(n)] = c30::Extended{static_cast<int8_t>(exponent), mantissa};
       }, "n"_a, "exponent"_a, "mantissa"_a)
       // memory (the loader's / debugger's view: no wait states, no device side effects)
-      .def("read", [](PyMachine& p, uint32_t address, size_t count) {
-        std::vector<uint32_t> w(count);
-        for (size_t i = 0; i < count; ++i) w[i] = p.m().bus().peek((address + static_cast<uint32_t>(i)) & 0xFFFFFFu);
-        return owned_array(std::move(w), {count});
-      }, "address"_a, "count"_a = 1, "Words of memory as a uint32 array (devices read as 0).")
-      .def("write", [](PyMachine& p, uint32_t address, const std::vector<uint32_t>& words) {
+      .def("read", [](PyMachine& p, nb::handle address, nb::handle count) {
+        const uint32_t first = checked_address(address);
+        const int64_t n = python_int(count, "count").value;
+        check_span(first, n, "count");
+        std::vector<uint32_t> w(static_cast<size_t>(n));
+        for (size_t i = 0; i < w.size(); ++i) w[i] = p.m().bus().peek(first + static_cast<uint32_t>(i));
+        return owned_array(std::move(w), {w.size()});
+      }, "address"_a, "count"_a = 1, nb::sig("def read(self, address: int, count: int = 1) -> numpy.ndarray"),
+         "`count` words of memory from `address` as a uint32 array (devices read as 0). The words must lie "
+         "in the 24-bit address space (address 0-0xffffff, address + count <= 0x1000000), else ValueError.")
+      .def("write", [](PyMachine& p, nb::handle address, const std::vector<uint32_t>& words) {
+        const uint32_t first = checked_address(address);
+        check_span(first, static_cast<int64_t>(words.size()), "the number of words");
         for (size_t i = 0; i < words.size(); ++i) {
-          const uint32_t a = (address + static_cast<uint32_t>(i)) & 0xFFFFFFu;
+          const uint32_t a = first + static_cast<uint32_t>(i);
           if (!p.m().bus().poke(a, words[i])) {
             std::ostringstream s;
             s << "address 0x" << std::hex << a << " holds no memory";
             throw nb::value_error(s.str().c_str());
           }
         }
-      }, "address"_a, "words"_a, "Writes words of memory (not devices).")
+      }, "address"_a, "words"_a, nb::sig("def write(self, address: int, words: collections.abc.Sequence[int]) -> None"),
+         "Writes words of memory (not devices); the words must lie in the 24-bit address space, else ValueError.")
       .def("symbol", &PyMachine::symbol, "name"_a, "A symbol's address in the loaded image.")
       .def("symbols", &PyMachine::symbols)
-      .def("add_breakpoint", [](PyMachine& p, uint32_t a) { p.m().add_breakpoint(a); }, "address"_a)
+      .def("add_breakpoint", [](PyMachine& p, nb::handle a) { p.m().add_breakpoint(checked_address(a)); },
+           "address"_a, nb::sig("def add_breakpoint(self, address: int) -> None"))
       .def("clear_breakpoints", [](PyMachine& p) { p.m().clear_breakpoints(); })
       // the mailbox host API (docs/mailbox.md)
       .def("post", [](PyMachine& p, uint32_t type, const std::vector<uint32_t>& words) {
