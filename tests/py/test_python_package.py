@@ -396,7 +396,8 @@ def test_bridge_cli_help_and_bad_firmware(tmp_path):
 
 @pytest.mark.parametrize("args, said", [
     (["--interface", "nosuch"], "cannot open the nosuch bus"),
-    (["--clkin", "0"], "--clkin 0.0: expected a CLKIN in Hz above 0"),
+    (["--clkin", "0"], "--clkin 0.0: expected a CLKIN from 1 MHz to 100 MHz"),
+    (["--clkin", "1e12"], "--clkin 1000000000000.0: expected a CLKIN from 1 MHz to 100 MHz"),
     (["--period", "-1"], "--period -1.0: expected 0 or more seconds"),
     (["--period", "nan"], "--period nan: expected 0 or more seconds"),
     (["--max-messages", "0"], "--max-messages 0: expected at least 1"),
@@ -712,7 +713,9 @@ def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmwar
                            ("qr0 = 0.0", "qr0 = nan", "words.qr0: nan is not a finite number"),
                            ("scale = 1.0", 'scale = "x"', "words.qd3.scale: 'x' is not a finite number"),
                            ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 0',
-                            "clkin_hz: 0 is not a whole number >= 1")):
+                            "clkin_hz: 0 is not a whole number >= 1"),
+                           ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 1000',
+                            "clkin_hz: 1000 is outside 1 MHz to 100 MHz (1000000 to 100000000)")):
         p = mapped(shipped.replace(old, new, 1))
         assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (new, p.stderr)
     # A CONFIG for joint 7: the firmware answers BAD_JOINT; the trace is written, and that is said.

@@ -255,7 +255,7 @@ def main(argv=None):
                    help="bus channel (virtual: a name, default c30lab; udp_multicast: a group, default 239.74.163.2)")
     p.add_argument("--port", type=int, default=None, help="udp_multicast UDP port")
     p.add_argument("--mode", choices=("cycle", "functional"), default="cycle")
-    p.add_argument("--clkin", type=float, default=40e6, help="CLKIN in Hz (a cycle is two periods)")
+    p.add_argument("--clkin", type=float, default=40e6, help="CLKIN in Hz, 1e6 to 100e6 (a cycle is two periods)")
     p.add_argument("--period", type=float, default=0.0,
                    help="post host messages at least this many emulated seconds apart (e.g. 1e-3); 0: as soon "
                         "as the DSP sleeps")
@@ -266,7 +266,8 @@ def main(argv=None):
     p.add_argument("--duration", type=float, default=None, help="stop after this many wall-clock seconds")
     p.add_argument("--capture", default=None, help="write the traffic as a c30lab trace (X.log + X.json)")
     args = p.parse_args(argv)
-    for name, value, ok, need in (("--clkin", args.clkin, 0 < args.clkin <= 1e9, "a CLKIN in Hz above 0"),
+    for name, value, ok, need in (("--clkin", args.clkin, 1e6 <= args.clkin <= 100e6,
+                                   "a CLKIN from 1 MHz to 100 MHz (1e6 to 100e6 Hz), as c30run and Machine"),
                                   ("--period", args.period, args.period >= 0, "0 or more seconds"),
                                   ("--max-cycles", args.max_cycles, args.max_cycles > 0, "at least 1"),
                                   ("--max-messages", args.max_messages,

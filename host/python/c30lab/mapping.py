@@ -110,6 +110,9 @@ class Mapping:
         self.message = doc["message"]
         self.trigger = self._dbc_message(doc["trigger"], "trigger")
         self.clkin_hz = _whole(doc, "clkin_hz", 40_000_000, f, 1)
+        if not 1_000_000 <= self.clkin_hz <= 100_000_000:  # the clocks a Machine (and c30replay) runs
+            raise TraceError(f, 0, f"clkin_hz: {self.clkin_hz} is outside 1 MHz to 100 MHz "
+                                   "(1000000 to 100000000)")
         self.start_cycle = _whole(doc, "start_cycle", 10_000, f, 0)
         self.prelude_gap = _whole(doc, "prelude_gap_cycles", 200_000, f, 0)
         names = [n for n, _, _ in self.layout]
