@@ -183,6 +183,31 @@ def test_machine_clock_limits_are_accepted():
     assert c30lab.Machine(clkin_hz=100e6).clkin_hz == 100e6
 
 
+def test_installed_c30trace_replays_in_a_checkout_and_from_anywhere(firmware, bin_dir, tmp_path):
+    # The installed entry point (.venv/bin/c30trace), as the review ran it: in a checkout
+    # whose build/bin holds c30replay it finds that one; elsewhere the package's own checkout's.
+    script = pathlib.Path(sys.executable).parent / "c30trace"
+    if not script.is_file():
+        pytest.fail(f"{script} is missing: run `bash .ci/setup.sh` (it does `pip install .`)", pytrace=False)
+    checkout = tmp_path / "checkout"
+    (checkout / "build" / "bin").mkdir(parents=True)
+    (checkout / "build" / "bin" / "c30replay").symlink_to(bin_dir / "c30replay")
+    env = {k: v for k, v in os.environ.items() if k not in ("C30_BIN", "PYTHONPATH")}
+    env["PATH"] = "/usr/bin:/bin"
+    trace = ROOT / "traces" / "scara_pid_5kg_A.log"
+    p = subprocess.run([str(script), "replay", str(trace), "--firmware", str(firmware), "-q"], cwd=checkout,
+                       env=env, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    own = pathlib.Path(_emu.source_dir) / "build" / "bin" / "c30replay"
+    (tmp_path / "elsewhere").mkdir()
+    p = subprocess.run([str(script), "replay", str(trace), "--firmware", str(firmware), "-q"],
+                       cwd=tmp_path / "elsewhere", env=env, capture_output=True, text=True, timeout=120)
+    if own.is_file():
+        assert p.returncode == 0, p.stderr
+    else:
+        assert p.returncode == 2 and str(own) in p.stderr and "--c30replay PATH" in p.stderr
+
+
 def test_mailbox_host_api_posts_and_takes_replies_with_cycles(echo):
     m = c30lab.Machine()
     m.load(str(echo))
