@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <map>
 #include <fstream>
 #include <set>
@@ -316,8 +319,17 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
 }
 
 ExperimentConfig load_config(const std::string& path) {
+  // An ifstream opens a directory without complaint on Linux and reads it as
+  // empty, which would pass for the default experiment: say what it is.
+  if (path.empty()) throw std::runtime_error("the experiment file name is empty (omit it for the defaults)");
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found) throw std::runtime_error(path + ": no such experiment file");
+  if (ec) throw std::runtime_error(path + ": cannot read the experiment file: " + ec.message());
+  if (std::filesystem::is_directory(status))
+    throw std::runtime_error(path + ": is a directory, not an experiment file (TOML)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the experiment file");
+  if (!in) throw std::runtime_error(path + ": cannot read the experiment file: " + std::strerror(errno));
   std::ostringstream s;
   s << in.rdbuf();
   return parse_config(s.str(), path);

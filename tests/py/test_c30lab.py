@@ -89,6 +89,19 @@ def test_bad_experiment_file_is_an_error_with_its_position(run_tool, tmp_path):
     assert f"{period}:2:17: loop.sample_period must be a whole number of loop.substep (0.0001 s and 0.00033333 s)" in r.stderr
 
 
+@pytest.mark.parametrize("sub", ["run", "budget", "params"])
+def test_a_directory_or_missing_file_is_no_experiment(run_tool, tmp_path, sub):
+    # An ifstream reads a directory as empty: it must not run the defaults into runs/.
+    quiet = ("-q",) if sub == "run" else ()
+    r = run_tool("c30lab", sub, *quiet, tmp_path, cwd=tmp_path)
+    assert r.returncode == 2
+    assert f"c30lab: error: {tmp_path}: is a directory, not an experiment file (TOML)" in r.stderr
+    assert not (tmp_path / "runs").exists()
+    r = run_tool("c30lab", sub, tmp_path / "missing.toml", cwd=tmp_path)
+    assert r.returncode == 2
+    assert f"c30lab: error: {tmp_path / 'missing.toml'}: no such experiment file" in r.stderr
+
+
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
     r = run_tool("c30lab", "run", "--set", "loop.sample_period=2.5e-5", "--set", "loop.substep=2.5e-5",
                  "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")

@@ -20,8 +20,10 @@ namespace {
 
 using namespace c30::lab;
 
-ExperimentConfig resolve(const std::string& path, const std::vector<std::string>& sets) {
-  ExperimentConfig config = path.empty() ? ExperimentConfig{} : load_config(path);
+// `given` false: no experiment file on the command line, the defaults (an
+// empty name given as "" is an error, not the defaults).
+ExperimentConfig resolve(bool given, const std::string& path, const std::vector<std::string>& sets) {
+  ExperimentConfig config = given ? load_config(path) : ExperimentConfig{};
   for (const std::string& s : sets) apply_override(config, s);
   validate(config);
   return config;
@@ -84,7 +86,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    ExperimentConfig config = resolve(config_path, sets);
+    CLI::App* sub = params->parsed() ? params : budget->parsed() ? budget : run;
+    ExperimentConfig config = resolve(sub->get_option("experiment")->count() > 0, config_path, sets);
     if (params->parsed()) {
       // The blocks as the firmware receives them (scara_protocol.h), labelled.
       for (const std::string& controller : config.controllers) {

@@ -1,8 +1,11 @@
 // Experiment files: parsing, errors with file:line:column, overrides, round trip.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 #include "host/lab/config.hpp"
 
@@ -139,4 +142,33 @@ TEST_CASE("the resolved config reads back to the same settings", "[lab][config]"
   CHECK(back.payload == 3.0);
   CHECK(back.adaptive.freeze == std::vector<std::string>{"a"});
   CHECK(back.velocity_noise[3] == 0.4);
+}
+
+namespace {
+std::string load_error_of(const std::string& path) {
+  try {
+    load_config(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("an experiment path that is no readable file is an error naming it, not the defaults", "[lab][config]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "c30lab_test_load_config";
+  std::filesystem::create_directories(dir);
+  // A directory opens as an empty stream: it must not pass for an empty experiment.
+  CHECK(load_error_of(dir.string()) == dir.string() + ": is a directory, not an experiment file (TOML)");
+  CHECK(load_error_of((dir / "missing.toml").string()) == (dir / "missing.toml").string() + ": no such experiment file");
+  CHECK(load_error_of("") == "the experiment file name is empty (omit it for the defaults)");
+  const std::filesystem::path locked = dir / "locked.toml";
+  std::ofstream(locked) << "[plant]\npayload = 3\n";
+  std::filesystem::permissions(locked, std::filesystem::perms::none);
+  if (::geteuid() != 0) {  // root reads it anyway
+    CHECK(load_error_of(locked.string()) == locked.string() + ": cannot read the experiment file: Permission denied");
+  }
+  std::filesystem::permissions(locked, std::filesystem::perms::owner_read);
+  CHECK(load_config(locked.string()).payload == 3.0);
+  std::filesystem::remove_all(dir);
 }
