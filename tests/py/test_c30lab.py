@@ -18,6 +18,21 @@ def test_help_names_the_subcommands(run_tool):
     assert r.returncode == 0 and "--set" in r.stdout and "--out" in r.stdout
 
 
+@pytest.mark.parametrize("args, message", [
+    ((), "c30lab: error: a subcommand is required: run, budget or params"),
+    (("frob",), "c30lab: error: unknown subcommand 'frob' (expected a subcommand: run, budget or params"),
+    (("--bogus",), "c30lab: error: unknown option '--bogus' (expected a subcommand: run, budget or params"),
+    (("run", "a.toml", "b.toml"), "c30lab: error: The following argument was not expected: b.toml (see c30lab run --help)"),
+    (("run", "--bogus"), "c30lab: error: The following argument was not expected: --bogus (see c30lab run --help)"),
+    (("params", "--no-plots"), "c30lab: error: The following argument was not expected: --no-plots"),
+])
+def test_usage_errors_exit_2_with_one_error_line(run_tool, tmp_path, args, message):
+    r = run_tool("c30lab", *args, cwd=tmp_path)
+    assert r.returncode == 2, r.stderr  # not CLI11's 106/109: the same as every other tool
+    assert r.stderr.startswith(message) and r.stderr.count("\n") == 1, r.stderr
+    assert not (tmp_path / "runs").exists()
+
+
 @pytest.mark.parametrize("path", EXPERIMENTS, ids=lambda p: p.name)
 def test_every_shipped_experiment_file_is_valid(run_tool, path):
     r = run_tool("c30lab", "params", path)
@@ -134,4 +149,4 @@ def test_a_rerun_names_files_an_earlier_run_left_in_its_folders(run_tool, tmp_pa
     r = run_tool("c30lab", "run", *common)  # captured again: nothing is stale
     assert r.returncode == 0 and "earlier run" not in r.stderr
     r = run_tool("c30lab", "params", "--help")
-    assert "Exit status: 0 printed; 2 bad input" in r.stdout and "deadline" not in r.stdout
+    assert "Exit status: 0 printed; 2 bad usage or bad input" in r.stdout and "deadline" not in r.stdout

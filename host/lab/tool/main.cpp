@@ -51,12 +51,48 @@ void warn_stale_files(const std::string& out_dir, const std::vector<std::string>
   }
 }
 
+bool is_subcommand(CLI::App& app, const std::string& name) {
+  try {
+    app.get_subcommand(name);
+    return true;
+  } catch (const CLI::OptionNotFound&) {
+    return false;
+  }
+}
+
+// Usage errors exit 2 with "c30lab: error:", as the other tools do (CLI11's
+// own codes are 106, 109, ...); CLI11 calls an unknown subcommand "required".
+int parse_command_line(CLI::App& app, int argc, char** argv) {
+  const char* subcommands = "run, budget or params";
+  if (argc < 2) {
+    std::fprintf(stderr, "c30lab: error: a subcommand is required: %s (see c30lab --help)\n", subcommands);
+    return 2;
+  }
+  const std::string first = argv[1];
+  const bool help = first == "-h" || first == "--help";
+  if (!help && !is_subcommand(app, first)) {
+    // The only option before the subcommand is --help.
+    std::fprintf(stderr, "c30lab: error: unknown %s '%s' (expected a subcommand: %s; see c30lab --help)\n",
+                 first[0] == '-' ? "option" : "subcommand", first.c_str(), subcommands);
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "c30lab: error: %s (see c30lab %s--help)\n", e.what(),
+                 help ? "" : (first + " ").c_str());
+    return 2;
+  }
+  return -1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"c30lab: the SCARA robot DSP-in-the-loop lab on an emulated TMS320C30 (docs/experiments.md)"};
   app.footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun, divergence, a controller over "
-             "dsp.budget_limit, or failed plots (each said on stderr); 2 bad input (experiment file, --set, firmware).");
+             "dsp.budget_limit, or failed plots (each said on stderr); 2 bad usage or bad input (experiment file, --set, firmware).");
   app.require_subcommand(1);
   std::string config_path, out_dir, firmware, python;
   std::vector<std::string> sets;
@@ -82,8 +118,8 @@ int main(int argc, char** argv) {
   budget->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>-budget)");
   CLI::App* params = app.add_subcommand("params", "print the controller parameter blocks sent to the firmware");
   add_common(params);
-  params->footer("Exit status: 0 printed; 2 bad input (experiment file, --set).");
-  CLI11_PARSE(app, argc, argv);
+  params->footer("Exit status: 0 printed; 2 bad usage or bad input (experiment file, --set).");
+  if (const int status = parse_command_line(app, argc, argv); status >= 0) return status;
 
   try {
     CLI::App* sub = params->parsed() ? params : budget->parsed() ? budget : run;
