@@ -257,6 +257,12 @@ void validate_at(const ExperimentConfig& c, const std::map<std::string, std::str
   std::snprintf(values, sizeof values, " (%g s and %g s)", c.substep, c.sample_period);
   need(std::fabs(ratio - std::round(ratio)) <= 1e-9 * ratio, blame_substep ? "loop.substep" : "loop.sample_period",
        std::string(blame_substep ? "must divide loop.sample_period" : "must be a whole number of loop.substep") + values);
+  // Rounded to samples, a duration under a period is 0 or 1 sample, and a run of
+  // none would write empty summaries that pass for a clean run.
+  char span[96];
+  std::snprintf(span, sizeof span, " (%g s < %g s)", c.duration, c.sample_period);
+  need(c.duration >= c.sample_period * (1 - 1e-9), "experiment.duration",
+       std::string("must be at least one loop.sample_period") + span);
   need(c.delay_samples == 0 || c.delay_samples == 1, "loop.delay_samples", "must be 0 or 1");
   need(c.clkin_hz >= 1e6 && c.clkin_hz <= 100e6, "dsp.clkin_hz", "must be in [1, 100] MHz");
   need(c.budget_limit > 0 && c.budget_limit <= 1, "dsp.budget_limit", "must be in (0, 1]");
@@ -367,6 +373,10 @@ void apply_override(ExperimentConfig& config, const std::string& assignment) {
 }
 
 void validate(const ExperimentConfig& c) { validate_at(c, {}); }
+
+uint32_t sample_count(const ExperimentConfig& c) {
+  return static_cast<uint32_t>(std::llround(c.duration / c.sample_period));
+}
 
 std::string to_toml(const ExperimentConfig& c) {
   toml::table root{

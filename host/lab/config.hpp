@@ -71,6 +71,10 @@ ExperimentConfig load_config(const std::string& path);
 void apply_override(ExperimentConfig& config, const std::string& assignment);
 // Throws std::runtime_error naming the key if a value is out of range.
 void validate(const ExperimentConfig& config);
+// The samples a run takes: experiment.duration / loop.sample_period rounded to
+// the nearest whole number (0.0025 s at 1 ms: 3, at t = 0, 1, 2 ms).
+// validate() makes it at least 1.
+uint32_t sample_count(const ExperimentConfig& config);
 // The whole configuration as TOML, every key present.
 std::string to_toml(const ExperimentConfig& config);
 

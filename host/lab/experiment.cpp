@@ -61,7 +61,7 @@ RunResult run_experiment(const ExperimentConfig& config, const std::string& cont
 
   plant::PlantState state;
   state.q = hostsim::reference(trajectory, 0.0).q;  // q(0) = q_r(0), at rest (controls.md §1.4)
-  const auto samples = static_cast<uint32_t>(std::llround(config.duration / config.sample_period));
+  const uint32_t samples = sample_count(config);
   result.rows.reserve(samples);
   plant::Vector4d held = plant::Vector4d::Zero();  // the torque the amplifier holds
   plant::Vector4d previous_q = plant::Vector4d::Zero();

@@ -117,6 +117,14 @@ def test_a_directory_or_missing_file_is_no_experiment(run_tool, tmp_path, sub):
     assert f"c30lab: error: {tmp_path / 'missing.toml'}: no such experiment file" in r.stderr
 
 
+def test_a_duration_under_one_sample_period_is_bad_input(run_tool, tmp_path):
+    # It would round to 0 samples and write all-zero summaries that pass as a clean run.
+    r = run_tool("c30lab", "run", "--no-plots", "-q", "--set", "experiment.duration=0.0001", "-o", tmp_path / "z")
+    assert r.returncode == 2
+    assert "experiment.duration must be at least one loop.sample_period (0.0001 s < 0.001 s)" in r.stderr
+    assert not (tmp_path / "z").exists()
+
+
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
     r = run_tool("c30lab", "run", "--set", "loop.sample_period=2.5e-5", "--set", "loop.substep=2.5e-5",
                  "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")

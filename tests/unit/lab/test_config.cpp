@@ -132,6 +132,20 @@ TEST_CASE("command-line overrides: bare words are strings, TOML values as writte
   CHECK_THROWS_WITH(validate(c), "invalid experiment: experiment.controllers names 'pid' twice");
 }
 
+TEST_CASE("a run has duration / sample_period samples, rounded, and at least one", "[lab][config]") {
+  ExperimentConfig c;
+  c.duration = 0.0025;  // 2.5 periods of 1 ms: rounded to 3 samples
+  CHECK(sample_count(c) == 3);
+  c.duration = 0.001;
+  CHECK_NOTHROW(validate(c));
+  CHECK(sample_count(c) == 1);
+  c.duration = 0.0001;  // llround would give 0 samples and an empty, "clean" run
+  CHECK_THROWS_WITH(validate(c), "invalid experiment: experiment.duration must be at least one loop.sample_period "
+                                 "(0.0001 s < 0.001 s)");
+  CHECK(error_of("[experiment]\nduration = 0.0005\n") ==
+        "exp.toml:2:12: experiment.duration must be at least one loop.sample_period (0.0005 s < 0.001 s)");
+}
+
 TEST_CASE("the resolved config reads back to the same settings", "[lab][config]") {
   ExperimentConfig c;
   apply_override(c, "plant.payload=3");
