@@ -234,6 +234,10 @@ void validate_at(const ExperimentConfig& c, const std::map<std::string, std::str
     throw std::runtime_error((it != where.end() ? it->second + ": " : std::string("invalid experiment: ")) + key +
                              " " + requirement);
   };
+  // The name is the default run folder runs/<name>: one folder inside runs/.
+  need(!c.name.empty(), "experiment.name", "must not be empty (it names the run folder runs/<name>)");
+  need(c.name.find_first_of("/\\") == std::string::npos && c.name != "." && c.name != "..", "experiment.name",
+       "= \"" + c.name + "\": must be one folder name inside runs/ (no '/' or '\\', not '.' or '..')");
   need(c.duration > 0 && c.duration <= 3600, "experiment.duration", "must be in (0, 3600] s");
   need(!c.controllers.empty(), "experiment.controllers", "must name at least one controller");
   for (size_t i = 0; i < c.controllers.size(); ++i) {

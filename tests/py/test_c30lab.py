@@ -125,6 +125,16 @@ def test_a_duration_under_one_sample_period_is_bad_input(run_tool, tmp_path):
     assert not (tmp_path / "z").exists()
 
 
+@pytest.mark.parametrize("name", ["", "../escaped", "a/b", ".."])
+def test_an_experiment_name_that_is_no_folder_inside_runs_is_bad_input(run_tool, tmp_path, name):
+    (tmp_path / "work").mkdir()
+    r = run_tool("c30lab", "run", "--no-plots", "-q", "--set", f"experiment.name={name}",
+                 "--set", "experiment.duration=0.002", cwd=tmp_path / "work")
+    assert r.returncode == 2
+    assert "experiment.name" in r.stderr and ("must not be empty" in r.stderr or "one folder name" in r.stderr)
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["work"]  # nothing written, inside runs/ or out of it
+
+
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
     r = run_tool("c30lab", "run", "--set", "loop.sample_period=2.5e-5", "--set", "loop.substep=2.5e-5",
                  "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")

@@ -146,6 +146,18 @@ TEST_CASE("a run has duration / sample_period samples, rounded, and at least one
         "exp.toml:2:12: experiment.duration must be at least one loop.sample_period (0.0005 s < 0.001 s)");
 }
 
+TEST_CASE("experiment.name is one folder inside runs/", "[lab][config]") {
+  CHECK(error_of("[experiment]\nname = \"\"\n") ==
+        "exp.toml:2:8: experiment.name must not be empty (it names the run folder runs/<name>)");
+  const std::string inside = ": must be one folder name inside runs/ (no '/' or '\\', not '.' or '..')";
+  CHECK(error_of("[experiment]\nname = \"../escaped\"\n") == "exp.toml:2:8: experiment.name = \"../escaped\"" + inside);
+  CHECK(error_of("[experiment]\nname = \"a/b\"\n") == "exp.toml:2:8: experiment.name = \"a/b\"" + inside);
+  CHECK(error_of("[experiment]\nname = 'a\\b'\n") == "exp.toml:2:8: experiment.name = \"a\\b\"" + inside);
+  CHECK(error_of("[experiment]\nname = \"..\"\n") == "exp.toml:2:8: experiment.name = \"..\"" + inside);
+  CHECK(error_of("[experiment]\nname = \".\"\n") == "exp.toml:2:8: experiment.name = \".\"" + inside);
+  CHECK(parse_config("[experiment]\nname = \"5 kg, v2..final\"\n", "exp.toml").name == "5 kg, v2..final");
+}
+
 TEST_CASE("the resolved config reads back to the same settings", "[lab][config]") {
   ExperimentConfig c;
   apply_override(c, "plant.payload=3");
