@@ -227,7 +227,8 @@ toml::table parse_table(const std::string& text, const std::string& origin) {
 }
 
 // Checks every range; an error names the value's place when it is known.
-void validate_at(const ExperimentConfig& c, const std::map<std::string, std::string>& where) {
+void check_ranges(const ExperimentConfig& c) {
+  const std::map<std::string, std::string>& where = c.origins;
   auto need = [&](bool ok, const std::string& key, const std::string& requirement) {
     if (ok) return;
     const auto it = where.find(key);
@@ -322,9 +323,8 @@ toml::array array_of(const std::array<double, 4>& v) {
 
 ExperimentConfig parse_config(const std::string& text, const std::string& origin) {
   ExperimentConfig c;
-  std::map<std::string, std::string> where;
-  read(parse_table(text, origin), origin, c, where, true);
-  validate_at(c, where);
+  read(parse_table(text, origin), origin, c, c.origins, true);
+  check_ranges(c);
   return c;
 }
 
@@ -372,11 +372,11 @@ void apply_override(ExperimentConfig& config, const std::string& assignment) {
   else if (value.front() == '[') value = quote_bare_words(value);
   const std::string text = "[" + section + "]\n" + key + " = " + value + "\n";
   const toml::table t = parse_table(text, "--set " + assignment);
-  std::map<std::string, std::string> where;
-  read(t, "--set " + assignment, config, where, false);
+  // The key's origin becomes this --set, so a range error found by validate() names it.
+  read(t, "--set " + assignment, config, config.origins, false);
 }
 
-void validate(const ExperimentConfig& c) { validate_at(c, {}); }
+void validate(const ExperimentConfig& c) { check_ranges(c); }
 
 uint32_t sample_count(const ExperimentConfig& c) {
   return static_cast<uint32_t>(std::llround(c.duration / c.sample_period));

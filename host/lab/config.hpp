@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,11 @@ struct ExperimentConfig {
   // [adaptive], [pid]
   AdaptiveSettings adaptive;
   PidSettings pid;
+
+  // Not a setting: "section.key" -> where its value came from ("exp.toml:3:11",
+  // "--set plant.payload=60"), so validate() names that place; keys left at
+  // their defaults are absent. Not written by to_toml().
+  std::map<std::string, std::string> origins;
 };
 
 // Parses TOML text (`origin` names it in errors); throws std::runtime_error
@@ -69,7 +75,8 @@ ExperimentConfig load_config(const std::string& path);
 // Applies "section.key=value" (value in TOML syntax; a bare word is a string).
 // Checks the key and the value's type; call validate() after the last one.
 void apply_override(ExperimentConfig& config, const std::string& assignment);
-// Throws std::runtime_error naming the key if a value is out of range.
+// Throws std::runtime_error naming the key if a value is out of range, after
+// the place the value came from (config.origins), else "invalid experiment".
 void validate(const ExperimentConfig& config);
 // The samples a run takes: experiment.duration / loop.sample_period rounded to
 // the nearest whole number (0.0025 s at 1 ms: 3, at t = 0, 1, 2 ms).

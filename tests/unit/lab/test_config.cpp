@@ -126,10 +126,22 @@ TEST_CASE("command-line overrides: bare words are strings, TOML values as writte
   apply_override(c, "experiment.controllers=[pid, adaptive]");  // bare words in an array are strings too
   CHECK(c.controllers == std::vector<std::string>{"pid", "adaptive"});
   apply_override(c, "plant.payload=-3");  // ranges are checked once every override is in
-  CHECK_THROWS_WITH(validate(c), "invalid experiment: plant.payload must be in [0, 50] kg");
+  CHECK_THROWS_WITH(validate(c), "--set plant.payload=-3: plant.payload must be in [0, 50] kg");
   apply_override(c, "plant.payload=3");
   apply_override(c, "experiment.controllers=[pid, adaptive, pid]");  // each would write pid/ over the other
-  CHECK_THROWS_WITH(validate(c), "invalid experiment: experiment.controllers names 'pid' twice");
+  CHECK_THROWS_WITH(validate(c), "--set experiment.controllers=[pid, adaptive, pid]: experiment.controllers names 'pid' twice");
+}
+
+TEST_CASE("a range error names where the value came from: the file's line or the --set", "[lab][config]") {
+  ExperimentConfig c = parse_config("[plant]\nlink_scale = 1.5\n", "exp.toml");
+  apply_override(c, "plant.link_scale=0");  // the --set replaces the file's value, and its origin
+  CHECK_THROWS_WITH(validate(c), "--set plant.link_scale=0: plant.link_scale must be in [0.5, 2]");
+  c = parse_config("[loop]\nsubstep = 2e-4\n", "exp.toml");
+  apply_override(c, "loop.substep=3e-4");  // a check across two keys names the --set too
+  CHECK_THROWS_WITH(validate(c), "--set loop.substep=3e-4: loop.substep must divide loop.sample_period (0.0003 s and 0.001 s)");
+  ExperimentConfig defaults;
+  defaults.payload = 60;  // never read from anywhere: no place to name
+  CHECK_THROWS_WITH(validate(defaults), "invalid experiment: plant.payload must be in [0, 50] kg");
 }
 
 TEST_CASE("a run has duration / sample_period samples, rounded, and at least one", "[lab][config]") {
