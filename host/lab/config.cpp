@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -64,16 +67,22 @@ class TableReader {
         fail_at(key.source(), origin_, "unknown key '" + std::string(key.str()) + "' in [" + name_ + "]");
     }
   }
+  // TOML's inf and nan are numbers, but no key means anything by them (a noise
+  // of inf passed the ">= 0" check and made every sample NaN).
   void number(const char* key, double& out) {
     if (const toml::node* n = get(key)) {
-      if (auto v = n->value<double>()) out = *v;
-      else fail(*n, origin_, key_name(key) + " must be a number");
+      auto v = n->value<double>();
+      if (!v || !n->is_number()) fail(*n, origin_, key_name(key) + " must be a number" + string_hint(*n));
+      if (!std::isfinite(*v)) fail(*n, origin_, key_name(key) + " must be a finite number, not inf or nan");
+      out = *v;
     }
   }
   void integer(const char* key, int& out) {
     if (const toml::node* n = get(key)) {
       auto v = n->value<int64_t>();
       if (!v || !n->is_integer()) fail(*n, origin_, key_name(key) + " must be an integer");
+      // Cast unchecked, 4294967296 became 0 and passed delay_samples' "0 or 1".
+      if (*v < INT32_MIN || *v > INT32_MAX) fail(*n, origin_, key_name(key) + " is out of range (" + std::to_string(*v) + ")");
       out = static_cast<int>(*v);
     }
   }
@@ -93,7 +102,7 @@ class TableReader {
   void string(const char* key, std::string& out, std::initializer_list<const char*> allowed = {}) {
     if (const toml::node* n = get(key)) {
       auto v = n->value<std::string>();
-      if (!v || !n->is_string()) fail(*n, origin_, key_name(key) + " must be a string");
+      if (!v || !n->is_string()) fail(*n, origin_, key_name(key) + " must be a string" + quote_hint(*n, key));
       check_allowed(*n, key, *v, allowed);
       out = *v;
     }
@@ -117,7 +126,8 @@ class TableReader {
       if (!a || a->size() != 4) fail(*n, origin_, key_name(key) + " must be an array of 4 numbers (joints 1-4)");
       for (size_t i = 0; i < 4; ++i) {
         auto v = (*a)[i].value<double>();
-        if (!v) fail((*a)[i], origin_, key_name(key) + " must be an array of 4 numbers (joints 1-4)");
+        if (!v || !(*a)[i].is_number()) fail((*a)[i], origin_, key_name(key) + " must be an array of 4 numbers (joints 1-4)");
+        if (!std::isfinite(*v)) fail((*a)[i], origin_, key_name(key) + " must hold finite numbers, not inf or nan");
         out[i] = *v;
       }
     }
@@ -136,6 +146,18 @@ class TableReader {
     return n;
   }
   std::string key_name(const char* key) const { return name_ + "." + key; }
+  // A --set value that reads as a TOML number or boolean is one; a string key
+  // given one says how to make it a string.
+  std::string quote_hint(const toml::node& n, const char* key) const {
+    if (positions_ || !(n.is_number() || n.is_boolean())) return "";
+    return " (a number or true/false after --set is TOML; quote it for a string: --set '" + key_name(key) +
+           "=\"...\"')";
+  }
+  // A number key given a word: say which number forms a --set takes.
+  std::string string_hint(const toml::node& n) const {
+    if (positions_ || !n.is_string()) return "";
+    return " (TOML: 10, -2.5, 1e-3, 1_000, 0x10, 0o17, 0b101)";
+  }
   void check_allowed(const toml::node& n, const char* key, const std::string& v,
                      std::initializer_list<const char*> allowed) {
     if (allowed.size() == 0) return;
@@ -226,6 +248,16 @@ toml::table parse_table(const std::string& text, const std::string& origin) {
   }
 }
 
+// The shortest text that reads back as v (8096.7, not 8096.6999999999998).
+std::string number_text(double v) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
+  return text;
+}
+
 // Checks every range; an error names the value's place when it is known.
 void check_ranges(const ExperimentConfig& c) {
   const std::map<std::string, std::string>& where = c.origins;
@@ -248,7 +280,10 @@ void check_ranges(const ExperimentConfig& c) {
   }
   need(c.payload >= 0 && c.payload <= 50, "plant.payload", "must be in [0, 50] kg");
   need(c.link_scale >= 0.5 && c.link_scale <= 2.0, "plant.link_scale", "must be in [0.5, 2]");
-  need(c.pulses_per_rev >= 1, "sensor.pulses_per_rev", "must be >= 1");
+  // A count of encoder lines: whole, and at most 1e9 (beyond any encoder, even
+  // interpolated), where 1e20 would quantise to nothing and 1.5 means nothing.
+  need(c.pulses_per_rev >= 1 && c.pulses_per_rev <= 1e9 && c.pulses_per_rev == std::floor(c.pulses_per_rev),
+       "sensor.pulses_per_rev", "must be a whole number from 1 to 1e9 (" + number_text(c.pulses_per_rev) + ")");
   for (int j = 0; j < 4; ++j) {
     need(c.position_noise[j] >= 0, "sensor.position_noise", "must be >= 0");
     need(c.velocity_noise[j] >= 0, "sensor.velocity_noise", "must be >= 0");
@@ -276,6 +311,20 @@ void check_ranges(const ExperimentConfig& c) {
   need(c.pid.clamp >= 0, "pid.clamp", "must be >= 0");
 }
 
+// Whether an override's word is a TOML number (any form TOML has: 1_000,
+// 0x10, 0o17, 0b101, 1e-3, inf, nan) or boolean, taken as written. Anything
+// else, "E", "1e" and dates included, is a bare word (a string), so the key's
+// own check says what it expects (trajectory "E": one of A, B, C, D).
+bool is_toml_scalar(const std::string& word) {
+  try {
+    const toml::table t = toml::parse("x = " + word);
+    const toml::node* x = t.get("x");
+    return x && (x->is_number() || x->is_boolean());
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
 // "[adaptive, pid]" -> "[\"adaptive\", \"pid\"]": bare words inside an
 // override's array are strings too.
 std::string quote_bare_words(const std::string& array) {
@@ -283,9 +332,7 @@ std::string quote_bare_words(const std::string& array) {
   std::string word;
   auto flush = [&] {
     if (word.empty()) return;
-    const bool literal = word == "true" || word == "false" ||
-                         word.find_first_not_of("0123456789+-.eE_") == std::string::npos;
-    out += literal ? word : "\"" + word + "\"";
+    out += is_toml_scalar(word) ? word : "\"" + word + "\"";
     word.clear();
   };
   bool in_string = false;
@@ -357,16 +404,8 @@ void apply_override(ExperimentConfig& config, const std::string& assignment) {
   // quoted strings are TOML as written.
   auto is_toml_literal = [](const std::string& v) {
     if (v.empty()) return false;
-    if (v == "true" || v == "false" || v.front() == '[' || v.front() == '"' || v.front() == '\'') return true;
-    if (v.find_first_not_of("0123456789+-.eE_") != std::string::npos) return false;
-    // Made of number characters but not a TOML number ("E", "e", "-", "1e"): a bare word,
-    // so the key's own check says what it expects (trajectory "E": one of A, B, C, D).
-    try {
-      (void)toml::parse("x = " + v);
-      return true;
-    } catch (const toml::parse_error&) {
-      return false;
-    }
+    if (v.front() == '[' || v.front() == '"' || v.front() == '\'') return true;
+    return is_toml_scalar(v);
   };
   if (!is_toml_literal(value)) value = "\"" + value + "\"";
   else if (value.front() == '[') value = quote_bare_words(value);

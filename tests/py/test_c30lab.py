@@ -135,6 +135,17 @@ def test_an_experiment_name_that_is_no_folder_inside_runs_is_bad_input(run_tool,
     assert sorted(p.name for p in tmp_path.rglob("*")) == ["work"]  # nothing written, inside runs/ or out of it
 
 
+def test_set_errors_name_the_set_and_numbers_are_toml_numbers(run_tool, tmp_path):
+    r = run_tool("c30lab", "params", "--set", "plant.link_scale=0")
+    assert r.returncode == 2
+    assert "c30lab: error: --set plant.link_scale=0: plant.link_scale must be in [0.5, 2]" in r.stderr
+    r = run_tool("c30lab", "params", "--set", "plant.payload=0x10")  # a TOML integer: 16 kg
+    assert r.returncode == 0, r.stderr
+    r = run_tool("c30lab", "params", "--set", "sensor.pulses_per_rev=1.5")
+    assert r.returncode == 2
+    assert "sensor.pulses_per_rev must be a whole number from 1 to 1e9 (1.5)" in r.stderr
+
+
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
     r = run_tool("c30lab", "run", "--set", "loop.sample_period=2.5e-5", "--set", "loop.substep=2.5e-5",
                  "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")

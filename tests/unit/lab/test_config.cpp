@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 #include <unistd.h>
 
 #include "host/lab/config.hpp"
@@ -118,11 +120,12 @@ TEST_CASE("command-line overrides: bare words are strings, TOML values as writte
   CHECK_FALSE(c.plots);
   CHECK_THROWS_WITH(apply_override(c, "payload=10"), Catch::Contains("expected section.key=value"));
   CHECK_THROWS_WITH(apply_override(c, "plant.mass=3"), "--set plant.mass=3: unknown key 'mass' in [plant]");
-  CHECK_THROWS_WITH(apply_override(c, "plant.payload=abc"), "--set plant.payload=abc: plant.payload must be a number");
+  const std::string forms = " (TOML: 10, -2.5, 1e-3, 1_000, 0x10, 0o17, 0b101)";
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=abc"), "--set plant.payload=abc: plant.payload must be a number" + forms);
   // Words made of number characters that are no TOML number are words too: the key's check speaks.
   CHECK_THROWS_WITH(apply_override(c, "experiment.trajectory=E"),
                     "--set experiment.trajectory=E: experiment.trajectory = \"E\": expected one of A, B, C, D");
-  CHECK_THROWS_WITH(apply_override(c, "plant.payload=1e"), "--set plant.payload=1e: plant.payload must be a number");
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=1e"), "--set plant.payload=1e: plant.payload must be a number" + forms);
   apply_override(c, "experiment.controllers=[pid, adaptive]");  // bare words in an array are strings too
   CHECK(c.controllers == std::vector<std::string>{"pid", "adaptive"});
   apply_override(c, "plant.payload=-3");  // ranges are checked once every override is in
@@ -130,6 +133,55 @@ TEST_CASE("command-line overrides: bare words are strings, TOML values as writte
   apply_override(c, "plant.payload=3");
   apply_override(c, "experiment.controllers=[pid, adaptive, pid]");  // each would write pid/ over the other
   CHECK_THROWS_WITH(validate(c), "--set experiment.controllers=[pid, adaptive, pid]: experiment.controllers names 'pid' twice");
+}
+
+TEST_CASE("a --set number is any TOML number, finite; a string key says how to quote one", "[lab][config]") {
+  ExperimentConfig c;
+  for (const auto& [text, value] : std::vector<std::pair<std::string, double>>{
+           {"0x10", 16}, {"0o17", 15}, {"0b101", 5}, {"1_0", 10}, {"+2.5", 2.5}, {"25e-1", 2.5}}) {
+    apply_override(c, "plant.payload=" + text);
+    CHECK(c.payload == value);
+  }
+  apply_override(c, "sensor.position_noise=[0x0, 1e-6, 0, 1_0]");
+  CHECK(c.position_noise == std::array<double, 4>{0, 1e-6, 0, 10});
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=inf"),
+                    "--set plant.payload=inf: plant.payload must be a finite number, not inf or nan");
+  CHECK_THROWS_WITH(apply_override(c, "sensor.velocity_noise=[0, nan, 0, 0]"),
+                    "--set sensor.velocity_noise=[0, nan, 0, 0]: sensor.velocity_noise must hold finite numbers, not inf or nan");
+  CHECK(error_of("[pid]\nbandwidth = inf\n") == "exp.toml:2:13: pid.bandwidth must be a finite number, not inf or nan");
+  CHECK_THROWS_WITH(apply_override(c, "experiment.name=123"),
+                    "--set experiment.name=123: experiment.name must be a string (a number or true/false after --set "
+                    "is TOML; quote it for a string: --set 'experiment.name=\"...\"')");
+  apply_override(c, "experiment.name=\"123\"");
+  CHECK(c.name == "123");
+  apply_override(c, "experiment.name=2024-05-01");  // a TOML date, but no key takes one: a bare word
+  CHECK(c.name == "2024-05-01");
+  // An integer beyond int was cast to 0 and passed "0 or 1".
+  CHECK_THROWS_WITH(apply_override(c, "loop.delay_samples=4294967296"),
+                    "--set loop.delay_samples=4294967296: loop.delay_samples is out of range (4294967296)");
+}
+
+TEST_CASE("sensor.pulses_per_rev is a whole count from 1 to 1e9", "[lab][config]") {
+  const auto pulses_error = [](const std::string& value) {
+    ExperimentConfig c;
+    apply_override(c, "sensor.pulses_per_rev=" + value);
+    try {
+      validate(c);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(pulses_error("1.5") == "--set sensor.pulses_per_rev=1.5: sensor.pulses_per_rev must be a whole number from 1 to 1e9 (1.5)");
+  CHECK(pulses_error("1e20") ==
+        "--set sensor.pulses_per_rev=1e20: sensor.pulses_per_rev must be a whole number from 1 to 1e9 (1e+20)");
+  CHECK(pulses_error("8096.7").find("(8096.7)") != std::string::npos);  // the shortest text, not 8096.6999999999998
+  CHECK(pulses_error("0").find("must be a whole number from 1 to 1e9") != std::string::npos);
+  CHECK(pulses_error("8192") == "");
+  CHECK(pulses_error("8192.0") == "");  // resolved files write it as a float
+  CHECK(pulses_error("1e9") == "");
+  CHECK(error_of("[sensor]\npulses_per_rev = 100.5\n") ==
+        "exp.toml:2:18: sensor.pulses_per_rev must be a whole number from 1 to 1e9 (100.5)");
 }
 
 TEST_CASE("a range error names where the value came from: the file's line or the --set", "[lab][config]") {
