@@ -65,13 +65,17 @@ nlohmann::json to_json(const RunSummary& s) {
                       {"max_velocity_error", js.max_ed},
                       {"max_torque", js.max_tau}});
   }
-  nlohmann::json dsp = {{"cycles_per_sample_budget", s.cycles_per_sample},
-                        {"busy_cycles_min", s.cycles_min},
-                        {"busy_cycles_mean", s.cycles_mean},
-                        {"busy_cycles_max", s.cycles_max},
-                        {"reply_cycles_max", s.reply_cycles_max},
-                        {"budget_used_max", s.budget_used_max},
-                        {"instruction_clock_mhz", s.clock_mhz}};
+  // No DSP timed a native run: its cycles are null, not a 0 that reads as an
+  // idle DSP (and a clock nothing ran at).
+  const bool timed = s.cycles_per_sample != 0;
+  auto cycles = [timed](auto v) { return timed ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json dsp = {{"cycles_per_sample_budget", cycles(s.cycles_per_sample)},
+                        {"busy_cycles_min", cycles(s.cycles_min)},
+                        {"busy_cycles_mean", cycles(s.cycles_mean)},
+                        {"busy_cycles_max", cycles(s.cycles_max)},
+                        {"reply_cycles_max", cycles(s.reply_cycles_max)},
+                        {"budget_used_max", cycles(s.budget_used_max)},
+                        {"instruction_clock_mhz", cycles(s.clock_mhz)}};
   return {{"controller", s.controller},
           {"link", s.link},
           {"samples", s.samples},
@@ -119,6 +123,8 @@ void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig&
                     100.0 * static_cast<double>(s.reply_cycles_max) / static_cast<double>(s.cycles_per_sample));
       out << line;
     }
+  } else {
+    out << "  DSP: n/a (" << s.link << " link: no DSP, no cycles)\n";
   }
   std::snprintf(line, sizeof line, "  deadline misses %u%s, mailbox overruns %u, late replies %llu%s\n",
                 s.deadline_misses, s.deadline_misses ? (" (first at " + std::to_string(s.first_miss_t) + " s)").c_str() : "",

@@ -27,7 +27,7 @@ struct RunSummary {
   uint64_t cycles_min = 0, cycles_max = 0;  // busy cycles per sample (post to IDLE)
   double cycles_mean = 0;
   uint64_t reply_cycles_max = 0;            // post to doorbell
-  uint64_t cycles_per_sample = 0;           // the budget (sample period in DSP cycles)
+  uint64_t cycles_per_sample = 0;           // the budget (sample period in DSP cycles); 0: no DSP (native)
   double budget_used_max = 0;               // cycles_max / cycles_per_sample
   double clock_mhz = 0;                     // instruction cycles per µs
   uint32_t deadline_misses = 0, overruns = 0, status_reports = 0;

@@ -146,6 +146,16 @@ def test_set_errors_name_the_set_and_numbers_are_toml_numbers(run_tool, tmp_path
     assert "sensor.pulses_per_rev must be a whole number from 1 to 1e9 (1.5)" in r.stderr
 
 
+def test_a_native_run_has_no_dsp_cycles_in_its_summary(run_tool, tmp_path):
+    r = run_tool("c30lab", "run", "--no-plots", "-q", "--set", "dsp.link=native",
+                 "--set", "experiment.duration=0.01", "-o", tmp_path / "n")
+    assert r.returncode == 0, r.stderr
+    dsp = json.loads((tmp_path / "n/summary.json").read_text())["runs"][0]["dsp"]
+    assert dsp == dict.fromkeys(("cycles_per_sample_budget", "busy_cycles_min", "busy_cycles_mean", "busy_cycles_max",
+                                 "reply_cycles_max", "budget_used_max", "instruction_clock_mhz"))  # all None
+    assert "DSP: n/a (native link: no DSP, no cycles)" in (tmp_path / "n/summary.txt").read_text()
+
+
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
     r = run_tool("c30lab", "run", "--set", "loop.sample_period=2.5e-5", "--set", "loop.substep=2.5e-5",
                  "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")

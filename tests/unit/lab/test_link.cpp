@@ -172,6 +172,28 @@ TEST_CASE("host-native cross-check: DSP-in-the-loop and host IEEE runs agree wit
   }
 }
 
+TEST_CASE("a native run's summary has no DSP cycles: null in JSON, n/a in the table", "[lab][link][native]") {
+  ExperimentConfig config = base_config("A", 5.0);
+  config.duration = 0.01;
+  config.link = "native";
+  const auto host = run_case(config);
+  const nlohmann::json dsp = to_json(host.summary)["dsp"];
+  for (const char* key : {"cycles_per_sample_budget", "busy_cycles_min", "busy_cycles_mean", "busy_cycles_max",
+                          "reply_cycles_max", "budget_used_max", "instruction_clock_mhz"}) {
+    INFO(key);
+    CHECK(dsp.at(key).is_null());  // a 0 would read as an idle DSP, and 20 MHz as a clock something ran at
+  }
+  std::ostringstream table;
+  write_table(table, host.summary, config);
+  CHECK(table.str().find("  DSP: n/a (native link: no DSP, no cycles)\n") != std::string::npos);
+  config.link = "emulator";
+  const auto emulated = run_case(config);
+  const nlohmann::json timed = to_json(emulated.summary)["dsp"];
+  CHECK(timed.at("cycles_per_sample_budget") == 20000);
+  CHECK(timed.at("instruction_clock_mhz") == 20.0);
+  CHECK(timed.at("budget_used_max").get<double>() > 0);
+}
+
 TEST_CASE("a controller slower than the sample period: deadline misses and overruns are counted with their times",
           "[lab][link][deadline]") {
   ExperimentConfig config = base_config("A", 5.0);
