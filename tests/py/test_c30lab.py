@@ -14,8 +14,21 @@ def test_help_names_the_subcommands(run_tool):
     assert r.returncode == 0
     for sub in ("run", "budget", "params"):
         assert sub in r.stdout
+    assert "runs/<experiment name>-budget" in r.stdout  # budget writes a folder too
     r = run_tool("c30lab", "run", "--help")
     assert r.returncode == 0 and "--set" in r.stdout and "--out" in r.stdout
+
+
+def test_docs_name_every_kind_params_prints(run_tool):
+    tools_md = (ROOT / "docs/tools.md").read_text()
+    kinds = set()
+    for setting in ("adaptive.form=decentral", "adaptive.form=central", "experiment.controllers=[pid]"):
+        r = run_tool("c30lab", "params", "--set", setting)
+        assert r.returncode == 0, r.stderr
+        kinds |= {line.split(" kind ", 1)[1] for line in r.stdout.splitlines() if " kind " in line}
+    assert kinds == {"1 (adaptive)", "3 (adaptive, central)", "2 (PID)"}
+    for kind in kinds:
+        assert f"`kind {kind}`" in tools_md, kind
 
 
 @pytest.mark.parametrize("args, message", [

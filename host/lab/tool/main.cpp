@@ -1,6 +1,6 @@
 // c30lab: runs SCARA DSP-in-the-loop experiments (docs/experiments.md).
 //   c30lab run EXPERIMENT.toml [--set section.key=value]... [--out DIR]
-//   c30lab budget EXPERIMENT.toml   (cycle budget of the firmware, per function)
+//   c30lab budget EXPERIMENT.toml   (cycle budget of the firmware, per function; runs/<name>-budget/)
 //   c30lab params EXPERIMENT.toml   (the parameter blocks the firmware is sent)
 #include <CLI/CLI.hpp>
 
@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
   run->add_flag("--no-plots", no_plots, "skip the PNG plots");
   run->add_flag("--no-capture", no_capture, "do not record the mailbox traffic (mailbox.log, docs/traces.md)");
   run->add_flag("-q,--quiet", quiet, "no progress bar and no summary table");
-  CLI::App* budget = app.add_subcommand("budget", "run an experiment with the profiler and print the DSP cycle budget");
+  CLI::App* budget = app.add_subcommand("budget", "run an experiment with the profiler, write its run folder "
+                                                "(runs/<experiment name>-budget) and print the DSP cycle budget");
   add_common(budget);
   budget->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>-budget)");
   CLI::App* params = app.add_subcommand("params", "print the controller parameter blocks sent to the firmware");
