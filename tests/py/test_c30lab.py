@@ -15,8 +15,36 @@ def test_help_names_the_subcommands(run_tool):
     assert r.returncode == 0
     for sub in ("run", "budget", "params"):
         assert sub in r.stdout
+    assert "runs/<experiment name>-budget" in r.stdout  # budget writes a folder too
     r = run_tool("c30lab", "run", "--help")
     assert r.returncode == 0 and "--set" in r.stdout and "--out" in r.stdout
+
+
+def test_docs_name_every_kind_params_prints(run_tool):
+    tools_md = (ROOT / "docs/tools.md").read_text()
+    kinds = set()
+    for setting in ("adaptive.form=decentral", "adaptive.form=central", "experiment.controllers=[pid]"):
+        r = run_tool("c30lab", "params", "--set", setting)
+        assert r.returncode == 0, r.stderr
+        kinds |= {line.split(" kind ", 1)[1] for line in r.stdout.splitlines() if " kind " in line}
+    assert kinds == {"1 (adaptive)", "3 (adaptive, central)", "2 (PID)"}
+    for kind in kinds:
+        assert f"`kind {kind}`" in tools_md, kind
+
+
+@pytest.mark.parametrize("args, message", [
+    ((), "c30lab: error: a subcommand is required: run, budget or params"),
+    (("frob",), "c30lab: error: unknown subcommand 'frob' (expected a subcommand: run, budget or params"),
+    (("--bogus",), "c30lab: error: unknown option '--bogus' (expected a subcommand: run, budget or params"),
+    (("run", "a.toml", "b.toml"), "c30lab: error: The following argument was not expected: b.toml (see c30lab run --help)"),
+    (("run", "--bogus"), "c30lab: error: The following argument was not expected: --bogus (see c30lab run --help)"),
+    (("params", "--no-plots"), "c30lab: error: The following argument was not expected: --no-plots"),
+])
+def test_usage_errors_exit_2_with_one_error_line(run_tool, tmp_path, args, message):
+    r = run_tool("c30lab", *args, cwd=tmp_path)
+    assert r.returncode == 2, r.stderr  # not CLI11's 106/109: the same as every other tool
+    assert r.stderr.startswith(message) and r.stderr.count("\n") == 1, r.stderr
+    assert not (tmp_path / "runs").exists()
 
 
 @pytest.mark.parametrize("path", EXPERIMENTS, ids=lambda p: p.name)
@@ -96,6 +124,58 @@ def test_bad_experiment_file_is_an_error_with_its_position(run_tool, tmp_path):
     assert f"{period}:2:17: loop.sample_period must be a whole number of loop.substep (0.0001 s and 0.00033333 s)" in r.stderr
 
 
+@pytest.mark.parametrize("sub", ["run", "budget", "params"])
+def test_a_directory_or_missing_file_is_no_experiment(run_tool, tmp_path, sub):
+    # An ifstream reads a directory as empty: it must not run the defaults into runs/.
+    quiet = ("-q",) if sub == "run" else ()
+    r = run_tool("c30lab", sub, *quiet, tmp_path, cwd=tmp_path)
+    assert r.returncode == 2
+    assert f"c30lab: error: {tmp_path}: is a directory, not an experiment file (TOML)" in r.stderr
+    assert not (tmp_path / "runs").exists()
+    r = run_tool("c30lab", sub, tmp_path / "missing.toml", cwd=tmp_path)
+    assert r.returncode == 2
+    assert f"c30lab: error: {tmp_path / 'missing.toml'}: no such experiment file" in r.stderr
+
+
+def test_a_duration_under_one_sample_period_is_bad_input(run_tool, tmp_path):
+    # It would round to 0 samples and write all-zero summaries that pass as a clean run.
+    r = run_tool("c30lab", "run", "--no-plots", "-q", "--set", "experiment.duration=0.0001", "-o", tmp_path / "z")
+    assert r.returncode == 2
+    assert "experiment.duration must be at least one loop.sample_period (0.0001 s < 0.001 s)" in r.stderr
+    assert not (tmp_path / "z").exists()
+
+
+@pytest.mark.parametrize("name", ["", "../escaped", "a/b", ".."])
+def test_an_experiment_name_that_is_no_folder_inside_runs_is_bad_input(run_tool, tmp_path, name):
+    (tmp_path / "work").mkdir()
+    r = run_tool("c30lab", "run", "--no-plots", "-q", "--set", f"experiment.name={name}",
+                 "--set", "experiment.duration=0.002", cwd=tmp_path / "work")
+    assert r.returncode == 2
+    assert "experiment.name" in r.stderr and ("must not be empty" in r.stderr or "one folder name" in r.stderr)
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["work"]  # nothing written, inside runs/ or out of it
+
+
+def test_set_errors_name_the_set_and_numbers_are_toml_numbers(run_tool, tmp_path):
+    r = run_tool("c30lab", "params", "--set", "plant.link_scale=0")
+    assert r.returncode == 2
+    assert "c30lab: error: --set plant.link_scale=0: plant.link_scale must be in [0.5, 2]" in r.stderr
+    r = run_tool("c30lab", "params", "--set", "plant.payload=0x10")  # a TOML integer: 16 kg
+    assert r.returncode == 0, r.stderr
+    r = run_tool("c30lab", "params", "--set", "sensor.pulses_per_rev=1.5")
+    assert r.returncode == 2
+    assert "sensor.pulses_per_rev must be a whole number from 1 to 1e9 (1.5)" in r.stderr
+
+
+def test_a_native_run_has_no_dsp_cycles_in_its_summary(run_tool, tmp_path):
+    r = run_tool("c30lab", "run", "--no-plots", "-q", "--set", "dsp.link=native",
+                 "--set", "experiment.duration=0.01", "-o", tmp_path / "n")
+    assert r.returncode == 0, r.stderr
+    dsp = json.loads((tmp_path / "n/summary.json").read_text())["runs"][0]["dsp"]
+    assert dsp == dict.fromkeys(("cycles_per_sample_budget", "busy_cycles_min", "busy_cycles_mean", "busy_cycles_max",
+                                 "reply_cycles_max", "budget_used_max", "instruction_clock_mhz"))  # all None
+    assert "DSP: n/a (native link: no DSP, no cycles)" in (tmp_path / "n/summary.txt").read_text()
+
+
 def test_a_missed_deadline_fails_the_run(run_tool, tmp_path):
     r = run_tool("c30lab", "run", "--set", "loop.sample_period=2.5e-5", "--set", "loop.substep=2.5e-5",
                  "--set", "experiment.duration=0.005", "--no-plots", "-o", tmp_path / "slow")
@@ -128,4 +208,4 @@ def test_a_rerun_names_files_an_earlier_run_left_in_its_folders(run_tool, tmp_pa
     r = run_tool("c30lab", "run", *common)  # captured again: nothing is stale
     assert r.returncode == 0 and "earlier run" not in r.stderr
     r = run_tool("c30lab", "params", "--help")
-    assert "Exit status: 0 printed; 2 bad input" in r.stdout and "deadline" not in r.stdout
+    assert "Exit status: 0 printed; 2 bad usage or bad input" in r.stdout and "deadline" not in r.stdout

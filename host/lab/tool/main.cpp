@@ -1,6 +1,6 @@
 // c30lab: runs SCARA DSP-in-the-loop experiments (docs/experiments.md).
 //   c30lab run EXPERIMENT.toml [--set section.key=value]... [--out DIR]
-//   c30lab budget EXPERIMENT.toml   (cycle budget of the firmware, per function)
+//   c30lab budget EXPERIMENT.toml   (cycle budget of the firmware, per function; runs/<name>-budget/)
 //   c30lab params EXPERIMENT.toml   (the parameter blocks the firmware is sent)
 #include <CLI/CLI.hpp>
 
@@ -20,8 +20,10 @@ namespace {
 
 using namespace c30::lab;
 
-ExperimentConfig resolve(const std::string& path, const std::vector<std::string>& sets) {
-  ExperimentConfig config = path.empty() ? ExperimentConfig{} : load_config(path);
+// `given` false: no experiment file on the command line, the defaults (an
+// empty name given as "" is an error, not the defaults).
+ExperimentConfig resolve(bool given, const std::string& path, const std::vector<std::string>& sets) {
+  ExperimentConfig config = given ? load_config(path) : ExperimentConfig{};
   for (const std::string& s : sets) apply_override(config, s);
   validate(config);
   return config;
@@ -49,12 +51,48 @@ void warn_stale_files(const std::string& out_dir, const std::vector<std::string>
   }
 }
 
+bool is_subcommand(CLI::App& app, const std::string& name) {
+  try {
+    app.get_subcommand(name);
+    return true;
+  } catch (const CLI::OptionNotFound&) {
+    return false;
+  }
+}
+
+// Usage errors exit 2 with "c30lab: error:", as the other tools do (CLI11's
+// own codes are 106, 109, ...); CLI11 calls an unknown subcommand "required".
+int parse_command_line(CLI::App& app, int argc, char** argv) {
+  const char* subcommands = "run, budget or params";
+  if (argc < 2) {
+    std::fprintf(stderr, "c30lab: error: a subcommand is required: %s (see c30lab --help)\n", subcommands);
+    return 2;
+  }
+  const std::string first = argv[1];
+  const bool help = first == "-h" || first == "--help";
+  if (!help && !is_subcommand(app, first)) {
+    // The only option before the subcommand is --help.
+    std::fprintf(stderr, "c30lab: error: unknown %s '%s' (expected a subcommand: %s; see c30lab --help)\n",
+                 first[0] == '-' ? "option" : "subcommand", first.c_str(), subcommands);
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "c30lab: error: %s (see c30lab %s--help)\n", e.what(),
+                 help ? "" : (first + " ").c_str());
+    return 2;
+  }
+  return -1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"c30lab: the SCARA robot DSP-in-the-loop lab on an emulated TMS320C30 (docs/experiments.md)"};
   app.footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun, divergence, a controller over "
-             "dsp.budget_limit, or failed plots (each said on stderr); 2 bad input (experiment file, --set, firmware).");
+             "dsp.budget_limit, or failed plots (each said on stderr); 2 bad usage or bad input (experiment file, --set, firmware).");
   app.require_subcommand(1);
   std::string config_path, out_dir, firmware, python;
   std::vector<std::string> sets;
@@ -75,16 +113,18 @@ int main(int argc, char** argv) {
   run->add_flag("--no-plots", no_plots, "skip the PNG plots");
   run->add_flag("--no-capture", no_capture, "do not record the mailbox traffic (mailbox.log, docs/traces.md)");
   run->add_flag("-q,--quiet", quiet, "no progress bar and no summary table");
-  CLI::App* budget = app.add_subcommand("budget", "run an experiment with the profiler and print the DSP cycle budget");
+  CLI::App* budget = app.add_subcommand("budget", "run an experiment with the profiler, write its run folder "
+                                                "(runs/<experiment name>-budget) and print the DSP cycle budget");
   add_common(budget);
   budget->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>-budget)");
   CLI::App* params = app.add_subcommand("params", "print the controller parameter blocks sent to the firmware");
   add_common(params);
-  params->footer("Exit status: 0 printed; 2 bad input (experiment file, --set).");
-  CLI11_PARSE(app, argc, argv);
+  params->footer("Exit status: 0 printed; 2 bad usage or bad input (experiment file, --set).");
+  if (const int status = parse_command_line(app, argc, argv); status >= 0) return status;
 
   try {
-    ExperimentConfig config = resolve(config_path, sets);
+    CLI::App* sub = params->parsed() ? params : budget->parsed() ? budget : run;
+    ExperimentConfig config = resolve(sub->get_option("experiment")->count() > 0, config_path, sets);
     if (params->parsed()) {
       // The blocks as the firmware receives them (scara_protocol.h), labelled.
       for (const std::string& controller : config.controllers) {

@@ -1,8 +1,13 @@
 // Experiment files: parsing, errors with file:line:column, overrides, round trip.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
+#include <unistd.h>
 
 #include "host/lab/config.hpp"
 
@@ -115,18 +120,106 @@ TEST_CASE("command-line overrides: bare words are strings, TOML values as writte
   CHECK_FALSE(c.plots);
   CHECK_THROWS_WITH(apply_override(c, "payload=10"), Catch::Contains("expected section.key=value"));
   CHECK_THROWS_WITH(apply_override(c, "plant.mass=3"), "--set plant.mass=3: unknown key 'mass' in [plant]");
-  CHECK_THROWS_WITH(apply_override(c, "plant.payload=abc"), "--set plant.payload=abc: plant.payload must be a number");
+  const std::string forms = " (TOML: 10, -2.5, 1e-3, 1_000, 0x10, 0o17, 0b101)";
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=abc"), "--set plant.payload=abc: plant.payload must be a number" + forms);
   // Words made of number characters that are no TOML number are words too: the key's check speaks.
   CHECK_THROWS_WITH(apply_override(c, "experiment.trajectory=E"),
                     "--set experiment.trajectory=E: experiment.trajectory = \"E\": expected one of A, B, C, D");
-  CHECK_THROWS_WITH(apply_override(c, "plant.payload=1e"), "--set plant.payload=1e: plant.payload must be a number");
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=1e"), "--set plant.payload=1e: plant.payload must be a number" + forms);
   apply_override(c, "experiment.controllers=[pid, adaptive]");  // bare words in an array are strings too
   CHECK(c.controllers == std::vector<std::string>{"pid", "adaptive"});
   apply_override(c, "plant.payload=-3");  // ranges are checked once every override is in
-  CHECK_THROWS_WITH(validate(c), "invalid experiment: plant.payload must be in [0, 50] kg");
+  CHECK_THROWS_WITH(validate(c), "--set plant.payload=-3: plant.payload must be in [0, 50] kg");
   apply_override(c, "plant.payload=3");
   apply_override(c, "experiment.controllers=[pid, adaptive, pid]");  // each would write pid/ over the other
-  CHECK_THROWS_WITH(validate(c), "invalid experiment: experiment.controllers names 'pid' twice");
+  CHECK_THROWS_WITH(validate(c), "--set experiment.controllers=[pid, adaptive, pid]: experiment.controllers names 'pid' twice");
+}
+
+TEST_CASE("a --set number is any TOML number, finite; a string key says how to quote one", "[lab][config]") {
+  ExperimentConfig c;
+  for (const auto& [text, value] : std::vector<std::pair<std::string, double>>{
+           {"0x10", 16}, {"0o17", 15}, {"0b101", 5}, {"1_0", 10}, {"+2.5", 2.5}, {"25e-1", 2.5}}) {
+    apply_override(c, "plant.payload=" + text);
+    CHECK(c.payload == value);
+  }
+  apply_override(c, "sensor.position_noise=[0x0, 1e-6, 0, 1_0]");
+  CHECK(c.position_noise == std::array<double, 4>{0, 1e-6, 0, 10});
+  CHECK_THROWS_WITH(apply_override(c, "plant.payload=inf"),
+                    "--set plant.payload=inf: plant.payload must be a finite number, not inf or nan");
+  CHECK_THROWS_WITH(apply_override(c, "sensor.velocity_noise=[0, nan, 0, 0]"),
+                    "--set sensor.velocity_noise=[0, nan, 0, 0]: sensor.velocity_noise must hold finite numbers, not inf or nan");
+  CHECK(error_of("[pid]\nbandwidth = inf\n") == "exp.toml:2:13: pid.bandwidth must be a finite number, not inf or nan");
+  CHECK_THROWS_WITH(apply_override(c, "experiment.name=123"),
+                    "--set experiment.name=123: experiment.name must be a string (a number or true/false after --set "
+                    "is TOML; quote it for a string: --set 'experiment.name=\"...\"')");
+  apply_override(c, "experiment.name=\"123\"");
+  CHECK(c.name == "123");
+  apply_override(c, "experiment.name=2024-05-01");  // a TOML date, but no key takes one: a bare word
+  CHECK(c.name == "2024-05-01");
+  // An integer beyond int was cast to 0 and passed "0 or 1".
+  CHECK_THROWS_WITH(apply_override(c, "loop.delay_samples=4294967296"),
+                    "--set loop.delay_samples=4294967296: loop.delay_samples is out of range (4294967296)");
+}
+
+TEST_CASE("sensor.pulses_per_rev is a whole count from 1 to 1e9", "[lab][config]") {
+  const auto pulses_error = [](const std::string& value) {
+    ExperimentConfig c;
+    apply_override(c, "sensor.pulses_per_rev=" + value);
+    try {
+      validate(c);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(pulses_error("1.5") == "--set sensor.pulses_per_rev=1.5: sensor.pulses_per_rev must be a whole number from 1 to 1e9 (1.5)");
+  CHECK(pulses_error("1e20") ==
+        "--set sensor.pulses_per_rev=1e20: sensor.pulses_per_rev must be a whole number from 1 to 1e9 (1e+20)");
+  CHECK(pulses_error("8096.7").find("(8096.7)") != std::string::npos);  // the shortest text, not 8096.6999999999998
+  CHECK(pulses_error("0").find("must be a whole number from 1 to 1e9") != std::string::npos);
+  CHECK(pulses_error("8192") == "");
+  CHECK(pulses_error("8192.0") == "");  // resolved files write it as a float
+  CHECK(pulses_error("1e9") == "");
+  CHECK(error_of("[sensor]\npulses_per_rev = 100.5\n") ==
+        "exp.toml:2:18: sensor.pulses_per_rev must be a whole number from 1 to 1e9 (100.5)");
+}
+
+TEST_CASE("a range error names where the value came from: the file's line or the --set", "[lab][config]") {
+  ExperimentConfig c = parse_config("[plant]\nlink_scale = 1.5\n", "exp.toml");
+  apply_override(c, "plant.link_scale=0");  // the --set replaces the file's value, and its origin
+  CHECK_THROWS_WITH(validate(c), "--set plant.link_scale=0: plant.link_scale must be in [0.5, 2]");
+  c = parse_config("[loop]\nsubstep = 2e-4\n", "exp.toml");
+  apply_override(c, "loop.substep=3e-4");  // a check across two keys names the --set too
+  CHECK_THROWS_WITH(validate(c), "--set loop.substep=3e-4: loop.substep must divide loop.sample_period (0.0003 s and 0.001 s)");
+  ExperimentConfig defaults;
+  defaults.payload = 60;  // never read from anywhere: no place to name
+  CHECK_THROWS_WITH(validate(defaults), "invalid experiment: plant.payload must be in [0, 50] kg");
+}
+
+TEST_CASE("a run has duration / sample_period samples, rounded, and at least one", "[lab][config]") {
+  ExperimentConfig c;
+  c.duration = 0.0025;  // 2.5 periods of 1 ms: rounded to 3 samples
+  CHECK(sample_count(c) == 3);
+  c.duration = 0.001;
+  CHECK_NOTHROW(validate(c));
+  CHECK(sample_count(c) == 1);
+  c.duration = 0.0001;  // llround would give 0 samples and an empty, "clean" run
+  CHECK_THROWS_WITH(validate(c), "invalid experiment: experiment.duration must be at least one loop.sample_period "
+                                 "(0.0001 s < 0.001 s)");
+  CHECK(error_of("[experiment]\nduration = 0.0005\n") ==
+        "exp.toml:2:12: experiment.duration must be at least one loop.sample_period (0.0005 s < 0.001 s)");
+}
+
+TEST_CASE("experiment.name is one folder inside runs/", "[lab][config]") {
+  CHECK(error_of("[experiment]\nname = \"\"\n") ==
+        "exp.toml:2:8: experiment.name must not be empty (it names the run folder runs/<name>)");
+  const std::string inside = ": must be one folder name inside runs/ (no '/' or '\\', not '.' or '..')";
+  CHECK(error_of("[experiment]\nname = \"../escaped\"\n") == "exp.toml:2:8: experiment.name = \"../escaped\"" + inside);
+  CHECK(error_of("[experiment]\nname = \"a/b\"\n") == "exp.toml:2:8: experiment.name = \"a/b\"" + inside);
+  CHECK(error_of("[experiment]\nname = 'a\\b'\n") == "exp.toml:2:8: experiment.name = \"a\\b\"" + inside);
+  CHECK(error_of("[experiment]\nname = \"..\"\n") == "exp.toml:2:8: experiment.name = \"..\"" + inside);
+  CHECK(error_of("[experiment]\nname = \".\"\n") == "exp.toml:2:8: experiment.name = \".\"" + inside);
+  CHECK(parse_config("[experiment]\nname = \"5 kg, v2..final\"\n", "exp.toml").name == "5 kg, v2..final");
 }
 
 TEST_CASE("the resolved config reads back to the same settings", "[lab][config]") {
@@ -139,4 +232,33 @@ TEST_CASE("the resolved config reads back to the same settings", "[lab][config]"
   CHECK(back.payload == 3.0);
   CHECK(back.adaptive.freeze == std::vector<std::string>{"a"});
   CHECK(back.velocity_noise[3] == 0.4);
+}
+
+namespace {
+std::string load_error_of(const std::string& path) {
+  try {
+    load_config(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("an experiment path that is no readable file is an error naming it, not the defaults", "[lab][config]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "c30lab_test_load_config";
+  std::filesystem::create_directories(dir);
+  // A directory opens as an empty stream: it must not pass for an empty experiment.
+  CHECK(load_error_of(dir.string()) == dir.string() + ": is a directory, not an experiment file (TOML)");
+  CHECK(load_error_of((dir / "missing.toml").string()) == (dir / "missing.toml").string() + ": no such experiment file");
+  CHECK(load_error_of("") == "the experiment file name is empty (omit it for the defaults)");
+  const std::filesystem::path locked = dir / "locked.toml";
+  std::ofstream(locked) << "[plant]\npayload = 3\n";
+  std::filesystem::permissions(locked, std::filesystem::perms::none);
+  if (::geteuid() != 0) {  // root reads it anyway
+    CHECK(load_error_of(locked.string()) == locked.string() + ": cannot read the experiment file: Permission denied");
+  }
+  std::filesystem::permissions(locked, std::filesystem::perms::owner_read);
+  CHECK(load_config(locked.string()).payload == 3.0);
+  std::filesystem::remove_all(dir);
 }
