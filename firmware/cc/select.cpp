@@ -233,11 +233,16 @@ void Emitter::inst_body(const Inst& i, bool last) {
     }
     case Op::kFtoI: {
       // C truncates toward zero; FIX rounds toward minus infinity (TI-UG 13-111):
-      // x >= 0 ? fix(x) : -fix(-x)
+      // x >= 0 ? fix(x) : -fix(-x). -fix(-x) is formed as ~fix(-x - 1), since
+      // fix(y - 1) = fix(y) - 1 and -n = ~(n - 1): the plain -fix(-x) saturated
+      // for x = -2^31 (fix(2^31) = 0x7FFFFFFF, negated 0x80000001). -x - 1 is
+      // exact in extended precision, or floored to a grid that holds every
+      // integer, so its fix is still fix(-x) - 1.
       const std::string a = in_reg(i.a, Cls::kFloat, kR0);
       ins("NEGF", a + ",R1");
+      ins("SUBF", "1.0,R1");
       ins("FIX", "R1,R1");
-      ins("NEGI", "R1,R1");
+      ins("NOT", "R1,R1");
       ins("FIX", a + ",R0");
       ins("LDILT", "R1,R0");
       const int r = phys(i.d);

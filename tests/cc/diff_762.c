@@ -157,7 +157,7 @@ int gen_main(void) {
 
 int main(void) {
   unsigned *p;
-  if (gen_main() != 18) return 1;
+  if (gen_main() != -1786920675) return 1;
   p = (unsigned *)&gi0;
   if (p[0] != 0xFFFFFFFBu) return 2;
   p = (unsigned *)&gi1;
@@ -165,11 +165,11 @@ int main(void) {
   p = (unsigned *)&gi2;
   if (p[0] != 0x0000000Bu) return 4;
   p = (unsigned *)&gf0;
-  if (p[0] != 0x14C00000u) return 5;
+  if (p[0] != 0x80000000u) return 5;
   p = (unsigned *)&gf1;
   if (p[0] != 0x05A9EE00u) return 6;
   p = (unsigned *)&gf2;
-  if (p[0] != 0x25666D16u) return 7;
+  if (p[0] != 0x661E3928u) return 7;
   p = (unsigned *)&gu0;
   if (p[0] != 0xFFFFFB58u) return 8;
   p = (unsigned *)&gw;
@@ -184,7 +184,7 @@ int main(void) {
   if (p[6] != 0xFFFFF104u) return 16;
   if (p[7] != 0x000009DEu) return 17;
   p = (unsigned *)&gb[0];
-  if (p[0] != 0x01B00000u) return 18;
+  if (p[0] != 0x03A9EE00u) return 18;
   if (p[1] != 0x02E00000u) return 19;
   if (p[2] != 0x02440000u) return 20;
   if (p[3] != 0x02940000u) return 21;

@@ -818,11 +818,13 @@ class Oracle {
   static Extended constant(double v) { return c30::encode_extended(v).value; }
 
   static uint32_t fix_trunc(Extended x) {
-    // x >= 0 ? FIX(x) : -FIX(-x), as c30cc emits it (LDILT tests FIX(x)'s N flag)
-    uint32_t st = 0;
-    const uint32_t neg = 0u - c30::fix(c30::negf(x, st), st);
-    const uint32_t pos = c30::fix(x, st);
-    return static_cast<int32_t>(pos) < 0 ? neg : pos;
+    // C: truncation toward zero, from the exact value (a 32-bit mantissa fits a
+    // double), not from the instruction sequence c30cc emits; beyond int's
+    // range (undefined in C) saturated as FIX does.
+    const double v = std::trunc(c30::to_double(x));
+    if (v >= 2147483647.0) return 0x7FFFFFFFu;
+    if (v <= -2147483648.0) return 0x80000000u;
+    return static_cast<uint32_t>(static_cast<int32_t>(v));
   }
 
   Val eval(const Expr& e) {
