@@ -585,6 +585,8 @@ class Parser {
   //           | "break" ";" | "continue" ";" | "__asm" "(" string ")" ";"
   //           | compound-statement | expr? ";"
   NodeP statement() {
+    const Nesting nesting(*this);
+    if (too_deep()) return new_node(NK::kError, tok().loc);
     const Token& t = tok();
     const Loc at = t.loc;
     if (consume("return")) {
@@ -860,6 +862,8 @@ class Parser {
   //       | "sizeof" "(" type-name ")" | "sizeof" unary | postfix
   NodeP unary() {
     const Loc at = tok().loc;
+    const Nesting nesting(*this);
+    if (too_deep()) return new_node(NK::kError, at);
     struct { const char* s; NK k; } ops[] = {{"+", NK::kPlus}, {"-", NK::kNeg}, {"!", NK::kNot}, {"~", NK::kBitNot},
                                               {"&", NK::kAddr}, {"*", NK::kDeref}, {"++", NK::kPreInc}, {"--", NK::kPreDec}};
     for (auto& o : ops) {
@@ -1000,9 +1004,37 @@ class Parser {
     return new_node(NK::kError, at);
   }
 
+  // Every level of parentheses, operators or statements is a level of
+  // recursion here and in the passes after the parser: bounded, so that a
+  // pathological input (2000 nested parentheses) is an error, not a stack
+  // overflow. C asks for at least 63 levels of parentheses and 127 of blocks.
+  static constexpr int kMaxNesting = 256;
+  struct Nesting {
+    explicit Nesting(Parser& p) : parser(p) { ++parser.depth_; }
+    ~Nesting() { --parser.depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    Parser& parser;
+  };
+  // Past the bound: one error where it happened, then the rest of the input is
+  // skipped (the position jumps to its end), so every caller unwinds quietly.
+  bool too_deep() {
+    if (depth_ <= kMaxNesting) return false;
+    if (!nesting_reported_) {
+      ctx_.error(tok().loc, "nested more than " + std::to_string(kMaxNesting) +
+                                " levels deep (parentheses, operators or statements); the rest of the file is not read");
+      nesting_reported_ = true;
+    }
+    p_ = t_.size() - 1;  // the end-of-input token
+    last_error_pos_ = p_;
+    return true;
+  }
+
   Context& ctx_;
   const std::vector<Token>& t_;
   size_t p_ = 0;
+  int depth_ = 0;
+  bool nesting_reported_ = false;
   size_t last_error_pos_ = static_cast<size_t>(-1);
   Program prog_;
   std::vector<std::map<std::string, ScopeEntry>> scopes_;

@@ -179,3 +179,25 @@ TEST_CASE("diagnostics: cpp's messages come out once, as ours", "[cc][diag]") {
   REQUIRE(r.diagnostics.all().size() == 1u);
   CHECK(c30::format_diagnostic(r.diagnostics.all()[0]) == "<command-line>: error: macro names must be identifiers");
 }
+
+TEST_CASE("diagnostics: nesting beyond 256 levels is one error, not a stack overflow", "[cc][diag]") {
+  // 2000 nested parentheses crashed c30cc (SIGSEGV): each level is a level of
+  // recursion in the parser and in the passes after it.
+  const auto nested = [](int n, const char* open, const char* close) {
+    std::string s = "int f(int x) { return ";
+    for (int i = 0; i < n; ++i) s += open;
+    s += "x";
+    for (int i = 0; i < n; ++i) s += close;
+    return s + "; }";
+  };
+  const std::string msg = ": error: nested more than 256 levels deep (parentheses, operators or statements); "
+                          "the rest of the file is not read\n";
+  // The return statement is level 1, the first '(' (column 23) level 2: the
+  // 256th '(' (column 278) is level 257. With "-(" pairs, the 128th '(' is.
+  CHECK(diagnostics_of(nested(2000, "(", ")")) == "t.c:1:278" + msg);
+  CHECK(diagnostics_of(nested(3000, "-(", ")")) == "t.c:1:278" + msg);
+  CHECK(diagnostics_of(nested(200, "(", ")")).empty());  // C asks for 63; the bound is well above that
+  std::string blocks = "void f(void) { ";
+  for (int i = 0; i < 1000; ++i) blocks += "{ ";
+  CHECK(diagnostics_of(blocks).find("nested more than 256 levels deep") != std::string::npos);
+}
