@@ -20,8 +20,10 @@ int main(void) {
   if (n != 5 || offsetof(struct pair, c) != 4 || d != 5) return 4;
   if (CHAR_MIN >= 0 || SCHAR_MAX != INT_MAX || LONG_MAX != INT_MAX) return 5;
   if (NULL != (void *)0) return 6;
-  /* FLT_MAX is the largest single: doubling it saturates to it (MPYF overflow) */
-  if (big * 2.0f != FLT_MAX || big <= 3.4e38f) return 7;
+  /* FLT_MAX is the largest single: doubling it saturates (MPYF overflow, to the largest
+   * extended value in the register), and the store truncates that to FLT_MAX */
+  stored = big * 2.0f;
+  if (stored != FLT_MAX || big <= 3.4e38f) return 7;
   /* FLT_EPSILON: 1 + eps survives a store, 1 + eps/2 does not (STF keeps 23 fraction bits) */
   stored = one + FLT_EPSILON;
   if (stored == 1.0f) return 8;
