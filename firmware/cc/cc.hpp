@@ -181,6 +181,7 @@ struct Node {
   const Member* member = nullptr;  // kMember/kArrow (checker)
   std::vector<NodeP> cases; // kSwitch: its case/default nodes
   int label = -1;           // kCase/kDefault: IR label (lowering)
+  bool written_cast = false;  // kCast: written in the source, not inserted by the checker
 };
 
 NodeP new_node(NK k, Loc at);

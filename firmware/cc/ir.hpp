@@ -49,7 +49,8 @@ enum class Op : uint8_t {
 
 enum class Bin : uint8_t { kAdd, kSub, kMul24, kMul, kDiv, kMod, kDivU, kModU, kAnd, kOr, kXor, kShl, kSar, kShr,
                            kAddF, kSubF, kMulF, kDivF };
-enum class Un : uint8_t { kNeg, kNot, kNegF };
+// kNarrowF: an explicit (float) of a float value: the stored precision (below).
+enum class Un : uint8_t { kNeg, kNot, kNegF, kNarrowF };
 enum class Cond : uint8_t { kEq, kNe, kLt, kLe, kGt, kGe, kLo, kLs, kHi, kHs };
 
 inline bool is_helper(Bin b) { return b == Bin::kMul || b == Bin::kDiv || b == Bin::kMod || b == Bin::kDivU || b == Bin::kModU || b == Bin::kDivF; }

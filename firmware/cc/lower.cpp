@@ -691,7 +691,16 @@ class Lowerer {
         return reg(lea(addr(e->lhs)));
       }
       case NK::kDeref: case NK::kIndex: case NK::kMember: case NK::kArrow: return load(addr(e), *e->type);
-      case NK::kCast: return convert(value(e->lhs), *e->lhs->type, *e->type);
+      case NK::kCast: {
+        // C11 6.3.1.8p2: a cast removes extra precision. A float in a register
+        // has a 32-bit mantissa; a written (float) gives it the 24 bits a store
+        // keeps. (The checker's own conversions, double to float among them, keep
+        // the register's bits: docs/c-subset.md, "Float precision".)
+        const Opnd v = value(e->lhs);
+        if (e->written_cast && is_float(*e->type) && is_float(*e->lhs->type) && v.kind == Opnd::kReg)
+          return un(Un::kNarrowF, v, Cls::kFloat);
+        return convert(v, *e->lhs->type, *e->type);
+      }
       case NK::kComma: expr(e->lhs); return value(e->rhs);
       case NK::kAssign: return assign(e);
       case NK::kCompound: return compound(e);

@@ -852,6 +852,7 @@ class Parser {
       if (is("{")) { ctx_.unsupported(at, "compound literal"); recover(); return new_node(NK::kError, at); }
       NodeP n = new_node(NK::kCast, at);
       n->type = t;
+      n->written_cast = true;
       n->lhs = cast();
       return n;
     }

@@ -214,7 +214,14 @@ void Emitter::inst_body(const Inst& i, bool last) {
       const std::string a = src(i.a, ImmKind::kSigned, c);
       const std::string d = dst(i.d, kR0);
       const Un u = static_cast<Un>(i.sub);
-      ins(u == Un::kNeg ? "NEGI" : u == Un::kNot ? "NOT" : "NEGF", a + "," + d);
+      if (u == Un::kNarrowF) {
+        // The 8 low mantissa bits cleared, as STF drops them: ANDN is an integer
+        // operation on the low 32 bits, so the exponent byte stays.
+        ins("LDF", a + "," + d);
+        ins("ANDN", "255," + d);
+      } else {
+        ins(u == Un::kNeg ? "NEGI" : u == Un::kNot ? "NOT" : "NEGF", a + "," + d);
+      }
       commit(i.d, d, c);
       return;
     }

@@ -37,6 +37,14 @@ TEST_CASE("codegen: (int)f truncates toward zero around FIX", "[codegen]") {
   CHECK(has(a, "LDILT"));
 }
 
+TEST_CASE("codegen: (float) of a float clears the 8 low mantissa bits, as a store does", "[codegen]") {
+  const std::string a = assembly_of("float f(float x, float y) { return (float)(x + y); }");
+  INFO(a);
+  CHECK(has(a, "ANDN\t255,"));
+  // a cast of a constant or of a value already single costs nothing more than the value
+  CHECK_FALSE(has(assembly_of("float f(void) { return (float)1.5f; }"), "ANDN"));
+}
+
 TEST_CASE("codegen: values live across calls use callee-saved registers", "[codegen]") {
   const std::string a = assembly_of("int g(int); int f(int x) { int y = g(x); return y + g(y) + x; }");
   INFO(a);
