@@ -314,6 +314,13 @@ def test_replay_options_are_checked_and_record_never_overwrites_its_input(tmp_pa
         p = replay(log, "--firmware", lab / "alt.out", "--record", target)
         assert p.returncode == 2 and "would overwrite the trace being replayed" in p.stderr, p.stderr
     assert log.read_bytes() == (lab / "golden.log").read_bytes() and side.read_bytes() == (lab / "golden.json").read_bytes()
+    # a --record it cannot write is refused before anything is printed or replayed
+    for target, said in ((tmp_path / "nodir" / "r.log", "cannot write"), (tmp_path / "r.log.gz", "writes candump .log files")):
+        p = replay(log, "--firmware", lab / "alt.out", "--record", target)
+        assert p.returncode == 2 and said in p.stderr and p.stdout == "", (target, p.stdout, p.stderr)
+    # -q: only the result line when nothing diverges
+    p = replay(log, "--firmware", lab / "echo.out", "-q")
+    assert p.stdout.splitlines()[-1].startswith("result: ") and "firmware:" not in p.stdout
 
 
 def test_python_reader_checks_the_machine_like_the_cpp_one(lab, tmp_path):

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   app.add_option("--record", record_path,
                  "also write the replayed run (the posts and the firmware's actual replies) as a new trace: "
                  "re-records a golden trace for a changed firmware");
-  app.add_flag("-q,--quiet", quiet, "print only the divergence, not the totals");
+  app.add_flag("-q,--quiet", quiet, "print only the divergence (if any) and the result line, not the firmware line or the totals");
   app.footer(
       "Feeds each recorded host->DSP message at its recorded cycle (run_until, then post) and compares\n"
       "the DSP's replies bit for bit (type, word count, words) in order.\n"
@@ -118,22 +118,13 @@ int main(int argc, char** argv) {
     std::cerr << "c30replay: warning: --clock-mhz is ignored: the sidecar gives the clock ("
               << static_cast<double>(trace.info.clkin_hz) / 1e6 << " MHz)\n";
   }
-  if (trace.has_sidecar && !trace.info.firmware_sha256.empty()) {
-    try {
-      if (c30::trace::sha256_file(firmware_path) != trace.info.firmware_sha256) {
-        std::cout << "firmware: differs from the recorded image (sha256 " << trace.info.firmware_sha256.substr(0, 12)
-                  << "...)\n";
-      } else {
-        std::cout << "firmware: the recorded image\n";
-      }
-    } catch (const c30::trace::TraceError&) {
-    }
-  }
   c30::trace::ReplayOptions options;
   options.tolerance_mode = tolerance >= 0;
   options.tolerance = tolerance >= 0 ? tolerance : 0;
   options.strict_timing = strict_timing;
   options.tail_cycles = tail;
+  // The recording is opened before anything is printed or run: a name it cannot
+  // write (.log.gz, a missing folder) is bad input at once.
   std::unique_ptr<c30::trace::TraceWriter> recorder;
   try {
     if (!record_path.empty()) {
@@ -146,6 +137,17 @@ int main(int argc, char** argv) {
   } catch (const c30::trace::TraceError& e) {
     std::cerr << "c30replay: error: " << e.what() << "\n";
     return kBadInput;
+  }
+  if (!quiet && trace.has_sidecar && !trace.info.firmware_sha256.empty()) {
+    try {
+      if (c30::trace::sha256_file(firmware_path) != trace.info.firmware_sha256) {
+        std::cout << "firmware: differs from the recorded image (sha256 " << trace.info.firmware_sha256.substr(0, 12)
+                  << "...)\n";
+      } else {
+        std::cout << "firmware: the recorded image\n";
+      }
+    } catch (const c30::trace::TraceError&) {
+    }
   }
   const auto r = c30::trace::replay(trace, *file.file, options);
   if (recorder) {
