@@ -429,3 +429,20 @@ def test_replay_not_found_says_where_it_looked_and_how_to_point_at_it(tmp_path, 
                   str(tmp_path / "src" / "build" / "bin" / "c30replay"),
                   "ninja -C build c30replay", "--c30replay PATH", "C30_BIN=DIR"):
         assert place in err, (place, err)
+
+
+def test_replay_passes_no_sidecar_on_and_checks_require_sidecar(tmp_path):
+    # The shared parser took both options, and replay dropped them: --no-sidecar replayed with
+    # the sidecar (another verdict than c30replay's), --require-sidecar ran without one.
+    fake = _fake_c30replay(tmp_path / "bin" / "c30replay", "ran")
+    (tmp_path / "t.log").write_text("")
+    for args in (("--no-sidecar",), ("--no-sidecar", "-q")):
+        p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", fake, *args)
+        assert p.returncode == 0, p.stderr
+        assert p.stdout.split()[:4] == ["ran", "t.log", "--firmware", "f.out"] and "--no-sidecar" in p.stdout.split()
+    p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", fake, "--require-sidecar")
+    assert p.returncode == 2 and p.stdout == ""
+    assert p.stderr == "c30trace: error: t.json: the sidecar is missing\n"
+    (tmp_path / "t.json").write_text("{}")
+    p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", fake, "--require-sidecar")
+    assert p.returncode == 0 and p.stdout == "ran t.log --firmware f.out\n"

@@ -278,7 +278,14 @@ def _find_c30replay(explicit=None):
 
 
 def cmd_replay(args, rest):
-    return subprocess.call([_find_c30replay(args.c30replay), args.trace, "--firmware", args.firmware, *rest])
+    # The shared parser takes --no-sidecar and --require-sidecar: pass on the first (c30replay has
+    # it), check the second here (c30replay has no such option; it uses a sidecar that is there).
+    side = sidecar_path(args.trace)
+    if args.require_sidecar and not args.no_sidecar and not side.is_file():
+        raise TraceError(str(side), 0, "the sidecar is missing")
+    tool = _find_c30replay(args.c30replay)
+    return subprocess.call([tool, args.trace, "--firmware", args.firmware,
+                            *(["--no-sidecar"] if args.no_sidecar else []), *rest])
 
 
 def cmd_map(args):
