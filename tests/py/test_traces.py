@@ -446,3 +446,13 @@ def test_replay_passes_no_sidecar_on_and_checks_require_sidecar(tmp_path):
     (tmp_path / "t.json").write_text("{}")
     p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", fake, "--require-sidecar")
     assert p.returncode == 0 and p.stdout == "ran t.log --firmware f.out\n"
+
+
+def test_no_sidecar_and_require_sidecar_together_are_refused(lab):
+    # It said "golden.json: the sidecar is missing" though the sidecar is there.
+    for args in (("info", "--no-sidecar", "--require-sidecar", lab / "golden.log"),
+                 ("--no-sidecar", "replay", lab / "golden.log", "--firmware", "f.out", "--require-sidecar")):
+        p = c30trace(*args)
+        assert p.returncode == 2 and p.stdout == ""
+        assert "c30trace: error: --no-sidecar and --require-sidecar conflict" in p.stderr
+        assert "missing" not in p.stderr

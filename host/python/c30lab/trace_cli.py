@@ -378,6 +378,8 @@ def main(argv=None):
     args, rest = p.parse_known_args(argv)
     if rest and args.command != "replay":
         p.error(f"unrecognized arguments: {' '.join(rest)}")
+    if args.no_sidecar and args.require_sidecar:  # not "the sidecar is missing" when it is there
+        p.error("--no-sidecar and --require-sidecar conflict: ignore the sidecar, or require it, not both")
     try:
         if args.command == "replay":
             return cmd_replay(args, rest)
