@@ -456,3 +456,77 @@ def test_no_sidecar_and_require_sidecar_together_are_refused(lab):
         assert p.returncode == 2 and p.stdout == ""
         assert "c30trace: error: --no-sidecar and --require-sidecar conflict" in p.stderr
         assert "missing" not in p.stderr
+
+
+def _exported(lab, tmp_path, name):
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / name)
+    assert p.returncode == 0, p.stderr
+    return tmp_path / name
+
+
+def _error(*args):
+    p = c30trace(*args)
+    assert p.returncode == 2 and p.stdout == "" and "Traceback" not in p.stderr, (args, p.stdout, p.stderr)
+    assert p.stderr.startswith("c30trace: error: ") and p.stderr.count("\n") == 1, p.stderr
+    return p.stderr
+
+
+def test_bad_asc_blf_sidecar_and_image_name_are_errors_not_tracebacks(lab, tmp_path):
+    asc = _exported(lab, tmp_path, "x.asc").read_text().splitlines(keepends=True)
+    blf = _exported(lab, tmp_path, "x.blf").read_bytes()
+    (tmp_path / "g.asc").write_text("".join(asc[:9] + [asc[9].replace("Rx", "Rx garbage")] + asc[10:]))
+    assert "g.asc:10: python-can cannot read this ASC line: ValueError" in _error("--no-sidecar", "info", tmp_path / "g.asc")
+    (tmp_path / "e.blf").write_bytes(b"")
+    assert "e.blf: empty file: not a BLF log" in _error("info", tmp_path / "e.blf")
+    (tmp_path / "a.blf").write_text("".join(asc))
+    assert "a.blf: not a BLF log (it does not start with a 'LOGG' header" in _error("info", tmp_path / "a.blf")
+    (tmp_path / "b.asc").write_bytes(blf)
+    assert "b.asc:1: non-ASCII byte (an ASC log is ASCII text" in _error("info", tmp_path / "b.asc")
+    # A sidecar that is not UTF-8, or not a file at all (c30replay: "not valid JSON").
+    (tmp_path / "n.log").write_bytes((lab / "golden.log").read_bytes())
+    (tmp_path / "n.json").write_bytes(b"\xff\xfe{")
+    assert "n.json:1: sidecar is not valid JSON: not UTF-8 text" in _error("info", tmp_path / "n.log")
+    (tmp_path / "n.json").unlink()
+    (tmp_path / "n.json").mkdir()
+    assert "n.json: the sidecar is not a file" in _error("info", tmp_path / "n.log")
+    err = _error("plot", lab / "golden.log", "-o", tmp_path / "p.xyz", "TORQUE.tau0")
+    assert "p.xyz: unknown image format '.xyz' (supported: " in err and ".png" in err and ".pdf" in err
+    assert not (tmp_path / "p.xyz").exists()
+
+
+def test_asc_and_blf_are_read_strictly_nothing_skipped(lab, tmp_path):
+    asc = _exported(lab, tmp_path, "x.asc").read_text().splitlines(keepends=True)
+    blf = _exported(lab, tmp_path, "x.blf").read_bytes()
+    (tmp_path / "x.json").unlink()
+    # A candump log named .asc was "messages: 0" with exit 0, and its export wrote nothing.
+    (tmp_path / "c.asc").write_bytes((lab / "golden.log").read_bytes())
+    said = "c.asc:1: not a CAN frame python-can's ASC reader reads, nor an ASC header line"
+    assert said in _error("info", tmp_path / "c.asc")
+    assert said in _error("export", tmp_path / "c.asc", "-o", tmp_path / "c.csv")
+    assert not list(tmp_path.glob("c*.csv"))
+    (tmp_path / "j.asc").write_text("".join(asc[:12] + ["junk here\n"] + asc[12:]))
+    assert "j.asc:13: not a CAN frame python-can's ASC reader reads, nor an ASC header line ('junk here')" \
+        in _error("info", tmp_path / "j.asc")
+    (tmp_path / "t.asc").write_text("".join(asc[:10]))  # cut at a line end
+    assert "t.asc:10: truncated: the file ends without the 'End TriggerBlock'" in _error("info", tmp_path / "t.asc")
+    (tmp_path / "u.asc").write_text("".join(asc)[:-5])  # cut inside a line
+    assert "truncated line" in _error("info", tmp_path / "u.asc")
+    (tmp_path / "e.asc").write_text("")
+    assert "e.asc: empty file: not an ASC log" in _error("info", tmp_path / "e.asc")
+    # A truncated BLF read 349 of 1010 messages, exit 0.
+    (tmp_path / "t.blf").write_bytes(blf[: len(blf) // 2])
+    assert f"t.blf: truncated: its header says {len(blf)} bytes, the file has {len(blf) // 2}" \
+        in _error("info", tmp_path / "t.blf")
+    # The same with the header's size made to agree: python-can's reader stops early, silently.
+    from can.io.blf import FILE_HEADER_STRUCT
+
+    fields = list(FILE_HEADER_STRUCT.unpack(blf[: FILE_HEADER_STRUCT.size]))
+    cut = len(blf) // 2
+    fields[10] = cut
+    (tmp_path / "s.blf").write_bytes(FILE_HEADER_STRUCT.pack(*fields) + blf[FILE_HEADER_STRUCT.size: cut])
+    err = _error("info", tmp_path / "s.blf")
+    assert re.search(r"s\.blf:\d+: truncated: \d+ bytes after frame \d+ make no whole object|s\.blf: its header "
+                     r"counts 26 objects, python-can read \d+ CAN frames", err), err
+    # The files as written still read.
+    for name in ("x.asc", "x.blf"):
+        assert len(T.read_trace(tmp_path / name).messages) == 18

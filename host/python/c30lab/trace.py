@@ -122,12 +122,114 @@ def _parse_log_lines(text, name):
         yield _Frame(int(sec) * 1_000_000 + int(micro), channel, can_id, data, n)
 
 
-def _python_can_frames(path, name):
-    """Frames of an .asc/.blf file through python-can; 'line' is the frame number there."""
+# The lines of an ASC file that are not frames: python-can's ASCReader passes over them (and over
+# any line it does not understand); the reader here accepts these and refuses every other line.
+_ASC_META = re.compile(r"date\s.*|base\s+(hex|dec)(\s+timestamps\s+(absolute|relative))?|(no\s+)?internal\s+events"
+                       r"\s+logged|//.*|begin\s+triggerblock(\s.*)?|end\s+triggerblock|\d+\.\d+\s+start\s+of\s+measurement",
+                       re.IGNORECASE)
+
+
+class _CountedLines:
+    """A text's lines for python-can's ASCReader, counted: the frame it yields is on line `n`."""
+
+    def __init__(self, lines):
+        self._lines, self.n = lines, 0
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        if self.n == len(self._lines):
+            raise StopIteration
+        self.n += 1
+        return self._lines[self.n - 1]
+
+    def close(self):
+        pass
+
+
+def _asc_messages(path, name):
+    """(line number, python-can Message) of every frame of an .asc file. Every line is a frame
+    python-can reads or an ASC header/meta line (_ASC_META): nothing is skipped."""
     import can
 
-    reader = can.ASCReader(str(path)) if str(path).endswith(".asc") else can.BLFReader(str(path))
-    for n, msg in enumerate(reader, 1):
+    raw = path.read_bytes()
+    try:
+        text = raw.decode("ascii")
+    except UnicodeDecodeError as e:
+        raise TraceError(name, raw[: e.start].count(b"\n") + 1,
+                         "non-ASCII byte (an ASC log is ASCII text: is this a BLF or another binary file?)") from None
+    if not text:
+        raise TraceError(name, 0, "empty file: not an ASC log (no 'date'/'base' header)")
+    if not text.endswith("\n"):
+        raise TraceError(name, text.count("\n") + 1, "truncated line (the file ends without an end of line)")
+    lines = [line + "\n" for line in text.split("\n")[:-1]]
+    src = _CountedLines(lines)
+    out, done = [], 0
+
+    def check_skipped(upto):  # lines python-can read without yielding a frame: only header/meta lines
+        for n in range(done + 1, upto + 1):
+            if not _ASC_META.fullmatch(lines[n - 1].strip()):
+                raise TraceError(name, n, "not a CAN frame python-can's ASC reader reads, nor an ASC header line "
+                                          f"({lines[n - 1].strip()[:40]!r})")
+
+    it = iter(can.ASCReader(src))
+    while True:
+        try:
+            msg = next(it)
+        except StopIteration:
+            break
+        except Exception as e:  # python-can's parser fails with whatever the bad line makes it raise
+            raise TraceError(name, src.n, f"python-can cannot read this ASC line: {type(e).__name__}: {e}") from None
+        check_skipped(src.n - 1)
+        done = src.n
+        out.append((src.n, msg))
+    check_skipped(len(lines))
+    metas = [line.strip().lower() for line in lines if _ASC_META.fullmatch(line.strip())]
+    if not any(m.startswith(("date", "base")) for m in metas):
+        raise TraceError(name, 0, "not an ASC log: no 'date' or 'base' header line")
+    begin = [n for n, line in enumerate(lines, 1) if re.match(r"begin\s+triggerblock", line.strip(), re.IGNORECASE)]
+    if begin and not re.fullmatch(r"end\s+triggerblock", lines[-1].strip(), re.IGNORECASE):
+        raise TraceError(name, len(lines), f"truncated: the file ends without the 'End TriggerBlock' that closes "
+                                           f"the 'Begin Triggerblock' of line {begin[-1]}")
+    return out
+
+
+def _blf_messages(path, name):
+    """(frame number, python-can Message) of every object of a .blf file; a file whose size or
+    object count is not its header's (truncated, or holding objects python-can skips) is an error."""
+    import can
+    from can.io.blf import FILE_HEADER_STRUCT
+
+    size = path.stat().st_size
+    with open(path, "rb") as fh:
+        head = fh.read(FILE_HEADER_STRUCT.size)
+    if len(head) < FILE_HEADER_STRUCT.size or head[:4] != b"LOGG":
+        raise TraceError(name, 0, "empty file: not a BLF log" if not size else
+                         "not a BLF log (it does not start with a 'LOGG' header: is this an ASC or another file?)")
+    header = FILE_HEADER_STRUCT.unpack(head)
+    if header[10] != size:
+        raise TraceError(name, 0, f"truncated: its header says {header[10]} bytes, the file has {size}"
+                         if size < header[10] else f"its header says {header[10]} bytes, the file has {size}")
+    out = []
+    try:
+        reader = can.BLFReader(str(path))
+        out = [(n, msg) for n, msg in enumerate(reader, 1)]
+        tail = len(reader._tail)  # bytes of the last container that made no whole object
+    except Exception as e:  # python-can's parser fails with whatever the bad data makes it raise
+        raise TraceError(name, 0, f"python-can cannot read the BLF file: {type(e).__name__}: {e}") from None
+    if tail:
+        raise TraceError(name, len(out) + 1, f"truncated: {tail} bytes after frame {len(out)} make no whole object")
+    if len(out) != reader.object_count:
+        raise TraceError(name, 0, f"its header counts {reader.object_count} objects, python-can read {len(out)} CAN "
+                                  "frames (a damaged file, or objects that are not CAN frames: nothing is skipped)")
+    return out
+
+
+def _python_can_frames(path, name):
+    """Frames of an .asc/.blf file through python-can; 'where' is the line (ASC) or frame (BLF) number."""
+    messages = _asc_messages(path, name) if str(path).endswith(".asc") else _blf_messages(path, name)
+    for n, msg in messages:
         # CAN FD has no remote frames: python-can's ASC reader reports an empty
         # CAN FD data frame (a message without words, e.g. RESET) as one.
         empty_fd = msg.is_remote_frame and msg.is_fd and len(msg.data) == 0
@@ -362,11 +464,20 @@ def read_trace(path, use_sidecar=True, require_sidecar=False, clkin_hz=40_000_00
         log_sha = hashlib.sha256(raw).hexdigest()
         frames, where = _parse_log_lines(text, name), "line"
     elif path.name.endswith((".asc", ".blf")):
-        frames, where = _python_can_frames(path, name), "frame"
+        frames, where = _python_can_frames(path, name), "line" if path.name.endswith(".asc") else "frame"
     else:
         raise TraceError(name, 0, "unknown trace format (expected .log, .log.gz, .asc or .blf)")
     side = sidecar_path(path)
-    side_text = side.read_text() if use_sidecar and side.is_file() else None
+    side_text = None
+    if use_sidecar and side.exists():
+        if not side.is_file():  # the C++ reader refuses it too (it reads no JSON there)
+            raise TraceError(str(side), 0, "the sidecar is not a file")
+        raw_side = side.read_bytes()
+        try:
+            side_text = raw_side.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise TraceError(str(side), raw_side[: e.start].count(b"\n") + 1,
+                             "sidecar is not valid JSON: not UTF-8 text") from None
     if side_text is None and require_sidecar:
         raise TraceError(str(side), 0, "the sidecar is missing")
     clk = clkin_hz
@@ -377,7 +488,7 @@ def read_trace(path, use_sidecar=True, require_sidecar=False, clkin_hz=40_000_00
                 clk = clkin_hz
         except (ValueError, KeyError, TypeError):
             clk = clkin_hz  # _apply_sidecar reports it
-    if where == "frame":
+    if path.name.endswith((".asc", ".blf")):
         frames = list(frames)
         # python-can's ASC writer stores times relative to the first frame: with a sidecar,
         # shift them so the first message is at its recorded time (the sidecar checks the rest).

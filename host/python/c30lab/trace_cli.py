@@ -131,7 +131,14 @@ def cmd_plot(args):
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
 
+    # matplotlib picks the format by the extension: an unknown one is said before any work.
+    formats = sorted(Figure().canvas.get_supported_filetypes())
+    ext = pathlib.Path(args.output).suffix.lower().lstrip(".")
+    if ext not in formats:
+        raise TraceError(args.output, 0, (f"unknown image format '.{ext}'" if ext else "no image format extension") +
+                         f" (supported: {', '.join('.' + f for f in formats)})")
     t = _read(args, args.trace)
     # One panel per unit (rad, m/s, N*m, ...), so signals of different units never share an axis.
     curves = {}
