@@ -724,6 +724,25 @@ def test_map_reports_bad_input_with_lines_and_keys(drive_log):
     assert p.returncode == 2 and "has no signal 'pos7'" in p.stderr
 
 
+def test_map_writes_only_a_trace_and_never_over_its_inputs(drive_log):
+    d, _, _ = drive_log
+    before = (d / "drive.log").read_bytes()
+    for out, said in ((d / "drive.log", "would overwrite the input"), (d / "map.log", None),
+                      (d / "o.asc", "name it X.log or X.log.gz"), (d / "o.csv", "name it X.log or X.log.gz"),
+                      (d / "o", "name it X.log or X.log.gz")):
+        p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", out)
+        if said is None:  # map.log's sidecar would be map.json, not map.toml: fine
+            assert p.returncode == 0, p.stderr
+            continue
+        assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (out, p.stderr)
+        assert not out.exists() or out == d / "drive.log"
+    assert (d / "drive.log").read_bytes() == before
+    (d / "foreign.log").write_bytes(before)
+    p = c30trace("map", d / "foreign.log", "--mapping", d / "map.toml", "-o", d / "sub" / ".." / "foreign.log")
+    assert p.returncode == 2 and "would overwrite the input" in p.stderr
+    assert (d / "foreign.log").read_bytes() == before
+
+
 def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmware, tmp_path):
     d = ROOT / "traces" / "foreign"
     shipped = (d / "drive_map.toml").read_text()

@@ -530,3 +530,18 @@ def test_asc_and_blf_are_read_strictly_nothing_skipped(lab, tmp_path):
     # The files as written still read.
     for name in ("x.asc", "x.blf"):
         assert len(T.read_trace(tmp_path / name).messages) == 18
+
+
+def test_export_never_overwrites_the_trace_it_reads(lab, tmp_path):
+    log, side = tmp_path / "g.log", tmp_path / "g.json"
+    log.write_bytes((lab / "golden.log").read_bytes())
+    side.write_bytes((lab / "golden.json").read_bytes())
+    for target, extra in ((log, ("--bus-view",)), (tmp_path / "sub" / ".." / "g.log", ()), (side, ())):
+        err = _error("export", log, "-o", target, *extra)
+        assert "would overwrite the trace being exported" in err, err
+    assert log.read_bytes() == (lab / "golden.log").read_bytes()
+    assert side.read_bytes() == (lab / "golden.json").read_bytes()
+    # Another format beside it shares the sidecar, as the docs say: allowed.
+    p = c30trace("export", log, "-o", tmp_path / "g.asc")
+    assert p.returncode == 0, p.stderr
+    assert side.read_bytes() == (lab / "golden.json").read_bytes()

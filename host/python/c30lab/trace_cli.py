@@ -28,6 +28,22 @@ def _read(args, path):
     return read_trace(path, use_sidecar=not args.no_sidecar, require_sidecar=args.require_sidecar)
 
 
+def _same_file(a, b):
+    a, b = pathlib.Path(a), pathlib.Path(b)
+    try:
+        return a.resolve() == b.resolve() or (a.exists() and b.exists() and os.path.samefile(a, b))
+    except OSError:
+        return False
+
+
+def _refuse_overwriting(outputs, inputs, what):
+    """As c30replay --record: an output that is one of the inputs would replace what is read (exit 2)."""
+    for out in outputs:
+        for given in inputs:
+            if given is not None and _same_file(out, given):
+                raise TraceError(str(out), 0, f"would overwrite {what} ({given}): write elsewhere, then copy if meant")
+
+
 def cmd_info(args):
     t = _read(args, args.trace)
     m = t.messages
@@ -88,8 +104,9 @@ def _export_table(t, name, path):
 
 
 def cmd_export(args):
-    t = _read(args, args.trace)
     out = pathlib.Path(args.output)
+    _refuse_overwriting([out], [args.trace, sidecar_path(args.trace)], "the trace being exported")
+    t = _read(args, args.trace)
     name = out.name
     if name.endswith((".log", ".log.gz")):
         write_candump(t, out, bus_view=args.bus_view)
@@ -298,7 +315,12 @@ def cmd_replay(args, rest):
 def cmd_map(args):
     from . import capture, mapping
 
+    out = pathlib.Path(args.output)
+    if not out.name.endswith((".log", ".log.gz")):  # the trace is candump text: X.log (or .log.gz) and X.json
+        raise TraceError(args.output, 0, "the output is a c30lab trace: name it X.log or X.log.gz (its sidecar is X.json)")
+    _refuse_overwriting([out, sidecar_path(out)], [args.log, args.mapping, args.firmware], "the input")
     mp = mapping.Mapping(args.mapping)
+    _refuse_overwriting([out, sidecar_path(out)], [mp.dbc_path], "the input")
     msgs, stats = mapping.convert(mp, mapping.read_candump(args.log), args.log, strict=args.strict)
     note = f"# c30trace map {args.log} --mapping {args.mapping}\n" + pathlib.Path(args.mapping).read_text()
     if args.firmware:
@@ -378,7 +400,7 @@ def main(argv=None):
     s = command("map", "a foreign CAN log (DBC signals) -> host->DSP messages, via a mapping file")
     s.add_argument("log", help="a candump -L log (.log or .log.gz)")
     s.add_argument("--mapping", required=True, help="the mapping file (TOML; docs/python.md)")
-    s.add_argument("-o", "--output", required=True, help="the trace to write (X.log + X.json)")
+    s.add_argument("-o", "--output", required=True, help="the trace to write (X.log or X.log.gz, and X.json)")
     s.add_argument("--firmware", help="also run the messages on this firmware and record its replies")
     s.add_argument("--mode", choices=("cycle", "functional"), default="cycle")
     s.add_argument("--strict", action="store_true", help="an ID not in the DBC is an error")
