@@ -545,3 +545,20 @@ def test_export_never_overwrites_the_trace_it_reads(lab, tmp_path):
     p = c30trace("export", log, "-o", tmp_path / "g.asc")
     assert p.returncode == 0, p.stderr
     assert side.read_bytes() == (lab / "golden.json").read_bytes()
+
+
+def test_export_of_nothing_is_an_error_and_message_is_for_tables(lab, tmp_path):
+    (tmp_path / "empty.log").write_text("")
+    for out in ("e.csv", "e.parquet", "e.asc", "e.blf", "e.log"):
+        assert "empty.log: the trace holds no messages: nothing to export" in \
+            _error("export", tmp_path / "empty.log", "-o", tmp_path / out)
+        assert not (tmp_path / out).exists()
+    # As plot: a kind the trace does not hold is an error, not a header-only CSV.
+    assert "golden.log: the trace holds no CONFIG_ADAPTIVE message: nothing to export" in \
+        _error("export", lab / "golden.log", "-o", tmp_path / "c.csv", "--message", "CONFIG_ADAPTIVE")
+    assert not (tmp_path / "c.csv").exists()
+    err = _error("export", lab / "golden.log", "-o", tmp_path / "q.asc", "--message", "TORQUE")
+    assert "q.asc: --message applies to tables (.csv, .parquet)" in err
+    assert not (tmp_path / "q.asc").exists()
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "c.csv", "--message", "CONFIG_PID")
+    assert p.returncode == 0 and "c.csv: 1 CONFIG_PID messages" in p.stdout, p.stdout + p.stderr

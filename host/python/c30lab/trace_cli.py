@@ -106,8 +106,14 @@ def _export_table(t, name, path):
 def cmd_export(args):
     out = pathlib.Path(args.output)
     _refuse_overwriting([out], [args.trace, sidecar_path(args.trace)], "the trace being exported")
-    t = _read(args, args.trace)
     name = out.name
+    frames = name.endswith((".log", ".log.gz", ".asc", ".blf"))
+    if frames and args.message:  # a part of a trace is no trace (its sidecar would not match it)
+        raise TraceError(str(out), 0, "--message applies to tables (.csv, .parquet); "
+                                      "frame formats (.log, .log.gz, .asc, .blf) hold the whole trace")
+    t = _read(args, args.trace)
+    if not len(t.messages):  # as plot, and c30replay: nothing to export is an error, not an empty file
+        raise TraceError(args.trace, 0, "the trace holds no messages: nothing to export")
     if name.endswith((".log", ".log.gz")):
         write_candump(t, out, bus_view=args.bus_view)
     elif name.endswith((".asc", ".blf")):
@@ -123,6 +129,11 @@ def cmd_export(args):
         if args.message and args.message not in [n for n, _ in protocol.LAYOUTS.values()]:
             raise TraceError(args.message, 0, "unknown message name (one of: " +
                              ", ".join(n for n, _ in protocol.LAYOUTS.values()) + ")")
+        if args.message and args.message not in present:
+            raise TraceError(args.trace, 0, f"the trace holds no {args.message} message: nothing to export")
+        if not names:
+            raise TraceError(args.trace, 0, "the trace holds no message of a known kind (" +
+                             ", ".join(n for n, _ in protocol.LAYOUTS.values()) + "): nothing to export")
         for mname in names:
             path = out if len(names) == 1 else out.with_name(f"{out.stem}.{mname}{out.suffix}")
             n = _export_table(t, mname, path)
@@ -379,7 +390,8 @@ def main(argv=None):
     s = command("export", "CSV/Parquet of decoded signals, or ASC/BLF/candump via python-can")
     s.add_argument("trace")
     s.add_argument("-o", "--output", required=True)
-    s.add_argument("--message", help="CSV/Parquet: one message kind (SAMPLE, TORQUE, ACK, CONFIG_PID, ...)")
+    s.add_argument("--message", help="CSV/Parquet only: one message kind (" +
+                   ", ".join(n for n, _ in protocol.LAYOUTS.values()) + ")")
     s.add_argument("--bus-view", action="store_true",
                    help="ASC/BLF/log: IEEE floats and sequence bits 0, as c30lab_mailbox.dbc describes")
     s = command("plot", "PNG of signals over emulated time")
