@@ -562,3 +562,46 @@ def test_export_of_nothing_is_an_error_and_message_is_for_tables(lab, tmp_path):
     assert not (tmp_path / "q.asc").exists()
     p = c30trace("export", lab / "golden.log", "-o", tmp_path / "c.csv", "--message", "CONFIG_PID")
     assert p.returncode == 0 and "c.csv: 1 CONFIG_PID messages" in p.stdout, p.stdout + p.stderr
+
+
+def test_python_reader_refuses_the_sidecars_c30replay_refuses(lab, tmp_path, bin_dir):
+    import json as _json
+    base = _json.loads((lab / "golden.json").read_text())
+    # The bus settings a capture writes (docs/traces.md), the defaults c30replay builds.
+    base["machine"].update(bus={"microcomputer_mode": False, "primary_memory": [[0, 8388607], [8429568, 16777215]],
+                                "expansion_memory": [[8388608, 8396799]], "primary_ready_wait_states": 0,
+                                "expansion_ready_wait_states": 0}, on_unmapped="warn", timer_match="next_increment")
+    (tmp_path / "m.log").write_bytes((lab / "golden.log").read_bytes())
+    (tmp_path / "m.json").write_text(_json.dumps(base))
+    assert len(T.read_trace(tmp_path / "m.log", require_sidecar=True).messages) == 18
+
+    def setter(path, value):
+        def change(j):
+            *keys, last = path.split(".")
+            for k in keys:
+                j = j[k]
+            if value is KeyError:
+                del j[last]
+            else:
+                j[last] = value
+        return change
+
+    cases = [("machine.bus.primary_memory", "x"), ("machine.bus.primary_memory", [[5, 3]]),
+             ("machine.bus.expansion_memory", [[0, 0x1000000]]), ("machine.bus.expansion_memory", [[0, 1, 2]]),
+             ("machine.bus.microcomputer_mode", 0), ("machine.bus.primary_ready_wait_states", 256),
+             ("machine.bus.expansion_ready_wait_states", -1), ("machine.bus.expansion_ready_wait_states", KeyError),
+             ("machine.bus", []), ("machine.on_unmapped", "explode"), ("machine.on_unmapped", KeyError),
+             ("machine.timer_match", "sometimes"), ("machine.timer_match", 1), ("log_sha256", 5),
+             ("messages.count", True), ("clock.clkin_hz", 4e7)]
+    for path, value in cases:
+        j = _json.loads(_json.dumps(base))
+        setter(path, value)(j)
+        (tmp_path / "m.log").write_bytes((lab / "golden.log").read_bytes())
+        (tmp_path / "m.json").write_text(_json.dumps(j))
+        r = subprocess.run([str(bin_dir / "c30replay"), str(tmp_path / "m.log"), "--firmware", str(lab / "echo.out")],
+                           capture_output=True, text=True)
+        assert r.returncode == 2, (path, value, r.stdout, r.stderr)
+        with pytest.raises(T.TraceError) as e:
+            T.read_trace(tmp_path / "m.log")
+        said = r.stderr.strip().rsplit("m.json: ", 1)[-1]
+        assert e.value.message == said, (path, value)

@@ -318,12 +318,37 @@ def _get(j, path, kind, file):
         if not isinstance(cur, dict) or key not in cur:
             raise TraceError(file, 0, f"sidecar lacks '{path}'")
         cur = cur[key]
-    ok = {"str": isinstance(cur, str), "uint": isinstance(cur, int) and not isinstance(cur, bool) and cur >= 0,
+    ok = {"str": isinstance(cur, str), "uint": _is_uint(cur), "bool": isinstance(cur, bool),
           "list": isinstance(cur, list), "dict": isinstance(cur, dict)}[kind]
     if not ok:
-        what = {"str": "a string", "uint": "an unsigned integer", "list": "an array", "dict": "an object"}[kind]
+        what = {"str": "a string", "uint": "an unsigned integer", "bool": "true or false", "list": "an array",
+                "dict": "an object"}[kind]
         raise TraceError(file, 0, f"sidecar '{path}' is not {what}")
     return cur
+
+
+def _is_uint(v):
+    """A JSON unsigned integer as nlohmann::json reads one (no bool, no float, no more than 64 bits)."""
+    return isinstance(v, int) and not isinstance(v, bool) and 0 <= v < 1 << 64
+
+
+def _check_setup(j, file):
+    """machine.bus, machine.on_unmapped, machine.timer_match (written together): the checks of
+    read_setup in host/trace/reader.cpp, so both readers refuse the same sidecars."""
+    _get(j, "machine.bus.microcomputer_mode", "bool", file)
+    for key in ("primary_memory", "expansion_memory"):
+        for r in _get(j, f"machine.bus.{key}", "list", file):
+            if not (isinstance(r, list) and len(r) == 2 and _is_uint(r[0]) and _is_uint(r[1])
+                    and r[0] <= r[1] <= 0xFFFFFF):
+                raise TraceError(file, 0, f"sidecar 'machine.bus.{key}' entries must be [first, last] word addresses, "
+                                          "first <= last <= 0xFFFFFF")
+    for key in ("primary_ready_wait_states", "expansion_ready_wait_states"):
+        if _get(j, f"machine.bus.{key}", "uint", file) > 255:
+            raise TraceError(file, 0, f"sidecar machine.bus.{key} over 255")
+    if _get(j, "machine.on_unmapped", "str", file) not in ("warn", "stop"):
+        raise TraceError(file, 0, "sidecar machine.on_unmapped is neither warn nor stop")
+    if _get(j, "machine.timer_match", "str", file) not in ("next_increment", "match"):
+        raise TraceError(file, 0, "sidecar machine.timer_match is neither next_increment nor match")
 
 
 def _apply_sidecar(msgs, channel, side_text, side_name, log_name, log_sha256, where):
@@ -356,6 +381,8 @@ def _apply_sidecar(msgs, channel, side_text, side_name, log_name, log_sha256, wh
             raise TraceError(side_name, 0, f"sidecar machine.{key} is 0 (at least 1)")
     if machine["interrupt_pin"] > 3:
         raise TraceError(side_name, 0, "sidecar machine.interrupt_pin over 3")
+    if "bus" in machine:  # optional (older sidecars, foreign logs), as in the C++ reader
+        _check_setup(j, side_name)
     count = j["messages"]["count"]
     cycles, seqs = _get(j, "messages.cycle", "list", side_name), _get(j, "messages.sequence", "list", side_name)
     if len(cycles) != count or len(seqs) != count:
@@ -366,7 +393,7 @@ def _apply_sidecar(msgs, channel, side_text, side_name, log_name, log_sha256, wh
     if count != len(msgs):
         raise TraceError(side_name, 0, f"sidecar has {count} messages, {log_name} has {len(msgs)}")
     for k, (c, s) in enumerate(zip(cycles, seqs)):
-        if not (isinstance(c, int) and isinstance(s, int) and c >= 0 and s >= 0):
+        if not (_is_uint(c) and _is_uint(s)):
             raise TraceError(side_name, 0, f"sidecar messages entry {k} is not an unsigned integer")
     cyc = np.array(cycles, dtype=np.uint64)
     seq = np.array(seqs, dtype=np.uint64)
@@ -395,6 +422,8 @@ def _apply_sidecar(msgs, channel, side_text, side_name, log_name, log_sha256, wh
             k = int(idx[int(np.nonzero(s[1:] <= s[:-1])[0][0]) + 1])
             raise TraceError(log_name, int(msgs["line"][k]), f"sidecar sequence {seqs[k]} is not above the previous "
                              "message's in its direction")
+    if "log_sha256" in j:
+        _get(j, "log_sha256", "str", side_name)
     if log_sha256 is not None and "log_sha256" in j and j["log_sha256"] != log_sha256:
         raise TraceError(side_name, 0, f"sidecar log_sha256 does not match {log_name} "
                          "(the log was changed after capture)")
