@@ -757,11 +757,20 @@ def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmwar
                            ("qr0 = 0.0", "qr0 = nan", "words.qr0: nan is not a finite number"),
                            ("scale = 1.0", 'scale = "x"', "words.qd3.scale: 'x' is not a finite number"),
                            ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 0',
-                            "clkin_hz: 0 is not a whole number >= 1"),
+                            "clkin_hz: 0 is outside 1 MHz to 100 MHz (1000000 to 100000000)"),
+                           ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 5e8',
+                            "clkin_hz: 500000000 is outside 1 MHz to 100 MHz (1000000 to 100000000)"),
+                           ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 40000000.5',
+                            "clkin_hz: 40000000.5 is not a whole number >= 0"),
+                           ("joint = 0,", "joint = 0.5,", "prelude[0].joint: 0.5 is not a whole number (the word is an "
+                                                          "integer)"),
                            ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 1000',
                             "clkin_hz: 1000 is outside 1 MHz to 100 MHz (1000000 to 100000000)")):
         p = mapped(shipped.replace(old, new, 1))
         assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (new, p.stderr)
+    # A whole clock written as a float is the same clock.
+    p = mapped(shipped.replace('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 40000000.0', 1))
+    assert p.returncode == 0, p.stderr
     # A CONFIG for joint 7: the firmware answers BAD_JOINT; the trace is written, and that is said.
     p = mapped(shipped.replace("joint = 0,", "joint = 7,", 1), "--firmware", firmware)
     assert p.returncode == 0, p.stderr

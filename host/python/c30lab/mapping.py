@@ -53,7 +53,10 @@ def _number(value, where, file, line=0):
 
 
 def _whole(doc, key, default, file, minimum):
+    """A whole number (40000000, or 40000000.0 as TOML may spell it) >= minimum, else a TraceError naming the key."""
     v = doc.get(key, default)
+    if isinstance(v, float) and math.isfinite(v) and v.is_integer():
+        v = int(v)
     if isinstance(v, bool) or not isinstance(v, int) or v < minimum:
         raise TraceError(file, 0, f"{key}: {v!r} is not a whole number >= {minimum}")
     return v
@@ -66,10 +69,12 @@ def _word(kind, value, where, file, line=0):
             raise TraceError(file, line, f"{where}: {value} is beyond the C30 single-precision range "
                                          f"(|x| <= {_C30_SINGLE_MAX:.7g})")
         return int(c30float.from_float64([float(value)])[0])
-    v = round(float(value))
+    if not float(value).is_integer():  # an integer word (a joint, a kind, an index): no silent rounding
+        raise TraceError(file, line, f"{where}: {value} is not a whole number (the word is an integer)")
+    v = int(value)
     if v < 0 or v > 0xFFFFFFFF:
         raise TraceError(file, line, f"{where}: {value} does not fit an unsigned 32-bit word")
-    return int(v)
+    return v
 
 
 def _layout(name, where, file):
@@ -109,7 +114,7 @@ class Mapping:
             raise TraceError(f, 0, f"message: {doc['message']} is not a host->DSP message")
         self.message = doc["message"]
         self.trigger = self._dbc_message(doc["trigger"], "trigger")
-        self.clkin_hz = _whole(doc, "clkin_hz", 40_000_000, f, 1)
+        self.clkin_hz = _whole(doc, "clkin_hz", 40_000_000, f, 0)
         if not 1_000_000 <= self.clkin_hz <= 100_000_000:  # the clocks a Machine (and c30replay) runs
             raise TraceError(f, 0, f"clkin_hz: {self.clkin_hz} is outside 1 MHz to 100 MHz "
                                    "(1000000 to 100000000)")
