@@ -743,6 +743,15 @@ def test_map_writes_only_a_trace_and_never_over_its_inputs(drive_log):
     assert (d / "foreign.log").read_bytes() == before
 
 
+def test_map_mode_is_recorded_with_or_without_firmware(drive_log):
+    d, _, _ = drive_log
+    p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", d / "f.log", "--mode", "functional")
+    assert p.returncode == 0, p.stderr
+    assert c30lab.read_trace(d / "f.log", require_sidecar=True).sidecar["machine"]["mode"] == "functional"
+    p = c30trace("map", "--help")
+    assert p.returncode == 0 and "the emulator mode the sidecar records" in p.stdout
+
+
 def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmware, tmp_path):
     d = ROOT / "traces" / "foreign"
     shipped = (d / "drive_map.toml").read_text()

@@ -357,7 +357,7 @@ def cmd_map(args):
                   f"(0x{int(w[0]):02X}), "
                   f"joint {int(w[1])}", file=sys.stderr)
     else:
-        capture.write_trace(args.output, mapping.host_events(msgs), mp.clkin_hz, "cycle", "", note)
+        capture.write_trace(args.output, mapping.host_events(msgs), mp.clkin_hz, args.mode, "", note)
         replies = rejected = 0
     print(f"frames: {stats['frames']} read, {stats['decoded']} decoded, {stats['unknown_id']} with IDs not in "
           f"{mp.dbc_path.name} (skipped, counted)")
@@ -414,7 +414,8 @@ def main(argv=None):
     s.add_argument("--mapping", required=True, help="the mapping file (TOML; docs/python.md)")
     s.add_argument("-o", "--output", required=True, help="the trace to write (X.log or X.log.gz, and X.json)")
     s.add_argument("--firmware", help="also run the messages on this firmware and record its replies")
-    s.add_argument("--mode", choices=("cycle", "functional"), default="cycle")
+    s.add_argument("--mode", choices=("cycle", "functional"), default="cycle",
+                   help="the emulator mode the sidecar records and --firmware runs in (default: cycle)")
     s.add_argument("--strict", action="store_true", help="an ID not in the DBC is an error")
     args, rest = p.parse_known_args(argv)
     if rest and args.command != "replay":
