@@ -752,6 +752,37 @@ def test_map_mode_is_recorded_with_or_without_firmware(drive_log):
     assert p.returncode == 0 and "the emulator mode the sidecar records" in p.stdout
 
 
+def test_map_reads_the_foreign_log_as_strictly_as_a_trace(drive_log):
+    d, _, _ = drive_log
+    text = (d / "drive.log").read_text()
+    lines = text.splitlines(keepends=True)
+
+    def mapped(body, *more):
+        (d / "in.log").write_bytes(body.encode() if isinstance(body, str) else body)
+        return c30trace("map", d / "in.log", "--mapping", d / "map.toml", "-o", d / "o.log", *more)
+
+    for body, said in ((text[:-1], f"in.log:{len(lines)}: truncated line"),
+                       (text.replace("\n", "\r\n", 1), "in.log:1: carriage return"),
+                       ("".join(lines[:3]) + "\n" + "".join(lines[3:]), "in.log:4: empty line"),
+                       (" " + text, "in.log:1: not a candump line"),
+                       ("", "in.log: empty log: no frames to map"),
+                       (lines[0] + "(1765000000.000500) can0 101##1R\n", "in.log:2: a remote frame with CAN FD flags"),
+                       (lines[0] + "(1765000000.000500) can0 3FFFFFFF#00\n", "in.log:2: unknown ID 3FFFFFFF"),
+                       (lines[0] + "(1765000000.000500) can0 101#" + "00" * 9 + "\n", "in.log:2: 9 data bytes"),
+                       (lines[0].encode() + b"\xe9\n", "in.log:2: non-ASCII byte")):
+        p = mapped(body)
+        assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (body[:80], p.stderr)
+    # Remote frames carry no signals: counted and said (an error with --strict), not skipped silently.
+    body = lines[0] + "(1765000000.000050) can0 101#R\n" + "".join(lines[1:])
+    p = mapped(body)
+    assert p.returncode == 0 and "1 remote frames (no signals; skipped, counted)" in p.stdout, p.stdout + p.stderr
+    p = mapped(body, "--strict")
+    assert p.returncode == 2 and "in.log:2: remote frame (ID 0x101)" in p.stderr
+    # Frames, but no trigger after every signal: the trace is the prelude only, and that is said.
+    p = mapped("".join(l for l in lines if " 101#" not in l))
+    assert p.returncode == 0 and "the trace holds the prelude only" in p.stderr
+
+
 def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmware, tmp_path):
     d = ROOT / "traces" / "foreign"
     shipped = (d / "drive_map.toml").read_text()

@@ -169,28 +169,53 @@ class Mapping:
 
 
 def read_candump(path):
-    """(line, us, can_id, data) of every frame of a candump -L log; errors with line numbers."""
+    """(line, us, can_id, data) of every frame of a candump -L log (data None for a remote frame);
+    as strict as the trace reader (c30lab.trace): every problem is a TraceError with its line."""
     p = pathlib.Path(path)
+    name = str(p)
+    if not p.is_file():
+        raise TraceError(name, 0, "cannot read the file")
     raw = p.read_bytes()
     if p.name.endswith(".gz"):
-        raw = gzip.decompress(raw)
+        try:
+            raw = gzip.decompress(raw)
+        except (OSError, EOFError) as e:
+            raise TraceError(name, 0, f"not a valid gzip file: {e}") from None
+    try:
+        text = raw.decode("ascii")
+    except UnicodeDecodeError as e:
+        raise TraceError(name, raw[: e.start].count(b"\n") + 1, "non-ASCII byte (candump logs are ASCII)") from None
+    if not text:
+        raise TraceError(name, 0, "empty log: no frames to map")
+    if not text.endswith("\n"):
+        raise TraceError(name, text.count("\n") + 1, "truncated line (the file ends without an end of line)")
     frames, last = [], -1
-    for n, line in enumerate(raw.decode("ascii", errors="replace").split("\n"), 1):
-        if not line.strip():
-            continue
-        m = _LINE.match(line.strip())
+    for n, line in enumerate(text.split("\n")[:-1], 1):
+        if not line:
+            raise TraceError(name, n, "empty line")
+        if line.endswith("\r"):
+            raise TraceError(name, n, "carriage return at the end of the line (candump logs end lines with LF)")
+        m = _LINE.fullmatch(line)
         if not m:
-            raise TraceError(str(p), n, "not a candump line '(SECONDS.MICROS) IFACE ID#DATA' or 'ID##F DATA'")
+            raise TraceError(name, n, "not a candump line '(SECONDS.MICROS) IFACE ID#DATA' or 'ID##F DATA'")
         us = int(m[1]) * 1_000_000 + int(m[2])
         if us < last:
-            raise TraceError(str(p), n, "timestamp before the previous line's")
+            raise TraceError(name, n, "timestamp before the previous line's")
         last = us
-        data = m[6]
+        can_id, fd, data = int(m[4], 16), m[5] is not None, m[6]
+        if len(m[4]) == 8 and can_id > 0x1FFFFFFF:
+            raise TraceError(name, n, f"unknown ID {m[4]}: more than 29 bits")
         if data.startswith("R"):
-            continue  # remote frames carry no signals
+            if fd:
+                raise TraceError(name, n, "a remote frame with CAN FD flags (CAN FD has no remote frames)")
+            frames.append((n, us, can_id, None))  # no signals: convert counts it
+            continue
         if len(data) % 2:
-            raise TraceError(str(p), n, "odd number of data hex digits")
-        frames.append((n, us, int(m[4], 16), bytes.fromhex(data)))
+            raise TraceError(name, n, "odd number of data hex digits (truncated or corrupt frame)")
+        if len(data) // 2 > (64 if fd else 8):
+            raise TraceError(name, n, f"{len(data) // 2} data bytes (a {'CAN FD' if fd else 'classic CAN'} frame "
+                                      f"holds at most {64 if fd else 8})")
+        frames.append((n, us, can_id, bytes.fromhex(data)))
     return frames
 
 
@@ -198,7 +223,8 @@ def convert(mapping, frames, log_name="log", strict=False):
     """Host messages [(type, words, cycle)] from decoded frames, and counts."""
     import cantools
 
-    stats = {"frames": len(frames), "decoded": 0, "unknown_id": 0, "triggers_before_all_signals": 0, "emitted": 0}
+    stats = {"frames": len(frames), "decoded": 0, "unknown_id": 0, "remote": 0, "triggers_before_all_signals": 0,
+             "emitted": 0}
     latest = {}
     by_id = {}
     out = [(mtype, words, mapping.start_cycle + i * mapping.prelude_gap) for i, (mtype, words) in
@@ -207,6 +233,11 @@ def convert(mapping, frames, log_name="log", strict=False):
     us0 = None
     needed = {(s.message, s.signal) for s in mapping.sources.values() if s.message}
     for line, us, can_id, data in frames:
+        if data is None:  # a remote frame carries no signals: counted, or with strict an error
+            if strict:
+                raise TraceError(log_name, line, f"remote frame (ID 0x{can_id:X}): it carries no signals")
+            stats["remote"] += 1
+            continue
         msg = by_id.get(can_id)
         if msg is None and can_id not in by_id:
             try:

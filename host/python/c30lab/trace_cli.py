@@ -360,7 +360,11 @@ def cmd_map(args):
         capture.write_trace(args.output, mapping.host_events(msgs), mp.clkin_hz, args.mode, "", note)
         replies = rejected = 0
     print(f"frames: {stats['frames']} read, {stats['decoded']} decoded, {stats['unknown_id']} with IDs not in "
-          f"{mp.dbc_path.name} (skipped, counted)")
+          f"{mp.dbc_path.name} (skipped, counted)" +
+          (f", {stats['remote']} remote frames (no signals; skipped, counted)" if stats["remote"] else ""))
+    if not stats["emitted"]:
+        print(f"c30trace: warning: {args.log}: no {mp.trigger.name} frame came after every mapped signal: "
+              f"the trace holds the prelude only", file=sys.stderr)
     print(f"{mp.message}: {stats['emitted']} written ({stats['triggers_before_all_signals']} {mp.trigger.name} "
           f"frames came before every mapped signal was seen), prelude {len(mp.prelude)}")
     if args.firmware:
@@ -416,7 +420,7 @@ def main(argv=None):
     s.add_argument("--firmware", help="also run the messages on this firmware and record its replies")
     s.add_argument("--mode", choices=("cycle", "functional"), default="cycle",
                    help="the emulator mode the sidecar records and --firmware runs in (default: cycle)")
-    s.add_argument("--strict", action="store_true", help="an ID not in the DBC is an error")
+    s.add_argument("--strict", action="store_true", help="an ID not in the DBC, or a remote frame, is an error")
     args, rest = p.parse_known_args(argv)
     if rest and args.command != "replay":
         p.error(f"unrecognized arguments: {' '.join(rest)}")
