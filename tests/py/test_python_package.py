@@ -698,6 +698,7 @@ def test_map_turns_a_foreign_candump_log_into_samples_the_firmware_answers(drive
     assert r.returncode == 0, r.stdout + r.stderr
     p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", d / "host.log")
     assert p.returncode == 0, p.stderr
+    assert f"wrote {d / 'host.log'} and {d / 'host.json'}" in p.stdout  # the sidecar with its folder
     h = c30lab.read_trace(d / "host.log").messages
     full = t.messages[t.messages["direction"] == 0]
     assert np.array_equal(h["words"], full["words"]) and np.array_equal(h["cycle"], full["cycle"])

@@ -605,3 +605,17 @@ def test_python_reader_refuses_the_sidecars_c30replay_refuses(lab, tmp_path, bin
             T.read_trace(tmp_path / "m.log")
         said = r.stderr.strip().rsplit("m.json: ", 1)[-1]
         assert e.value.message == said, (path, value)
+
+
+def test_info_and_plot_use_the_names_export_and_plot_take_and_help_says_the_exits(lab, tmp_path):
+    p = c30trace("info", ROOT / "traces" / "scara_adaptive_5kg_A.log")
+    assert p.returncode == 0 and "host->DSP CONFIG_ADAPTIVE: " in p.stdout and "CONFIG:" not in p.stdout
+    p = c30trace("info", lab / "golden.log")
+    assert "host->DSP CONFIG_PID: 1" in p.stdout
+    err = _error("plot", lab / "golden.log", "-o", tmp_path / "p.png", "CONFIG.k1_p")
+    assert "CONFIG.k1_p: unknown message name 'CONFIG' (one of: SAMPLE, CONFIG_PID, CONFIG_ADAPTIVE, RESET, TORQUE, ACK" \
+        in err
+    p = c30trace("--help")
+    assert "1 diff found differences or replay diverged" in " ".join(p.stdout.split())
+    p = c30trace("replay", "--help")
+    assert p.returncode == 0 and "every option not listed here" in p.stdout and "go to c30replay" in " ".join(p.stdout.split())

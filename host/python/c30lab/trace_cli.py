@@ -7,7 +7,8 @@
     c30trace replay TRACE --firmware PROG.out [--c30replay PATH] [c30replay options]
     c30trace map CANDUMP.log --mapping MAP.toml -o HOST.log [--firmware PROG.out] [--strict]
 
-Exit status: 0 success (diff: identical), 1 diff found differences, 2 bad input.
+Exit status: 0 success (diff, replay: identical), 1 diff found differences or replay diverged,
+2 bad input.
 """
 import argparse
 import os
@@ -44,6 +45,20 @@ def _refuse_overwriting(outputs, inputs, what):
                 raise TraceError(str(out), 0, f"would overwrite {what} ({given}): write elsewhere, then copy if meant")
 
 
+def _kind_label(d, ty, nwords, rejected):
+    """(direction, type, name) of a message: its layout name where there is one; a rejected
+    reply (no words) under its type's layout when the type has one; else the type and length."""
+    lay = protocol.LAYOUTS.get((d, ty, nwords))
+    if lay is None and rejected and d == protocol.D2H:
+        names = [n for (dd, tt, _), (n, _) in protocol.LAYOUTS.items() if (dd, tt) == (d, ty)]
+        lay = (names[0], None) if len(names) == 1 else None
+    return d, ty, lay[0] if lay else f"{protocol.type_name(d, ty)} ({nwords} words)"
+
+
+def _message_names():
+    return ", ".join(n for n, _ in protocol.LAYOUTS.values())
+
+
 def cmd_info(args):
     t = _read(args, args.trace)
     m = t.messages
@@ -59,13 +74,15 @@ def cmd_info(args):
     if len(m):
         times = t.times()
         out.append(f"duration: {times[-1] - times[0]:.6f} s (from {times[0]:.6f} s to {times[-1]:.6f} s)")
-    keys = sorted({(int(d), int(ty)) for d, ty in zip(m["direction"], m["type"])})
-    for d, ty in keys:
-        sel = (m["direction"] == d) & (m["type"] == ty)
-        rej = int(np.count_nonzero(sel & m["rejected"]))
+    # Counted under the names plot and export take (CONFIG_PID, CONFIG_ADAPTIVE: one type, two layouts).
+    counts = {}
+    for d, ty, nw, rej in zip(m["direction"], m["type"], m["nwords"], m["rejected"]):
+        label = _kind_label(int(d), int(ty), int(nw), bool(rej))
+        total, rejected = counts.get(label, (0, 0))
+        counts[label] = (total + 1, rejected + int(rej))
+    for (d, _, label), (total, rej) in sorted(counts.items()):
         arrow = "host->DSP" if d == protocol.H2D else "DSP->host"
-        out.append(f"  {arrow} {protocol.type_name(d, ty)}: {int(np.count_nonzero(sel))}" +
-                   (f" ({rej} rejected)" if rej else ""))
+        out.append(f"  {arrow} {label}: {total}" + (f" ({rej} rejected)" if rej else ""))
     samples = np.nonzero((m["direction"] == protocol.H2D) & (m["type"] == protocol.MSG_SAMPLE))[0]
     if len(samples) > 1:
         ts = t.times()[samples]
@@ -175,7 +192,8 @@ def cmd_plot(args):
         try:
             table = t.signals(mname)
         except KeyError:
-            raise TraceError(spec, 0, "unknown message name") from None
+            raise TraceError(spec, 0, f"unknown message name '{mname}' (one of: {_message_names()}; "
+                                      "SIGNAL is MESSAGE.FIELD, e.g. TORQUE.tau0)") from None
         if field not in table.dtype.names:
             raise TraceError(spec, 0, f"{mname} has no field '{field}' (fields: {', '.join(table.dtype.names[3:])})")
         if not len(table):
@@ -369,7 +387,7 @@ def cmd_map(args):
           f"frames came before every mapped signal was seen), prelude {len(mp.prelude)}")
     if args.firmware:
         print(f"ran on {args.firmware}: {replies} replies, {rejected} rejected messages")
-    print(f"wrote {args.output} and {sidecar_path(args.output).name}")
+    print(f"wrote {args.output} and {sidecar_path(args.output)}")
     return 0
 
 
@@ -386,8 +404,8 @@ def main(argv=None):
                         help="a missing sidecar is an error")
     sub = p.add_subparsers(dest="command", required=True)
 
-    def command(name, help):
-        return sub.add_parser(name, help=help, parents=[common])
+    def command(name, help, description=None):
+        return sub.add_parser(name, help=help, description=description or help, parents=[common])
 
     s = command("info", "duration, message counts, sample gaps, deadline misses")
     s.add_argument("trace")
@@ -407,7 +425,11 @@ def main(argv=None):
     s.add_argument("b")
     s.add_argument("--strict-timing", action="store_true",
                    help="a message at another cycle is a difference too (as c30replay --strict-timing)")
-    s = command("replay", "run c30replay (further options are passed on)")
+    s = command("replay", "run c30replay (further options are passed on)",
+                description="Runs c30replay on TRACE. --no-sidecar and every option not listed here "
+                            "(--tolerance X, --strict-timing, --tail-cycles N, --clock-mhz F, --record NEW.log, "
+                            "-q) go to c30replay; see c30replay --help. --require-sidecar is checked here. "
+                            "Exit 0 identical, 1 divergence, 2 bad input.")
     s.add_argument("trace")
     s.add_argument("--firmware", required=True)
     s.add_argument("--c30replay", metavar="PATH",
