@@ -215,7 +215,7 @@ def _blf_messages(path, name):
     try:
         reader = can.BLFReader(str(path))
         out = [(n, msg) for n, msg in enumerate(reader, 1)]
-        tail = len(reader._tail)  # bytes of the last container that made no whole object
+        tail = len(getattr(reader, "_tail", b""))  # python-can 4.x: bytes of the last container left unparsed
     except Exception as e:  # python-can's parser fails with whatever the bad data makes it raise
         raise TraceError(name, 0, f"python-can cannot read the BLF file: {type(e).__name__}: {e}") from None
     if tail:
