@@ -698,6 +698,7 @@ def test_map_turns_a_foreign_candump_log_into_samples_the_firmware_answers(drive
     assert r.returncode == 0, r.stdout + r.stderr
     p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", d / "host.log")
     assert p.returncode == 0, p.stderr
+    assert f"wrote {d / 'host.log'} and {d / 'host.json'}" in p.stdout  # the sidecar with its folder
     h = c30lab.read_trace(d / "host.log").messages
     full = t.messages[t.messages["direction"] == 0]
     assert np.array_equal(h["words"], full["words"]) and np.array_equal(h["cycle"], full["cycle"])
@@ -724,6 +725,65 @@ def test_map_reports_bad_input_with_lines_and_keys(drive_log):
     assert p.returncode == 2 and "has no signal 'pos7'" in p.stderr
 
 
+def test_map_writes_only_a_trace_and_never_over_its_inputs(drive_log):
+    d, _, _ = drive_log
+    before = (d / "drive.log").read_bytes()
+    for out, said in ((d / "drive.log", "would overwrite the input"), (d / "map.log", None),
+                      (d / "o.asc", "name it X.log or X.log.gz"), (d / "o.csv", "name it X.log or X.log.gz"),
+                      (d / "o", "name it X.log or X.log.gz")):
+        p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", out)
+        if said is None:  # map.log's sidecar would be map.json, not map.toml: fine
+            assert p.returncode == 0, p.stderr
+            continue
+        assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (out, p.stderr)
+        assert not out.exists() or out == d / "drive.log"
+    assert (d / "drive.log").read_bytes() == before
+    (d / "foreign.log").write_bytes(before)
+    p = c30trace("map", d / "foreign.log", "--mapping", d / "map.toml", "-o", d / "sub" / ".." / "foreign.log")
+    assert p.returncode == 2 and "would overwrite the input" in p.stderr
+    assert (d / "foreign.log").read_bytes() == before
+
+
+def test_map_mode_is_recorded_with_or_without_firmware(drive_log):
+    d, _, _ = drive_log
+    p = c30trace("map", d / "drive.log", "--mapping", d / "map.toml", "-o", d / "f.log", "--mode", "functional")
+    assert p.returncode == 0, p.stderr
+    assert c30lab.read_trace(d / "f.log", require_sidecar=True).sidecar["machine"]["mode"] == "functional"
+    p = c30trace("map", "--help")
+    assert p.returncode == 0 and "the emulator mode the sidecar records" in p.stdout
+
+
+def test_map_reads_the_foreign_log_as_strictly_as_a_trace(drive_log):
+    d, _, _ = drive_log
+    text = (d / "drive.log").read_text()
+    lines = text.splitlines(keepends=True)
+
+    def mapped(body, *more):
+        (d / "in.log").write_bytes(body.encode() if isinstance(body, str) else body)
+        return c30trace("map", d / "in.log", "--mapping", d / "map.toml", "-o", d / "o.log", *more)
+
+    for body, said in ((text[:-1], f"in.log:{len(lines)}: truncated line"),
+                       (text.replace("\n", "\r\n", 1), "in.log:1: carriage return"),
+                       ("".join(lines[:3]) + "\n" + "".join(lines[3:]), "in.log:4: empty line"),
+                       (" " + text, "in.log:1: not a candump line"),
+                       ("", "in.log: empty log: no frames to map"),
+                       (lines[0] + "(1765000000.000500) can0 101##1R\n", "in.log:2: a remote frame with CAN FD flags"),
+                       (lines[0] + "(1765000000.000500) can0 3FFFFFFF#00\n", "in.log:2: unknown ID 3FFFFFFF"),
+                       (lines[0] + "(1765000000.000500) can0 101#" + "00" * 9 + "\n", "in.log:2: 9 data bytes"),
+                       (lines[0].encode() + b"\xe9\n", "in.log:2: non-ASCII byte")):
+        p = mapped(body)
+        assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (body[:80], p.stderr)
+    # Remote frames carry no signals: counted and said (an error with --strict), not skipped silently.
+    body = lines[0] + "(1765000000.000050) can0 101#R\n" + "".join(lines[1:])
+    p = mapped(body)
+    assert p.returncode == 0 and "1 remote frames (no signals; skipped, counted)" in p.stdout, p.stdout + p.stderr
+    p = mapped(body, "--strict")
+    assert p.returncode == 2 and "in.log:2: remote frame (ID 0x101)" in p.stderr
+    # Frames, but no trigger after every signal: the trace is the prelude only, and that is said.
+    p = mapped("".join(l for l in lines if " 101#" not in l))
+    assert p.returncode == 0 and "the trace holds the prelude only" in p.stderr
+
+
 def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmware, tmp_path):
     d = ROOT / "traces" / "foreign"
     shipped = (d / "drive_map.toml").read_text()
@@ -738,11 +798,20 @@ def test_map_checks_numbers_and_says_when_the_firmware_refused_a_message(firmwar
                            ("qr0 = 0.0", "qr0 = nan", "words.qr0: nan is not a finite number"),
                            ("scale = 1.0", 'scale = "x"', "words.qd3.scale: 'x' is not a finite number"),
                            ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 0',
-                            "clkin_hz: 0 is not a whole number >= 1"),
+                            "clkin_hz: 0 is outside 1 MHz to 100 MHz (1000000 to 100000000)"),
+                           ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 5e8',
+                            "clkin_hz: 500000000 is outside 1 MHz to 100 MHz (1000000 to 100000000)"),
+                           ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 40000000.5',
+                            "clkin_hz: 40000000.5 is not a whole number >= 0"),
+                           ("joint = 0,", "joint = 0.5,", "prelude[0].joint: 0.5 is not a whole number (the word is an "
+                                                          "integer)"),
                            ('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 1000',
                             "clkin_hz: 1000 is outside 1 MHz to 100 MHz (1000000 to 100000000)")):
         p = mapped(shipped.replace(old, new, 1))
         assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, (new, p.stderr)
+    # A whole clock written as a float is the same clock.
+    p = mapped(shipped.replace('trigger = "JointState"', 'trigger = "JointState"\nclkin_hz = 40000000.0', 1))
+    assert p.returncode == 0, p.stderr
     # A CONFIG for joint 7: the firmware answers BAD_JOINT; the trace is written, and that is said.
     p = mapped(shipped.replace("joint = 0,", "joint = 7,", 1), "--firmware", firmware)
     assert p.returncode == 0, p.stderr

@@ -436,3 +436,193 @@ def test_replay_not_found_says_where_it_looked_and_how_to_point_at_it(tmp_path, 
                   str(tmp_path / "src" / "build" / "bin" / "c30replay"),
                   "ninja -C build c30replay", "--c30replay PATH", "C30_BIN=DIR"):
         assert place in err, (place, err)
+
+
+def test_replay_passes_no_sidecar_on_and_checks_require_sidecar(tmp_path):
+    # The shared parser took both options, and replay dropped them: --no-sidecar replayed with
+    # the sidecar (another verdict than c30replay's), --require-sidecar ran without one.
+    fake = _fake_c30replay(tmp_path / "bin" / "c30replay", "ran")
+    (tmp_path / "t.log").write_text("")
+    for args in (("--no-sidecar",), ("--no-sidecar", "-q")):
+        p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", fake, *args)
+        assert p.returncode == 0, p.stderr
+        assert p.stdout.split()[:4] == ["ran", "t.log", "--firmware", "f.out"] and "--no-sidecar" in p.stdout.split()
+    p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", fake, "--require-sidecar")
+    assert p.returncode == 2 and p.stdout == ""
+    assert p.stderr == "c30trace: error: t.json: the sidecar is missing\n"
+    (tmp_path / "t.json").write_text("{}")
+    p = _replay(tmp_path, ROOT / "host" / "python", "--c30replay", fake, "--require-sidecar")
+    assert p.returncode == 0 and p.stdout == "ran t.log --firmware f.out\n"
+
+
+def test_no_sidecar_and_require_sidecar_together_are_refused(lab):
+    # It said "golden.json: the sidecar is missing" though the sidecar is there.
+    for args in (("info", "--no-sidecar", "--require-sidecar", lab / "golden.log"),
+                 ("--no-sidecar", "replay", lab / "golden.log", "--firmware", "f.out", "--require-sidecar")):
+        p = c30trace(*args)
+        assert p.returncode == 2 and p.stdout == ""
+        assert "c30trace: error: --no-sidecar and --require-sidecar conflict" in p.stderr
+        assert "missing" not in p.stderr
+
+
+def _exported(lab, tmp_path, name):
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / name)
+    assert p.returncode == 0, p.stderr
+    return tmp_path / name
+
+
+def _error(*args):
+    p = c30trace(*args)
+    assert p.returncode == 2 and p.stdout == "" and "Traceback" not in p.stderr, (args, p.stdout, p.stderr)
+    assert p.stderr.startswith("c30trace: error: ") and p.stderr.count("\n") == 1, p.stderr
+    return p.stderr
+
+
+def test_bad_asc_blf_sidecar_and_image_name_are_errors_not_tracebacks(lab, tmp_path):
+    asc = _exported(lab, tmp_path, "x.asc").read_text().splitlines(keepends=True)
+    blf = _exported(lab, tmp_path, "x.blf").read_bytes()
+    (tmp_path / "g.asc").write_text("".join(asc[:9] + [asc[9].replace("Rx", "Rx garbage")] + asc[10:]))
+    assert "g.asc:10: python-can cannot read this ASC line: ValueError" in _error("--no-sidecar", "info", tmp_path / "g.asc")
+    (tmp_path / "e.blf").write_bytes(b"")
+    assert "e.blf: empty file: not a BLF log" in _error("info", tmp_path / "e.blf")
+    (tmp_path / "a.blf").write_text("".join(asc))
+    assert "a.blf: not a BLF log (it does not start with a 'LOGG' header" in _error("info", tmp_path / "a.blf")
+    (tmp_path / "b.asc").write_bytes(blf)
+    assert "b.asc:1: non-ASCII byte (an ASC log is ASCII text" in _error("info", tmp_path / "b.asc")
+    # A sidecar that is not UTF-8, or not a file at all (c30replay: "not valid JSON").
+    (tmp_path / "n.log").write_bytes((lab / "golden.log").read_bytes())
+    (tmp_path / "n.json").write_bytes(b"\xff\xfe{")
+    assert "n.json:1: sidecar is not valid JSON: not UTF-8 text" in _error("info", tmp_path / "n.log")
+    (tmp_path / "n.json").unlink()
+    (tmp_path / "n.json").mkdir()
+    assert "n.json: the sidecar is not a file" in _error("info", tmp_path / "n.log")
+    err = _error("plot", lab / "golden.log", "-o", tmp_path / "p.xyz", "TORQUE.tau0")
+    assert "p.xyz: unknown image format '.xyz' (supported: " in err and ".png" in err and ".pdf" in err
+    assert not (tmp_path / "p.xyz").exists()
+
+
+def test_asc_and_blf_are_read_strictly_nothing_skipped(lab, tmp_path):
+    asc = _exported(lab, tmp_path, "x.asc").read_text().splitlines(keepends=True)
+    blf = _exported(lab, tmp_path, "x.blf").read_bytes()
+    (tmp_path / "x.json").unlink()
+    # A candump log named .asc was "messages: 0" with exit 0, and its export wrote nothing.
+    (tmp_path / "c.asc").write_bytes((lab / "golden.log").read_bytes())
+    said = "c.asc:1: not a CAN frame python-can's ASC reader reads, nor an ASC header line"
+    assert said in _error("info", tmp_path / "c.asc")
+    assert said in _error("export", tmp_path / "c.asc", "-o", tmp_path / "c.csv")
+    assert not list(tmp_path.glob("c*.csv"))
+    (tmp_path / "j.asc").write_text("".join(asc[:12] + ["junk here\n"] + asc[12:]))
+    assert "j.asc:13: not a CAN frame python-can's ASC reader reads, nor an ASC header line ('junk here')" \
+        in _error("info", tmp_path / "j.asc")
+    (tmp_path / "t.asc").write_text("".join(asc[:10]))  # cut at a line end
+    assert "t.asc:10: truncated: the file ends without the 'End TriggerBlock'" in _error("info", tmp_path / "t.asc")
+    (tmp_path / "u.asc").write_text("".join(asc)[:-5])  # cut inside a line
+    assert "truncated line" in _error("info", tmp_path / "u.asc")
+    (tmp_path / "e.asc").write_text("")
+    assert "e.asc: empty file: not an ASC log" in _error("info", tmp_path / "e.asc")
+    # A truncated BLF read 349 of 1010 messages, exit 0.
+    (tmp_path / "t.blf").write_bytes(blf[: len(blf) // 2])
+    assert f"t.blf: truncated: its header says {len(blf)} bytes, the file has {len(blf) // 2}" \
+        in _error("info", tmp_path / "t.blf")
+    # The same with the header's size made to agree: python-can's reader stops early, silently.
+    from can.io.blf import FILE_HEADER_STRUCT
+
+    fields = list(FILE_HEADER_STRUCT.unpack(blf[: FILE_HEADER_STRUCT.size]))
+    cut = len(blf) // 2
+    fields[10] = cut
+    (tmp_path / "s.blf").write_bytes(FILE_HEADER_STRUCT.pack(*fields) + blf[FILE_HEADER_STRUCT.size: cut])
+    err = _error("info", tmp_path / "s.blf")
+    assert re.search(r"s\.blf:\d+: truncated: \d+ bytes after frame \d+ make no whole object|s\.blf: its header "
+                     r"counts 26 objects, python-can read \d+ CAN frames", err), err
+    # The files as written still read.
+    for name in ("x.asc", "x.blf"):
+        assert len(T.read_trace(tmp_path / name).messages) == 18
+
+
+def test_export_never_overwrites_the_trace_it_reads(lab, tmp_path):
+    log, side = tmp_path / "g.log", tmp_path / "g.json"
+    log.write_bytes((lab / "golden.log").read_bytes())
+    side.write_bytes((lab / "golden.json").read_bytes())
+    for target, extra in ((log, ("--bus-view",)), (tmp_path / "sub" / ".." / "g.log", ()), (side, ())):
+        err = _error("export", log, "-o", target, *extra)
+        assert "would overwrite the trace being exported" in err, err
+    assert log.read_bytes() == (lab / "golden.log").read_bytes()
+    assert side.read_bytes() == (lab / "golden.json").read_bytes()
+    # Another format beside it shares the sidecar, as the docs say: allowed.
+    p = c30trace("export", log, "-o", tmp_path / "g.asc")
+    assert p.returncode == 0, p.stderr
+    assert side.read_bytes() == (lab / "golden.json").read_bytes()
+
+
+def test_export_of_nothing_is_an_error_and_message_is_for_tables(lab, tmp_path):
+    (tmp_path / "empty.log").write_text("")
+    for out in ("e.csv", "e.parquet", "e.asc", "e.blf", "e.log"):
+        assert "empty.log: the trace holds no messages: nothing to export" in \
+            _error("export", tmp_path / "empty.log", "-o", tmp_path / out)
+        assert not (tmp_path / out).exists()
+    # As plot: a kind the trace does not hold is an error, not a header-only CSV.
+    assert "golden.log: the trace holds no CONFIG_ADAPTIVE message: nothing to export" in \
+        _error("export", lab / "golden.log", "-o", tmp_path / "c.csv", "--message", "CONFIG_ADAPTIVE")
+    assert not (tmp_path / "c.csv").exists()
+    err = _error("export", lab / "golden.log", "-o", tmp_path / "q.asc", "--message", "TORQUE")
+    assert "q.asc: --message applies to tables (.csv, .parquet)" in err
+    assert not (tmp_path / "q.asc").exists()
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "c.csv", "--message", "CONFIG_PID")
+    assert p.returncode == 0 and "c.csv: 1 CONFIG_PID messages" in p.stdout, p.stdout + p.stderr
+
+
+def test_python_reader_refuses_the_sidecars_c30replay_refuses(lab, tmp_path, bin_dir):
+    import json as _json
+    base = _json.loads((lab / "golden.json").read_text())
+    # The bus settings a capture writes (docs/traces.md), the defaults c30replay builds.
+    base["machine"].update(bus={"microcomputer_mode": False, "primary_memory": [[0, 8388607], [8429568, 16777215]],
+                                "expansion_memory": [[8388608, 8396799]], "primary_ready_wait_states": 0,
+                                "expansion_ready_wait_states": 0}, on_unmapped="warn", timer_match="next_increment")
+    (tmp_path / "m.log").write_bytes((lab / "golden.log").read_bytes())
+    (tmp_path / "m.json").write_text(_json.dumps(base))
+    assert len(T.read_trace(tmp_path / "m.log", require_sidecar=True).messages) == 18
+
+    def setter(path, value):
+        def change(j):
+            *keys, last = path.split(".")
+            for k in keys:
+                j = j[k]
+            if value is KeyError:
+                del j[last]
+            else:
+                j[last] = value
+        return change
+
+    cases = [("machine.bus.primary_memory", "x"), ("machine.bus.primary_memory", [[5, 3]]),
+             ("machine.bus.expansion_memory", [[0, 0x1000000]]), ("machine.bus.expansion_memory", [[0, 1, 2]]),
+             ("machine.bus.microcomputer_mode", 0), ("machine.bus.primary_ready_wait_states", 256),
+             ("machine.bus.expansion_ready_wait_states", -1), ("machine.bus.expansion_ready_wait_states", KeyError),
+             ("machine.bus", []), ("machine.on_unmapped", "explode"), ("machine.on_unmapped", KeyError),
+             ("machine.timer_match", "sometimes"), ("machine.timer_match", 1), ("log_sha256", 5),
+             ("messages.count", True), ("clock.clkin_hz", 4e7)]
+    for path, value in cases:
+        j = _json.loads(_json.dumps(base))
+        setter(path, value)(j)
+        (tmp_path / "m.log").write_bytes((lab / "golden.log").read_bytes())
+        (tmp_path / "m.json").write_text(_json.dumps(j))
+        r = subprocess.run([str(bin_dir / "c30replay"), str(tmp_path / "m.log"), "--firmware", str(lab / "echo.out")],
+                           capture_output=True, text=True)
+        assert r.returncode == 2, (path, value, r.stdout, r.stderr)
+        with pytest.raises(T.TraceError) as e:
+            T.read_trace(tmp_path / "m.log")
+        said = r.stderr.strip().rsplit("m.json: ", 1)[-1]
+        assert e.value.message == said, (path, value)
+
+
+def test_info_and_plot_use_the_names_export_and_plot_take_and_help_says_the_exits(lab, tmp_path):
+    p = c30trace("info", ROOT / "traces" / "scara_adaptive_5kg_A.log")
+    assert p.returncode == 0 and "host->DSP CONFIG_ADAPTIVE: " in p.stdout and "CONFIG:" not in p.stdout
+    p = c30trace("info", lab / "golden.log")
+    assert "host->DSP CONFIG_PID: 1" in p.stdout
+    err = _error("plot", lab / "golden.log", "-o", tmp_path / "p.png", "CONFIG.k1_p")
+    assert "CONFIG.k1_p: unknown message name 'CONFIG' (one of: SAMPLE, CONFIG_PID, CONFIG_ADAPTIVE, RESET, TORQUE, ACK" \
+        in err
+    p = c30trace("--help")
+    assert "1 diff found differences or replay diverged" in " ".join(p.stdout.split())
+    p = c30trace("replay", "--help")
+    assert p.returncode == 0 and "every option not listed here" in p.stdout and "go to c30replay" in " ".join(p.stdout.split())

@@ -7,7 +7,8 @@
     c30trace replay TRACE --firmware PROG.out [--c30replay PATH] [c30replay options]
     c30trace map CANDUMP.log --mapping MAP.toml -o HOST.log [--firmware PROG.out] [--strict]
 
-Exit status: 0 success (diff: identical), 1 diff found differences, 2 bad input.
+Exit status: 0 success (diff, replay: identical), 1 diff found differences or replay diverged,
+2 bad input.
 """
 import argparse
 import os
@@ -28,6 +29,36 @@ def _read(args, path):
     return read_trace(path, use_sidecar=not args.no_sidecar, require_sidecar=args.require_sidecar)
 
 
+def _same_file(a, b):
+    a, b = pathlib.Path(a), pathlib.Path(b)
+    try:
+        return a.resolve() == b.resolve() or (a.exists() and b.exists() and os.path.samefile(a, b))
+    except OSError:
+        return False
+
+
+def _refuse_overwriting(outputs, inputs, what):
+    """As c30replay --record: an output that is one of the inputs would replace what is read (exit 2)."""
+    for out in outputs:
+        for given in inputs:
+            if given is not None and _same_file(out, given):
+                raise TraceError(str(out), 0, f"would overwrite {what} ({given}): write elsewhere, then copy if meant")
+
+
+def _kind_label(d, ty, nwords, rejected):
+    """(direction, type, name) of a message: its layout name where there is one; a rejected
+    reply (no words) under its type's layout when the type has one; else the type and length."""
+    lay = protocol.LAYOUTS.get((d, ty, nwords))
+    if lay is None and rejected and d == protocol.D2H:
+        names = [n for (dd, tt, _), (n, _) in protocol.LAYOUTS.items() if (dd, tt) == (d, ty)]
+        lay = (names[0], None) if len(names) == 1 else None
+    return d, ty, lay[0] if lay else f"{protocol.type_name(d, ty)} ({nwords} words)"
+
+
+def _message_names():
+    return ", ".join(n for n, _ in protocol.LAYOUTS.values())
+
+
 def cmd_info(args):
     t = _read(args, args.trace)
     m = t.messages
@@ -43,13 +74,15 @@ def cmd_info(args):
     if len(m):
         times = t.times()
         out.append(f"duration: {times[-1] - times[0]:.6f} s (from {times[0]:.6f} s to {times[-1]:.6f} s)")
-    keys = sorted({(int(d), int(ty)) for d, ty in zip(m["direction"], m["type"])})
-    for d, ty in keys:
-        sel = (m["direction"] == d) & (m["type"] == ty)
-        rej = int(np.count_nonzero(sel & m["rejected"]))
+    # Counted under the names plot and export take (CONFIG_PID, CONFIG_ADAPTIVE: one type, two layouts).
+    counts = {}
+    for d, ty, nw, rej in zip(m["direction"], m["type"], m["nwords"], m["rejected"]):
+        label = _kind_label(int(d), int(ty), int(nw), bool(rej))
+        total, rejected = counts.get(label, (0, 0))
+        counts[label] = (total + 1, rejected + int(rej))
+    for (d, _, label), (total, rej) in sorted(counts.items()):
         arrow = "host->DSP" if d == protocol.H2D else "DSP->host"
-        out.append(f"  {arrow} {protocol.type_name(d, ty)}: {int(np.count_nonzero(sel))}" +
-                   (f" ({rej} rejected)" if rej else ""))
+        out.append(f"  {arrow} {label}: {total}" + (f" ({rej} rejected)" if rej else ""))
     samples = np.nonzero((m["direction"] == protocol.H2D) & (m["type"] == protocol.MSG_SAMPLE))[0]
     if len(samples) > 1:
         ts = t.times()[samples]
@@ -88,9 +121,16 @@ def _export_table(t, name, path):
 
 
 def cmd_export(args):
-    t = _read(args, args.trace)
     out = pathlib.Path(args.output)
+    _refuse_overwriting([out], [args.trace, sidecar_path(args.trace)], "the trace being exported")
     name = out.name
+    frames = name.endswith((".log", ".log.gz", ".asc", ".blf"))
+    if frames and args.message:  # a part of a trace is no trace (its sidecar would not match it)
+        raise TraceError(str(out), 0, "--message applies to tables (.csv, .parquet); "
+                                      "frame formats (.log, .log.gz, .asc, .blf) hold the whole trace")
+    t = _read(args, args.trace)
+    if not len(t.messages):  # as plot, and c30replay: nothing to export is an error, not an empty file
+        raise TraceError(args.trace, 0, "the trace holds no messages: nothing to export")
     if name.endswith((".log", ".log.gz")):
         write_candump(t, out, bus_view=args.bus_view)
     elif name.endswith((".asc", ".blf")):
@@ -106,6 +146,11 @@ def cmd_export(args):
         if args.message and args.message not in [n for n, _ in protocol.LAYOUTS.values()]:
             raise TraceError(args.message, 0, "unknown message name (one of: " +
                              ", ".join(n for n, _ in protocol.LAYOUTS.values()) + ")")
+        if args.message and args.message not in present:
+            raise TraceError(args.trace, 0, f"the trace holds no {args.message} message: nothing to export")
+        if not names:
+            raise TraceError(args.trace, 0, "the trace holds no message of a known kind (" +
+                             ", ".join(n for n, _ in protocol.LAYOUTS.values()) + "): nothing to export")
         for mname in names:
             path = out if len(names) == 1 else out.with_name(f"{out.stem}.{mname}{out.suffix}")
             n = _export_table(t, mname, path)
@@ -131,7 +176,14 @@ def cmd_plot(args):
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
 
+    # matplotlib picks the format by the extension: an unknown one is said before any work.
+    formats = sorted(Figure().canvas.get_supported_filetypes())
+    ext = pathlib.Path(args.output).suffix.lower().lstrip(".")
+    if ext not in formats:
+        raise TraceError(args.output, 0, (f"unknown image format '.{ext}'" if ext else "no image format extension") +
+                         f" (supported: {', '.join('.' + f for f in formats)})")
     t = _read(args, args.trace)
     # One panel per unit (rad, m/s, N*m, ...), so signals of different units never share an axis.
     curves = {}
@@ -140,7 +192,8 @@ def cmd_plot(args):
         try:
             table = t.signals(mname)
         except KeyError:
-            raise TraceError(spec, 0, "unknown message name") from None
+            raise TraceError(spec, 0, f"unknown message name '{mname}' (one of: {_message_names()}; "
+                                      "SIGNAL is MESSAGE.FIELD, e.g. TORQUE.tau0)") from None
         if field not in table.dtype.names:
             raise TraceError(spec, 0, f"{mname} has no field '{field}' (fields: {', '.join(table.dtype.names[3:])})")
         if not len(table):
@@ -278,13 +331,25 @@ def _find_c30replay(explicit=None):
 
 
 def cmd_replay(args, rest):
-    return subprocess.call([_find_c30replay(args.c30replay), args.trace, "--firmware", args.firmware, *rest])
+    # The shared parser takes --no-sidecar and --require-sidecar: pass on the first (c30replay has
+    # it), check the second here (c30replay has no such option; it uses a sidecar that is there).
+    side = sidecar_path(args.trace)
+    if args.require_sidecar and not args.no_sidecar and not side.is_file():
+        raise TraceError(str(side), 0, "the sidecar is missing")
+    tool = _find_c30replay(args.c30replay)
+    return subprocess.call([tool, args.trace, "--firmware", args.firmware,
+                            *(["--no-sidecar"] if args.no_sidecar else []), *rest])
 
 
 def cmd_map(args):
     from . import capture, mapping
 
+    out = pathlib.Path(args.output)
+    if not out.name.endswith((".log", ".log.gz")):  # the trace is candump text: X.log (or .log.gz) and X.json
+        raise TraceError(args.output, 0, "the output is a c30lab trace: name it X.log or X.log.gz (its sidecar is X.json)")
+    _refuse_overwriting([out, sidecar_path(out)], [args.log, args.mapping, args.firmware], "the input")
     mp = mapping.Mapping(args.mapping)
+    _refuse_overwriting([out, sidecar_path(out)], [mp.dbc_path], "the input")
     msgs, stats = mapping.convert(mp, mapping.read_candump(args.log), args.log, strict=args.strict)
     note = f"# c30trace map {args.log} --mapping {args.mapping}\n" + pathlib.Path(args.mapping).read_text()
     if args.firmware:
@@ -310,15 +375,19 @@ def cmd_map(args):
                   f"(0x{int(w[0]):02X}), "
                   f"joint {int(w[1])}", file=sys.stderr)
     else:
-        capture.write_trace(args.output, mapping.host_events(msgs), mp.clkin_hz, "cycle", "", note)
+        capture.write_trace(args.output, mapping.host_events(msgs), mp.clkin_hz, args.mode, "", note)
         replies = rejected = 0
     print(f"frames: {stats['frames']} read, {stats['decoded']} decoded, {stats['unknown_id']} with IDs not in "
-          f"{mp.dbc_path.name} (skipped, counted)")
+          f"{mp.dbc_path.name} (skipped, counted)" +
+          (f", {stats['remote']} remote frames (no signals; skipped, counted)" if stats["remote"] else ""))
+    if not stats["emitted"]:
+        print(f"c30trace: warning: {args.log}: no {mp.trigger.name} frame came after every mapped signal: "
+              f"the trace holds the prelude only", file=sys.stderr)
     print(f"{mp.message}: {stats['emitted']} written ({stats['triggers_before_all_signals']} {mp.trigger.name} "
           f"frames came before every mapped signal was seen), prelude {len(mp.prelude)}")
     if args.firmware:
         print(f"ran on {args.firmware}: {replies} replies, {rejected} rejected messages")
-    print(f"wrote {args.output} and {sidecar_path(args.output).name}")
+    print(f"wrote {args.output} and {sidecar_path(args.output)}")
     return 0
 
 
@@ -335,15 +404,16 @@ def main(argv=None):
                         help="a missing sidecar is an error")
     sub = p.add_subparsers(dest="command", required=True)
 
-    def command(name, help):
-        return sub.add_parser(name, help=help, parents=[common])
+    def command(name, help, description=None):
+        return sub.add_parser(name, help=help, description=description or help, parents=[common])
 
     s = command("info", "duration, message counts, sample gaps, deadline misses")
     s.add_argument("trace")
     s = command("export", "CSV/Parquet of decoded signals, or ASC/BLF/candump via python-can")
     s.add_argument("trace")
     s.add_argument("-o", "--output", required=True)
-    s.add_argument("--message", help="CSV/Parquet: one message kind (SAMPLE, TORQUE, ACK, CONFIG_PID, ...)")
+    s.add_argument("--message", help="CSV/Parquet only: one message kind (" +
+                   ", ".join(n for n, _ in protocol.LAYOUTS.values()) + ")")
     s.add_argument("--bus-view", action="store_true",
                    help="ASC/BLF/log: IEEE floats and sequence bits 0, as c30lab_mailbox.dbc describes")
     s = command("plot", "PNG of signals over emulated time")
@@ -355,7 +425,11 @@ def main(argv=None):
     s.add_argument("b")
     s.add_argument("--strict-timing", action="store_true",
                    help="a message at another cycle is a difference too (as c30replay --strict-timing)")
-    s = command("replay", "run c30replay (further options are passed on)")
+    s = command("replay", "run c30replay (further options are passed on)",
+                description="Runs c30replay on TRACE. --no-sidecar and every option not listed here "
+                            "(--tolerance X, --strict-timing, --tail-cycles N, --clock-mhz F, --record NEW.log, "
+                            "-q) go to c30replay; see c30replay --help. --require-sidecar is checked here. "
+                            "Exit 0 identical, 1 divergence, 2 bad input.")
     s.add_argument("trace")
     s.add_argument("--firmware", required=True)
     s.add_argument("--c30replay", metavar="PATH",
@@ -364,13 +438,16 @@ def main(argv=None):
     s = command("map", "a foreign CAN log (DBC signals) -> host->DSP messages, via a mapping file")
     s.add_argument("log", help="a candump -L log (.log or .log.gz)")
     s.add_argument("--mapping", required=True, help="the mapping file (TOML; docs/python.md)")
-    s.add_argument("-o", "--output", required=True, help="the trace to write (X.log + X.json)")
+    s.add_argument("-o", "--output", required=True, help="the trace to write (X.log or X.log.gz, and X.json)")
     s.add_argument("--firmware", help="also run the messages on this firmware and record its replies")
-    s.add_argument("--mode", choices=("cycle", "functional"), default="cycle")
-    s.add_argument("--strict", action="store_true", help="an ID not in the DBC is an error")
+    s.add_argument("--mode", choices=("cycle", "functional"), default="cycle",
+                   help="the emulator mode the sidecar records and --firmware runs in (default: cycle)")
+    s.add_argument("--strict", action="store_true", help="an ID not in the DBC, or a remote frame, is an error")
     args, rest = p.parse_known_args(argv)
     if rest and args.command != "replay":
         p.error(f"unrecognized arguments: {' '.join(rest)}")
+    if args.no_sidecar and args.require_sidecar:  # not "the sidecar is missing" when it is there
+        p.error("--no-sidecar and --require-sidecar conflict: ignore the sidecar, or require it, not both")
     try:
         if args.command == "replay":
             return cmd_replay(args, rest)
