@@ -488,7 +488,14 @@ class Checker {
     for (size_t i = 0; i < e.list.size(); ++i) {
       NodeP& a = e.list[i];
       if (a->kind == NK::kError) continue;
-      if (decay(a->type)->kind == TK::kStruct) { ctx_.unsupported(a->loc, "passing a struct by value"); continue; }
+      if (decay(a->type)->kind == TK::kStruct) {
+        // a struct where the prototype wants something else is a type error first
+        const bool wants_struct = !ft->has_proto || i >= ft->params.size() || ft->params[i]->kind == TK::kStruct;
+        if (wants_struct) ctx_.unsupported(a->loc, "passing a struct by value");
+        else ctx_.error(a->loc, "incompatible type for argument " + std::to_string(i + 1) + " of " + name + " (have " +
+                                    quote(decay(a->type)) + ", expected " + quote(ft->params[i]) + ")");
+        continue;
+      }
       if (ft->has_proto && i < ft->params.size()) coerce(a, ft->params[i], "argument " + std::to_string(i + 1) + " of " + name);
       else if (is_float(*a->type)) coerce(a, make_type(TK::kDouble), "argument");
       else if (is_arith(*a->type)) coerce(a, make_type(TK::kInt, a->type->is_unsigned), "argument");
