@@ -82,6 +82,20 @@ class Parser {
     return at;
   }
   // Skips to the end of the statement/declaration after an error.
+  // Inside an initializer list: past its closing '}' (nested lists included),
+  // or up to a ';' if the list is never closed.
+  void skip_past_list_end() {
+    int depth = 0;
+    while (!at_eof()) {
+      if (is(";") && depth == 0) return;
+      if (is("{")) ++depth;
+      if (is("}") && depth-- == 0) {
+        ++p_;
+        return;
+      }
+      ++p_;
+    }
+  }
   void recover() {
     int depth = 0;
     while (!at_eof()) {
@@ -382,7 +396,11 @@ class Parser {
     if (consume("{")) {
       in.is_list = true;
       while (!at_eof() && !is("}")) {
-        if (is(".") || is("[")) { ctx_.unsupported(tok().loc, "designated initializer"); recover(); return in; }
+        if (is(".") || is("[")) {
+          ctx_.unsupported(tok().loc, "designated initializer");
+          skip_past_list_end();  // the declaration goes on after the list: no second error at its '}'
+          return in;
+        }
         in.list.push_back(initializer());
         if (!consume(",")) break;
       }

@@ -12,6 +12,11 @@ TEST_CASE("diagnostics: out-of-subset constructs", "[diagnostics]") {
   CHECK(diagnostics_of("union u { int a; };") == "t.c:1:1: error: union is not supported by c30cc\n");
   CHECK(diagnostics_of("struct s { int a; }; int f(struct s v) { return 0; }") ==
         "t.c:1:37: error: passing a struct by value is not supported by c30cc\n");
+  // one error for a designated initializer, and the declaration goes on after its list
+  CHECK(diagnostics_of("struct p { int x, y; }; struct p a = {.y = 2}; int main(void) { struct p b = {{1}, .x = 1}; "
+                       "return b.x; }") ==
+        "t.c:1:39: error: designated initializer is not supported by c30cc\n"
+        "t.c:1:84: error: designated initializer is not supported by c30cc\n");
   // a struct where the prototype wants an int is a type error, not the subset's limit
   CHECK(diagnostics_of("struct s { int a; }; int f(int); int g(struct s *p) { return f(*p); }") ==
         "t.c:1:64: error: incompatible type for argument 1 of 'f' (have 'struct s', expected 'int')\n");
