@@ -280,6 +280,11 @@ def test_diff_reports_timing_apart_from_content(lab, tmp_path):
     assert "0 of" in p.stdout and "result: identical (cycles differ" in p.stdout
     p = c30trace("diff", lab / "golden.log", tmp_path / "late.log", "--strict-timing")
     assert p.returncode == 1 and "result: different (timing)" in p.stdout
+    assert "clocks differ" not in p.stdout
+    # the same cycles at another clock are other times: said, not hidden
+    capture.write_trace(tmp_path / "slow.log", events, t.clkin_hz // 2)
+    p = c30trace("diff", lab / "golden.log", tmp_path / "slow.log")
+    assert "note: the clocks differ (40 vs 20 MHz CLKIN): cycles are compared as numbers, not as times" in p.stdout
 
 
 def test_replay_refuses_an_empty_trace_and_a_negative_tail(tmp_path, bin_dir, lab):

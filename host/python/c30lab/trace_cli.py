@@ -261,6 +261,9 @@ def cmd_diff(args):
               f"{protocol.type_name(int(x['direction']), int(x['type']))} seq {int(x['sequence'])}: "
               f"cycle {int(x['cycle'])} vs {int(y['cycle'])} ({int(y['cycle']) - int(x['cycle']):+d})")
     print(f"messages: {len(ma)} vs {len(mb)}; {differing} of {n} compared differ; {cycles} at other cycles")
+    if a.clkin_hz != b.clkin_hz:  # a cycle of one is not a cycle of the other
+        print(f"note: the clocks differ ({a.clkin_hz / 1e6:g} vs {b.clkin_hz / 1e6:g} MHz CLKIN): cycles are compared "
+              "as numbers, not as times")
     if cycles:
         for name, t in ((args.a, a), (args.b, b)):
             if not t.has_sidecar:
