@@ -21,14 +21,13 @@ every frame emits one, and where each word comes from:
 Unmapped words are 0, except a layout's `index` word, which counts the emitted
 messages (0, 1, ...). C30 float words get the C30 single nearest to the value.
 """
-import gzip
 import math
 import pathlib
 import re
 import tomllib
 
 from . import c30float, protocol
-from .trace import TraceError
+from .trace import TraceError, read_log_text
 
 _LINE = re.compile(r"\((\d{1,10})\.(\d{6})\) (\S+) ([0-9A-Fa-f]{3}|[0-9A-Fa-f]{8})#(#[0-9A-Fa-f])?([0-9A-Fa-f]*|R\d*)$")
 _TOP_KEYS = {"dbc", "message", "trigger", "words", "prelude", "start_cycle", "prelude_gap_cycles", "clkin_hz"}
@@ -175,16 +174,7 @@ def read_candump(path):
     name = str(p)
     if not p.is_file():
         raise TraceError(name, 0, "cannot read the file")
-    raw = p.read_bytes()
-    if p.name.endswith(".gz"):
-        try:
-            raw = gzip.decompress(raw)
-        except (OSError, EOFError) as e:
-            raise TraceError(name, 0, f"not a valid gzip file: {e}") from None
-    try:
-        text = raw.decode("ascii")
-    except UnicodeDecodeError as e:
-        raise TraceError(name, raw[: e.start].count(b"\n") + 1, "non-ASCII byte (candump logs are ASCII)") from None
+    _, text = read_log_text(p)
     if not text:
         raise TraceError(name, 0, "empty log: no frames to map")
     if not text.endswith("\n"):

@@ -471,6 +471,23 @@ class Trace:
         return out
 
 
+def read_log_text(path):
+    """(bytes, text) of a candump log, a .log.gz decompressed: a TraceError if it is not
+    gzip where it says so, or not ASCII (with the line of the first bad byte)."""
+    path = pathlib.Path(path)
+    name = str(path)
+    raw = path.read_bytes()
+    if path.name.endswith(".gz"):
+        try:
+            raw = gzip.decompress(raw)
+        except (OSError, EOFError) as e:
+            raise TraceError(name, 0, f"not a valid gzip file: {e}") from None
+    try:
+        return raw, raw.decode("ascii")
+    except UnicodeDecodeError as e:
+        raise TraceError(name, raw[: e.start].count(b"\n") + 1, "non-ASCII byte (candump logs are ASCII)") from None
+
+
 def read_trace(path, use_sidecar=True, require_sidecar=False, clkin_hz=40_000_000):
     """Reads a .log, .log.gz, .asc or .blf trace and its sidecar (when present)."""
     path = pathlib.Path(path)
@@ -479,17 +496,7 @@ def read_trace(path, use_sidecar=True, require_sidecar=False, clkin_hz=40_000_00
         raise TraceError(name, 0, "cannot read the file")
     log_sha = None
     if path.name.endswith((".log", ".log.gz")):
-        raw = path.read_bytes()
-        if path.name.endswith(".gz"):
-            try:
-                raw = gzip.decompress(raw)
-            except (OSError, EOFError) as e:
-                raise TraceError(name, 0, f"not a valid gzip file: {e}") from None
-        try:
-            text = raw.decode("ascii")
-        except UnicodeDecodeError as e:
-            line = raw[: e.start].count(b"\n") + 1
-            raise TraceError(name, line, "non-ASCII byte (candump logs are ASCII)") from None
+        raw, text = read_log_text(path)
         log_sha = hashlib.sha256(raw).hexdigest()
         frames, where = _parse_log_lines(text, name), "line"
     elif path.name.endswith((".asc", ".blf")):
