@@ -31,8 +31,10 @@ constexpr uint32_t kInterruptMask = 0x7FF;
   if (p.fetch_version != bus_.timing_version()) {
     p.fetch_where = bus_.classify(pc);
     p.fetch_version = bus_.timing_version();
+    p.key_word_head = TimingKey::word_head(pc, p.decoded.row, p.fetch_where) | TimingKey::kWordHeadKnown;
   }
   info_.fetch_where = p.fetch_where;
+  info_.key_word_head = p.key_word_head;
 }
 
 // Executes a record the batch has checked (no interrupt, interlock or
@@ -139,21 +141,32 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       p = fast_lookup(pc);
     }
     if (plain && p && p->fast && p->single_cycle) {
-      const uint32_t st_at_fetch = s_.st;
-      execute_checked<kTimed>(*p, pc, true);
-      ++cycle_;  // base_cycles(kSingleCycle)
-      ++instructions_;
-      if (attention_) {  // the general finish: faults, and ST, RS, RE or RC may have changed
-        plain = false;
-        if (bus_.has_faults()) report_bus_faults();
-        finish_instruction(next_pc_);
-        if constexpr (kTimed) time_step(*model, st_at_fetch);
-        if (stop_ != StopReason::kNone) return stop_;
-      } else {
+      // A run of single-cycle records in sequence: none branches, so the next
+      // one is the store's neighbour, checked as fast_lookup() checks a hint,
+      // and the state stays plain until one sets attention_.
+      uint32_t at = pc;
+      for (;;) {
+        const uint32_t st_at_fetch = s_.st;
+        execute_checked<kTimed>(*p, at, true);
+        ++cycle_;  // base_cycles(kSingleCycle)
+        ++instructions_;
+        if (attention_) {  // the general finish: faults, and ST, RS, RE or RC may have changed
+          plain = false;
+          if (bus_.has_faults()) report_bus_faults();
+          finish_instruction(next_pc_);
+          if constexpr (kTimed) time_step(*model, st_at_fetch);
+          if (stop_ != StopReason::kNone) return stop_;
+          break;
+        }
         s_.pc = next_pc_;
         if constexpr (kTimed) time_step(*model, st_at_fetch);
+        if (cycle_ >= limit || peripheral_touched_) break;
+        const Predecoded* next = sequential_neighbour(*p, at);
+        if (!next) break;
+        p = next;
+        at = s_.pc;
       }
-      set_hint(*p, pc);
+      set_hint(*p, at);
       continue;
     }
     plain = false;

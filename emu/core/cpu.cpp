@@ -136,6 +136,7 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   p.source = source;
   p.word = word;
   p.filled = true;
+  p.fetch_version = 0;  // the fetch timing is the address's, but key_word_head holds the word's timing class
   p.decoded = isa::decode(word, decode_options_);
   const isa::DecodedInstruction& d = p.decoded;
   p.fast = false;

@@ -63,6 +63,9 @@ struct StepInfo {
   uint32_t address_registers_used = 0;  // registers the decode stage used for addressing
   uint8_t interrupt_accesses = 0;   // accesses[0..n) belong to the interrupt entry
   Access fetch_where{};             // where the instruction word was fetched from (step() only)
+  // TimingKey::word_head() of pc, row and fetch_where with kWordHeadKnown,
+  // or 0 (the key computes it): the record keeps it (cycle-mode batches).
+  uint64_t key_word_head = 0;
   bool fetched = true;              // false for RPTS repetitions (fetched once, UG 7-2)
   bool retired = false;             // false while an interlocked instruction waits
   bool took_branch = false;          // PC changed by this instruction (not counting delay)
@@ -261,6 +264,7 @@ class Cpu {
     info_.decode_writes = 0;
     info_.address_registers_used = 0;
     info_.interrupt_accesses = 0;
+    info_.key_word_head = 0;
     info_.fetched = true;
     info_.retired = false;
     info_.took_branch = false;
@@ -333,6 +337,15 @@ class Cpu {
       jump_from_ = &p;  // the next store lookup tells it where it went
     }
     hint_pc_ = s_.pc;
+  }
+  // The record after `p` (at `pc`) in the store if execution went on to pc + 1
+  // on the same page and it is a valid single-cycle record the batch may run
+  // directly; else nullptr. (The run of run_batch's plain path.)
+  [[gnu::always_inline]] const Predecoded* sequential_neighbour(const Predecoded& p, uint32_t pc) const {
+    constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
+    if (s_.pc != pc + 1 || (pc & kPageMask) == kPageMask) return nullptr;
+    const Predecoded* n = &p + 1;
+    return n->source && *n->source == n->word && n->fast && n->single_cycle ? n : nullptr;
   }
   // The record the last instruction jumped from, while its jump_hint is unknown.
   const Predecoded* jump_from_ = nullptr;

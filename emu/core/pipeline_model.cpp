@@ -138,7 +138,10 @@ void PipelineModel::commit(const Charges& pending, uint64_t stall_cycles) {
 // empty, and a memo segment starts there.
 void PipelineModel::idle_until(uint64_t cycle) {
   if (cycle <= last_.done) return;
-  if (memo_state_ == MemoState::kReplay) cache_ = memo_[memo_node_].cache;  // what the replay did not keep
+  if (memo_state_ == MemoState::kReplay) {  // what the replay did not keep
+    cache_ = memo_[memo_node_].cache;
+    sync_stats();
+  }
   memo_state_ = MemoState::kOff;
   fetch_barrier_ = cycle;
   barrier_is_branch_ = false;
@@ -180,9 +183,8 @@ uint64_t PipelineModel::retire_and_record(const StepInfo& step, uint32_t st_at_f
     return retire_by_rules(step, st_at_fetch);
   }
   if (memo_state_ == MemoState::kReplay) rebuild();  // a new path from here: the rules take over, the memo records it
-  const uint64_t hits = stats_.cache_hits, misses = stats_.cache_misses;
   const uint64_t done = retire_by_rules(step, st_at_fetch);
-  record(key, step.row, stats_.cache_hits != hits, stats_.cache_misses != misses);
+  record(key, step.row);
   return done;
 }
 
@@ -220,7 +222,16 @@ void PipelineModel::rebuild() {
   ++memo_counts_.rebuilds;
 }
 
-void PipelineModel::record(const TimingKey& key, const isa::InstructionRow* row, bool hit, bool miss) {
+void PipelineModel::sync_stats() const {
+  if (memo_state_ != MemoState::kReplay) return;
+  const TimingMemo::Node& n = memo_[memo_node_];
+  const CycleStats& start = memo_start_.stats;
+  stats_.cache_hits = start.cache_hits + n.hit_sum;
+  stats_.cache_misses = start.cache_misses + n.miss_sum;
+  for (size_t i = 0; i < n.stall_sums.size(); ++i) stats_.stalls[i] = start.stalls[i] + n.stall_sums[i];
+}
+
+void PipelineModel::record(const TimingKey& key, const isa::InstructionRow* row) {
   const uint64_t w = memo_wake_;
   // Offsets are 32-bit: a segment longer than that (a program that never
   // idles for minutes of emulated time) is not remembered further.
@@ -234,10 +245,14 @@ void PipelineModel::record(const TimingKey& key, const isa::InstructionRow* row,
   n.decode = static_cast<uint32_t>(last_.decode - w);
   n.done = static_cast<uint32_t>(last_.done - w);
   n.barrier = static_cast<uint32_t>(fetch_barrier_ - w);
-  n.cache_hit = hit;
-  n.cache_miss = miss;
   n.stalls = last_stalls_;
-  n.stalled = std::any_of(n.stalls.begin(), n.stalls.end(), [](uint16_t c) { return c != 0; });
+  // Recording follows the rules from the segment's start (begin_segment or
+  // rebuild()), so the segment's sums are the totals less the start's; a
+  // segment is shorter than 2^32 cycles (above), so are they.
+  const CycleStats& start = memo_start_.stats;
+  n.hit_sum = static_cast<uint32_t>(stats_.cache_hits - start.cache_hits);
+  n.miss_sum = static_cast<uint32_t>(stats_.cache_misses - start.cache_misses);
+  for (size_t i = 0; i < n.stall_sums.size(); ++i) n.stall_sums[i] = static_cast<uint32_t>(stats_.stalls[i] - start.stalls[i]);
   n.cache = cache_;
   memo_node_ = memo_.add(memo_node_, n);
   ++memo_counts_.recorded;

@@ -95,7 +95,10 @@ class PipelineModel {
   // later access, cannot start before the last one's decode stage (or an idle
   // restart).
   uint64_t settled() const { return std::max(last_.decode, fetch_barrier_); }
-  const CycleStats& stats() const { return stats_; }
+  const CycleStats& stats() const {
+    sync_stats();
+    return stats_;
+  }
   // Stall cycles of the most recent retire(), by cause.
   const std::array<uint16_t, static_cast<size_t>(StallCause::kCount)>& last_stalls() const { return last_stalls_; }
 
@@ -153,7 +156,10 @@ class PipelineModel {
   };
   static_assert(static_cast<size_t>(Resource::kNone) < 8, "one count byte per resource");
   std::array<Slot, kWindow> slots_{};
-  CycleStats stats_;
+  // While the memo replays, stats_ holds the segment's start; sync_stats()
+  // adds what the path replayed so far adds (the node's sums) when asked.
+  mutable CycleStats stats_;
+  void sync_stats() const;
   std::array<uint16_t, static_cast<size_t>(StallCause::kCount)> last_stalls_{};
   bool retired_any_ = false;
   // The last writes to a bus-control register: from `effective` on the new
@@ -181,16 +187,11 @@ class PipelineModel {
     last_.done = w + n.done;
     fetch_barrier_ = w + n.barrier;
     last_stalls_ = n.stalls;
-    stats_.cache_hits += n.cache_hit;
-    stats_.cache_misses += n.cache_miss;
-    if (n.stalled) [[unlikely]] {
-      for (size_t i = 0; i < n.stalls.size(); ++i) stats_.stalls[i] += n.stalls[i];
-    }
-    memo_node_ = node;
+    memo_node_ = node;  // the statistics are the node's sums (sync_stats)
     ++memo_counts_.replayed;
   }
   [[gnu::noinline]] void rebuild();
-  void record(const TimingKey& key, const isa::InstructionRow* row, bool hit, bool miss);
+  void record(const TimingKey& key, const isa::InstructionRow* row);
   void leave_memo();
   struct SegmentStart {
     Timing last;

@@ -86,6 +86,10 @@ struct Predecoded {
   // states), valid while the bus's timing_version() is `fetch_version`.
   mutable Access fetch_where{};
   mutable uint32_t fetch_version = 0;
+  // TimingKey::word_head() of this record with fetch_where, kWordHeadKnown
+  // set (timing_memo.hpp); valid with fetch_where. (Cpu::fill() makes both
+  // stale: the word's timing class is part of it.)
+  mutable uint64_t key_word_head = 0;
   // The record execution went to last time from here when it did not go on
   // in sequence (a taken branch's target), and its address: a hint the CPU
   // checks like any record before use (Cpu::set_hint).

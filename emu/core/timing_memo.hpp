@@ -53,6 +53,17 @@ struct TimingKey {
   // Builds the key of `step`; false if the memo cannot cover it. (Inline:
   // it runs for every instruction the memo answers.)
   static bool of(const StepInfo& step, uint32_t st, TimingKey& key);
+  // The part of the head fixed by the word at a PC and how its fetch is
+  // timed: the CPU keeps it with the predecoded record and hands it over in
+  // StepInfo::key_word_head (with kWordHeadKnown set), so that of() need not
+  // rebuild it for every instruction.
+  static uint64_t word_head(uint32_t pc, const isa::InstructionRow* row, Access fetch_where) {
+    const auto timing = row ? row->timing : isa::TimingClass::kSingleCycle;
+    return uint64_t{pc & 0xFFFFFFu} | (uint64_t{static_cast<uint8_t>(timing)} << kTimingShift) |
+           (uint64_t{static_cast<uint8_t>(fetch_where.resource)} << kFetchResourceShift) |
+           (uint64_t{fetch_where.wait_states} << kFetchWaitShift);
+  }
+  static constexpr uint64_t kWordHeadKnown = uint64_t{1} << 63;
   // The step info account() would see (the inverse of of(), up to the fields
   // account() does not read): how the model is re-run over a remembered path.
   StepInfo step_info(const isa::InstructionRow* row) const;
@@ -65,6 +76,7 @@ struct TimingKey {
                             kCacheBitsAt = 48;  // ST's CF (bit 10) and CE (bit 11) at 48-49
   static constexpr uint32_t kCacheBits = st::kCF | st::kCE;
   static_assert(kCacheBits == 3u << 10);
+  static_assert(kFetchWaitShift + 8 <= kCacheBitsAt && kCacheBitsAt + 2 < 63, "kWordHeadKnown is outside the head");
   // accesses: 13 bits an access.
   static constexpr unsigned kAccessBits = 13, kAccessWriteBit = 4, kAccessWaitShift = 5;
   // registers: the registers of the conflict groups (bits 8-20 of a register
@@ -78,15 +90,12 @@ struct TimingKey {
 inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
   static_assert(static_cast<size_t>(Resource::kNone) < 16 && std::tuple_size_v<decltype(step.accesses)> == 4);
   if (step.wait_cycles != 0) return false;
-  const auto timing = step.row ? step.row->timing : isa::TimingClass::kSingleCycle;
-  uint64_t head = step.pc & 0xFFFFFFu;
-  head |= uint64_t{static_cast<uint8_t>(timing)} << kTimingShift;
+  uint64_t head = (step.key_word_head & kWordHeadKnown) ? step.key_word_head & ~kWordHeadKnown
+                                                        : word_head(step.pc, step.row, step.fetch_where);
   head |= uint64_t{step.fetched} << kFetchedBit;
   head |= uint64_t{step.interrupt_taken} << kInterruptBit;
   head |= uint64_t{step.interrupt_accesses} << kInterruptAccessesShift;
   head |= uint64_t{step.access_count} << kAccessCountShift;
-  head |= uint64_t{static_cast<uint8_t>(step.fetch_where.resource)} << kFetchResourceShift;
-  head |= uint64_t{step.fetch_where.wait_states} << kFetchWaitShift;
   head |= uint64_t{st & kCacheBits} << (kCacheBitsAt - 10);
   uint64_t accesses = 0;
   for (uint8_t i = 0; i < step.access_count; ++i) {
@@ -121,10 +130,13 @@ class TimingMemo {
     // What the model answered, relative to the segment's wake cycle: its
     // decode and completion, and the fetch barrier after it.
     uint32_t decode = 0, done = 0, barrier = 0;
-    bool cache_hit = false, cache_miss = false;
-    bool stalled = false;  // any of `stalls` is not 0
     std::array<uint16_t, 7> stalls{};  // PipelineModel::last_stalls() after it
-    InstructionCache cache;            // the cache after it
+    // The statistics the segment added from its wake up to and including this
+    // instruction: a replay adds nothing per instruction, the model's totals
+    // are the segment start's plus these (PipelineModel::sync_stats).
+    std::array<uint32_t, 7> stall_sums{};
+    uint32_t hit_sum = 0, miss_sum = 0;
+    InstructionCache cache;  // the cache after it
   };
 
   void clear() {

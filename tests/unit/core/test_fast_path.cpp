@@ -281,6 +281,33 @@ newop:  addi  5, r0
   }
 }
 
+TEST_CASE("self-modifying code: a predecoded neighbour rewritten inside a run of single-cycle instructions", "[core][fast]") {
+  // Pass 1 predecodes `next` (the store writes the word it already holds);
+  // in pass 2 the store just before it writes `addi 5`, and the batch's run
+  // of sequential records must see that: 1 + 5.
+  const char* src = R"(
+        .text
+start:  ldi   0, r0
+        ldp   orig
+        ldi   @orig, r2
+        ldi   2, r1
+loop:   sti   r2, @next
+next:   addi  1, r0
+        ldi   @newop, r2
+        subi  1, r1
+        bnz   loop
+        br    $
+orig:   addi  1, r0
+newop:  addi  5, r0
+)";
+  for (Mode mode : {Mode::kFunctional, Mode::kCycle}) {
+    const auto r = c30::test::run_source(src, mode);
+    CHECK(r.end == RunEnd::kHalted);
+    CHECK(r.state.r[0].mantissa == 6u);
+  }
+  compare_source(src, {3, 17, 10'000});
+}
+
 TEST_CASE("a debugger poke into running code takes effect at the next fetch", "[core][fast]") {
   const char* src = R"(
         .text
