@@ -121,6 +121,9 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
   // without setting attention_ (it neither branches nor repeats), so a run
   // of them skips the checks below.
   bool plain = false;
+  // The record at s_.pc when a plain run ended at one it may not run itself
+  // (a branch, say), already checked: the next iteration needs no lookup.
+  const Predecoded* following = nullptr;
   do {
     // RPTS repetitions: a tight loop.
     if (repeat_single_ && run_repeat_single<kTimed>(limit, model) != 0) {
@@ -138,7 +141,8 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       // the loop, say) goes through step(), which holds the word.
       if (!idle_ && !may_interrupt && !repeat_single_) p = fast_lookup(pc);
     } else {
-      p = fast_lookup(pc);
+      p = following ? following : fast_lookup(pc);
+      following = nullptr;
     }
     if (plain && p && p->fast && p->single_cycle) {
       // A run of single-cycle records in sequence: none branches, so the next
@@ -159,14 +163,23 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
           break;
         }
         s_.pc = next_pc_;
-        if constexpr (kTimed) time_step(*model, st_at_fetch);
+        // No attention_: ST was not written, so no cache clear is pending (time_step()).
+        if constexpr (kTimed) cycle_ = model->retire(info_, st_at_fetch);
         if (cycle_ >= limit || peripheral_touched_) break;
         const Predecoded* next = sequential_neighbour(*p, at);
         if (!next) break;
+        if (!next->fast || !next->single_cycle) {
+          following = next;  // the state is still plain: the loop's next iteration takes it
+          break;
+        }
         p = next;
         at = s_.pc;
       }
-      set_hint(*p, at);
+      if (following) {
+        jump_from_ = nullptr;  // no hint needed: the next iteration takes `following`
+      } else {
+        set_hint(*p, at);
+      }
       continue;
     }
     plain = false;

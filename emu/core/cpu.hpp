@@ -339,13 +339,13 @@ class Cpu {
     hint_pc_ = s_.pc;
   }
   // The record after `p` (at `pc`) in the store if execution went on to pc + 1
-  // on the same page and it is a valid single-cycle record the batch may run
-  // directly; else nullptr. (The run of run_batch's plain path.)
+  // on the same page and it still holds the word there (checked as
+  // fast_lookup() checks a hint); else nullptr. (The runs of run_batch's plain path.)
   [[gnu::always_inline]] const Predecoded* sequential_neighbour(const Predecoded& p, uint32_t pc) const {
     constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
     if (s_.pc != pc + 1 || (pc & kPageMask) == kPageMask) return nullptr;
     const Predecoded* n = &p + 1;
-    return n->source && *n->source == n->word && n->fast && n->single_cycle ? n : nullptr;
+    return n->source && *n->source == n->word ? n : nullptr;
   }
   // The record the last instruction jumped from, while its jump_hint is unknown.
   const Predecoded* jump_from_ = nullptr;

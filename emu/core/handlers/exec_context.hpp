@@ -44,12 +44,14 @@ class ExecContext {
   bool condition_true() const { return p.condition && isa::condition_holds(*p.condition, s.st); }
 
   // Source values: register, memory (direct/indirect), or immediate.
-  uint32_t read_int(size_t slot) {
+  // (The operand accessors are always inline: the link-time inliner left
+  // write_int out of line, a call for every integer result.)
+  [[gnu::always_inline]] uint32_t read_int(size_t slot) {
     if (const uint32_t* v = p.int_source[slot]) return *v;
     return cpu.read_data(address_[slot]);
   }
   // Memory words are singles; immediates short floats.
-  Extended read_float(size_t slot) {
+  [[gnu::always_inline]] Extended read_float(size_t slot) {
     if (const Extended* v = p.float_source[slot]) return *v;
     return from_single(cpu.read_data(address_[slot]));
   }
@@ -57,17 +59,17 @@ class ExecContext {
   // Destination writes with the row's flag rule (TI-UG 13-28: flags change only
   // for R0-R7 destinations and for compares). `st_after` is ST as the
   // arithmetic library left it.
-  void write_int(size_t slot, uint32_t value, uint32_t st_after) {
+  [[gnu::always_inline]] void write_int(size_t slot, uint32_t value, uint32_t st_after) {
     const unsigned r = reg(slot);
     commit_flags(r, st_after);
     cpu.write_register(r, value);  // after the flags: a write to ST itself wins
   }
-  void write_float(size_t slot, Extended value, uint32_t st_after) {
+  [[gnu::always_inline]] void write_float(size_t slot, Extended value, uint32_t st_after) {
     const unsigned r = reg(slot) & 7u;
     commit_flags(r, st_after);
     cpu.write_float_register(r, value);
   }
-  void commit_flags(unsigned dst_reg, uint32_t st_after) {
+  [[gnu::always_inline]] void commit_flags(unsigned dst_reg, uint32_t st_after) {
     switch (p.flag_rule) {
       case isa::FlagRule::kNever: return;
       case isa::FlagRule::kWhenDstExtended:
