@@ -28,11 +28,7 @@ constexpr uint32_t kInterruptMask = 0x7FF;
   info_.row = p.decoded.row;
   info_.fetched = fetched;
   info_.retired = true;
-  if (p.fetch_version != bus_.timing_version()) {
-    p.fetch_where = bus_.classify(pc);
-    p.fetch_version = bus_.timing_version();
-    p.key_word_head = TimingKey::word_head(pc, p.decoded.row, p.fetch_where) | TimingKey::kWordHeadKnown;
-  }
+  refresh_fetch_timing(p, pc);
   info_.fetch_where = p.fetch_where;
   info_.key_word_head = p.key_word_head;
 }

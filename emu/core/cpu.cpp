@@ -5,6 +5,7 @@
 
 #include "arith/status.hpp"
 #include "core/handlers/exec_context.hpp"
+#include "core/timing_memo.hpp"
 #include "isa/disassembler.hpp"
 
 namespace c30::core {
@@ -131,6 +132,12 @@ const uint32_t* Cpu::register_value(unsigned reg) const {
 
 // Decodes `word` into `p`: the handler and every operand value a handler can
 // read without the bus, exactly as ExecContext would find them.
+void Cpu::update_fetch_timing(const Predecoded& p, uint32_t pc) const {
+  p.fetch_where = bus_.classify(pc);
+  p.fetch_version = bus_.timing_version();
+  p.key_word_head = TimingKey::word_head(pc, p.decoded.row, p.fetch_where) | TimingKey::kWordHeadKnown;
+}
+
 void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   using isa::OperandType;
   p.source = source;
@@ -496,10 +503,7 @@ StopReason Cpu::step() {
   if (repeat_single_ && info_.fetched) held_word_ = p.word;  // RPTS holds the word it fetched
   const uint32_t word = p.word;
   info_.word = word;
-  if (p.fetch_version != bus_.timing_version()) {
-    p.fetch_where = bus_.classify(pc);
-    p.fetch_version = bus_.timing_version();
-  }
+  refresh_fetch_timing(p, pc);
   info_.fetch_where = p.fetch_where;
   const isa::DecodedInstruction& d = p.decoded;
   if (!d.legal()) {

@@ -338,6 +338,12 @@ class Cpu {
     }
     hint_pc_ = s_.pc;
   }
+  // The record's fetch timing and its memo key head (Predecoded::fetch_where,
+  // key_word_head), brought up to the bus's timing_version(): both together.
+  void refresh_fetch_timing(const Predecoded& p, uint32_t pc) const {
+    if (p.fetch_version != bus_.timing_version()) [[unlikely]] update_fetch_timing(p, pc);
+  }
+  [[gnu::noinline]] void update_fetch_timing(const Predecoded& p, uint32_t pc) const;
   // The record after `p` (at `pc`) in the store if execution went on to pc + 1
   // on the same page and it still holds the word there (checked as
   // fast_lookup() checks a hint); else nullptr. (The runs of run_batch's plain path.)
