@@ -30,7 +30,7 @@ constexpr uint32_t kInterruptMask = 0x7FF;
   info_.retired = true;
   refresh_fetch_timing(p, pc);
   info_.fetch_where = p.fetch_where;
-  info_.key_word_head = p.key_word_head;
+  info_.key_word_head = TimingKey::batch_head(p.key_word_head, fetched);
 }
 
 // Executes a record the batch has checked (no interrupt, interlock or

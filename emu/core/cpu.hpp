@@ -63,8 +63,8 @@ struct StepInfo {
   uint32_t address_registers_used = 0;  // registers the decode stage used for addressing
   uint8_t interrupt_accesses = 0;   // accesses[0..n) belong to the interrupt entry
   Access fetch_where{};             // where the instruction word was fetched from (step() only)
-  // TimingKey::word_head() of pc, row and fetch_where with kWordHeadKnown,
-  // or 0 (the key computes it): the record keeps it (cycle-mode batches).
+  // TimingKey::batch_head() of a step a cycle-mode batch ran from its record
+  // (which keeps the word's part), or 0: the key computes its head itself.
   uint64_t key_word_head = 0;
   bool fetched = true;              // false for RPTS repetitions (fetched once, UG 7-2)
   bool retired = false;             // false while an interlocked instruction waits

@@ -64,6 +64,12 @@ struct TimingKey {
            (uint64_t{fetch_where.wait_states} << kFetchWaitShift);
   }
   static constexpr uint64_t kWordHeadKnown = uint64_t{1} << 63;
+  // StepInfo::key_word_head of a step a cycle-mode batch ran from a record
+  // (no interrupt entry before it): the record's head (word_head() with
+  // kWordHeadKnown) and whether the word was fetched (not an RPTS repetition).
+  static uint64_t batch_head(uint64_t record_head, bool fetched) {
+    return record_head | (uint64_t{fetched} << kFetchedBit);
+  }
   // The step info account() would see (the inverse of of(), up to the fields
   // account() does not read): how the model is re-run over a remembered path.
   StepInfo step_info(const isa::InstructionRow* row) const;
@@ -90,11 +96,14 @@ struct TimingKey {
 inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
   static_assert(static_cast<size_t>(Resource::kNone) < 16 && std::tuple_size_v<decltype(step.accesses)> == 4);
   if (step.wait_cycles != 0) return false;
-  uint64_t head = (step.key_word_head & kWordHeadKnown) ? step.key_word_head & ~kWordHeadKnown
-                                                        : word_head(step.pc, step.row, step.fetch_where);
-  head |= uint64_t{step.fetched} << kFetchedBit;
-  head |= uint64_t{step.interrupt_taken} << kInterruptBit;
-  head |= uint64_t{step.interrupt_accesses} << kInterruptAccessesShift;
+  uint64_t head;
+  if (step.key_word_head & kWordHeadKnown) [[likely]] {  // batch_head(): fetched included, no interrupt entry
+    head = step.key_word_head & ~kWordHeadKnown;
+  } else {
+    head = word_head(step.pc, step.row, step.fetch_where) | (uint64_t{step.fetched} << kFetchedBit) |
+           (uint64_t{step.interrupt_taken} << kInterruptBit) |
+           (uint64_t{step.interrupt_accesses} << kInterruptAccessesShift);
+  }
   head |= uint64_t{step.access_count} << kAccessCountShift;
   head |= uint64_t{st & kCacheBits} << (kCacheBitsAt - 10);
   uint64_t accesses = 0;
