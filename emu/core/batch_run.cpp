@@ -140,7 +140,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       p = following ? following : fast_lookup(pc);
       following = nullptr;
     }
-    if (plain && p && p->fast && p->single_cycle) {
+    if (plain && p && p->runs_plain) {
       // A run of single-cycle records in sequence: none branches, so the next
       // one is the store's neighbour, checked as fast_lookup() checks a hint,
       // and the state stays plain until one sets attention_.
@@ -162,9 +162,9 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
         // No attention_: ST was not written, so no cache clear is pending (time_step()).
         if constexpr (kTimed) cycle_ = model->retire(info_, st_at_fetch);
         if (cycle_ >= limit || peripheral_touched_) break;
-        const Predecoded* next = sequential_neighbour(*p, at);
+        const Predecoded* next = sequential_neighbour(*p);
         if (!next) break;
-        if (!next->fast || !next->single_cycle) {
+        if (!next->runs_plain) {
           following = next;  // the state is still plain: the loop's next iteration takes it
           break;
         }

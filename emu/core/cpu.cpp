@@ -147,6 +147,7 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   p.decoded = isa::decode(word, decode_options_);
   const isa::DecodedInstruction& d = p.decoded;
   p.fast = false;
+  p.runs_plain = false;
   p.has_memory = false;
   p.may_halt = false;
   p.handler = nullptr;
@@ -165,6 +166,7 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   using T = isa::TimingClass;
   p.fast = row.timing != T::kInterlockedLoad && row.timing != T::kInterlockedSignal && row.timing != T::kIdle &&
            row.timing != T::kSoftwareInterruptEntry;
+  p.runs_plain = p.fast && p.single_cycle;
   p.may_halt = row.semantics == isa::Semantics::kBr ||
                (row.semantics == isa::Semantics::kBCondRel && d.operands.condition == 0);
   for (size_t i = 0; i < isa::kMaxOperands; ++i) {

@@ -288,17 +288,19 @@ class Cpu {
   UnmappedPolicy unmapped_policy_ = UnmappedPolicy::kWarn;
   isa::DecodeOptions decode_options_{};
 
-  // Control flow of the instruction being executed.
+  // Control flow of the instruction being executed. (jumped_, delay_armed_
+  // and repeat_pending_ side by side: every instruction clears the three,
+  // and the compiler merges adjacent stores into one.)
   uint32_t next_pc_ = 0;
   bool jumped_ = false;
+  bool delay_armed_ = false;  // set by the branch itself; slots count from the next instruction
+  bool repeat_pending_ = false;  // the next instruction is a repeat iteration
   bool held_ = false;
   // Delayed branch: slots still to run and where to go after them.
   int delay_slots_ = 0;
   bool delay_taken_ = false;
   uint32_t delay_target_ = 0;
-  bool delay_armed_ = false;  // set by the branch itself; slots count from the next instruction
   bool repeat_single_ = false;  // an RPTS loop is running (not interruptible)
-  bool repeat_pending_ = false;  // the next instruction is a repeat iteration
   bool idle_ = false;
   uint32_t pin_mask_ = 0;  // INT0-3 pins asserted (bit n = INTn)
   std::array<bool, 2> xf_inputs_{};
@@ -344,12 +346,13 @@ class Cpu {
     if (p.fetch_version != bus_.timing_version()) [[unlikely]] update_fetch_timing(p, pc);
   }
   [[gnu::noinline]] void update_fetch_timing(const Predecoded& p, uint32_t pc) const;
-  // The record after `p` (at `pc`) in the store if execution went on to pc + 1
-  // on the same page and it still holds the word there (checked as
-  // fast_lookup() checks a hint); else nullptr. (The runs of run_batch's plain path.)
-  [[gnu::always_inline]] const Predecoded* sequential_neighbour(const Predecoded& p, uint32_t pc) const {
-    constexpr uint32_t kPageMask = (1u << PredecodeStore::kPageBits) - 1;
-    if (s_.pc != pc + 1 || (pc & kPageMask) == kPageMask) return nullptr;
+  // The store's record after `p` if the instruction just run from `p` went on
+  // in sequence and that record still holds the word there (checked as
+  // fast_lookup() checks a hint); else nullptr. (The runs of run_batch's
+  // plain path. A page's last record is followed by an empty sentinel,
+  // PredecodeStore, so the page's end needs no test.)
+  [[gnu::always_inline]] const Predecoded* sequential_neighbour(const Predecoded& p) const {
+    if (jumped_) return nullptr;  // (single-cycle instructions do not jump: a safety net)
     const Predecoded* n = &p + 1;
     return n->source && *n->source == n->word ? n : nullptr;
   }

@@ -43,6 +43,7 @@ struct Predecoded {
   bool has_memory = false;  // a direct or indirect operand: the decode stage forms addresses
   bool may_halt = false;    // BR / unconditional Bcond: a branch to itself halts with GIE = 0
   bool single_cycle = false;
+  bool runs_plain = false;  // fast and single_cycle: run_batch's plain runs execute it directly
   uint8_t base_cycles = 1;
   isa::FlagRule flag_rule = isa::FlagRule::kNever;
   Handler handler = nullptr;
@@ -98,9 +99,11 @@ struct Predecoded {
 };
 
 // Records by 24-bit address, in pages allocated on the first fetch. A page
-// holds 1K records (~460 KB); at most kMaxPages are kept (128K words of code,
-// far more than a C30 program has), so a program running wild through memory
-// cannot take gigabytes: the CPU clears the store when it is full (Cpu::record_at).
+// holds 1K records (~512 KB) and one more, never filled, after its last: the
+// sentinel that ends a run of neighbours (Cpu::sequential_neighbour). At most
+// kMaxPages are kept (128K words of code, far more than a C30 program has), so
+// a program running wild through memory cannot take gigabytes: the CPU clears
+// the store when it is full (Cpu::record_at).
 class PredecodeStore {
  public:
   static constexpr uint32_t kPageBits = 10;
@@ -129,7 +132,7 @@ class PredecodeStore {
   size_t pages() const { return allocated_; }
 
  private:
-  using Page = std::array<Predecoded, 1u << kPageBits>;
+  using Page = std::array<Predecoded, (1u << kPageBits) + 1>;  // + the sentinel
   std::vector<std::unique_ptr<Page>> pages_;
   size_t allocated_ = 0;
 };
