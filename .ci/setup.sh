@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-apt_packages=(cmake ninja-build g++ catch2 libcli11-dev libeigen3-dev libbenchmark-dev python3-venv libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev)
+apt_packages=(cmake ninja-build g++ catch2 libcli11-dev libeigen3-dev libbenchmark-dev python3-venv libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev libssl-dev)
 missing=()
 for p in "${apt_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,12 +1,17 @@
 // SHA-256 (FIPS 180-4), for the firmware image and log hashes in a trace's
 // sidecar. Incremental: update() as bytes are written, hex() at the end.
+// OpenSSL's libcrypto computes it (docs/architecture.md, "Dependencies"):
+// the field's implementation, with the CPU's SHA instructions where present.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
+
+struct evp_md_ctx_st;  // OpenSSL's EVP_MD_CTX (kept out of this header)
 
 namespace c30::trace {
 
@@ -19,11 +24,10 @@ class Sha256 {
   std::string hex();                 // digest() as 64 lowercase hex digits
 
  private:
-  void block(const uint8_t* p);
-  std::array<uint32_t, 8> h_;
-  std::array<uint8_t, 64> buffer_{};
-  size_t buffered_ = 0;
-  uint64_t length_ = 0;  // bytes
+  struct Free {
+    void operator()(evp_md_ctx_st* ctx) const;
+  };
+  std::unique_ptr<evp_md_ctx_st, Free> ctx_;
 };
 
 std::string sha256_hex(std::string_view data);
