@@ -67,9 +67,16 @@ class Comparer {
       const int64_t shift = static_cast<int64_t>(a.cycle) - static_cast<int64_t>(e.cycle);
       if (std::llabs(shift) > std::llabs(r_.max_cycle_shift)) r_.max_cycle_shift = shift;
     }
+    // The common case, an identical reply, costs a comparison; the report's
+    // text is built only for a reply that differs.
+    const bool same_shape = a.type == e.type && a.rejected == e.rejected && a.words.size() == e.words.size();
+    if (same_shape && !o_.tolerance_mode && a.words == e.words && !(o_.strict_timing && a.cycle != e.cycle)) {
+      ++r_.replies_identical;
+      return;
+    }
     std::ostringstream s;
     bool differs = false;
-    if (a.type != e.type || a.rejected != e.rejected || a.words.size() != e.words.size()) {
+    if (!same_shape) {
       differs = true;
       s << "\n  expected " << message_type_name(e.direction, e.type) << (e.rejected ? " (rejected)" : "") << " of "
         << e.words.size() << " words, actual " << message_type_name(a.direction, a.type)
