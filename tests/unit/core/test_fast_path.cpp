@@ -239,6 +239,18 @@ TEST_CASE("fast and observed runs agree on random single-cycle instruction strea
   }
 }
 
+namespace {
+// The program halts with R0 = `r0` in both modes.
+void check_halts_with_r0(const char* src, uint32_t r0) {
+  for (Mode mode : {Mode::kFunctional, Mode::kCycle}) {
+    INFO((mode == Mode::kCycle ? "cycle mode" : "functional mode"));
+    const auto r = c30::test::run_source(src, mode);
+    CHECK(r.end == RunEnd::kHalted);
+    CHECK(r.state.r[0].mantissa == r0);
+  }
+}
+}  // namespace
+
 TEST_CASE("self-modifying code: a store over a predecoded instruction takes effect", "[core][fast]") {
   // The first pass runs `addi 1`; each pass then stores the word of
   // `addi 16` over it, so the result is 1 + 16 + 16.
@@ -256,11 +268,7 @@ patch:  addi  1, r0
         br    $
 newop:  addi  16, r0
 )";
-  for (Mode mode : {Mode::kFunctional, Mode::kCycle}) {
-    const auto r = c30::test::run_source(src, mode);
-    CHECK(r.end == RunEnd::kHalted);
-    CHECK(r.state.r[0].mantissa == 33u);
-  }
+  check_halts_with_r0(src, 33u);
   compare_source(src, {5, 20, 10'000});
 }
 
@@ -300,11 +308,7 @@ next:   addi  1, r0
 orig:   addi  1, r0
 newop:  addi  5, r0
 )";
-  for (Mode mode : {Mode::kFunctional, Mode::kCycle}) {
-    const auto r = c30::test::run_source(src, mode);
-    CHECK(r.end == RunEnd::kHalted);
-    CHECK(r.state.r[0].mantissa == 6u);
-  }
+  check_halts_with_r0(src, 6u);
   compare_source(src, {3, 17, 10'000});
 }
 
