@@ -104,11 +104,20 @@ uint32_t xor_(uint32_t dst, uint32_t src, uint32_t& st) { return logical(dst ^ s
 uint32_t not_(uint32_t src, uint32_t& st) { return logical(~src, st); }
 void tstb(uint32_t dst, uint32_t src, uint32_t& st) { logical(dst & src, st); }
 
-// ASH: C = the last bit shifted out, 0 for a count of 0 (fidelity I5).
+// ASH: C = the last bit shifted out, 0 for a count of 0 (fidelity I5); V
+// and LV on a left shift's overflow.
 uint32_t ash(uint32_t dst, uint32_t count, uint32_t& st) {
   const int n = shift_count(count);
   if (n == 0) return shifted(dst, false, st);
-  if (n > 0) return shift_left(dst, n, st);
+  if (n > 0) {
+    // An integer overflow (dst x 2^n outside the 32-bit range: the bits
+    // shifted out and the new sign bit are not all equal) sets V and LV;
+    // OVM does not saturate (TI-UG 13-72, 13-74; fidelity I5).
+    const uint32_t r = shift_left(dst, n, st);
+    const bool overflow = n >= 32 ? dst != 0 : (static_cast<int32_t>(r) >> n) != static_cast<int32_t>(dst);
+    if (overflow) st |= st::kV | st::kLV;
+    return r;
+  }
   const int m = -n;
   const auto v = static_cast<int32_t>(dst);
   if (m >= 32) return shifted(static_cast<uint32_t>(v >> 31), bit(dst, 31), st);

@@ -436,13 +436,20 @@ uint32_t tstb(uint32_t dst, uint32_t src, uint32_t st) { return logical_result(d
 // --- Shifts and rotates (UG ASH/LSH/ROL/ROLC/ROR/RORC pages; I5) ---
 
 // ASH: count n = sext(low 7 bits). n > 0: dst x 2^n mod 2^32, C = bit 32 of
-// the exact product (left by 32: C = old bit 0; beyond: 0). n < 0, m = -n:
-// floor(int32(dst) / 2^m), C = bit m-1 of the sign-extended dst (m >= 32: all
-// sign bits, C = sign). n = 0: dst, C = 0. N, Z from the word; V = UF = 0.
+// the exact product (left by 32: C = old bit 0; beyond: 0); V = 1 and LV = 1
+// if int32(dst) x 2^n is not a 32-bit signed integer (UG 13-72, 13-74: "an
+// integer overflow"; OVM has no effect). n < 0, m = -n: floor(int32(dst) /
+// 2^m), C = bit m-1 of the sign-extended dst (m >= 32: all sign bits, C =
+// sign). n = 0: dst, C = 0. N, Z from the word; UF = 0; V = 0 but on overflow.
 IntResult ash(uint32_t dst, uint32_t count, uint32_t st) {
   const int n = shift_count(count);
   if (n == 0) return shift_result(dst, false, st);
-  if (n > 0) return shift_left(dst, n, st);
+  if (n > 0) {
+    IntResult r = shift_left(dst, n, st);
+    const Wide exact = signed_word(dst) * pow2(n);
+    if (exact < -pow2(31) || exact >= pow2(31)) r.st |= flag::kV | flag::kLV;
+    return r;
+  }
   const Wide x = signed_word(dst);
   const int m = -n;
   return shift_result(low32(floor_div_pow2(x, m)), odd(floor_div_pow2(x, m - 1)), st);

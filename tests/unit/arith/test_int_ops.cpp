@@ -128,17 +128,32 @@ TEST_CASE("shift counts", "[int]") {
   uint32_t s = 0;
   CHECK(c30::ash(1, 3, s) == 8u);
   CHECK(flags(s) == "");
-  CHECK(c30::ash(0x80000001, 1, s) == 2u);
-  CHECK(flags(s) == "C");
+  CHECK(c30::ash(0x80000001, 1, s) == 2u);  // the sign changes: overflow
+  CHECK(flags(s) == "V C LV");
+  s = 0;
   CHECK(c30::ash(0x80000000, 0x7F, s) == 0xC0000000u);  // count -1
   CHECK(flags(s) == "N");
   CHECK(c30::ash(3, static_cast<uint32_t>(-1), s) == 1u);
   CHECK(flags(s) == "C");
   CHECK(c30::ash(5, 0, s) == 5u);  // count 0: C = 0
   CHECK(flags(s) == "");
-  CHECK(c30::ash(0x3, 32, s) == 0u);  // C = old bit 0
-  CHECK(flags(s) == "Z C");
+  CHECK(c30::ash(0x3, 32, s) == 0u);  // C = old bit 0; 3 x 2^32 overflows
+  CHECK(flags(s) == "Z V C LV");
+  s = 0;
   CHECK(c30::ash(0xFFFFFFFF, 33, s) == 0u);
+  CHECK(flags(s) == "Z V LV");
+  s = 0;
+  CHECK(c30::ash(0xFFFFFFFF, 31, s) == 0x80000000u);  // -1 x 2^31 = -2^31 fits
+  CHECK(flags(s) == "N C");
+  CHECK(c30::ash(0xC0000000, 1, s) == 0x80000000u);  // -2^30 x 2 fits
+  CHECK(flags(s) == "N C");
+  CHECK(c30::ash(0x40000000, 1, s) == 0x80000000u);  // 2^30 x 2 does not
+  CHECK(flags(s) == "N V LV");
+  s = st::kOVM;
+  CHECK(c30::ash(0x40000000, 1, s) == 0x80000000u);  // OVM does not saturate a shift
+  CHECK((s & (st::kV | st::kLV)) == (st::kV | st::kLV));
+  s = 0;
+  CHECK(c30::ash(0, 40, s) == 0u);  // zero never overflows
   CHECK(flags(s) == "Z");
   CHECK(c30::ash(0x80000000, static_cast<uint32_t>(-32), s) == 0xFFFFFFFFu);
   CHECK(flags(s) == "N C");
@@ -147,6 +162,8 @@ TEST_CASE("shift counts", "[int]") {
   CHECK(flags(s) == "Z");
   CHECK(c30::ash(1, 0xFFFFFF83, s) == 8u);  // only bits 6-0 count: +3
   CHECK(c30::ash(1, 0x3F, s) == 0u);        // +63
+  CHECK(flags(s) == "Z V LV");
+  s = 0;
   CHECK(c30::lsh(0x80000000, 0x7F, s) == 0x40000000u);
   CHECK(flags(s) == "");
   CHECK(c30::lsh(0x80000000, static_cast<uint32_t>(-32), s) == 0u);

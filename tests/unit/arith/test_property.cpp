@@ -319,9 +319,13 @@ TEST_CASE("oracle: integer vectors (fidelity.md I1-I7)", "[property][oracle]") {
   EXPECT_INT(orc::not_(0x7FFFFFFF, 0), 0x80000000u, N);
   EXPECT_ST(orc::tstb(0x80000000, 0x7FFFFFFF, V), Z);
   // I5: shift counts.
-  EXPECT_INT(orc::ash(0x00000001, 32, 0), 0u, Z | C);
-  EXPECT_INT(orc::ash(0x00000001, 33, 0), 0u, Z);
-  EXPECT_INT(orc::ash(0x00000003, 31, 0), 0x80000000u, N | C);
+  EXPECT_INT(orc::ash(0x00000001, 32, 0), 0u, Z | V | C | LV);  // 2^32 overflows (UG 13-72)
+  EXPECT_INT(orc::ash(0x00000001, 33, 0), 0u, Z | V | LV);
+  EXPECT_INT(orc::ash(0x00000003, 31, 0), 0x80000000u, N | V | C | LV);
+  EXPECT_INT(orc::ash(0xFFFFFFFF, 31, 0), 0x80000000u, N | C);  // -2^31 fits
+  EXPECT_INT(orc::ash(0x000AE000, 16, 0), 0xE0000000u, N | V | LV);  // TI-UG 13-72, example 1
+  EXPECT_INT(orc::ash(0x000002B0, 16, 0), 0x02B00000u, 0);           // TI-UG 13-74, example 1 (ASH3)
+  EXPECT_INT(orc::ash(0x40000000, 1, OVM), 0x80000000u, OVM | N | V | LV);  // no saturation
   EXPECT_INT(orc::ash(0x80000000, 0x58, 0), 0xFFFFFFFFu, N | C);          // -40
   EXPECT_INT(orc::ash(0x80000001, 0x7F, 0), 0xC0000000u, N | C);          // -1
   EXPECT_INT(orc::ash(0x12345678, 0xFFFFFF80, C), 0x12345678u, 0);        // count 0

@@ -30,6 +30,44 @@ start:  ldi   100, r0
   CHECK(r.state.r[2].mantissa == 0x270u);
 }
 
+TEST_CASE("ASH and ASH3 set V and LV when a left shift overflows (TI-UG 13-72, 13-74)", "[core]") {
+  // TI's ASH example 1: 000AE000h << 16 = E0000000h, the bits 000Ah are lost:
+  // N = 1, V = LV = 1, C = 0 (bit 16, the last shifted out). ASH3's example 1:
+  // 2B0h << 16 = 02B00000h fits: no flag. 40000000h << 1 changes the sign
+  // (V and LV) and OVM does not saturate it; a right shift never overflows.
+  const auto r = run_source(R"(
+        .text
+start:  ldi   0Ah, r3
+        lsh   16, r3
+        or    0E000h, r3        ; r3 = 000AE000h
+        ldi   16, r1
+        ash   r1, r3            ; E0000000h, N V LV
+        ldi   st, r4            ; the flags after ASH
+        andn  0FFFFh, st        ; clear them (LV too)
+        ldi   2B0h, r5
+        ash3  r1, r5, r0        ; 02B00000h, no flag
+        ldi   st, r6
+        or    80h, st           ; OVM
+        ldi   1, r2
+        lsh   30, r2            ; r2 = 40000000h
+        ash   1, r2             ; 80000000h, not saturated; N V LV
+        ldi   st, r7
+        andn  0FFFFh, st
+        ldi   -64, r1
+        ash   -31, r1           ; right: -1, C = 1, never V
+        br    $
+)");
+  const uint32_t kFlags = st::kN | st::kZ | st::kV | st::kUF | st::kC | st::kLV | st::kLUF;
+  CHECK(r.state.r[3].mantissa == 0xE0000000u);
+  CHECK((r.state.r[4].mantissa & kFlags) == (st::kN | st::kV | st::kLV));
+  CHECK(r.state.r[0].mantissa == 0x02B00000u);
+  CHECK((r.state.r[6].mantissa & kFlags) == 0u);
+  CHECK(r.state.r[2].mantissa == 0x80000000u);
+  CHECK((r.state.r[7].mantissa & kFlags) == (st::kN | st::kV | st::kLV));
+  CHECK(r.state.r[1].mantissa == 0xFFFFFFFFu);
+  CHECK((r.state.st & kFlags) == (st::kN | st::kC));
+}
+
 TEST_CASE("integer writes keep the exponent byte; float writes all 40 bits", "[core]") {
   const auto r = run_source(R"(
         .text
