@@ -4,8 +4,19 @@
 
 namespace c30::core {
 
+std::string not_runnable(const coff::File& file) {
+  // An object file's sections sit at address 0 with their references
+  // unresolved: run, its first word would become the reset vector.
+  if (!(file.flags & coff::kExecutable)) {
+    return "not an executable but an object file (F_EXEC is clear): link it first (c30ld, or c30as -o PROG.out)";
+  }
+  return "";
+}
+
 LoadResult load(const coff::File& file, Bus& bus) {
   LoadResult r;
+  r.error = not_runnable(file);
+  if (!r.error.empty()) return r;
   for (const coff::Section& s : file.sections) {
     if (!s.loadable()) continue;
     for (uint32_t i = 0; i < s.data.size(); ++i) {

@@ -17,6 +17,10 @@ struct LoadResult {
   std::string error;       // the first word that could not be placed
 };
 
+// Why `file` cannot be run at all (an object file, not linked), or "" if it
+// is an executable. load() refuses such a file with this message.
+std::string not_runnable(const coff::File& file);
+
 LoadResult load(const coff::File& file, Bus& bus);
 
 }  // namespace c30::core

@@ -190,9 +190,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
   sim::Machine machine(config);
   std::string error;
   if (!machine.load(firmware, error)) {
-    result.fault = true;
-    result.diverged = true;
-    result.first_divergence = "cannot load the firmware: " + error;
+    result.load_error = error;
     return result;
   }
   Comparer cmp(trace, options, result);
@@ -202,6 +200,16 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
   };
   auto run_to = [&](uint64_t cycle, size_t index) {
     const sim::RunEnd end = machine.run_until(cycle);
+    if (end == sim::RunEnd::kHalted) {  // it will never answer again: say so rather than count missing replies
+      result.halted = true;
+      char pc[16];
+      std::snprintf(pc, sizeof pc, "0x%06X", machine.cpu().state().pc);
+      cmp.diverge(index, "the firmware halted at cycle " + std::to_string(machine.cycle()) + " (PC " + pc + ") before " +
+                             (index < trace.messages.size() ? describe(trace, index, trace.messages[index])
+                                                            : std::string("the end")) +
+                             ": a branch to itself or IDLE with interrupts disabled");
+      return false;
+    }
     if (end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault || end == sim::RunEnd::kSoftwareBreak) {
       result.fault = true;
       std::string what = end == sim::RunEnd::kSoftwareBreak ? "SWI" : machine.cpu().fault().message;
@@ -214,7 +222,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     return true;
   };
   uint64_t last_cycle = 0;
-  for (size_t i = 0; i < trace.messages.size() && !result.fault; ++i) {
+  for (size_t i = 0; i < trace.messages.size() && !result.fault && !result.halted; ++i) {
     const Message& m = trace.messages[i];
     last_cycle = std::max(last_cycle, m.cycle);
     if (m.direction != Direction::kHostToDsp) continue;
@@ -235,7 +243,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
                                                        : "\n  the mailbox accepted the post, the recording has it rejected"));
     }
   }
-  if (!result.fault) {
+  if (!result.fault && !result.halted) {
     if (run_to(std::max(last_cycle, machine.cycle()), trace.messages.size())) {
       collect();
       if ((result.replies_compared < result.replies_expected || options.record) &&

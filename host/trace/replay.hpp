@@ -33,6 +33,8 @@ struct SignalStats {
 struct ReplayResult {
   bool diverged = false;
   bool fault = false;             // the firmware stopped with an illegal instruction, bus fault or SWI
+  bool halted = false;            // the firmware halted (branch to itself or IDLE with GIE = 0) before the trace's end
+  std::string load_error;         // the firmware could not be loaded (nothing ran); "" otherwise
   std::string first_divergence;   // the report of the first one (several lines), "" if none
   size_t first_message = 0;       // its trace index
   size_t posts = 0, posts_off_cycle = 0;  // posts fed; posts the DSP reached only after the recorded cycle

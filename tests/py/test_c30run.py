@@ -281,6 +281,13 @@ def test_exit_codes(run_tool, tmp_path):
     assert p.returncode == 2 and "bad magic" in p.stderr
     assert run_tool("c30run", junk, "--mode", "warp").returncode == 2
     assert run_tool("c30run", junk, "--clock", "fast").returncode == 2
+    # An unlinked object would run its first word as the reset vector: refused.
+    src = tmp_path / "obj.asm"
+    src.write_text("        .text\nstart:  ldi 1, r0\n        br $\n")
+    obj = tmp_path / "obj.obj"
+    assert run_tool("c30as", "-c", "-o", obj, src).returncode == 0
+    p = run_tool("c30run", obj)
+    assert p.returncode == 2 and "not an executable but an object file" in p.stderr, p.stderr
 
 
 def test_clock_needs_its_unit_and_a_c30_frequency(run_tool, program):

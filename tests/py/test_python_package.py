@@ -119,6 +119,11 @@ def test_machine_runs_a_program_and_shows_registers_and_memory(bin_dir, tmp_path
         m.write(0x804000, [1])  # the mailbox: a device, not memory
     with pytest.raises(RuntimeError, match="no-such.out"):
         m.load(str(tmp_path / "no-such.out"))
+    src = tmp_path / "obj.asm"  # an unlinked object: its first word would be the reset vector
+    src.write_text("        .text\nstart:  ldi 1, r0\n        br $\n")
+    subprocess.run([str(bin_dir / "c30as"), "-c", "-o", str(tmp_path / "p.obj"), str(src)], check=True)
+    with pytest.raises(RuntimeError, match="not an executable but an object file"):
+        m.load(str(tmp_path / "p.obj"))
     with pytest.raises(ValueError):
         c30lab.Machine(mode="fast")
 

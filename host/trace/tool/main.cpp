@@ -10,6 +10,7 @@
 #include <string>
 
 #include "coff/coff.hpp"
+#include "core/loader.hpp"
 #include "host/trace/reader.hpp"
 #include "host/trace/replay.hpp"
 #include "host/trace/sha256.hpp"
@@ -123,6 +124,11 @@ int main(int argc, char** argv) {
   options.tolerance = tolerance >= 0 ? tolerance : 0;
   options.strict_timing = strict_timing;
   options.tail_cycles = tail;
+  // A firmware that cannot run is bad input before anything is written.
+  if (const std::string why = c30::core::not_runnable(*file.file); !why.empty()) {
+    std::cerr << "c30replay: error: " << firmware_path << ": " << why << "\n";
+    return kBadInput;
+  }
   // The recording is opened before anything is printed or run: a name it cannot
   // write (.log.gz, a missing folder) is bad input at once.
   std::unique_ptr<c30::trace::TraceWriter> recorder;
@@ -138,6 +144,11 @@ int main(int argc, char** argv) {
     std::cerr << "c30replay: error: " << e.what() << "\n";
     return kBadInput;
   }
+  const auto r = c30::trace::replay(trace, *file.file, options);
+  if (!r.load_error.empty()) {
+    std::cerr << "c30replay: error: " << firmware_path << ": " << r.load_error << "\n";
+    return kBadInput;
+  }
   if (!quiet && trace.has_sidecar && !trace.info.firmware_sha256.empty()) {
     try {
       if (c30::trace::sha256_file(firmware_path) != trace.info.firmware_sha256) {
@@ -149,7 +160,6 @@ int main(int argc, char** argv) {
     } catch (const c30::trace::TraceError&) {
     }
   }
-  const auto r = c30::trace::replay(trace, *file.file, options);
   if (recorder) {
     try {
       recorder->close();
@@ -173,6 +183,5 @@ int main(int argc, char** argv) {
     }
   }
   std::cout << "result: " << (r.diverged ? "DIVERGED" : options.tolerance_mode ? "within tolerance" : "identical") << "\n";
-  if (r.fault && r.replies_compared == 0 && r.first_divergence.rfind("cannot load", 0) == 0) return kBadInput;
   return r.diverged ? kDiverged : kIdentical;
 }

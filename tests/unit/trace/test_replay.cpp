@@ -1,6 +1,7 @@
 // Capture from a running Machine and replay against the same and a changed
 // firmware (tests/unit/trace/scale_echo.asm: tau_j = gain * q_j).
 #include <cmath>
+#include <cstdio>
 
 #include "../core/run_program.hpp"
 #include "arith/formats.hpp"
@@ -206,15 +207,17 @@ TEST_CASE("a divergence only in joint 0 is caught at the sample where q_0 leaves
   CHECK(r.replies_differing == 5u);  // samples 3-7
 }
 
-TEST_CASE("missing replies, a firmware that faults", "[trace][replay]") {
+TEST_CASE("missing replies, a firmware that halts or faults", "[trace][replay]") {
   c30::test::TempDir dir;
   const Trace t = capture_trace(dir, c30::test::build(firmware_source()));
-  // A firmware that never answers.
+  // A firmware that never answers (GIE set and no interrupt enabled: it
+  // loops, it does not halt).
   const auto silent = c30::test::build(R"(
         .sect ".vectors"
         .word start
         .text
-start:  br    start
+start:  or    2000h, st
+loop:   br    loop
 )");
   const ReplayResult r = replay(t, silent, {.tail_cycles = 10'000});
   REQUIRE(r.diverged);
@@ -222,6 +225,29 @@ start:  br    start
   CHECK_THAT(r.first_divergence, Catch::Contains("missing: the firmware sent no such reply"));
   CHECK(r.replies_missing == 9u);
   CHECK_FALSE(r.fault);
+  CHECK_FALSE(r.halted);
+  // A firmware that halts (a branch to itself with GIE = 0) is reported as
+  // halted, where and before which message, not only by its missing replies.
+  const auto halts = c30::test::build(R"(
+        .sect ".vectors"
+        .word start
+        .text
+start:  br    start
+)");
+  uint32_t start = 0;
+  for (const auto& sym : halts.symbols) {
+    if (sym.name == "start") start = static_cast<uint32_t>(sym.value);
+  }
+  char pc[32];
+  std::snprintf(pc, sizeof pc, "(PC 0x%06X)", start);
+  const ReplayResult h = replay(t, halts);
+  REQUIRE(h.diverged);
+  CHECK(h.halted);
+  CHECK_FALSE(h.fault);
+  CHECK(h.first_message == 0u);
+  CHECK_THAT(h.first_divergence, Catch::Contains("the firmware halted at cycle") && Catch::Contains(pc) &&
+                                     Catch::Contains("before message 0"));
+  CHECK(h.replies_missing == 9u);
   // A firmware that runs into an illegal instruction.
   const auto bad = c30::test::build(R"(
         .sect ".vectors"
@@ -232,7 +258,19 @@ start:  ldi   0, r0
 )");
   const ReplayResult f = replay(t, bad);
   CHECK(f.fault);
+  CHECK(f.load_error.empty());
   REQUIRE(f.diverged);
   CHECK(f.first_message == 0u);
   CHECK_THAT(f.first_divergence, Catch::Contains("the firmware stopped at cycle"));
+}
+
+TEST_CASE("an object file is refused as firmware before anything runs", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const Trace t = capture_trace(dir, c30::test::build(firmware_source()));
+  c30::coff::File object = c30::test::build(firmware_source());
+  object.flags = static_cast<uint16_t>(object.flags & ~c30::coff::kExecutable);  // what c30as -c writes
+  const ReplayResult r = replay(t, object);
+  CHECK_THAT(r.load_error, Catch::Contains("not an executable but an object file"));
+  CHECK(r.posts == 0u);
+  CHECK_FALSE(r.diverged);
 }
