@@ -18,6 +18,15 @@ bool is(std::string_view directive, std::initializer_list<std::string_view> name
   return false;
 }
 
+// An operand as written (its tokens are views into one line), for messages
+// that quote it.
+std::string written(const Half& h, std::size_t operand) {
+  const std::vector<Token>& t = h.operand_tokens[operand];
+  if (t.empty()) return "";
+  const char* first = t.front().text.data();
+  return std::string(first, static_cast<std::size_t>(t.back().text.data() + t.back().text.size() - first));
+}
+
 }  // namespace
 
 uint32_t Assembly::operand_column(const Half& h, std::size_t operand) const {
@@ -174,8 +183,8 @@ void Assembly::float_words(const Half& h, bool extended) {
     }
     const double value = v.is_float ? v.real : static_cast<double>(v.integer);
     const c30::Encoded e = extended ? c30::encode_extended(value) : c30::encode_single(value);
-    if (e.overflow) warning(h.line, column, "'" + describe_value(v, *this) + "' is too large for the C30 format; saturated");
-    if (e.underflow) warning(h.line, column, "'" + describe_value(v, *this) + "' is too small for the C30 format; stored as 0");
+    if (e.overflow) warning(h.line, column, "'" + written(h, i) + "' is too large for the C30 format; saturated");
+    if (e.underflow) warning(h.line, column, "'" + written(h, i) + "' is too small for the C30 format; stored as 0");
     if (extended) {
       emit(c30::to_single(e.value));
       emit(e.value.mantissa);

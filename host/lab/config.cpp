@@ -425,7 +425,7 @@ std::string to_toml(const ExperimentConfig& c) {
       {"experiment", toml::table{{"name", c.name}, {"trajectory", c.trajectory}, {"duration", c.duration},
                                  {"controllers", array_of(c.controllers)}}},
       {"plant", toml::table{{"payload", c.payload}, {"link_scale", c.link_scale}, {"drive", c.drive}}},
-      {"sensor", toml::table{{"quantisation", c.quantisation}, {"pulses_per_rev", c.pulses_per_rev},
+      {"sensor", toml::table{{"quantisation", c.quantisation}, {"pulses_per_rev", static_cast<int64_t>(c.pulses_per_rev)},  // a whole number (validated)
                              {"velocity", c.velocity}, {"position_noise", array_of(c.position_noise)},
                              {"velocity_noise", array_of(c.velocity_noise)},
                              {"seed", static_cast<int64_t>(c.seed)}}},

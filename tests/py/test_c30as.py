@@ -93,6 +93,11 @@ def test_warnings_do_not_fail(run_tool, tmp_path):
     assert "warning: both loads of this parallel pair write R1" in p.stderr
     assert "warning: 'elsewhere' is not defined in this file" in p.stderr
     assert (tmp_path / "warn.obj").exists()
+    src = write(tmp_path, "big.asm", " .data\n .float 1e39, 1e-50\n")
+    p = c30as(run_tool, src)  # the value as written, not as the assembler prints a double
+    assert p.returncode == 0
+    assert "big.asm:2:9: warning: '1e39' is too large for the C30 format; saturated" in p.stderr, p.stderr
+    assert "big.asm:2:15: warning: '1e-50' is too small for the C30 format; stored as 0" in p.stderr, p.stderr
 
 
 def test_silicon_revision(run_tool, tmp_path):

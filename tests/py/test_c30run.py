@@ -396,6 +396,13 @@ def test_c30dis_words(run_tool):
     assert p.returncode == 2 and "FILE excludes --word" in p.stderr
 
 
+def test_c30dis_names_each_file_when_given_several(run_tool, program):
+    lines = run_tool("c30dis", program, program).stdout.splitlines()
+    assert lines[0] == f"; file {program}"
+    assert lines.count(f"; file {program}") == 2 and lines[1].startswith("; section ")
+    assert run_tool("c30dis", program).stdout.splitlines()[0].startswith("; section ")  # one file: as before
+
+
 def test_c30dis_names_relocated_fields_of_an_object(run_tool, tmp_path):
     # In an object a relocated field holds only its addend: disassembled alone,
     # `call ext` read as a call of the word's own first label.

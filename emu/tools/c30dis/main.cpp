@@ -160,6 +160,10 @@ int main(int argc, char** argv) {
     }
   }
   int status = 0;
-  for (const std::string& f : files) status = std::max(status, disassemble_file(f));
+  for (const std::string& f : files) {
+    if (files.size() > 1) std::printf("; file %s\n", f.c_str());  // which listing is which
+    std::fflush(stdout);
+    status = std::max(status, disassemble_file(f));
+  }
   return status;
 }

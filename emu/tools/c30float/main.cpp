@@ -14,7 +14,7 @@
 
 namespace {
 
-constexpr const char* kEvalHelp = R"(Operands: 0x + 8 hex digits is a single-precision word for float operations,
+constexpr const char* kEvalHelp = R"(Operands: 0x + up to 8 hex digits is a single-precision word for float operations,
 a 32-bit integer for FLOAT and integer operations; ee:mmmmmmmm is a 40-bit
 extended register value (exponent byte : mantissa word); a decimal number (or
 inf, -inf, nan) is converted as `encode` does: nearest single, out-of-range values
@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
   decode->add_flag("--exact", exact, "print every digit instead of the shortest round-trip decimal");
   decode->add_option("HEX", values, "words, e.g. 0x00000000 or 0xFC4CCCCD (ee:mmmmmmmm with --extended)")
       ->required();
+  decode->footer("Exit status: 0 ok, 2 bad input.");  // (else CLI11 shows the top level's footer)
 
   auto* eval = app.add_subcommand("eval", "evaluate OP A [B] as the C30 ALU does, or `eval -` for stdin");
   eval->add_option("--st", st_text, "initial status register (hex), e.g. 0x81 for C and OVM set");

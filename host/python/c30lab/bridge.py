@@ -250,7 +250,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(prog="c30bridge", description="The emulated C30 running a firmware, its mailbox "
                                 "on a python-can bus (frame mapping: docs/traces.md).")
     p.add_argument("--firmware", required=True, help="the C30 COFF executable (e.g. build/firmware/scara.out)")
-    p.add_argument("--interface", default="virtual", help="python-can interface: virtual or udp_multicast")
+    p.add_argument("--interface", default="virtual", help="python-can interface: virtual or udp_multicast (default virtual)")
     p.add_argument("--channel", default=None,
                    help="bus channel (virtual: a name, default c30lab; udp_multicast: a group, default 239.74.163.2)")
     p.add_argument("--port", type=int, default=None, help="udp_multicast UDP port")

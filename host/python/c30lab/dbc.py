@@ -65,4 +65,9 @@ def dbc_text():
 
 
 if __name__ == "__main__":
+    import argparse
+
+    argparse.ArgumentParser(prog="python -m c30lab.dbc",
+                            description="Print the DBC of the c30lab mailbox messages (docs/traces.md) "
+                                        "on standard output, e.g. > c30lab.dbc.").parse_args()
     sys.stdout.write(dbc_text())

@@ -3,7 +3,7 @@
     c30trace info TRACE
     c30trace export TRACE -o OUT.csv|.parquet|.asc|.blf|.log|.log.gz [--message NAME] [--bus-view]
     c30trace plot TRACE -o OUT.png SIGNAL...        (SIGNAL = MESSAGE.FIELD, e.g. TORQUE.tau0)
-    c30trace diff A B
+    c30trace diff A B [--strict-timing]
     c30trace replay TRACE --firmware PROG.out [--c30replay PATH] [c30replay options]
     c30trace map CANDUMP.log --mapping MAP.toml -o HOST.log [--firmware PROG.out] [--strict]
 
