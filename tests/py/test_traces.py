@@ -1,5 +1,8 @@
 """Traces as a user handles them: c30replay, the c30trace CLI, the c30lab
 Python reader, the DBC (docs/traces.md)."""
+import gzip
+import hashlib
+import json
 import os
 import pathlib
 import re
@@ -156,6 +159,12 @@ def test_exports_round_trip_with_the_sidecar(lab, tmp_path):
         t = T.read_trace(tmp_path / name, require_sidecar=True)
         for field in ("direction", "type", "nwords", "sequence", "cycle", "words"):
             assert np.array_equal(t.messages[field], ref.messages[field]), (name, field)
+        side = json.loads(T.sidecar_path(tmp_path / name).read_text())
+        assert side["log"] == name  # the file written, not the one exported from
+        if name.endswith(".log.gz"):  # its hash checks the new log (decompressed)
+            assert side["log_sha256"] == hashlib.sha256(gzip.decompress((tmp_path / name).read_bytes())).hexdigest()
+        else:
+            assert "log_sha256" not in side
     p = c30trace("export", lab / "golden.log", "-o", tmp_path / "t.csv", "--message", "TORQUE")
     assert p.returncode == 0, p.stderr
     rows = (tmp_path / "t.csv").read_text().splitlines()

@@ -20,7 +20,7 @@ import sys
 import numpy as np
 
 from . import protocol
-from .trace import TraceError, read_trace, sidecar_path, write_candump, write_python_can
+from .trace import TraceError, read_log_text, read_trace, sidecar_path, write_candump, write_python_can
 
 PROG = "c30trace"
 
@@ -159,11 +159,20 @@ def cmd_export(args):
     else:
         raise TraceError(str(out), 0, "unknown output format (.csv .parquet .asc .blf .log .log.gz)")
     if not args.bus_view and t.has_sidecar:
+        import hashlib
         import json
 
         side = sidecar_path(out)
         if side.resolve() != sidecar_path(t.path).resolve():
-            side.write_text(json.dumps(t.sidecar, indent=1) + "\n")
+            # The exact cycles and the run's settings carry over; "log" and its hash
+            # name the file written (ASC and BLF hold python-can's bytes: no hash).
+            meta = dict(t.sidecar)
+            meta["log"] = out.name
+            if name.endswith((".log", ".log.gz")):
+                meta["log_sha256"] = hashlib.sha256(read_log_text(out)[0]).hexdigest()
+            else:
+                meta.pop("log_sha256", None)
+            side.write_text(json.dumps(meta, indent=1) + "\n")
     if args.bus_view:
         print(f"{out}: bus view (IEEE floats, sequence bits 0): decode with host/trace/c30lab_mailbox.dbc")
     else:
