@@ -314,8 +314,9 @@ def test_replay_options_are_checked_and_record_never_overwrites_its_input(tmp_pa
 
     for opt, value, said in (("--tolerance", "nan", "expected a finite number >= 0, got 'nan'"),
                              ("--tolerance", "-1", "expected a finite number >= 0, got '-1'"),
-                             ("--clock-mhz", "-5", "above 0 and at most 1000, got '-5'"),
-                             ("--clock-mhz", "0", "above 0 and at most 1000, got '0'")):
+                             ("--clock-mhz", "-5", "from 1 MHz to 100 MHz, as c30run, c30lab and Machine, got '-5'"),
+                             ("--clock-mhz", "0", "from 1 MHz to 100 MHz, as c30run, c30lab and Machine, got '0'"),
+                             ("--clock-mhz", "500", "got '500'")):
         p = replay(lab / "golden.log", "--firmware", lab / "echo.out", "--no-sidecar", opt, value)
         assert p.returncode == 2 and said in p.stderr, (opt, value, p.stderr)
     p = replay(lab / "golden.log", "--firmware", lab / "echo.out", "--clock-mhz", "33", "-q")

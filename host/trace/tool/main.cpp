@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-sidecar", no_sidecar, "ignore the sidecar: cycles from the 1 us timestamps (inexact)");
   CLI::Option* clock_option =
       app.add_option("--clock-mhz", clock_mhz, "CLKIN in MHz when there is no sidecar (default 40)")
-          ->check(number_in("MHZ", "a CLKIN in MHz, above 0 and at most 1000",  // a C30 runs at tens of MHz
-                            [](double d) { return d > 0 && d <= 1000; }));
+          ->check(number_in("MHZ", "a CLKIN from 1 MHz to 100 MHz, as c30run, c30lab and Machine",
+                            [](double d) { return d >= 1 && d <= 100; }));
   app.add_option("--record", record_path,
                  "also write the replayed run (the posts and the firmware's actual replies) as a new trace: "
                  "re-records a golden trace for a changed firmware");
