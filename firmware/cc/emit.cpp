@@ -142,6 +142,19 @@ void Emitter::finish_repeat(const std::string& end) {
     label_last_instruction(end);
     return;
   }
+  // A label after the block's last instruction is a join a branch inside the
+  // block goes to (an if/else, a continue, a switch's break, once the counter's
+  // step went): RE must be an instruction there, or that branch leaves the loop.
+  for (size_t k = buf_.size(); k-- > at + 1;) {
+    const std::string& l = buf_[k];
+    if (l.empty() || l[0] == ';' || is_line_info(l)) continue;
+    if (l[0] != '\t') {
+      ins("NOP");
+      label_last_instruction(end);
+      return;
+    }
+    break;
+  }
   std::string a, b, p, sum;
   if (plain && body.size() == 3 && rc >= 1 && rc <= 65536 && mac_pattern(body, a, b, p, sum)) {
     buf_.resize(at - 1);

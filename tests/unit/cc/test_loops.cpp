@@ -109,6 +109,26 @@ TEST_CASE("loops: a repeat block whose counter went keeps a non-branch last inst
   check_runs(src);
 }
 
+TEST_CASE("loops: a repeat block that ends at a join ends with an instruction there", "[opt][loops]") {
+  // Once the counter's step goes, an if/else, a continue or a switch's break
+  // leaves the block's last label after its last instruction: RE must be an
+  // instruction at that label (a NOP), or the branch to it leaves the loop
+  // after one pass (found by a fuzzing review: each returned 5 or 1, not these).
+  for (const char* body : {"if (g0 += 5) g2 = 1; else g2 = 7;",
+                           "pos++; if (sensor > 0) continue; neg++;",
+                           "switch (sensor) { case 1: pos++; break; default: neg++; }",
+                           "if (sensor) { if (pos & 1) g2 += 1; else g2 += 2; } else neg++; pos++;"}) {
+    const std::string src = std::string("volatile int sensor = 1;\nint g0, g2, pos, neg;\n"
+                                        "int main(void) { int i;\n  for (i = 0; i < 8; i++) { ") + body +
+                            " }\n  return (g0 == 40 || pos == 8) && neg == 0 ? 0 : 1; }\n";
+    INFO(src);
+    const std::string a = assembly_of(src, 2);
+    INFO(a);
+    CHECK(has(a, "RPTB"));
+    check_runs(src, {0, 1, 2});
+  }
+}
+
 TEST_CASE("loops: the MAC's dead product is not copied back, its register not saved", "[opt][loops][mac]") {
   const char* dead =
       "float x[8], y[8];\n"
