@@ -142,18 +142,25 @@ void Emitter::finish_repeat(const std::string& end) {
     label_last_instruction(end);
     return;
   }
-  // A label after the block's last instruction is a join a branch inside the
-  // block goes to (an if/else, a continue, a switch's break, once the counter's
-  // step went): RE must be an instruction there, or that branch leaves the loop.
+  // A label after the block's last instruction that a branch inside the block
+  // goes to is a join (an if/else, a continue, a switch's break, once the
+  // counter's step went): RE must be an instruction there, or that branch
+  // leaves the loop. (Labels nothing branches to are dropped later.)
   for (size_t k = buf_.size(); k-- > at + 1;) {
     const std::string& l = buf_[k];
     if (l.empty() || l[0] == ';' || is_line_info(l)) continue;
-    if (l[0] != '\t') {
-      ins("NOP");
-      label_last_instruction(end);
-      return;
+    if (l[0] == '\t') break;  // the last instruction: no label after it
+    const std::string name = l.substr(0, l.find(':'));
+    for (size_t j = at + 1; j < k; ++j) {
+      const std::string& x = buf_[j];
+      const size_t n = x.size(), m = name.size();
+      const bool branch = x.rfind("\tB", 0) == 0 || x.rfind("\tDB", 0) == 0;
+      if (branch && n > m && x.compare(n - m, m, name) == 0 && (x[n - m - 1] == '\t' || x[n - m - 1] == ',')) {
+        ins("NOP");
+        label_last_instruction(end);
+        return;
+      }
     }
-    break;
   }
   std::string a, b, p, sum;
   if (plain && body.size() == 3 && rc >= 1 && rc <= 65536 && mac_pattern(body, a, b, p, sum)) {
