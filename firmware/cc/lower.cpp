@@ -123,8 +123,16 @@ class Lowerer {
         case Bin::kShl: return imm(static_cast<int64_t>(ux << (uy & 31)));
         case Bin::kSar: return imm(static_cast<int32_t>(x) >> (uy & 31));
         case Bin::kShr: return imm(static_cast<int64_t>(ux >> (uy & 31)));
-        case Bin::kDiv: if (y) return imm(static_cast<int32_t>(x) / static_cast<int32_t>(y)); break;
-        case Bin::kMod: if (y) return imm(static_cast<int32_t>(x) % static_cast<int32_t>(y)); break;
+        // INT_MIN / -1 overflows (undefined in C, a trap on the host): folded to
+        // what the runtime's __divi/__modi give, INT_MIN and 0.
+        case Bin::kDiv:
+          if (y) return imm(static_cast<int32_t>(x) == INT32_MIN && static_cast<int32_t>(y) == -1
+                                ? int64_t{INT32_MIN}
+                                : static_cast<int32_t>(x) / static_cast<int32_t>(y));
+          break;
+        case Bin::kMod:
+          if (y) return imm(static_cast<int32_t>(y) == -1 ? 0 : static_cast<int32_t>(x) % static_cast<int32_t>(y));
+          break;
         case Bin::kDivU: if (uy) return imm(ux / uy); break;
         case Bin::kModU: if (uy) return imm(ux % uy); break;
         default: break;

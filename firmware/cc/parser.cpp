@@ -242,6 +242,16 @@ class Parser {
       }
       int offset = 0;
       while (!at_eof() && !is("}")) {
+        // A member must start with a type: anything else (`struct S { 1 };`,
+        // a stray `{`) is one error and skipped, as the loop would not advance.
+        if (!is_typename()) {
+          error_here("expected a member declaration (a type, then a name)");
+          const size_t before = p_;
+          recover();
+          if (p_ == before) ++p_;
+          consume(";");  // a stray block's `};` is part of the same mistake
+          continue;
+        }
         DeclSpec ds = declspec();
         do {
           std::string name;

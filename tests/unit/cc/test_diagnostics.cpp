@@ -188,6 +188,16 @@ TEST_CASE("diagnostics: cpp's messages come out once, as ours", "[cc][diag]") {
   CHECK(c30::format_diagnostic(r.diagnostics.all()[0]) == "<command-line>: error: macro names must be identifiers");
 }
 
+TEST_CASE("diagnostics: a struct member that does not start with a type is one error, not a hang", "[cc][diag]") {
+  // The member loop did not advance on such a token and ran forever (found by fuzzing).
+  CHECK(diagnostics_of("struct S { 1 }; int x;") == "t.c:1:12: error: expected a member declaration (a type, then a name)\n");
+  CHECK(diagnostics_of("struct S { int a; { int b; }; int c; }; struct S s; int f(void) { return s.c; }") ==
+        "t.c:1:19: error: expected a member declaration (a type, then a name)\n");
+  CHECK(diagnostics_of("struct S { {") ==
+        "t.c:1:12: error: expected a member declaration (a type, then a name)\n"
+        "t.c:1:13: error: expected '}' before end of input\n");
+}
+
 TEST_CASE("diagnostics: nesting beyond 256 levels is one error, not a stack overflow", "[cc][diag]") {
   // 2000 nested parentheses crashed c30cc (SIGSEGV): each level is a level of
   // recursion in the parser and in the passes after it.

@@ -203,3 +203,13 @@ TEST_CASE("opt: -O2 strength reduction: strided addresses post-increment, a one-
     CHECK(o.exit_code == 0);
   }
 }
+
+TEST_CASE("opt: INT_MIN / -1 and INT_MIN % -1 fold to what the runtime computes, not a compiler crash", "[opt]") {
+  // Folded with the host's division the compiler died of SIGFPE (found by fuzzing);
+  // the runtime's __divi/__modi give INT_MIN and 0, and the folded constants must agree.
+  check_runs("volatile int m1 = -1;\n"
+             "int main(void) { int x = -2147483647 - 1;\n"
+             "  int a = (-2147483647 - 1) / -1, b = (-2147483647 - 1) % -1;\n"
+             "  return a == x / m1 && b == x % m1 && a == x && b == 0 ? 0 : 1; }\n",
+             {0, 1, 2});
+}
