@@ -507,10 +507,21 @@ class Parser {
       v->init = initializer();
       v->has_init = true;
       v->defined = true;
+      unbrace_string(*v);
       fix_array_length(*v);
     }
   }
 
+  // `char s[] = { "ab" }` is `char s[] = "ab"`: a string literal initialising
+  // a char array may stand in braces (C11 6.7.9p14).
+  static void unbrace_string(Var& v) {
+    if (v.type->kind != TK::kArray || v.type->base->kind != TK::kChar || !v.init.is_list || v.init.list.size() != 1) return;
+    const Init& only = v.init.list[0];
+    if (!only.is_list && only.expr && only.expr->kind == NK::kStr) {
+      Init literal = only;
+      v.init = std::move(literal);
+    }
+  }
   static void fix_array_length(Var& v) {
     if (v.type->kind != TK::kArray || v.type->len >= 0) return;
     int n = -1;
@@ -586,12 +597,15 @@ class Parser {
           v->index = static_cast<int>(current_->locals.size());
           current_->locals.push_back(v);
         }
+        // In scope from the end of its declarator, so its own initializer sees
+        // it (`static struct L head = { &head };`, C11 6.2.1p7).
+        declare(name).var = v;
         if (consume("=")) {
           v->init = initializer();
           v->has_init = true;
+          unbrace_string(*v);
           fix_array_length(*v);
         }
-        declare(name).var = v;
         NodeP d = new_node(NK::kDecl, at);
         d->var = v;
         if (!ds.is_static) out.push_back(d);

@@ -83,3 +83,19 @@ TEST_CASE("codegen: uninitialised floats are 0.0 words in .data, not .bss zero-f
   CHECK(has(a, "_g:\n\t.word\t080000000h"));
   CHECK(has(a, "_v:\n\t.word\t000000000h\n\t.word\t080000000h"));
 }
+
+TEST_CASE("codegen: a declaration's own initializer sees it; a braced string initialises a char array", "[codegen]") {
+  // C11 6.2.1p7: the scope starts at the end of the declarator, before `=`;
+  // 6.7.9p14: a string literal for a char array may stand in braces. c30cc
+  // had taken the outer `p`, refused `&head` as undeclared and stored the
+  // literal's address in s[0] (found by a fuzzing review).
+  c30::cc::test::check_runs("int p;\n"
+                            "struct L { struct L *next; };\n"
+                            "char s[3] = { \"ab\" };\n"
+                            "char t[] = { \"xyz\" };\n"
+                            "int main(void) { static struct L head = { &head }; void *p = &p;\n"
+                            "  if (head.next != &head || p != (void *)&p) return 1;\n"
+                            "  if (s[0] != 'a' || s[1] != 'b' || s[2] != 0 || sizeof t != 4 || t[2] != 'z') return 2;\n"
+                            "  return 0; }\n",
+                            {0, 1, 2});
+}
