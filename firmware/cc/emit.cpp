@@ -48,6 +48,7 @@ void Emitter::function(const IrFunc& f, Allocation& al) {
 void Emitter::finish(const IrUnit& u) {
   f_ = nullptr;
   for (const auto& d : u.data) line(d);
+  refs_.insert(u.data_refs.begin(), u.data_refs.end());  // `int (*fp)(void) = f;` with f in another file
   std::string text = out_.str();
   for (const auto& r : refs_)
     if (text.find("\n" + r + ":") == std::string::npos) line("\t.ref\t" + r);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,7 @@ struct IrFunc {
 struct IrUnit {
   std::vector<IrFunc> funcs;
   std::vector<std::string> data;  // assembly lines of .data/.bss (globals, strings)
+  std::set<std::string> data_refs;  // symbols those words name (the emitter declares the undefined ones .ref)
 };
 
 struct LowerOptions {

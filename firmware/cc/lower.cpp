@@ -992,6 +992,7 @@ class Lowerer {
       w.push_back(".word\t" + hex32(c30::encode_single(f).word));
     } else if (!c.sym.empty()) {
       w.push_back(".word\t" + c.sym + (c.i ? (c.i > 0 ? "+" : "") + std::to_string(c.i) : ""));
+      unit_.data_refs.insert(c.sym);
     } else {
       const int64_t i = c.is_float ? static_cast<int64_t>(std::trunc(c.f)) : c.i;
       w.push_back(".word\t" + hex32(static_cast<uint32_t>(i)));

@@ -55,6 +55,17 @@ def test_link_errors_name_the_c_function(run_tool, tmp_path):
     assert r.returncode == 1 and "crt0.asm: error: the program has no function 'main' (the start-up code calls it)" in r.stderr
 
 
+def test_an_address_in_data_of_a_function_in_another_file_links_without_warnings(run_tool, tmp_path):
+    # The initializer's symbol was not declared .ref: the assembler warned about line 17 of
+    # the generated assembly as if it were a line of the C file (found by a review).
+    (tmp_path / "a.c").write_text("int f(void);\nint (*fp)(void) = f;\nint main(void) { return fp(); }\n")
+    (tmp_path / "b.c").write_text("int f(void) { return 0; }\n")
+    r = run_tool("c30cc", "-O1", tmp_path / "a.c", tmp_path / "b.c", "-o", tmp_path / "ab.out")
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    r = run_tool("c30cc", "-O1", tmp_path / "a.c", "-o", tmp_path / "a.out")  # f nowhere: the link error alone
+    assert r.returncode == 1 and "warning" not in r.stderr and "undefined reference to 'f'" in r.stderr, r.stderr
+
+
 def test_a_define_without_a_macro_name_is_a_usage_error(run_tool, tmp_path):
     # cpp's "<command-line>: error: macro names must be identifiers" was a compile error (exit 1).
     src = tmp_path / "x.c"
