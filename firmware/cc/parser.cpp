@@ -36,6 +36,7 @@ class Parser {
       external_declaration();
       if (p_ == before) ++p_;  // guarantee progress
     }
+    if (!nesting_reported_) bound_tree_depth();
     return std::move(prog_);
   }
 
@@ -403,6 +404,8 @@ class Parser {
   Init initializer() {
     Init in;
     in.loc = tok().loc;
+    const Nesting nesting(*this);
+    if (too_deep()) return in;
     if (consume("{")) {
       in.is_list = true;
       while (!at_eof() && !is("}")) {
@@ -806,7 +809,7 @@ class Parser {
     if (consume("=")) {
       NodeP n = new_node(NK::kAssign, at);
       n->lhs = l;
-      n->rhs = assign();
+      n->rhs = nested_assign();
       return n;
     }
     for (const char* o : ops) {
@@ -814,11 +817,17 @@ class Parser {
         NodeP n = new_node(NK::kCompound, at);
         n->op = std::string(o, std::char_traits<char>::length(o) - 1);
         n->lhs = l;
-        n->rhs = assign();
+        n->rhs = nested_assign();
         return n;
       }
     }
     return l;
+  }
+  // The right side of `=` (`x = x = ...` recurses here, not through unary()).
+  NodeP nested_assign() {
+    const Nesting nesting(*this);
+    if (too_deep()) return new_node(NK::kError, tok().loc);
+    return assign();
   }
 
   // conditional = logor ("?" expr ":" conditional)?
@@ -826,6 +835,8 @@ class Parser {
     NodeP c = logor();
     const Loc at = tok().loc;
     if (!consume("?")) return c;
+    const Nesting nesting(*this);  // `c ? x : c ? x : ...` recurses here, not through unary()
+    if (too_deep()) return new_node(NK::kError, at);
     NodeP n = new_node(NK::kCond, at);
     n->cond = c;
     n->then = expr();
@@ -888,6 +899,8 @@ class Parser {
   NodeP cast() {
     if (is("(") && is_typename(1)) {
       const Loc at = tok().loc;
+      const Nesting nesting(*this);  // `(int)(int)...x` recurses here
+      if (too_deep()) return new_node(NK::kError, at);
       ++p_;
       TypeP t = type_name_();
       expect(")");
@@ -1071,6 +1084,56 @@ class Parser {
     p_ = t_.size() - 1;  // the end-of-input token
     last_error_pos_ = p_;
     return true;
+  }
+
+  // Left-associative chains (`x + x + ... + x`, `a, b, ...`, `a[0][0]...`) are
+  // built by loops, not recursion, yet the checker and the lowering recurse
+  // over the tree they make: a tree deeper than this is one error (found by
+  // fuzzing: 5000 `+ x` overflowed the stack). Measured without recursion.
+  static constexpr size_t kMaxTreeDepth = 512;
+  void bound_tree_depth() {
+    std::vector<std::pair<const Node*, size_t>> stack;
+    std::vector<std::pair<const Init*, size_t>> inits;
+    size_t deepest = 0;
+    const Node* where = nullptr;
+    auto walk_init = [&](const Init& root, size_t d0) {
+      inits.push_back({&root, d0});
+      while (!inits.empty()) {
+        const auto [in, d] = inits.back();
+        inits.pop_back();
+        if (in->expr) stack.push_back({in->expr.get(), d + 1});
+        for (const Init& c : in->list) inits.push_back({&c, d + 1});
+      }
+    };
+    auto walk = [&]() {
+      while (!stack.empty()) {
+        const auto [n, d] = stack.back();
+        stack.pop_back();
+        if (d > deepest) {
+          deepest = d;
+          where = n;
+        }
+        for (const NodeP* c : {&n->lhs, &n->rhs, &n->cond, &n->then, &n->els, &n->init, &n->inc, &n->body}) {
+          if (*c) stack.push_back({c->get(), d + 1});
+        }
+        for (const NodeP& c : n->list) {
+          if (c) stack.push_back({c.get(), d + 1});
+        }
+        if (n->kind == NK::kDecl && n->var && n->var->has_init) walk_init(n->var->init, d);
+      }
+    };
+    for (const auto& g : prog_.globals) {
+      if (g->has_init) walk_init(g->init, 0);
+      walk();
+    }
+    for (const auto& f : prog_.funcs) {
+      if (f->body) stack.push_back({f->body.get(), 1});
+      walk();
+    }
+    if (deepest > kMaxTreeDepth) {
+      ctx_.error(where->loc, "an expression or statement " + std::to_string(deepest) + " levels deep (at most " +
+                                 std::to_string(kMaxTreeDepth) + ": split it, e.g. into partial sums)");
+    }
   }
 
   Context& ctx_;

@@ -215,6 +215,25 @@ TEST_CASE("diagnostics: nesting beyond 256 levels is one error, not a stack over
   CHECK(diagnostics_of(nested(2000, "(", ")")) == "t.c:1:278" + msg);
   CHECK(diagnostics_of(nested(3000, "-(", ")")) == "t.c:1:278" + msg);
   CHECK(diagnostics_of(nested(200, "(", ")")).empty());  // C asks for 63; the bound is well above that
+  // Right-recursive chains recurse in the parser without unary(): bounded the same way.
+  const auto chain = [](int n, const std::string& link) {
+    std::string s = "int f(int x) { return x";
+    for (int i = 0; i < n; ++i) s += link;
+    return s + "; }";
+  };
+  for (const char* link : {"=x", "?x:x"}) {
+    INFO(link);
+    const std::string d = diagnostics_of(chain(3000, link));
+    CHECK(d.find(msg.substr(2)) != std::string::npos);
+    CHECK(std::count(d.begin(), d.end(), '\n') == 1);
+  }
+  CHECK(diagnostics_of("int f(int x) { return " + [] { std::string c; for (int i = 0; i < 3000; ++i) c += "(int)"; return c; }() +
+                       "x; }").find(msg.substr(2)) != std::string::npos);
+  // Left-associative chains are loops in the parser but recursion in the passes after it
+  // (5000 `+ x` overflowed the checker's stack, found by fuzzing): the tree's depth is bounded.
+  CHECK(diagnostics_of(chain(5000, "+x")) ==
+        "t.c:1:25: error: an expression or statement 5003 levels deep (at most 512: split it, e.g. into partial sums)\n");
+  CHECK(diagnostics_of(chain(400, "+x")).empty());
   std::string blocks = "void f(void) { ";
   for (int i = 0; i < 1000; ++i) blocks += "{ ";
   CHECK(diagnostics_of(blocks).find("nested more than 256 levels deep") != std::string::npos);
