@@ -36,6 +36,7 @@ struct Context {
   DiagnosticList diags{20};  // as c30as: later errors are mostly cascades
   int file_index(const std::string& name);
   const std::string* line_text(int file, uint32_t line);
+  uint32_t line_count(int file);  // lines of the original text kept for `file` (0: none)
   void error(Loc at, std::string message);
   void warning(Loc at, std::string message);
   // "<construct> is not supported by c30cc"

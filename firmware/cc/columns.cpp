@@ -7,6 +7,7 @@
 // diagnostic can say so. Example: with `#define F(a) ((a) + yy)`, the line
 // `return F(v) + zz;` arrives as `return ((v) + yy) + zz;`; `return` and
 // `+ zz ;` keep their columns and `( ( v ) + yy` point at `F`.
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 
@@ -120,9 +121,13 @@ void place_columns(Context& ctx, std::vector<Token>& tokens) {
         next_line = 1;
         in_comment = false;
       }
-      for (; next_line < at.line; ++next_line) {  // lines without tokens of their own: only their comments matter
+      // Lines without tokens of their own: only their comments matter. (Only
+      // lines the file has: `#line 2147483647` had this count to 2^31.)
+      const uint32_t have = std::min(at.line, ctx.line_count(at.file) + 1);
+      for (; next_line < have; ++next_line) {
         if (const std::string* skipped = ctx.line_text(at.file, next_line)) tokens_of(*skipped, in_comment);
       }
+      next_line = std::max(next_line, at.line);
       if (const std::string* text = ctx.line_text(at.file, at.line)) {
         place_line(tokens_of(*text, in_comment), tokens, first, last);
         next_line = at.line + 1;

@@ -35,6 +35,12 @@ const std::string* Context::line_text(int file, uint32_t line) {
   return &it->second[line - 1];
 }
 
+uint32_t Context::line_count(int file) {
+  if (file < 0 || static_cast<size_t>(file) >= files.size()) return 0;
+  auto it = lines.find(files[static_cast<size_t>(file)]);
+  return it == lines.end() ? 0 : static_cast<uint32_t>(it->second.size());
+}
+
 static SourceLocation where(Context& ctx, Loc at) {
   SourceLocation s;
   if (at.file >= 0 && static_cast<size_t>(at.file) < ctx.files.size()) s.file = ctx.files[static_cast<size_t>(at.file)];

@@ -188,6 +188,11 @@ TEST_CASE("diagnostics: cpp's messages come out once, as ours", "[cc][diag]") {
   CHECK(c30::format_diagnostic(r.diagnostics.all()[0]) == "<command-line>: error: macro names must be identifiers");
 }
 
+TEST_CASE("diagnostics: a #line near 2^31 is placed at once, not after counting to it", "[cc][diag]") {
+  // The column pass visited every line number up to the directive's (20 s; found by fuzzing).
+  CHECK(diagnostics_of("#line 2147483647\nint x;\nint y = ;\n") == "t.c:2147483648:9: error: expected an expression before ';'\n");
+}
+
 TEST_CASE("diagnostics: a struct member that does not start with a type is one error, not a hang", "[cc][diag]") {
   // The member loop did not advance on such a token and ran forever (found by fuzzing).
   CHECK(diagnostics_of("struct S { 1 }; int x;") == "t.c:1:12: error: expected a member declaration (a type, then a name)\n");
