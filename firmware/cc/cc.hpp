@@ -108,6 +108,9 @@ inline bool is_pointer(const Type& t) { return t.kind == TK::kPtr; }
 inline bool is_scalar(const Type& t) { return is_arith(t) || is_pointer(t); }
 bool is_unsigned_int(const Type& t);
 int size_words(const Type& t);  // every scalar is one 32-bit word
+// No object can be larger than the C30's 24-bit address space: the parser
+// refuses bigger arrays and structs, so no size computation overflows.
+inline constexpr int64_t kMaxObjectWords = 0xFFFFFF;
 // A struct not (yet) defined, or an array of one: it has no size (0 words would be a lie).
 bool has_incomplete_struct(const Type& t);
 // Why `sizeof` cannot be applied to t (void, a function, an incomplete type), or "" when it can.

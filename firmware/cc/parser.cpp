@@ -48,6 +48,9 @@ class Parser {
     const Token& t = tok(k);
     return (t.kind == Tok::kPunct || t.kind == Tok::kKeyword) && t.text == s;
   }
+  void too_large(const Loc& at, int64_t words) {
+    ctx_.error(at, "object too large: " + std::to_string(words) + " words (at most 0xFFFFFF: the C30 addresses 16M words)");
+  }
   bool consume(const char* s) {
     if (is(s)) { ++p_; return true; }
     return false;
@@ -262,7 +265,11 @@ class Parser {
           if (has_incomplete_struct(*mt)) ctx_.error(nloc, "field '" + name + "' has incomplete type");
           if (def->find(name)) ctx_.error(nloc, "duplicate member '" + name + "'");
           def->members.push_back({name, mt, offset, nloc});
-          offset += size_words(*mt);
+          if (int64_t{offset} + size_words(*mt) > kMaxObjectWords) {
+            too_large(nloc, int64_t{offset} + size_words(*mt));
+          } else {
+            offset += size_words(*mt);
+          }
         } while (consume(","));
         expect(";");
       }
@@ -372,19 +379,26 @@ class Parser {
       if (ty->kind == TK::kArray) ctx_.error(tok().loc, "function cannot return an array");
       return f;
     }
-    if (consume("[")) {
+    if (is("[")) {
+      const Loc lbracket = tok().loc;
+      ++p_;
       int len = -1;
       if (!is("]")) {
         const Loc at = tok().loc;
         const size_t errors = ctx_.diags.error_count();
         const int64_t n = const_expr();
         if (n <= 0 && ctx_.diags.error_count() == errors) ctx_.error(at, "array size must be positive");
-        len = static_cast<int>(n);
+        len = n > kMaxObjectWords ? 1 : static_cast<int>(n);
+        if (n > kMaxObjectWords) too_large(at, n);
       }
       expect("]");
       auto std_params = last_params_;
       ty = type_suffix(ty);
       last_params_ = std_params;
+      if (len > 0 && int64_t{len} * size_words(*ty) > kMaxObjectWords) {
+        too_large(lbracket, int64_t{len} * size_words(*ty));
+        len = 1;  // no later pass multiplies the size out
+      }
       return array_of(ty, len);
     }
     return ty;

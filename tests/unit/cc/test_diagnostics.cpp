@@ -243,3 +243,17 @@ TEST_CASE("diagnostics: nesting beyond 256 levels is one error, not a stack over
   for (int i = 0; i < 1000; ++i) blocks += "{ ";
   CHECK(diagnostics_of(blocks).find("nested more than 256 levels deep") != std::string::npos);
 }
+
+TEST_CASE("diagnostics: an object larger than the C30's address space is one error, not a hang", "[cc][diag]") {
+  // int a[65536][65536] multiplied out to 2^32 words in a 32-bit int and then
+  // hung in the lowering's per-word walk (found by a fuzzing review).
+  const std::string msg = " words (at most 0xFFFFFF: the C30 addresses 16M words)\n";
+  CHECK(diagnostics_of("int a[65536][65536];") == "t.c:1:6: error: object too large: 4294967296" + msg);
+  CHECK(diagnostics_of("float m[4096][4096];") == "t.c:1:8: error: object too large: 16777216" + msg);
+  CHECK(diagnostics_of("int a[16777216];") == "t.c:1:7: error: object too large: 16777216" + msg);
+  CHECK(diagnostics_of("struct S { int a[10000000]; int b[10000000]; } s;") ==
+        "t.c:1:33: error: object too large: 20000000" + msg);
+  CHECK(diagnostics_of("int f(void) { int a[4096][4097]; return a[1][2]; }") ==
+        "t.c:1:20: error: object too large: 16781312" + msg);
+  CHECK(diagnostics_of("int a[16777215];").empty());  // the bound itself (the linker then says where it does not fit)
+}
