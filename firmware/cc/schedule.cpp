@@ -206,6 +206,8 @@ int stalls(const Ins& x, const Ins* p1, const Ins* p2) {
   return 0;
 }
 
+constexpr size_t kScheduleWindow = 256;
+
 // Reorders block [b, e) of `v` (no barrier inside) to cut the stalls.
 void schedule_block(std::vector<Ins>& v, size_t b, size_t e, const Ins* h1, const Ins* h2) {
   const size_t n = e - b;
@@ -229,6 +231,17 @@ void schedule_block(std::vector<Ins>& v, size_t b, size_t e, const Ins* h1, cons
     for (size_t j = 0; j < w; ++j) if (writes_fl(j)) before[j][w] = true;
     for (size_t j = k + 1; j < n && k < n; ++j) if (writes_fl(j)) before[k][j] = true;
   }
+  // An instruction is ready when every one it must follow is placed: count
+  // them once, so each step is a scan of the block, not of the whole matrix
+  // (which made a block of a few thousand instructions take minutes).
+  std::vector<size_t> waiting_for(n, 0);
+  std::vector<std::vector<size_t>> followers(n);
+  for (size_t j = 0; j < n; ++j)
+    for (size_t k = j + 1; k < n; ++k)
+      if (before[j][k]) {
+        ++waiting_for[k];
+        followers[j].push_back(k);
+      }
   std::vector<bool> done(n, false);
   std::vector<Ins> out;
   out.reserve(n);
@@ -238,15 +251,13 @@ void schedule_block(std::vector<Ins>& v, size_t b, size_t e, const Ins* h1, cons
     size_t best = SIZE_MAX;
     int best_cost = 99;
     for (size_t k = 0; k < n; ++k) {
-      if (done[k]) continue;
-      bool ready = true;
-      for (size_t j = 0; j < n && ready; ++j) if (!done[j] && before[j][k]) ready = false;
-      if (!ready) continue;
+      if (done[k] || waiting_for[k] != 0) continue;
       // fewest stalls; among equals an address-register write first (its users come later)
       const int c = 2 * stalls(v[b + k], p1, p2) + (v[b + k].exec_writes ? 0 : 1);
       if (c < best_cost) { best_cost = c; best = k; }
     }
     done[best] = true;
+    for (size_t k : followers[best]) --waiting_for[k];
     out.push_back(v[b + best]);
     p2 = p1;
     p1 = &out.back();
@@ -392,6 +403,10 @@ void schedule(std::vector<std::string>& lines) {
     if (v[b].barrier) { ++b; continue; }
     size_t e = b;
     while (e < v.size() && !v[e].barrier) ++e;
+    // A long run is scheduled in windows: stalls look two instructions back,
+    // so a window loses next to nothing, and the work stays linear in the
+    // run's length (the dependence matrix is quadratic in the window's).
+    e = std::min(e, b + kScheduleWindow);
     const Ins* h1 = b > 0 && !v[b - 1].mn.empty() ? &v[b - 1] : nullptr;
     const Ins* h2 = b > 1 && h1 && !v[b - 2].mn.empty() ? &v[b - 2] : nullptr;
     schedule_block(v, b, e, h1, h2);

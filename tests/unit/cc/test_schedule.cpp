@@ -100,3 +100,30 @@ TEST_CASE("schedule: adjacent loads (or a load then a store) in parallel form", 
   CHECK(!has(f, "CMPI"));
   check_runs(kDivLoop);
 }
+
+TEST_CASE("schedule: a straight run of thousands of instructions is scheduled in windows, and stays right", "[opt][schedule]") {
+  // 2000 stores in one block took 30 s at -O2 (the ready test rescanned the
+  // whole dependence matrix each step); runs now go in 256-instruction
+  // windows. The program computes a chain through memory whose value the
+  // host works out with the same wrapping arithmetic.
+  std::string body;
+  uint32_t v[61] = {};
+  for (int i = 0; i < 61; ++i) v[i] = static_cast<uint32_t>(i * 3 + 1);
+  for (int i = 0; i < 1200; ++i) {
+    const int a = (i * 7) % 61, b = (i * 3 + 5) % 61, c = (i * 11 + 2) % 61;
+    body += "  v[" + std::to_string(a) + "] = v[" + std::to_string(b) + "] + (v[" + std::to_string(c) + "] ^ " +
+            std::to_string(i) + ");\n";
+    v[a] = v[b] + (v[c] ^ static_cast<uint32_t>(i));
+  }
+  uint32_t sum = 0;
+  for (uint32_t x : v) sum += x;
+  std::string init;
+  for (int i = 0; i < 61; ++i) init += "  v[" + std::to_string(i) + "] = " + std::to_string(i * 3 + 1) + ";\n";
+  const std::string src = "unsigned v[61];\nvoid chain(void) {\n" + body +
+                          "}\nint main(void) {\n  unsigned s = 0; int i;\n" + init +
+                          "  chain();\n  for (i = 0; i < 61; i++) s += v[i];\n  return s == " + std::to_string(sum) +
+                          "u ? 0 : 1;\n}\n";
+  const std::string f = function_text(assembly_of(src, 2), "_chain");
+  CHECK(count(f, "\n") > 2400);  // one block, much longer than a window
+  check_runs(src);
+}
