@@ -291,7 +291,7 @@ uint32_t Cpu::read_bus(uint32_t address) {
   Access a;
   const uint32_t v = bus_.read(address, cycle_, &a);
   peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.synchronise;
-  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, v, false, a};
+  record_access(address, v, false, a);
   return v;
 }
 
@@ -300,7 +300,8 @@ void Cpu::write_bus(uint32_t address, uint32_t value) {
   Access a;
   bus_.write(address, value, cycle_, &a);
   peripheral_touched_ |= a.resource == Resource::kPeripheralBus || a.synchronise;
-  if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, value, true, a};
+  record_access(address, value, true, a);
+  info_.bus_control_write |= address == Bus::kPrimaryBusControl || address == Bus::kExpansionBusControl;
 }
 
 // The SP update of PUSH/POP/CALL/RETS happens in the decode stage (UG 8-2).

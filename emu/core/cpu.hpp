@@ -52,12 +52,29 @@ struct MemoryAccess {
   Access where{};
 };
 
+// An access as the cycle model's segment memo keys it (TimingKey::accesses):
+// 13 bits, the resource, the direction and the wait states. The CPU packs
+// each access as it records it (StepInfo::access_key), so the key needs no
+// walk over the log.
+struct AccessKey {
+  static constexpr unsigned kBits = 13, kWriteBit = 4, kWaitShift = 5;
+  static uint64_t of(Access where, bool write) {
+    return uint64_t{static_cast<uint8_t>(where.resource)} | (uint64_t{write} << kWriteBit) |
+           (uint64_t{where.wait_states} << kWaitShift);
+  }
+};
+
 struct StepInfo {
   uint32_t pc = 0;
   uint32_t word = 0;
   const isa::InstructionRow* row = nullptr;
   std::array<MemoryAccess, 4> accesses{};
   uint8_t access_count = 0;
+  uint64_t access_key = 0;          // accesses[i] as AccessKey::of() at bit AccessKey::kBits * i
+  // A write to a bus-control register: it changes how later fetches are
+  // timed from a cycle of its own (PipelineModel::fetch_timing), which the
+  // segment memo does not cover.
+  bool bus_control_write = false;
   uint32_t registers_written = 0;   // bit n = register n, written by the execute stage
   uint32_t decode_writes = 0;       // AR/SP updates made by the decode stage (addressing, PUSH/POP)
   uint32_t address_registers_used = 0;  // registers the decode stage used for addressing
@@ -173,14 +190,12 @@ class Cpu {
   uint32_t read_data(uint32_t address) {
     address &= 0x00FFFFFFu;
     if (const uint32_t* ram = bus_.internal_ram(address)) {
-      if (info_.access_count < info_.accesses.size()) {
-        info_.accesses[info_.access_count++] = {address, *ram, false, {Bus::ram_block(address), 0}};
-      }
+      record_access(address, *ram, false, {Bus::ram_block(address), 0});
       return *ram;
     }
     Access where;
     if (const uint32_t* w = bus_.plain_external(address, where)) {  // plain memory: no side effects either
-      if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, *w, false, where};
+      record_access(address, *w, false, where);
       return *w;
     }
     return read_bus(address);
@@ -189,15 +204,13 @@ class Cpu {
     address &= 0x00FFFFFFu;
     if (uint32_t* ram = bus_.internal_ram(address)) {
       *ram = value;
-      if (info_.access_count < info_.accesses.size()) {
-        info_.accesses[info_.access_count++] = {address, value, true, {Bus::ram_block(address), 0}};
-      }
+      record_access(address, value, true, {Bus::ram_block(address), 0});
       return;
     }
     Access where;
     if (uint32_t* w = bus_.plain_external(address, where)) {
       *w = value;
-      if (info_.access_count < info_.accesses.size()) info_.accesses[info_.access_count++] = {address, value, true, where};
+      record_access(address, value, true, where);
       return;
     }
     write_bus(address, value);
@@ -255,11 +268,22 @@ class Cpu {
   void finish_instruction(uint32_t next_pc);
   void report_bus_faults();
   // Clears what step() fills in (the access log is only valid up to access_count).
+  // The step's log of its first four accesses (more are not timed: no C30
+  // instruction makes more), and their key.
+  [[gnu::always_inline]] void record_access(uint32_t address, uint32_t value, bool write, Access where) {
+    const uint8_t i = info_.access_count;
+    if (i >= info_.accesses.size()) return;
+    info_.accesses[i] = {address, value, write, where};
+    info_.access_key |= AccessKey::of(where, write) << (AccessKey::kBits * i);
+    info_.access_count = static_cast<uint8_t>(i + 1);
+  }
   void reset_step_info() {
     info_.pc = 0;
     info_.word = 0;
     info_.row = nullptr;
     info_.access_count = 0;
+    info_.access_key = 0;
+    info_.bus_control_write = false;
     info_.registers_written = 0;
     info_.decode_writes = 0;
     info_.address_registers_used = 0;

@@ -94,13 +94,21 @@ class PipelineModel {
   // Cycles before this are final: the next instruction's fetch, and so every
   // later access, cannot start before the last one's decode stage (or an idle
   // restart).
-  uint64_t settled() const { return std::max(last_.decode, fetch_barrier_); }
+  uint64_t settled() const {
+    if (memo_state_ == MemoState::kReplay) {  // replay() keeps only the completion
+      const TimingMemo::Node& n = memo_[memo_node_];
+      return memo_wake_ + std::max(n.decode, n.barrier);
+    }
+    return std::max(last_.decode, fetch_barrier_);
+  }
   const CycleStats& stats() const {
     sync_stats();
     return stats_;
   }
   // Stall cycles of the most recent retire(), by cause.
-  const std::array<uint16_t, static_cast<size_t>(StallCause::kCount)>& last_stalls() const { return last_stalls_; }
+  const std::array<uint16_t, static_cast<size_t>(StallCause::kCount)>& last_stalls() const {
+    return memo_state_ == MemoState::kReplay ? memo_[memo_node_].stalls : last_stalls_;
+  }
 
  private:
   struct Timing {
@@ -179,15 +187,11 @@ class PipelineModel {
   enum class MemoState : uint8_t { kOff, kRecord, kReplay };
   void begin_segment(uint64_t wake);
   void replay(uint32_t node) {
-    const TimingMemo::Node& n = memo_[node];
-    const uint64_t w = memo_wake_;
-    // Only what is read before the segment ends or rebuild() restores the rest:
-    // now(), settled(), and idle_until()'s test.
-    last_.decode = w + n.decode;
-    last_.done = w + n.done;
-    fetch_barrier_ = w + n.barrier;
-    last_stalls_ = n.stalls;
-    memo_node_ = node;  // the statistics are the node's sums (sync_stats)
+    // Only what is read before the segment ends or rebuild() restores the
+    // rest: the completion (now(), idle_until()'s test); settled(),
+    // last_stalls() and the statistics read the node itself (sync_stats).
+    last_.done = memo_wake_ + memo_[node].done;
+    memo_node_ = node;
     ++memo_counts_.replayed;
   }
   [[gnu::noinline]] void rebuild();

@@ -20,12 +20,13 @@ StepInfo TimingKey::step_info(const isa::InstructionRow* row) const {
   s.address_registers_used = (registers & 0xFFFFu) << kGroupRegistersShift;
   s.registers_written = (registers >> 16) << kGroupRegistersShift;
   for (uint8_t i = 0; i < s.access_count; ++i) {
-    const uint64_t bits = accesses >> (kAccessBits * i);
+    const uint64_t bits = accesses >> (AccessKey::kBits * i);
     MemoryAccess& a = s.accesses[i];
     a.where.resource = static_cast<Resource>(bits & 15u);
-    a.write = (bits >> kAccessWriteBit) & 1u;
-    a.where.wait_states = static_cast<uint8_t>((bits >> kAccessWaitShift) & 0xFFu);
+    a.write = (bits >> AccessKey::kWriteBit) & 1u;
+    a.where.wait_states = static_cast<uint8_t>((bits >> AccessKey::kWaitShift) & 0xFFu);
   }
+  s.access_key = accesses;
   s.retired = true;
   return s;
 }

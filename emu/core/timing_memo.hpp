@@ -83,8 +83,8 @@ struct TimingKey {
   static constexpr uint32_t kCacheBits = st::kCF | st::kCE;
   static_assert(kCacheBits == 3u << 10);
   static_assert(kFetchWaitShift + 8 <= kCacheBitsAt && kCacheBitsAt + 2 < 63, "kWordHeadKnown is outside the head");
-  // accesses: 13 bits an access.
-  static constexpr unsigned kAccessBits = 13, kAccessWriteBit = 4, kAccessWaitShift = 5;
+  // accesses: AccessKey's 13 bits an access (packed by the CPU as it records them).
+  static_assert(AccessKey::kBits * 4 <= 64);
   // registers: the registers of the conflict groups (bits 8-20 of a register
   // mask: AR0-7, DP, IR0, IR1, BK, SP) as they are, 16 bits each; the model
   // only asks for their groups, but keeping them is cheaper than mapping.
@@ -95,7 +95,8 @@ struct TimingKey {
 
 inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
   static_assert(static_cast<size_t>(Resource::kNone) < 16 && std::tuple_size_v<decltype(step.accesses)> == 4);
-  if (step.wait_cycles != 0) return false;
+  // A bus-control write is not covered (StepInfo::bus_control_write).
+  if (step.wait_cycles != 0 || step.bus_control_write) return false;
   uint64_t head;
   if (step.key_word_head & kWordHeadKnown) [[likely]] {  // batch_head(): fetched included, no interrupt entry
     head = step.key_word_head & ~kWordHeadKnown;
@@ -106,18 +107,8 @@ inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
   }
   head |= uint64_t{step.access_count} << kAccessCountShift;
   head |= uint64_t{st & kCacheBits} << (kCacheBitsAt - 10);
-  uint64_t accesses = 0;
-  for (uint8_t i = 0; i < step.access_count; ++i) {
-    const MemoryAccess& a = step.accesses[i];
-    // A bus-control write changes how later fetches are timed from a cycle of
-    // its own (PipelineModel::fetch_timing): not covered.
-    if (a.write && (a.address == Bus::kPrimaryBusControl || a.address == Bus::kExpansionBusControl)) return false;
-    const uint64_t bits = uint64_t{static_cast<uint8_t>(a.where.resource)} | (uint64_t{a.write} << kAccessWriteBit) |
-                          (uint64_t{a.where.wait_states} << kAccessWaitShift);
-    accesses |= bits << (kAccessBits * i);
-  }
   key.head = head;
-  key.accesses = accesses;
+  key.accesses = step.access_key;
   key.registers = ((step.address_registers_used & kAnyRegisterGroup) >> kGroupRegistersShift) |
                   (((step.registers_written & kAnyRegisterGroup) >> kGroupRegistersShift) << 16);
   return true;
