@@ -22,15 +22,8 @@ constexpr uint32_t kInterruptMask = 0x7FF;
 // entry or a wait: the fields the pipeline model reads, none left from the
 // previous step.
 [[gnu::always_inline]] inline void Cpu::begin_timed_record(const Predecoded& p, uint32_t pc, bool fetched) {
-  reset_step_info();
-  info_.pc = pc;
-  info_.word = p.word;
-  info_.row = p.decoded.row;
-  info_.fetched = fetched;
-  info_.retired = true;
   refresh_fetch_timing(p, pc);
-  info_.fetch_where = p.fetch_where;
-  info_.key_word_head = TimingKey::batch_head(p.key_word_head, fetched);
+  begin_step_info(pc, p.word, p.decoded.row, fetched, true, p.fetch_where, TimingKey::batch_head(p.key_word_head, fetched));
 }
 
 // Executes a record the batch has checked (no interrupt, interlock or

@@ -65,30 +65,32 @@ struct AccessKey {
 };
 
 struct StepInfo {
+  // (Laid out so that the fields a step starts from zero are adjacent: the
+  // compiler clears them with a few wide stores, once per instruction.)
   uint32_t pc = 0;
   uint32_t word = 0;
   const isa::InstructionRow* row = nullptr;
   std::array<MemoryAccess, 4> accesses{};
-  uint8_t access_count = 0;
   uint64_t access_key = 0;          // accesses[i] as AccessKey::of() at bit AccessKey::kBits * i
+  // TimingKey::batch_head() of a step a cycle-mode batch ran from its record
+  // (which keeps the word's part), or 0: the key computes its head itself.
+  uint64_t key_word_head = 0;
+  uint32_t registers_written = 0;   // bit n = register n, written by the execute stage
+  uint32_t decode_writes = 0;       // AR/SP updates made by the decode stage (addressing, PUSH/POP)
+  uint32_t address_registers_used = 0;  // registers the decode stage used for addressing
+  uint32_t wait_cycles = 0;          // interlocked-handshake waiting
+  uint8_t access_count = 0;
+  uint8_t interrupt_accesses = 0;   // accesses[0..n) belong to the interrupt entry
   // A write to a bus-control register: it changes how later fetches are
   // timed from a cycle of its own (PipelineModel::fetch_timing), which the
   // segment memo does not cover.
   bool bus_control_write = false;
-  uint32_t registers_written = 0;   // bit n = register n, written by the execute stage
-  uint32_t decode_writes = 0;       // AR/SP updates made by the decode stage (addressing, PUSH/POP)
-  uint32_t address_registers_used = 0;  // registers the decode stage used for addressing
-  uint8_t interrupt_accesses = 0;   // accesses[0..n) belong to the interrupt entry
-  Access fetch_where{};             // where the instruction word was fetched from (step() only)
-  // TimingKey::batch_head() of a step a cycle-mode batch ran from its record
-  // (which keeps the word's part), or 0: the key computes its head itself.
-  uint64_t key_word_head = 0;
-  bool fetched = true;              // false for RPTS repetitions (fetched once, UG 7-2)
-  bool retired = false;             // false while an interlocked instruction waits
   bool took_branch = false;          // PC changed by this instruction (not counting delay)
   bool interrupt_taken = false;      // an interrupt was entered before this instruction
   bool repeated = false;             // an RPTS/RPTB iteration re-executed this instruction
-  uint32_t wait_cycles = 0;          // interlocked-handshake waiting
+  bool fetched = true;              // false for RPTS repetitions (fetched once, UG 7-2)
+  bool retired = false;             // false while an interlocked instruction waits
+  Access fetch_where{};             // where the instruction word was fetched from (step() only)
 };
 
 struct Fault {
@@ -277,24 +279,29 @@ class Cpu {
     info_.access_key |= AccessKey::of(where, write) << (AccessKey::kBits * i);
     info_.access_count = static_cast<uint8_t>(i + 1);
   }
-  void reset_step_info() {
-    info_.pc = 0;
-    info_.word = 0;
-    info_.row = nullptr;
-    info_.access_count = 0;
+  void reset_step_info() { begin_step_info(0, 0, nullptr, true, false, Access{}, 0); }
+  // Every field the model reads, each written once (the step's accesses and
+  // register notes start empty).
+  [[gnu::always_inline]] void begin_step_info(uint32_t pc, uint32_t word, const isa::InstructionRow* row, bool fetched,
+                                              bool retired, Access fetch_where, uint64_t key_word_head) {
+    info_.pc = pc;
+    info_.word = word;
+    info_.row = row;
     info_.access_key = 0;
-    info_.bus_control_write = false;
+    info_.key_word_head = key_word_head;
     info_.registers_written = 0;
     info_.decode_writes = 0;
     info_.address_registers_used = 0;
+    info_.wait_cycles = 0;
+    info_.access_count = 0;
     info_.interrupt_accesses = 0;
-    info_.key_word_head = 0;
-    info_.fetched = true;
-    info_.retired = false;
+    info_.bus_control_write = false;
     info_.took_branch = false;
     info_.interrupt_taken = false;
     info_.repeated = false;
-    info_.wait_cycles = 0;
+    info_.fetched = fetched;
+    info_.retired = retired;
+    info_.fetch_where = fetch_where;
   }
   bool halts_here(const isa::DecodedInstruction& d) const;
   const char* forbidden_here(const isa::DecodedInstruction& d) const;

@@ -17,8 +17,8 @@ StepInfo TimingKey::step_info(const isa::InstructionRow* row) const {
   s.access_count = static_cast<uint8_t>((head >> kAccessCountShift) & 7u);
   s.fetch_where.resource = static_cast<Resource>((head >> kFetchResourceShift) & 15u);
   s.fetch_where.wait_states = static_cast<uint8_t>((head >> kFetchWaitShift) & 0xFFu);
-  s.address_registers_used = (registers & 0xFFFFu) << kGroupRegistersShift;
-  s.registers_written = (registers >> 16) << kGroupRegistersShift;
+  s.address_registers_used = static_cast<uint32_t>(registers >> 32);
+  s.registers_written = static_cast<uint32_t>(registers);
   for (uint8_t i = 0; i < s.access_count; ++i) {
     const uint64_t bits = accesses >> (AccessKey::kBits * i);
     MemoryAccess& a = s.accesses[i];

@@ -45,7 +45,11 @@ inline constexpr uint32_t kAnyRegisterGroup = kRegisterGroups[0] | kRegisterGrou
 struct TimingKey {
   uint64_t head = 0;       // pc, timing class, flags, fetch resource and wait states, ST's cache bits
   uint64_t accesses = 0;   // up to four accesses: resource, direction, wait states
-  uint32_t registers = 0;  // the group registers addressed with (low half) and written (high half)
+  // The registers addressed with (high half) and written (low half), whole
+  // masks: the model asks only about the conflict groups', but the masks as
+  // they are cost nothing to pack (a path that differs only in which R0-R7
+  // it writes is told apart for nothing, which is never wrong).
+  uint64_t registers = 0;
 
   bool operator==(const TimingKey& o) const {
     return head == o.head && accesses == o.accesses && registers == o.registers;
@@ -85,12 +89,6 @@ struct TimingKey {
   static_assert(kFetchWaitShift + 8 <= kCacheBitsAt && kCacheBitsAt + 2 < 63, "kWordHeadKnown is outside the head");
   // accesses: AccessKey's 13 bits an access (packed by the CPU as it records them).
   static_assert(AccessKey::kBits * 4 <= 64);
-  // registers: the registers of the conflict groups (bits 8-20 of a register
-  // mask: AR0-7, DP, IR0, IR1, BK, SP) as they are, 16 bits each; the model
-  // only asks for their groups, but keeping them is cheaper than mapping.
-  static constexpr unsigned kGroupRegistersShift = 8;
-  static_assert((kAnyRegisterGroup >> kGroupRegistersShift) <= 0xFFFFu &&
-                (kAnyRegisterGroup & ((1u << kGroupRegistersShift) - 1)) == 0);
 };
 
 inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
@@ -109,8 +107,7 @@ inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
   head |= uint64_t{st & kCacheBits} << (kCacheBitsAt - 10);
   key.head = head;
   key.accesses = step.access_key;
-  key.registers = ((step.address_registers_used & kAnyRegisterGroup) >> kGroupRegistersShift) |
-                  (((step.registers_written & kAnyRegisterGroup) >> kGroupRegistersShift) << 16);
+  key.registers = (uint64_t{step.address_registers_used} << 32) | step.registers_written;
   return true;
 }
 
