@@ -23,7 +23,8 @@ constexpr uint32_t kInterruptMask = 0x7FF;
 // previous step.
 [[gnu::always_inline]] inline void Cpu::begin_timed_record(const Predecoded& p, uint32_t pc, bool fetched) {
   refresh_fetch_timing(p, pc);
-  begin_step_info(pc, p.word, p.decoded.row, fetched, true, p.fetch_where, TimingKey::batch_head(p.key_word_head, fetched));
+  begin_step_info(pc, p.word, p.decoded.row, fetched, true, p.fetch_where, TimingKey::batch_head(p.key_word_head, fetched),
+                  p.address_registers, p.decode_write_mask);
 }
 
 // Executes a record the batch has checked (no interrupt, interlock or
@@ -41,7 +42,7 @@ template <bool kTimed>
   next_pc_ = (pc + 1) & kLow24;
   jumped_ = false;
   delay_armed_ = false;
-  ExecContext ctx(*this, p);
+  ExecContext ctx(*this, p, false);  // noted above; a functional run reads no notes
   p.handler(ctx);
 }
 

@@ -279,19 +279,21 @@ class Cpu {
     info_.access_key |= AccessKey::of(where, write) << (AccessKey::kBits * i);
     info_.access_count = static_cast<uint8_t>(i + 1);
   }
-  void reset_step_info() { begin_step_info(0, 0, nullptr, true, false, Access{}, 0); }
+  void reset_step_info() { begin_step_info(0, 0, nullptr, true, false, Access{}, 0, 0, 0); }
   // Every field the model reads, each written once (the step's accesses and
-  // register notes start empty).
+  // execute-stage writes start empty; a batch gives the record's address
+  // registers and decode-stage writes, which ExecContext would note).
   [[gnu::always_inline]] void begin_step_info(uint32_t pc, uint32_t word, const isa::InstructionRow* row, bool fetched,
-                                              bool retired, Access fetch_where, uint64_t key_word_head) {
+                                              bool retired, Access fetch_where, uint64_t key_word_head,
+                                              uint32_t address_registers, uint32_t decode_writes) {
     info_.pc = pc;
     info_.word = word;
     info_.row = row;
     info_.access_key = 0;
     info_.key_word_head = key_word_head;
     info_.registers_written = 0;
-    info_.decode_writes = 0;
-    info_.address_registers_used = 0;
+    info_.decode_writes = decode_writes;
+    info_.address_registers_used = address_registers;
     info_.wait_cycles = 0;
     info_.access_count = 0;
     info_.interrupt_accesses = 0;

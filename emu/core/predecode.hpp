@@ -79,7 +79,7 @@ struct Predecoded {
   // No ARn is both updated by one operand and used by another (the usual
   // case): the updates may be written as each address is formed.
   bool independent_updates = true;
-  uint32_t decode_write_mask = 0;  // the ARs the decode stage writes (StepInfo::decode_writes)
+  uint32_t decode_write_mask = 0;  // the ARs the decode stage writes (StepInfo::decode_writes), in either order
   std::array<uint32_t, isa::kMaxOperands> immediate_int{};
   std::array<Extended, isa::kMaxOperands> immediate_float{};
   isa::DecodedInstruction decoded{};

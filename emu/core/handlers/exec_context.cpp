@@ -54,8 +54,7 @@ void ExecContext::decode_stage_ordered() {
   }
   for (unsigned u = 0; u < p.update_count; ++u) {
     const unsigned k = p.update_order[u];
-    s.ar[p.memory[k].ar] = new_ar[k];
-    cpu.note_decode_write(isa::reg::kAR0 + p.memory[k].ar);
+    s.ar[p.memory[k].ar] = new_ar[k];  // (Predecoded::decode_write_mask has these ARs)
   }
 }
 

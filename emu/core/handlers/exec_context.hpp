@@ -22,9 +22,16 @@ namespace c30::core {
 class ExecContext {
  public:
   // Inline at every call site (the run loops): out of line it cost a call per instruction.
-  [[gnu::always_inline]] ExecContext(Cpu& c, const Predecoded& record) : cpu(c), s(c.state()), d(record.decoded), p(record) {
+  // `note_registers`: add the record's address registers and decode-stage
+  // writes to the step's info (a batch that wrote them with the step's other
+  // fields, or needs none, passes false).
+  [[gnu::always_inline]] ExecContext(Cpu& c, const Predecoded& record, bool note_registers = true)
+      : cpu(c), s(c.state()), d(record.decoded), p(record) {
     if (p.has_memory) decode_stage();
-    cpu.note_address_registers(p.address_registers);
+    if (note_registers) {
+      cpu.note_address_registers(p.address_registers);
+      cpu.note_decode_writes(p.decode_write_mask);
+    }
   }
 
   Cpu& cpu;
@@ -88,7 +95,6 @@ class ExecContext {
     if (!p.independent_updates) return decode_stage_ordered();
     form_address(p.memory[0]);  // at most two memory operands (parallel and three-operand forms)
     if (p.memory_count > 1) form_address(p.memory[1]);
-    cpu.note_decode_writes(p.decode_write_mask);
   }
   [[gnu::always_inline]] void form_address(const Predecoded::MemoryOperand& m) {
     using F = Predecoded::AddressForm;
