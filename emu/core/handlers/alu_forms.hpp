@@ -21,14 +21,14 @@ using FloatUnaryOp = Extended (*)(Extended, uint32_t&);
 template <IntBinaryOp Op>
 void int_binary(ExecContext& x) {
   const uint32_t a = x.read_int(1), b = x.read_int(0);
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const uint32_t r = Op(a, b, st);
   x.write_int(x.count() - 1, r, st);
 }
 
 template <IntUnaryOp Op>
 void int_unary(ExecContext& x) {
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const uint32_t r = Op(x.read_int(0), st);
   x.write_int(x.count() - 1, r, st);
 }
@@ -36,14 +36,14 @@ void int_unary(ExecContext& x) {
 template <FloatBinaryOp Op>
 void float_binary(ExecContext& x) {
   const Extended a = x.read_float(1), b = x.read_float(0);
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const Extended r = Op(a, b, st);
   x.write_float(x.count() - 1, r, st);
 }
 
 template <FloatUnaryOp Op>
 void float_unary(ExecContext& x) {
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const Extended r = Op(x.read_float(0), st);
   x.write_float(x.count() - 1, r, st);
 }

@@ -19,7 +19,7 @@ bool condition_true(const ExecContext& x) { return x.condition_true(); }
 uint32_t target(const ExecContext& x, size_t i) {
   const isa::Operand& o = x.op(i);
   switch (o.type) {
-    case isa::OperandType::kRegister: return x.s.get(o.reg) & kLow24;
+    case isa::OperandType::kRegister: return x.s().get(o.reg) & kLow24;
     case isa::OperandType::kPcRelative: return isa::pc_relative_target(x.slot(i), o, x.cpu.pc());
     default: return o.value & kLow24;
   }
@@ -31,10 +31,10 @@ uint32_t target(const ExecContext& x, size_t i) {
 bool decrement_and_test(ExecContext& x) {
   const unsigned reg = x.reg(0);
   const unsigned n = reg - isa::reg::kAR0;
-  const uint32_t ar = x.s.ar[n];
+  const uint32_t ar = x.s().ar[n];
   const uint32_t low = (ar - 1) & kLow24;
   const bool cond = condition_true(x);  // flags before this instruction
-  x.s.ar[n] = (ar & ~kLow24) | low;
+  x.s().ar[n] = (ar & ~kLow24) | low;
   x.cpu.note_address_registers(1u << reg);
   x.cpu.note_decode_write(reg);
   return cond && (low & 0x800000u) == 0;
@@ -87,7 +87,7 @@ void trapcond(ExecContext& x) {
 void reticond(ExecContext& x) {
   if (!condition_true(x)) return;
   x.cpu.jump(x.cpu.pop() & kLow24);
-  x.cpu.write_register(isa::reg::kST, x.s.st | st::kGIE);
+  x.cpu.write_register(isa::reg::kST, x.s().st | st::kGIE);
 }
 
 void retscond(ExecContext& x) {

@@ -17,55 +17,55 @@ bool condition_true(const ExecContext& x) { return x.condition_true(); }
 // LDI src, dst: N, Z from the value; V = UF = 0.
 void ldi(ExecContext& x) {
   const uint32_t v = x.read_int(0);
-  x.write_int(1, v, alu::load_flags(x.s.st, v));
+  x.write_int(1, v, alu::load_flags(x.s().st, v));
 }
 
 void ldf(ExecContext& x) {
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const Extended v = c30::ldf(x.read_float(0), st);
   x.write_float(1, v, st);
 }
 
 void lde(ExecContext& x) {
-  const Extended v = c30::lde(x.s.r[x.reg(1) & 7u], x.read_float(0));
-  x.write_float(1, v, x.s.st);
+  const Extended v = c30::lde(x.s().r[x.reg(1) & 7u], x.read_float(0));
+  x.write_float(1, v, x.s().st);
 }
 
 void ldm(ExecContext& x) {
-  const Extended v = c30::ldm(x.s.r[x.reg(1) & 7u], x.read_float(0));
-  x.write_float(1, v, x.s.st);
+  const Extended v = c30::ldm(x.s().r[x.reg(1) & 7u], x.read_float(0));
+  x.write_float(1, v, x.s().st);
 }
 
 // FIX: float source, integer destination (bits 31-0; the exponent byte stays).
 void fix(ExecContext& x) {
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const uint32_t v = c30::fix(x.read_float(0), st);
   x.write_int(x.count() - 1, v, st);
 }
 
 // FLOAT: integer source, float destination.
 void float_op(ExecContext& x) {
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const Extended v = c30::float_(x.read_int(0), st);
   x.write_float(x.count() - 1, v, st);
 }
 
 // STI src, dst: the register's bits 31-0 to memory; no flags.
-void sti(ExecContext& x) { x.cpu.write_data(x.address(1), x.s.get(x.reg(0))); }
+void sti(ExecContext& x) { x.cpu.write_data(x.address(1), x.s().get(x.reg(0))); }
 
 // STF src, dst: truncated to single precision (UG 5-13).
-void stf(ExecContext& x) { x.cpu.write_data(x.address(1), c30::stf(x.s.r[x.reg(0) & 7u])); }
+void stf(ExecContext& x) { x.cpu.write_data(x.address(1), c30::stf(x.s().r[x.reg(0) & 7u])); }
 
-void push(ExecContext& x) { x.cpu.push(x.s.get(x.reg(0))); }
-void pushf(ExecContext& x) { x.cpu.push(c30::stf(x.s.r[x.reg(0) & 7u])); }
+void push(ExecContext& x) { x.cpu.push(x.s().get(x.reg(0))); }
+void pushf(ExecContext& x) { x.cpu.push(c30::stf(x.s().r[x.reg(0) & 7u])); }
 
 void pop(ExecContext& x) {
   const uint32_t v = x.cpu.pop();
-  x.write_int(0, v, alu::load_flags(x.s.st, v));
+  x.write_int(0, v, alu::load_flags(x.s().st, v));
 }
 
 void popf(ExecContext& x) {
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const Extended v = c30::ldf(from_single(x.cpu.pop()), st);
   x.write_float(0, v, st);
 }
@@ -85,21 +85,21 @@ void ldf_cond(ExecContext& x) {
 // Compares and tests write flags whatever the register (UG 13-28).
 void cmpi(ExecContext& x) {
   const uint32_t a = x.read_int(1), b = x.read_int(0);
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   c30::cmpi(a, b, st);
   x.commit_flags(0, st);
 }
 
 void cmpf(ExecContext& x) {
   const Extended a = x.read_float(1), b = x.read_float(0);
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   c30::cmpf(a, b, st);
   x.commit_flags(0, st);
 }
 
 void tstb(ExecContext& x) {
   const uint32_t a = x.read_int(1), b = x.read_int(0);
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   c30::tstb(a, b, st);
   x.commit_flags(0, st);
 }
@@ -112,8 +112,8 @@ void subc(ExecContext& x) {
 namespace {
 template <uint32_t (*Op)(uint32_t, uint32_t&)>
 void rotate(ExecContext& x) {
-  uint32_t st = x.s.st;
-  const uint32_t v = Op(x.s.get(x.reg(0)), st);
+  uint32_t st = x.s().st;
+  const uint32_t v = Op(x.s().get(x.reg(0)), st);
   x.write_int(0, v, st);
 }
 }  // namespace
@@ -140,14 +140,14 @@ void maxspeed(ExecContext&) {}
 // acknowledge input. The CPU holds LDFI/LDII/SIGI (XF0 low) while XF1 is high
 // before they reach here (Cpu::step), so these run once the handshake allows.
 void ldfi(ExecContext& x) {
-  uint32_t st = x.s.st;
+  uint32_t st = x.s().st;
   const Extended v = c30::ldf(x.read_float(0), st);
   x.write_float(1, v, st);
 }
 
 void ldii(ExecContext& x) {
   const uint32_t v = x.read_int(0);
-  x.write_int(1, v, alu::load_flags(x.s.st, v));
+  x.write_int(1, v, alu::load_flags(x.s().st, v));
 }
 
 void stfi(ExecContext& x) {

@@ -30,10 +30,10 @@ void ExecContext::decode_stage_ordered() {
   std::array<uint32_t, isa::kMaxOperands> new_ar;
   for (unsigned k = 0; k < p.memory_count; ++k) {
     const Predecoded::MemoryOperand& m = p.memory[k];
-    const uint32_t ar = s.ar[m.ar];
+    const uint32_t ar = s().ar[m.ar];
     const uint32_t moved = (ar & ~kLow24) | ((ar + static_cast<uint32_t>(m.step)) & kLow24);
     switch (m.form) {
-      case F::kDirect: address_[m.slot] = direct_address(s, op(m.slot)); break;
+      case F::kDirect: address_[m.slot] = direct_address(s(), op(m.slot)); break;
       case F::kPlain: address_[m.slot] = ar & kLow24; break;
       case F::kOffset: address_[m.slot] = moved & kLow24; break;
       case F::kPreModify:
@@ -45,7 +45,7 @@ void ExecContext::decode_stage_ordered() {
         new_ar[k] = moved;
         break;
       case F::kGeneral: {
-        const IndirectResult r = indirect_address(s, op(m.slot), m.mode);
+        const IndirectResult r = indirect_address(s(), op(m.slot), m.mode);
         address_[m.slot] = r.address;
         new_ar[k] = r.new_value;
         break;
@@ -54,14 +54,14 @@ void ExecContext::decode_stage_ordered() {
   }
   for (unsigned u = 0; u < p.update_count; ++u) {
     const unsigned k = p.update_order[u];
-    s.ar[p.memory[k].ar] = new_ar[k];  // (Predecoded::decode_write_mask has these ARs)
+    s().ar[p.memory[k].ar] = new_ar[k];  // (Predecoded::decode_write_mask has these ARs)
   }
 }
 
 void ExecContext::form_general_address(const Predecoded::MemoryOperand& m) {
-  const IndirectResult r = indirect_address(s, op(m.slot), m.mode);
+  const IndirectResult r = indirect_address(s(), op(m.slot), m.mode);
   address_[m.slot] = r.address;
-  if (r.updates) s.ar[m.ar] = r.new_value;
+  if (r.updates) s().ar[m.ar] = r.new_value;
 }
 
 bool ExecContext::is_memory(size_t i) const {

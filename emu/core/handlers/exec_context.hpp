@@ -25,8 +25,7 @@ class ExecContext {
   // `note_registers`: add the record's address registers and decode-stage
   // writes to the step's info (a batch that wrote them with the step's other
   // fields, or needs none, passes false).
-  [[gnu::always_inline]] ExecContext(Cpu& c, const Predecoded& record, bool note_registers = true)
-      : cpu(c), s(c.state()), d(record.decoded), p(record) {
+  [[gnu::always_inline]] ExecContext(Cpu& c, const Predecoded& record, bool note_registers = true) : cpu(c), p(record) {
     if (p.has_memory) decode_stage();
     if (note_registers) {
       cpu.note_address_registers(p.address_registers);
@@ -35,20 +34,22 @@ class ExecContext {
   }
 
   Cpu& cpu;
-  CpuState& s;
-  const isa::DecodedInstruction& d;
   const Predecoded& p;
+  // The registers and the decoded instruction: found from the two above
+  // (not kept, so that building a context per instruction stores less).
+  CpuState& s() const { return cpu.state(); }
+  const isa::DecodedInstruction& d() const { return p.decoded; }
 
-  const isa::Operand& op(size_t slot) const { return d.operands.list[slot]; }
-  const isa::OperandSlot& slot(size_t i) const { return d.row->operands.slots[i]; }
-  size_t count() const { return d.operands.count; }
-  size_t first_half() const { return d.row->operands.first_half; }
+  const isa::Operand& op(size_t slot) const { return d().operands.list[slot]; }
+  const isa::OperandSlot& slot(size_t i) const { return d().row->operands.slots[i]; }
+  size_t count() const { return d().operands.count; }
+  size_t first_half() const { return d().row->operands.first_half; }
   uint8_t reg(size_t slot) const { return op(slot).reg; }
   bool is_memory(size_t slot) const;
   uint32_t address(size_t slot) const { return address_[slot]; }
 
   // The instruction's condition holds for ST as the previous instruction left it.
-  bool condition_true() const { return p.condition && isa::condition_holds(*p.condition, s.st); }
+  bool condition_true() const { return p.condition && isa::condition_holds(*p.condition, s().st); }
 
   // Source values: register, memory (direct/indirect), or immediate.
   // (The operand accessors are always inline: the link-time inliner left
@@ -84,7 +85,7 @@ class ExecContext {
         break;
       case isa::FlagRule::kAlways: break;
     }
-    s.st = st_after;
+    s().st = st_after;
   }
 
  private:
@@ -100,9 +101,9 @@ class ExecContext {
     using F = Predecoded::AddressForm;
     constexpr uint32_t kLow24 = 0x00FFFFFFu;
     if (m.form == F::kDirect) {
-      address_[m.slot] = direct_address(s, op(m.slot));
+      address_[m.slot] = direct_address(s(), op(m.slot));
     } else if (m.form != F::kGeneral) {  // the displacement forms: no branch on which
-      uint32_t& ar = s.ar[m.ar];
+      uint32_t& ar = s().ar[m.ar];
       address_[m.slot] = (ar + m.address_step) & kLow24;
       ar = (ar & ~kLow24) | ((ar + m.ar_step) & kLow24);
     } else {

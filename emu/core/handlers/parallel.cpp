@@ -23,10 +23,10 @@ template <alu::FloatBinaryOp Second>
 void mpyf_pair(ExecContext& x) {
   const Extended a = x.read_float(1), b = x.read_float(0);
   const Extended c = x.read_float(4), d = x.read_float(3);
-  uint32_t st_m = x.s.st, st_a = x.s.st;
+  uint32_t st_m = x.s().st, st_a = x.s().st;
   const Extended product = c30::mpyf(a, b, st_m);
   const Extended sum = Second(c, d, st_a);
-  x.commit_flags(0, combine_flags(x.s.st, st_m, st_a));
+  x.commit_flags(0, combine_flags(x.s().st, st_m, st_a));
   x.cpu.write_float_register(x.reg(2) & 7u, product);
   x.cpu.write_float_register(x.reg(5) & 7u, sum);
 }
@@ -35,10 +35,10 @@ template <alu::IntBinaryOp Second>
 void mpyi_pair(ExecContext& x) {
   const uint32_t a = x.read_int(1), b = x.read_int(0);
   const uint32_t c = x.read_int(4), d = x.read_int(3);
-  uint32_t st_m = x.s.st, st_a = x.s.st;
+  uint32_t st_m = x.s().st, st_a = x.s().st;
   const uint32_t product = c30::mpyi(a, b, st_m);
   const uint32_t sum = Second(c, d, st_a);
-  x.commit_flags(0, combine_flags(x.s.st, st_m, st_a));
+  x.commit_flags(0, combine_flags(x.s().st, st_m, st_a));
   x.cpu.write_register(x.reg(2), product);
   x.cpu.write_register(x.reg(5), sum);
 }
@@ -91,13 +91,13 @@ void mpyi_subi(ExecContext& x) { mpyi_pair<c30::subi>(x); }
 // Two stores: same address -> the second (in written order) is the one kept
 // (TI calls it undefined; docs/fidelity.md P2).
 void stf_stf(ExecContext& x) {
-  const uint32_t a = c30::stf(x.s.r[x.reg(0) & 7u]), b = c30::stf(x.s.r[x.reg(2) & 7u]);
+  const uint32_t a = c30::stf(x.s().r[x.reg(0) & 7u]), b = c30::stf(x.s().r[x.reg(2) & 7u]);
   x.cpu.write_data(x.address(1), a);
   x.cpu.write_data(x.address(3), b);
 }
 
 void sti_sti(ExecContext& x) {
-  const uint32_t a = x.s.get(x.reg(0)), b = x.s.get(x.reg(2));
+  const uint32_t a = x.s().get(x.reg(0)), b = x.s().get(x.reg(2));
   x.cpu.write_data(x.address(1), a);
   x.cpu.write_data(x.address(3), b);
 }
@@ -116,13 +116,13 @@ void ldi_ldi(ExecContext& x) {
 }
 
 void op_store(ExecContext& x) {
-  const OpStore f = describe(x.d.row->semantics);
+  const OpStore f = describe(x.d().row->semantics);
   const size_t first = x.first_half();  // slots [0, first) = the operation, then (register, memory)
   const size_t dst = first - 1;
   // The stored register is read before the operation writes its destination.
   const unsigned store_reg = x.reg(first) & 7u;
-  const uint32_t stored = f.stores_float ? c30::stf(x.s.r[store_reg]) : x.s.get(store_reg);
-  uint32_t st = x.s.st;
+  const uint32_t stored = f.stores_float ? c30::stf(x.s().r[store_reg]) : x.s().get(store_reg);
+  uint32_t st = x.s().st;
   switch (f.shape) {
     case Shape::kIntBinary: {
       const uint32_t a = x.read_int(1), b = x.read_int(0);
