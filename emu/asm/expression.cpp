@@ -1,5 +1,6 @@
 #include "asm/expression.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "asm/numbers.hpp"
@@ -21,8 +22,16 @@ struct Parser {
   }
   uint32_t end_column() const { return tokens.empty() ? 1 : tokens.back().end_column(); }
 
+  ExprPtr too_deep(uint32_t column) {
+    return fail(column, "expression more than " + std::to_string(kMaxExpressionDepth) +
+                            " levels deep (operators and parentheses); split it with .set");
+  }
+
   ExprPtr binary(ExprPtr lhs, const Token& op, ExprPtr rhs) {
+    const uint32_t depth = std::max(lhs->depth, rhs->depth) + 1;
+    if (depth > kMaxExpressionDepth) return too_deep(op.column);
     auto node = std::make_unique<Expr>();
+    node->depth = depth;
     node->kind = Expr::Kind::kBinary;
     node->op = op.text;
     node->column = op.column;
@@ -56,14 +65,26 @@ struct Parser {
   ExprPtr parse_sum() { return level({"+", "-"}, &Parser::parse_product); }
   ExprPtr parse_product() { return level({"*", "/", "%"}, &Parser::parse_unary); }
 
+  // Parentheses and unary operators recurse while parsing: counted, so that
+  // the parser stops before the stack does.
+  uint32_t nesting = 0;
+  struct Nested {
+    uint32_t& n;
+    explicit Nested(uint32_t& c) : n(++c) {}
+    ~Nested() { --n; }
+  };
+
   ExprPtr parse_unary() {
     const Token* t = peek();
     if (t != nullptr && (t->is("-") || t->is("~") || t->is("+"))) {
       const Token op = *t;
       ++pos;
+      const Nested level(nesting);
+      if (nesting > kMaxExpressionDepth) return too_deep(op.column);
       ExprPtr operand = parse_unary();
       if (!operand) return nullptr;
       auto node = std::make_unique<Expr>();
+      node->depth = operand->depth + 1;
       node->kind = Expr::Kind::kUnary;
       node->op = op.text;
       node->column = op.column;
@@ -115,6 +136,8 @@ struct Parser {
         if (t->is("(")) {
           const uint32_t open = t->column;
           ++pos;
+          const Nested level(nesting);
+          if (nesting > kMaxExpressionDepth) return too_deep(open);
           ExprPtr inner = parse_or();
           if (!inner) return nullptr;
           if (!at(")")) {
@@ -169,6 +192,10 @@ bool evaluate(const Expr& e, SymbolResolver& resolver, Value& out, EvalError& er
         }
         out.real = -v.real;
         return true;
+      }
+      if (e.op == "-" && v.integer == INT64_MIN) {
+        error = {e.column, "integer overflow: -(" + std::to_string(v.integer) + ") does not fit in 64 bits"};
+        return false;
       }
       out.integer = e.op == "-" ? -v.integer : ~v.integer;
       out.address = false;
@@ -239,9 +266,12 @@ bool evaluate(const Expr& e, SymbolResolver& resolver, Value& out, EvalError& er
   }
   const int64_t x = a.integer, y = b.integer;
   const auto ux = static_cast<uint64_t>(x);
-  if (op == "+") out.integer = static_cast<int64_t>(ux + static_cast<uint64_t>(y));
-  else if (op == "-") out.integer = static_cast<int64_t>(ux - static_cast<uint64_t>(y));
-  else if (op == "*") out.integer = static_cast<int64_t>(ux * static_cast<uint64_t>(y));
+  // 64-bit arithmetic: a result that does not fit is an error (it wrapped
+  // silently: 0x80000000*0x80000000*4+5 assembled as 5).
+  bool overflow = false;
+  if (op == "+") overflow = __builtin_add_overflow(x, y, &out.integer);
+  else if (op == "-") overflow = __builtin_sub_overflow(x, y, &out.integer);
+  else if (op == "*") overflow = __builtin_mul_overflow(x, y, &out.integer);
   else if (op == "/" || op == "%") {
     if (y == 0) {
       error = {e.column, op == "/" ? "division by zero" : "remainder by zero"};
@@ -255,9 +285,15 @@ bool evaluate(const Expr& e, SymbolResolver& resolver, Value& out, EvalError& er
       return false;
     }
     out.integer = op == "<<" ? static_cast<int64_t>(ux << y) : (x >> y);
+    overflow = op == "<<" && (out.integer >> y) != x;  // bits (or the sign) shifted out
   } else if (op == "&") out.integer = x & y;
   else if (op == "^") out.integer = x ^ y;
   else if (op == "|") out.integer = x | y;
+  if (overflow) {
+    error = {e.column, "integer overflow: " + std::to_string(x) + " " + std::string(op) + " " + std::to_string(y) +
+                           " does not fit in 64 bits"};
+    return false;
+  }
   return true;
 }
 

@@ -36,8 +36,12 @@ struct Expr {
   double real = 0.0;
   std::string_view name;      // kSymbol
   uint32_t column = 0;        // of the token that starts this node (the operator for binary nodes)
+  uint32_t depth = 1;         // levels of the tree from here down (bounded: kMaxExpressionDepth)
   std::unique_ptr<Expr> lhs, rhs;
 };
+// Evaluation recurses over the tree: a deeper one (20000 terms of `1+1+...`,
+// 10000 nested parentheses) is an error, not a stack overflow.
+inline constexpr uint32_t kMaxExpressionDepth = 1000;
 using ExprPtr = std::unique_ptr<Expr>;
 
 inline constexpr int32_t kNoBase = -1;

@@ -163,3 +163,34 @@ TEST_CASE("includes that fan out stop with an error instead of hanging", "[asm][
   CHECK_FALSE(r.ok());
   CHECK(r.program.files.size() <= 1001u);
 }
+
+TEST_CASE("an expression too deep to evaluate is an error, not a stack overflow", "[asm][errors]") {
+  // 10000 nested parentheses and a 20000-term sum crashed c30as (SIGSEGV, found
+  // by a fuzzing review): parsing and evaluating recurse once per level.
+  const auto repeat = [](const std::string& s, int n) {
+    std::string r;
+    for (int i = 0; i < n; ++i) r += s;
+    return r;
+  };
+  const std::string msg = "error: expression more than 1000 levels deep (operators and parentheses); split it with .set";
+  // The 1001st '(' is at column 1008 (" .word " is 7 columns).
+  CHECK(first_diagnostic(" .word " + repeat("(", 10000) + "1" + repeat(")", 10000)) == "test.asm:1:1008: " + msg);
+  CHECK(first_diagnostic(" .word " + repeat("-", 100000) + "1") == "test.asm:1:1008: " + msg);
+  // A flat sum is a tree as deep as it is long: the 1000th '+' (column 7 + 2 * 1000) is the 1001st level.
+  CHECK(first_diagnostic(" .word 1" + repeat("+1", 20000)) == "test.asm:1:2007: " + msg);
+  CHECK(first_diagnostic(" .word 1" + repeat("+1", 998)) == "(no diagnostics)");
+  CHECK(first_diagnostic(" .word " + repeat("(", 900) + "1" + repeat(")", 900)) == "(no diagnostics)");
+}
+
+TEST_CASE("integer arithmetic that leaves 64 bits is an error, not a wrapped value", "[asm][errors]") {
+  // 0x80000000*0x80000000*4+5 assembled as the word 5.
+  CHECK(first_diagnostic(" .word 0x80000000*0x80000000*4+5") ==
+        "test.asm:1:29: error: integer overflow: 4611686018427387904 * 4 does not fit in 64 bits");
+  CHECK(first_diagnostic(" .word 0xffffffff*0xffffffff") ==
+        "test.asm:1:18: error: integer overflow: 4294967295 * 4294967295 does not fit in 64 bits");
+  CHECK(first_diagnostic(" .word (0x80000000*0x80000000)+(0x80000000*0x80000000)") ==
+        "test.asm:1:31: error: integer overflow: 4611686018427387904 + 4611686018427387904 does not fit in 64 bits");
+  CHECK(first_diagnostic(" .word 3<<62") == "test.asm:1:9: error: integer overflow: 3 << 62 does not fit in 64 bits");
+  CHECK(first_diagnostic(" .word (-1<<31)>>31") == "(no diagnostics)");  // -1, as before
+  CHECK(first_diagnostic(" .word 0xFFFFFFFF*1+0") == "(no diagnostics)");
+}
