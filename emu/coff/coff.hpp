@@ -136,8 +136,22 @@ struct File {
   // Symbol-table index (counting aux entries, as relocations do) of symbols[i].
   int32_t table_index(size_t i) const;
   // The symbol at a symbol-table index, or nullptr (an aux slot or out of range).
+  // (A walk of the table: for one lookup per relocation use SymbolIndex.)
   const Symbol* symbol_at_index(int32_t index) const;
   const Symbol* find_symbol(std::string_view name) const;
+};
+
+// File::symbol_at_index() for many lookups: the table walked once. It points
+// into the file's symbols, which must outlive it unchanged.
+class SymbolIndex {
+ public:
+  explicit SymbolIndex(const File& file);
+  const Symbol* at(int32_t index) const {
+    return index >= 0 && static_cast<size_t>(index) < by_index_.size() ? by_index_[static_cast<size_t>(index)] : nullptr;
+  }
+
+ private:
+  std::vector<const Symbol*> by_index_;  // nullptr in the aux entries' slots
 };
 
 // A reader error: what is wrong and at which byte offset of the file.

@@ -351,6 +351,13 @@ const Symbol* File::symbol_at_index(int32_t index) const {
   return nullptr;
 }
 
+SymbolIndex::SymbolIndex(const File& file) {
+  for (const Symbol& s : file.symbols) {
+    by_index_.push_back(&s);
+    by_index_.resize(by_index_.size() + s.aux.size(), nullptr);
+  }
+}
+
 const Symbol* File::find_symbol(std::string_view name) const {
   for (const Symbol& s : symbols) {
     if (s.name == name) return &s;

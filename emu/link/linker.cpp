@@ -43,7 +43,9 @@ uint32_t align_up(uint32_t v, uint32_t a) { return (v + a - 1) & ~(a - 1); }
 class Linker {
  public:
   Linker(const std::vector<InputObject>& inputs, const Options& options, Result& result)
-      : in_(inputs), opt_(options), diags_(result.diagnostics), result_(result) {}
+      : in_(inputs), opt_(options), diags_(result.diagnostics), result_(result) {
+    for (const InputObject& o : in_) symbol_index_.emplace_back(o.file);
+  }
 
   void run() {
     const std::string& text = opt_.command_file.empty() ? default_command_file() : opt_.command_file;
@@ -227,7 +229,7 @@ class Linker {
   // Final value of symbol-table entry `index` of object `o`, for a relocation.
   std::optional<uint32_t> symbol_value(size_t o, int32_t index, const std::string& where) {
     const coff::File& f = in_[o].file;
-    const coff::Symbol* s = f.symbol_at_index(index);
+    const coff::Symbol* s = symbol_index_[o].at(index);
     if (!s) {
       diags_.error({in_[o].name, 0, 0}, where + ": relocation names symbol index " + std::to_string(index) +
                                             ", which is not a symbol");
@@ -436,6 +438,7 @@ class Linker {
   }
 
   const std::vector<InputObject>& in_;
+  std::vector<coff::SymbolIndex> symbol_index_;  // per input, for the relocations
   const Options& opt_;
   DiagnosticList& diags_;
   Result& result_;

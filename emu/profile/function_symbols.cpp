@@ -1,6 +1,8 @@
 #include "function_symbols.hpp"
 
 #include <iterator>
+#include <string_view>
+#include <unordered_map>
 
 namespace c30::profile {
 
@@ -24,8 +26,11 @@ FunctionSymbols::FunctionSymbols(const coff::File& program) {
   for (const coff::Symbol& s : program.symbols) has_globals |= s.storage_class == coff::kClassExternal && s.section > 0;
   auto is_c_static = [](const std::string& name) { return name.size() > 1 && name[0] == '_' && name[1] != '_'; };
   if (has_globals) {
+    std::unordered_map<std::string_view, const coff::Symbol*> first;  // find_symbol() for each, without a walk each
+    for (const coff::Symbol& s : program.symbols) first.emplace(s.name, &s);
     for (auto it = symbols_.begin(); it != symbols_.end();) {
-      const coff::Symbol* s = program.find_symbol(it->second);
+      const auto found = first.find(it->second);
+      const coff::Symbol* s = found == first.end() ? nullptr : found->second;
       const bool keep = !s || s->storage_class == coff::kClassExternal || is_c_static(it->second);
       it = keep ? std::next(it) : symbols_.erase(it);
     }

@@ -41,7 +41,8 @@ std::string disassemble_at(uint32_t word, uint32_t address, const Labels* labels
 // section, that section's label at the field's value. The disassembly of the
 // field alone would name whatever sits at the addend in the word's own section
 // (an external call printed as a call of the first label).
-std::string relocation_target(const c30::coff::File& f, const c30::coff::Relocation& r, uint32_t word,
+std::string relocation_target(const c30::coff::File& f, const c30::coff::SymbolIndex& symbols,
+                              const c30::coff::Relocation& r, uint32_t word,
                               const std::vector<Labels>& by_section) {
   namespace coff = c30::coff;
   int64_t addend = 0;
@@ -54,7 +55,7 @@ std::string relocation_target(const c30::coff::File& f, const c30::coff::Relocat
     default: break;  // PC-relative: the field is a displacement, not an offset into the target
   }
   const bool pc_relative = r.type == coff::kRelPcrWord || r.type == coff::kRelPcr24;
-  const coff::Symbol* sym = r.symbol >= 0 ? f.symbol_at_index(r.symbol) : nullptr;
+  const coff::Symbol* sym = symbols.at(r.symbol);
   const bool section_symbol = sym && sym->section > 0 && static_cast<size_t>(sym->section) <= f.sections.size() &&
                               sym->name == f.sections[static_cast<size_t>(sym->section) - 1].name;
   if (sym && !section_symbol) {
@@ -84,6 +85,7 @@ int disassemble_file(const std::string& path) {
   // in an executable addresses are absolute and a branch may name a label of
   // another section.
   const bool executable = (f.flags & c30::coff::kExecutable) != 0;
+  const c30::coff::SymbolIndex symbols(f);
   std::vector<Labels> by_section(f.sections.size());
   Labels all;
   for (const auto& s : f.symbols) {
@@ -108,7 +110,7 @@ int disassemble_file(const std::string& path) {
       auto [lo, hi] = own.equal_range(address);
       for (auto it = lo; it != hi; ++it) std::printf("%s:\n", it->second.c_str());
       const auto rel = relocated.find(address);
-      const std::string target = rel == relocated.end() ? "" : relocation_target(f, *rel->second, sec.data[i], by_section);
+      const std::string target = rel == relocated.end() ? "" : relocation_target(f, symbols, *rel->second, sec.data[i], by_section);
       if (target.empty()) {
         print_line(address, sec.data[i], disassemble_at(sec.data[i], address, &operands));
       } else {  // the field is only an addend until the link: shown as it is, with what it will be

@@ -87,6 +87,12 @@ TEST_CASE("write then read returns the same file", "[coff]") {
   CHECK(g.table_index(1) == 2);  // the aux entry takes a slot
   CHECK(g.symbol_at_index(2)->name == "start");
   CHECK(g.symbol_at_index(1) == nullptr);
+  // The index built once (the linker's and c30dis's lookup per relocation) says the same for every slot.
+  const coff::SymbolIndex index(g);
+  for (int32_t i = -2; i < g.table_index(g.symbols.size()) + 3; ++i) {
+    INFO(i);
+    CHECK(index.at(i) == g.symbol_at_index(i));
+  }
   CHECK(g.find_symbol("_ext")->section == coff::kSectionUndefined);
   REQUIRE(g.optional_header);
   CHECK(g.optional_header->entry == 0x40u);
