@@ -14,6 +14,9 @@
 namespace c30::trace {
 namespace {
 
+// candump writes a frame's data as one run of hex digits (the Python reader says the same).
+constexpr const char* kSpaceInData = "a space in the data (candump writes the data bytes as one run of hex digits)";
+
 int hex_value(char c) {
   if (c >= '0' && c <= '9') return c - '0';
   if (c >= 'A' && c <= 'F') return c - 'A' + 10;
@@ -102,13 +105,17 @@ class LogParser {
     if (i >= l.size() || hex_value(l[i]) < 0) fail("expected the CAN FD flags digit after '##'");
     ++i;
     const size_t data_len = l.size() - i;
+    // What is not a hex digit is named first: a space (or one trailing the
+    // line) is no truncated frame.
+    for (size_t k = i; k < l.size(); ++k) {
+      if (l[k] == ' ' || l[k] == '\t') fail(kSpaceInData);
+      if (hex_value(l[k]) < 0) fail("bad hex digit in the data");
+    }
     if (data_len % 2 != 0) fail("odd number of data hex digits (truncated or corrupt frame)");
     if (data_len / 2 > 64) fail("more than 64 data bytes");
     f.data.resize(data_len / 2);
     for (size_t k = 0; k < data_len / 2; ++k) {
-      const int hi = hex_value(l[i + 2 * k]), lo = hex_value(l[i + 2 * k + 1]);
-      if (hi < 0 || lo < 0) fail("bad hex digit in the data");
-      f.data[k] = static_cast<uint8_t>(hi << 4 | lo);
+      f.data[k] = static_cast<uint8_t>(hex_value(l[i + 2 * k]) << 4 | hex_value(l[i + 2 * k + 1]));
     }
   }
 

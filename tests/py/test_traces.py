@@ -121,6 +121,11 @@ def test_python_reader_matches_the_recording(lab):
     assert tq["tau1"][0] == 0.0
     assert np.all(np.diff(tq["time"]) > 0)
     assert t.messages["cycle"][0] == 1000
+    # an unknown kind says which there are (a bare KeyError: 'FOO' did not)
+    with pytest.raises(KeyError, match=r"no mailbox message 'FOO' \(one of: .*TORQUE"):
+        t.signals("FOO")
+    with pytest.raises(ValueError, match="no mailbox message 'FOO'"):
+        t.select("FOO")
 
 
 def test_python_reader_errors_name_the_line(lab, tmp_path):
@@ -140,6 +145,11 @@ def test_python_reader_errors_name_the_line(lab, tmp_path):
         return str(e.value)
 
     assert err(text[:-1]).endswith("x.log:26: truncated line (the file ends without an end of line)")
+    # spaces in the data: named, as the C++ reader names them (bytes.fromhex had skipped them)
+    space = "a space in the data (candump writes the data bytes as one run of hex digits)"
+    first = lines[0].rstrip("\n")
+    for damaged in (first + " ", first[:-6] + " " + first[-6:], first[:-2] + " " + first[-2:] + "0"):
+        assert err(damaged + "\n" + "".join(lines[1:])).endswith("x.log:1: " + space), damaged
     assert err("".join(lines[:3])).endswith("x.log:3: truncated: the message lacks frame 1 of 2 at the end of the file")
     assert re.search(r"x\.log:2: unknown ID 123", err(lines[0] + "(0000000000.000100) c30mbx 123##0\n"))
     assert "x.log:2: out-of-order timestamp 0.000050 (the line before has 0.000057)" in err(lines[1] + lines[0])
@@ -271,6 +281,24 @@ def test_scara_trace_round_trips_through_asc_with_its_empty_reset_frame(tmp_path
     t = T.read_trace(tmp_path / "copy.asc", require_sidecar=True)
     for field in ("direction", "type", "nwords", "sequence", "cycle", "words"):
         assert np.array_equal(t.messages[field], ref.messages[field]), field
+
+
+def test_diff_names_a_difference_of_sequence_numbers_alone(lab, tmp_path):
+    from c30lab import capture
+    t = T.read_trace(lab / "golden.log")
+    d4 = int(t.messages[4]["direction"])
+    events = []
+    for i, m in enumerate(t.messages):
+        raised = 1 if i >= 4 and int(m["direction"]) == d4 else 0  # one direction's sequence from message 4 on
+        n = int(m["nwords"])
+        events.append((int(m["direction"]), bool(m["rejected"]), int(m["type"]), [int(w) for w in m["words"][:n]],
+                       (int(m["sequence"]) + raised) % 1024, int(m["cycle"])))
+    capture.write_trace(tmp_path / "seq.log", events, t.clkin_hz)
+    p = c30trace("diff", lab / "golden.log", tmp_path / "seq.log")
+    assert p.returncode == 1, p.stdout
+    s4 = int(t.messages[4]["sequence"])
+    assert p.stdout.startswith("first difference: message 4 ")
+    assert f"  sequence: {s4} vs {s4 + 1}\n" in p.stdout, p.stdout  # it named the message and no field
 
 
 def test_diff_reports_timing_apart_from_content(lab, tmp_path):

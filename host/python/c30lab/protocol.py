@@ -59,9 +59,17 @@ def type_name(direction, mtype):
     return TYPE_NAMES.get((int(direction), int(mtype)), f"type 0x{int(mtype):02X}")
 
 
+class UnknownMessage(KeyError, ValueError):
+    """A message name that is no layout's; its text lists the names there are."""
+
+    def __str__(self):
+        names = ", ".join(n for n, _ in LAYOUTS.values())
+        return f"no mailbox message '{self.args[0]}' (one of: {names})"
+
+
 def layout(name):
-    """(key, signals) of a message name such as 'TORQUE'."""
+    """(key, signals) of a message name such as 'TORQUE' (UnknownMessage, a KeyError, if none)."""
     for key, (n, sig) in LAYOUTS.items():
         if n == name:
             return key, sig
-    raise KeyError(name)
+    raise UnknownMessage(name)

@@ -82,6 +82,11 @@ class _Frame:
         self.us, self.channel, self.can_id, self.data, self.where = us, channel, can_id, data, where
 
 
+_HEX_DIGITS = frozenset("0123456789abcdefABCDEF")
+# As the C++ reader says it (host/trace/reader.cpp).
+_SPACE_IN_DATA = "a space in the data (candump writes the data bytes as one run of hex digits)"
+
+
 def _parse_log_lines(text, name):
     """candump lines -> frames; every problem is a TraceError with its line number."""
     if text and not text.endswith("\n"):
@@ -111,14 +116,16 @@ def _parse_log_lines(text, name):
         if not body or body[0] not in "0123456789abcdefABCDEF":
             raise TraceError(name, n, "expected the CAN FD flags digit after '##'")
         hexdata = body[1:]
+        # What is not a hex digit is named first (bytes.fromhex would skip
+        # spaces): a space, or one trailing the line, is no truncated frame.
+        bad = next((c for c in hexdata if c not in _HEX_DIGITS), None)
+        if bad is not None:
+            raise TraceError(name, n, _SPACE_IN_DATA if bad in " \t" else "bad hex digit in the data")
         if len(hexdata) % 2:
             raise TraceError(name, n, "odd number of data hex digits (truncated or corrupt frame)")
         if len(hexdata) > 128:
             raise TraceError(name, n, "more than 64 data bytes")
-        try:
-            data = bytes.fromhex(hexdata)
-        except ValueError:
-            raise TraceError(name, n, "bad hex digit in the data") from None
+        data = bytes.fromhex(hexdata)
         yield _Frame(int(sec) * 1_000_000 + int(micro), channel, can_id, data, n)
 
 

@@ -249,8 +249,8 @@ def cmd_diff(args):
         d = int(x["direction"])
         print(f"first difference: message {first} ({args.a} line {int(x['line'])}, {args.b} line {int(y['line'])}), "
               f"{protocol.type_name(d, int(x['type']))} seq {int(x['sequence'])}")
-        for k in keys:
-            if k != "sequence" and x[k] != y[k]:
+        for k in keys:  # (the header line names A's sequence number; a different one in B is shown too)
+            if x[k] != y[k]:
                 print(f"  {k}: {int(x[k])} vs {int(y[k])}")
         nx, ny = int(x["nwords"]), int(y["nwords"])
         # Field names only where both messages have the same layout; words past

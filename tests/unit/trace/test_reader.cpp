@@ -52,6 +52,12 @@ TEST_CASE("bad lines are errors naming their line", "[trace][reader]") {
   CHECK(parse_error(replace(kGood, "11006001##0", "11006401##0")).find("t.log:2: unknown ID 11006401: frame 1 of a 6-word message") == 0);
   CHECK(parse_error(replace(kGood, "11006001##0", "1100600G##0")).find("t.log:2: expected a hexadecimal CAN ID") == 0);
   CHECK(parse_error(replace(kGood, "0000000000000\n(", "00000000000Z0\n(")).find("t.log:1: bad hex digit") == 0);
+  // A space inside the data or after it is named (it was "odd number of data hex digits", or
+  // accepted by the Python reader, whose bytes.fromhex skips spaces).
+  const std::string space = "a space in the data (candump writes the data bytes as one run of hex digits)";
+  CHECK(parse_error(replace(kGood, "0000000000000\n(", "0000000000000 \n(")) == "t.log:1: " + space);
+  CHECK(parse_error(replace(kGood, "0000000000000\n(", "000000 0000000\n(")) == "t.log:1: " + space);
+  CHECK(parse_error(replace(kGood, "##00000000001", "##0 0000000001")) == "t.log:1: " + space);
   CHECK(parse_error(replace(kGood, "c30mbx 11006001", "can0 11006001")).find("t.log:2: interface 'can0' differs") == 0);
   CHECK(parse_error(line2 + line1).find("t.log:2: out-of-order timestamp 0.000001 (the line before has 0.000002)") == 0);
   CHECK(parse_error(replace(kGood, "\n", "\r\n")).find("t.log:1: carriage return") == 0);
