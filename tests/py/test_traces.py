@@ -379,6 +379,22 @@ def test_python_reader_checks_the_machine_like_the_cpp_one(lab, tmp_path):
             T.read_trace(tmp_path / "m.log")
 
 
+def test_export_that_writes_no_sidecar_refuses_to_leave_another_beside_it(lab, tmp_path):
+    # An old g.json beside a new sidecar-less g.log made the export unreadable (exit 0 all the same).
+    p = c30trace("export", lab / "golden.log", "-o", tmp_path / "g.log")
+    assert p.returncode == 0 and (tmp_path / "g.json").exists()
+    before = (tmp_path / "g.log").read_bytes()
+    for args in (("--no-sidecar", "export", lab / "golden.log", "-o", tmp_path / "g.log"),
+                 ("export", lab / "golden.log", "--bus-view", "-o", tmp_path / "g.asc")):
+        p = c30trace(*args)
+        assert p.returncode == 2 and "g.json: is in the way" in p.stderr and "no sidecar" in p.stderr, p.stderr
+    assert (tmp_path / "g.log").read_bytes() == before and not (tmp_path / "g.asc").exists()  # nothing written
+    T.read_trace(tmp_path / "g.log", require_sidecar=True)  # still a trace with its sidecar
+    # next to its input an export shares the input's sidecar, and says so
+    p = c30trace("export", tmp_path / "g.log", "-o", tmp_path / "g.asc")
+    assert p.returncode == 0 and "sidecar " + str(tmp_path / "g.json") + " (the input's, unchanged" in p.stdout
+
+
 def test_sidecar_options_after_the_subcommand_and_missing_output_folders(lab, tmp_path):
     p = c30trace("info", lab / "golden.log", "--no-sidecar")
     assert p.returncode == 0 and "sidecar: no" in p.stdout

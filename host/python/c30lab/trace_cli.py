@@ -131,6 +131,13 @@ def cmd_export(args):
     t = _read(args, args.trace)
     if not len(t.messages):  # as plot, and c30replay: nothing to export is an error, not an empty file
         raise TraceError(args.trace, 0, "the trace holds no messages: nothing to export")
+    side = sidecar_path(out)
+    if frames and (args.bus_view or not t.has_sidecar) and side.exists():
+        # Every tool reads X.json with X's log: one left there from another
+        # export (or the input's own) would be taken for this one's.
+        why = "--bus-view writes" if args.bus_view else "the trace has no sidecar, so the export gets"
+        raise TraceError(str(side), 0, f"is in the way: {why} no sidecar, and tools would read this one with "
+                                       f"{out.name} (remove it, or export to another name)")
     if name.endswith((".log", ".log.gz")):
         write_candump(t, out, bus_view=args.bus_view)
     elif name.endswith((".asc", ".blf")):
@@ -162,8 +169,8 @@ def cmd_export(args):
         import hashlib
         import json
 
-        side = sidecar_path(out)
-        if side.resolve() != sidecar_path(t.path).resolve():
+        shared = side.resolve() == sidecar_path(t.path).resolve()
+        if not shared:
             # The exact cycles and the run's settings carry over; "log" and its hash
             # name the file written (ASC and BLF hold python-can's bytes: no hash).
             meta = dict(t.sidecar)
@@ -176,7 +183,10 @@ def cmd_export(args):
     if args.bus_view:
         print(f"{out}: bus view (IEEE floats, sequence bits 0): decode with host/trace/c30lab_mailbox.dbc")
     else:
-        print(f"{out}: {len(t.messages)} messages" + (f", sidecar {sidecar_path(out)}" if t.has_sidecar else ""))
+        said = ""
+        if t.has_sidecar:
+            said = f", sidecar {side}" + (f" (the input's, unchanged: next to {t.path.name} too)" if shared else "")
+        print(f"{out}: {len(t.messages)} messages" + said)
     return 0
 
 
