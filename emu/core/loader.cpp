@@ -17,6 +17,26 @@ LoadResult load(const coff::File& file, Bus& bus) {
   LoadResult r;
   r.error = not_runnable(file);
   if (!r.error.empty()) return r;
+  // The C30 addresses 24 bits: a section or entry point beyond them is a
+  // corrupt or foreign image, not one to load with its addresses masked.
+  constexpr uint64_t kAddressSpace = 0x1000000;
+  for (const coff::Section& s : file.sections) {
+    if (!s.loadable()) continue;
+    if (uint64_t{s.load_address} + s.data.size() > kAddressSpace) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "section %s (0x%X, %zu words) lies outside the C30's 24-bit address space",
+                    s.name.c_str(), s.load_address, s.data.size());
+      r.error = buf;
+      return r;
+    }
+  }
+  if (file.optional_header && file.optional_header->entry > 0xFFFFFFu) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "entry point 0x%X lies outside the C30's 24-bit address space",
+                  file.optional_header->entry);
+    r.error = buf;
+    return r;
+  }
   for (const coff::Section& s : file.sections) {
     if (!s.loadable()) continue;
     for (uint32_t i = 0; i < s.data.size(); ++i) {
