@@ -27,10 +27,10 @@ void DiagnosticList::warning(SourceLocation where, std::string message, std::str
   report({Severity::kWarning, std::move(where), std::move(message), std::move(source_line)});
 }
 
-std::string format_diagnostic(const Diagnostic& d) {
+std::string format_diagnostic(const Diagnostic& d, std::string_view unlocated) {
   // Built with a stream: GCC 12 warns falsely (-Wrestrict) on chained string +.
   std::ostringstream s;
-  s << (d.where.file.empty() ? std::string_view("<input>") : std::string_view(d.where.file));
+  s << (d.where.file.empty() ? unlocated : std::string_view(d.where.file));
   if (d.where.line) {
     s << ':' << d.where.line;
     if (d.where.column) s << ':' << d.where.column;
@@ -53,8 +53,8 @@ std::string format_diagnostic(const Diagnostic& d) {
   return s.str();
 }
 
-void print_diagnostics(std::ostream& out, const DiagnosticList& list) {
-  for (const Diagnostic& d : list.all()) out << format_diagnostic(d) << "\n";
+void print_diagnostics(std::ostream& out, const DiagnosticList& list, std::string_view unlocated) {
+  for (const Diagnostic& d : list.all()) out << format_diagnostic(d, unlocated) << "\n";
 }
 
 }  // namespace c30

@@ -48,7 +48,9 @@ class DiagnosticList {
 };
 
 // "file:line:col: error: message" (+ excerpt and caret when the line is known).
-std::string format_diagnostic(const Diagnostic& d);
-void print_diagnostics(std::ostream& out, const DiagnosticList& list);
+// `unlocated` stands where a diagnostic has no file: a tool passes its own
+// name (a link error about the whole program is "c30ld: error: ...").
+std::string format_diagnostic(const Diagnostic& d, std::string_view unlocated = "<input>");
+void print_diagnostics(std::ostream& out, const DiagnosticList& list, std::string_view unlocated = "<input>");
 
 }  // namespace c30

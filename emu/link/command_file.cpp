@@ -155,21 +155,34 @@ class Parser {
   }
 
   // A number, or a sum/difference of numbers (origin = 0x809800 + 0x100).
-  bool number(uint64_t& v) {
+  // Every number here is an address, a length or an alignment in the 24-bit
+  // address space: one outside it (0x40 + 0xFFFFFFFF wrapped to 0x3F) is an error.
+  // False on a syntax error; a value out of range is reported, read as 0, and
+  // sets *bad, so that the rest of the file is still checked.
+  bool number(uint64_t& v, bool* bad = nullptr) {
     if (peek().kind != Token::kNumber) {
       error(peek(), "expected a number, got '" + peek().text + "'");
       return false;
     }
-    v = next().number;
-    while (is("+") || is("-")) {
-      const bool plus = next().text == "+";
+    const Token& first = peek();
+    constexpr int64_t kSpace = 0x1000000;
+    int64_t sum = 0;
+    bool out = false;
+    for (bool plus = true;;) {
+      const uint64_t w = next().number;
+      out |= w > uint64_t{kSpace};
+      if (!out) sum = plus ? sum + static_cast<int64_t>(w) : sum - static_cast<int64_t>(w);
+      out |= sum < 0 || sum > kSpace;
+      if (!is("+") && !is("-")) break;
+      plus = next().text == "+";
       if (peek().kind != Token::kNumber) {
         error(peek(), "expected a number, got '" + peek().text + "'");
         return false;
       }
-      const uint64_t w = next().number;
-      v = plus ? v + w : v - w;
     }
+    if (out) error(first, "value outside the 24-bit address space (an address, length or alignment from 0 to 0x1000000)");
+    if (bad) *bad = out;
+    v = out ? 0 : static_cast<uint64_t>(sum);
     return true;
   }
 
@@ -273,7 +286,8 @@ class Parser {
         if (key.text != ">" && !expect("=", ("after " + key.text).c_str())) break;
         if (key.text == "align") {
           uint64_t a = 0;
-          if (number(a)) {
+          bool bad = false;
+          if (number(a, &bad) && !bad) {
             if (a == 0 || (a & (a - 1)) != 0) error(key, "align must be a power of two");
             else rule.align = static_cast<uint32_t>(a);
           }

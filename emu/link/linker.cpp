@@ -126,6 +126,19 @@ class Linker {
   void place() {
     std::map<std::string, uint32_t> cursor;  // next free address per region
     for (const MemoryRegion& r : cmd_.memory) cursor[r.name] = r.origin;
+    // A rule with a fixed address places its own section there; the sections
+    // that go where it goes (unnamed ones) follow it, in order.
+    std::map<const SectionRule*, uint32_t> fixed_next;
+    std::vector<std::pair<OutputSection*, const SectionRule*>> following;
+    const auto lay_out = [&](OutputSection& out) {
+      uint32_t at = out.address;
+      for (size_t i : out.pieces) {
+        const coff::Section& s = input_section(pieces_[i]);
+        at = align_up(at, 1u << ((s.flags >> 8) & 0xF));
+        pieces_[i].address = at;
+        at += s.size;
+      }
+    };
     for (OutputSection& out : outputs_) {
       // Lay the pieces out contiguously, each at its own alignment.
       uint32_t align = out.rule ? out.rule->align : 1;
@@ -143,10 +156,15 @@ class Linker {
         diags_.error({}, "no placement for section '" + out.name + "' (the command file has no SECTIONS)");
         continue;
       }
+      if (rule->address && rule != out.rule) {
+        following.emplace_back(&out, rule);  // after the rule's own section, placed below
+        continue;
+      }
       if (rule->address) {
         out.address = *rule->address;
         if (out.address % align) diags_.error(rule->where, "section '" + out.name + "' at " + hex(out.address) +
                                                                 " is not aligned to " + std::to_string(align));
+        fixed_next[rule] = out.address + out.size;
       } else {
         const MemoryRegion* region = cmd_.region(rule->region);
         if (!region) continue;  // reported by the parser
@@ -161,13 +179,16 @@ class Linker {
         }
         next = out.address + out.size;
       }
-      uint32_t at = out.address;
-      for (size_t i : out.pieces) {
-        const coff::Section& s = input_section(pieces_[i]);
-        at = align_up(at, 1u << ((s.flags >> 8) & 0xF));
-        pieces_[i].address = at;
-        at += s.size;
-      }
+      lay_out(out);
+    }
+    for (auto [out, rule] : following) {
+      uint32_t align = 1;
+      for (size_t i : out->pieces) align = std::max(align, 1u << ((input_section(pieces_[i]).flags >> 8) & 0xF));
+      const auto it = fixed_next.find(rule);
+      const uint32_t from = it == fixed_next.end() ? *rule->address : it->second;
+      out->address = align_up(from, align);
+      fixed_next[rule] = out->address + out->size;
+      lay_out(*out);
     }
     // Two sections must not share an address.
     std::vector<const OutputSection*> placed;

@@ -342,6 +342,9 @@ def test_c30ld_with_command_file_and_map(run_tool, tmp_path):
     assert p.returncode == 1 and "does not fit in region 'RAM0'" in p.stderr
     p = run_tool("c30ld", "-o", out, tmp_path / "a.obj")
     assert p.returncode == 1 and "undefined symbol 'f'" in p.stderr
+    # an error about the whole link names the tool, not a placeholder file ("<input>: error:")
+    p = run_tool("c30ld", "-o", out, "-e", "nosuch", tmp_path / "a.obj", tmp_path / "b.obj")
+    assert p.returncode == 1 and p.stderr == "c30ld: error: entry point symbol 'nosuch' is not defined\n", p.stderr
 
 
 @pytest.mark.parametrize("argv", [

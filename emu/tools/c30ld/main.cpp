@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     options.command_file_name = command_file;
   }
   c30::link::Result result = c30::link::link(objects, options);
-  c30::print_diagnostics(std::cerr, result.diagnostics);
+  c30::print_diagnostics(std::cerr, result.diagnostics, "c30ld");
   if (!result.executable) return 1;
   std::string error;
   if (!c30::coff::write_file(output, *result.executable, error)) {

@@ -203,3 +203,38 @@ TEST_CASE("default map and entry rules", "[link]") {
   auto r2 = lk::link({{"a.obj", a}}, opt);
   CHECK_FALSE(r2.executable);
 }
+
+TEST_CASE("command-file numbers stay inside the 24-bit address space", "[link]") {
+  // origin = 0x40 + 0xFFFFFFFF wrapped to 0x3F and placed .text there (found by a fuzzing review).
+  const auto first_error = [](const std::string& text) {
+    c30::DiagnosticList d;
+    lk::parse_command_file(text, "w.cmd", d);
+    std::vector<std::string> said;
+    for (const auto& e : d.all()) said.push_back(c30::format_diagnostic(e));
+    return said;
+  };
+  const std::string msg = "error: value outside the 24-bit address space (an address, length or alignment from 0 to 0x1000000)";
+  CHECK(first_error("MEMORY { A: origin = 0x40+0xFFFFFFFF, length = 100 }\nSECTIONS { .text: > A }") ==
+        std::vector<std::string>{"w.cmd:1:22: " + msg});  // one error: the rest is still read
+  CHECK(first_error("MEMORY { A: origin = 0x40-0x41, length = 100 }\nSECTIONS { .text: > A }") ==
+        std::vector<std::string>{"w.cmd:1:22: " + msg});
+  CHECK(first_error("MEMORY { A: origin = 0x40, length = 100 }\nSECTIONS { .text: > A, align = 0x80000000 }") ==
+        std::vector<std::string>{"w.cmd:2:32: " + msg});
+  CHECK(first_error("SECTIONS { .text: > 0x1000040 }") == std::vector<std::string>{"w.cmd:1:21: " + msg});
+  CHECK(first_error("MEMORY { A: origin = 0x809800 + 0x100, length = 0x1000000 - 0x809900 }\nSECTIONS { .text: > A }").empty());
+}
+
+TEST_CASE("sections without a rule follow a fixed-address .text rule", "[link]") {
+  // With '.text: > 0x100' every unnamed section was placed at 0x100 too (overlap errors).
+  coff::File two;
+  two.sections = {section(".text", {0x0C800000, 0x0C800000}), section(".data", {1, 2, 3}, coff::kStyData),
+                  section(".bss", {}, coff::kStyBss)};
+  two.sections[2].size = 4;
+  lk::Options fixed;
+  fixed.command_file = "SECTIONS { .text: > 0x100 }";
+  const auto r = lk::link({{"two.obj", two}}, fixed);
+  REQUIRE(r.executable);
+  CHECK(find(*r.executable, ".text")->run_address == 0x100u);
+  CHECK(find(*r.executable, ".data")->run_address == 0x102u);
+  CHECK(find(*r.executable, ".bss")->run_address == 0x105u);
+}
