@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "coff/coff.hpp"
+#include "core/loader.hpp"
 #include "host/lab/budget.hpp"
 #include "host/link/dsp_link.hpp"
 #include "host/link/native_link.hpp"
@@ -41,6 +42,8 @@ coff::File load_firmware(const std::string& path) {
   if (!r.file)
     throw std::runtime_error(path + (r.error.in_file ? ": not a valid C30 COFF image: " : ": cannot read it: ") +
                              r.error.describe());
+  // An object file (not linked) is named here with its path, not later by the machine without it.
+  if (const std::string why = core::not_runnable(*r.file); !why.empty()) throw std::runtime_error(path + ": " + why);
   return std::move(*r.file);
 }
 
@@ -138,6 +141,10 @@ std::vector<std::string> files_not_written(const fs::path& root, const Experimen
 ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const RunnerOptions& options) {
   ExperimentOutcome outcome;
   const fs::path root(options.out_dir);
+  if (root.empty()) throw std::runtime_error("the output folder (-o) is empty");
+  if (fs::exists(root) && !fs::is_directory(root)) {
+    throw std::runtime_error(root.string() + ": is a file, not a folder for the run (-o names the run's folder)");
+  }
   fs::create_directories(root);
   for (const auto& entry : fs::directory_iterator(root)) {
     const std::string name = entry.path().filename().string();

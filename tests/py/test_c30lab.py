@@ -117,6 +117,16 @@ def test_bad_experiment_file_is_an_error_with_its_position(run_tool, tmp_path):
     assert r.returncode == 2 and "no such firmware image" in r.stderr
     r = run_tool("c30lab", "run", "--firmware", tmp_path, "-o", tmp_path / "x")
     assert r.returncode == 2 and f"{tmp_path}: is a directory, not a C30 COFF image" in r.stderr
+    # an object file, a file where the run folder goes, an empty -o: each named, nothing run
+    src = tmp_path / "p.asm"
+    src.write_text("        .text\nstart:  br $\n")
+    assert run_tool("c30as", "-c", "-o", tmp_path / "p.obj", src).returncode == 0
+    r = run_tool("c30lab", "run", "--firmware", tmp_path / "p.obj", "-o", tmp_path / "x")
+    assert r.returncode == 2 and f"{tmp_path / 'p.obj'}: not an executable but an object file" in r.stderr, r.stderr
+    r = run_tool("c30lab", "run", "-o", src)
+    assert r.returncode == 2 and f"c30lab: error: {src}: is a file, not a folder for the run" in r.stderr, r.stderr
+    r = run_tool("c30lab", "run", "-o", "")
+    assert r.returncode == 2 and "c30lab: error: -o: an empty folder name" in r.stderr, r.stderr
     period = tmp_path / "period.toml"
     period.write_text("[loop]\nsample_period = 0.00033333\n")
     r = run_tool("c30lab", "run", period, "-o", tmp_path / "x")

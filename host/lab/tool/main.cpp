@@ -151,6 +151,7 @@ int main(int argc, char** argv) {
     RunnerOptions options;
     options.firmware = firmware;
     options.python = python;
+    if (sub->get_option("-o")->count() > 0 && out_dir.empty()) throw std::runtime_error("-o: an empty folder name");
     if (budget->parsed()) {
       config.profile = true;
       config.plots = false;
