@@ -115,8 +115,10 @@ class Comparer {
     if (differs) {
       ++r_.replies_differing;
       diverge(index, describe(t_, index, e) + s.str());
-    } else {
+    } else if (same_shape && a.words == e.words) {
       ++r_.replies_identical;
+    } else {
+      ++r_.replies_within_tolerance;  // (--tolerance: some float differs, by no more than it)
     }
   }
 
@@ -156,8 +158,9 @@ std::string ReplayResult::totals() const {
   s << "posts: " << posts << " fed";
   if (posts_off_cycle) s << ", " << posts_off_cycle << " after their recorded cycle";
   s << "\nreplies: " << replies_expected << " recorded, " << replies_compared << " compared, " << replies_identical
-    << " identical, " << replies_differing << " differing, " << replies_missing << " missing, " << replies_extra
-    << " extra";
+    << " identical, ";
+  if (replies_within_tolerance) s << replies_within_tolerance << " within tolerance, ";
+  s << replies_differing << " differing, " << replies_missing << " missing, " << replies_extra << " extra";
   if (replies_after_end) s << ", " << replies_after_end << " after the end of the recording (not compared)";
   s << "\n";
   s << "reply cycles: " << (replies_compared - reply_cycles_differing) << " as recorded, " << reply_cycles_differing

@@ -166,6 +166,11 @@ TEST_CASE("a changed gain is caught at the first reply it changes", "[trace][rep
   // Tolerance mode: per-signal RMS and max of the differences.
   const ReplayResult tol = replay(t, changed, {.tolerance_mode = true, .tolerance = 2.0});
   CHECK_FALSE(tol.diverged);
+  // Replies that differ within the tolerance are counted apart from identical ones (all were "identical").
+  CHECK(tol.replies_identical == 1u);
+  CHECK(tol.replies_within_tolerance == 8u);
+  CHECK_THAT(tol.totals(), Catch::Contains("1 identical, 8 within tolerance, 0 differing"));
+  CHECK_THAT(r.totals(), !Catch::Contains("within tolerance"));
   bool seen = false;
   for (const auto& s : tol.signals) {
     if (s.name == "TORQUE.tau0") {
