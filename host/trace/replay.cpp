@@ -47,6 +47,10 @@ class Comparer {
   }
 
   void actual(const Message& a) {
+    if (expected_.empty()) {
+      ++r_.replies_unrecorded;  // host messages alone (c30trace map): nothing to compare with
+      return;
+    }
     if (next_ >= expected_.size() && a.cycle > end_cycle_) {
       ++r_.replies_after_end;  // the recording had stopped by then
       return;
@@ -157,6 +161,11 @@ std::string ReplayResult::totals() const {
   std::ostringstream s;
   s << "posts: " << posts << " fed";
   if (posts_off_cycle) s << ", " << posts_off_cycle << " after their recorded cycle";
+  if (replies_expected == 0) {
+    s << "\nreplies: none recorded (a trace of host messages alone), " << replies_unrecorded
+      << " from the firmware, not compared\n";
+    return s.str();
+  }
   s << "\nreplies: " << replies_expected << " recorded, " << replies_compared << " compared, " << replies_identical
     << " identical, ";
   if (replies_within_tolerance) s << replies_within_tolerance << " within tolerance, ";
@@ -249,7 +258,9 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
   if (!result.fault && !result.halted) {
     if (run_to(std::max(last_cycle, machine.cycle()), trace.messages.size())) {
       collect();
-      if ((result.replies_compared < result.replies_expected || options.record) &&
+      // The tail: for missing replies, for a recording, and for the replies to a
+      // trace of host messages alone (counted the same with --record or without).
+      if ((result.replies_compared < result.replies_expected || options.record || result.replies_expected == 0) &&
           run_to(machine.cycle() + options.tail_cycles, trace.messages.size())) {
         collect();
       }

@@ -40,6 +40,7 @@ struct ReplayResult {
   size_t posts = 0, posts_off_cycle = 0;  // posts fed; posts the DSP reached only after the recorded cycle
   size_t replies_expected = 0, replies_compared = 0, replies_identical = 0, replies_differing = 0;
   size_t replies_within_tolerance = 0;  // --tolerance: not bit-identical, every float within it
+  size_t replies_unrecorded = 0;        // replies to a trace that records none (host messages alone)
   size_t replies_missing = 0, replies_extra = 0, replies_after_end = 0;
   size_t reply_cycles_differing = 0;
   int64_t max_cycle_shift = 0;    // actual - expected, largest in magnitude

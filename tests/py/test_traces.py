@@ -54,7 +54,8 @@ def lab(tmp_path_factory, bin_dir):
     T.write_candump(T.Trace(msgs, None, 40_000_000, "c30mbx", None), d / "input.log")
     p = subprocess.run([str(bin_dir / "c30replay"), str(d / "input.log"), "--firmware", str(d / "echo.out"),
                         "--record", str(d / "golden.log")], capture_output=True, text=True)
-    assert p.returncode == 1  # the input has no replies: every reply is extra
+    # the input records no replies: the firmware's are recorded, counted, not compared
+    assert p.returncode == 0 and "result: not compared" in p.stdout, p.stdout
     assert (d / "golden.json").is_file()
     return d
 

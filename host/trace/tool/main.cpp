@@ -72,8 +72,9 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "print only the divergence (if any) and the result line, not the firmware line or the totals");
   app.footer(
       "Feeds each recorded host->DSP message at its recorded cycle (run_until, then post) and compares\n"
-      "the DSP's replies bit for bit (type, word count, words) in order.\n"
-      "Exit status: 0 identical, 1 divergence (the first is reported), 2 bad input.");
+      "the DSP's replies bit for bit (type, word count, words) in order. A trace of host messages alone\n"
+      "(c30trace map) records no replies: the firmware's are counted, not compared (--record keeps them).\n"
+      "Exit status: 0 identical (or nothing to compare), 1 divergence (the first is reported), 2 bad input.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -182,6 +183,11 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  std::cout << "result: " << (r.diverged ? "DIVERGED" : options.tolerance_mode ? "within tolerance" : "identical") << "\n";
+  std::cout << "result: "
+            << (r.diverged                ? "DIVERGED"
+                : r.replies_expected == 0 ? "not compared (the trace records no replies; --record keeps them)"
+                : options.tolerance_mode  ? "within tolerance"
+                                          : "identical")
+            << "\n";
   return r.diverged ? kDiverged : kIdentical;
 }

@@ -184,6 +184,23 @@ TEST_CASE("a changed gain is caught at the first reply it changes", "[trace][rep
   CHECK(replay(t, changed, {.tolerance_mode = true, .tolerance = 0.1}).diverged);
 }
 
+TEST_CASE("a trace of host messages alone is replayed, its replies counted but not compared", "[trace][replay]") {
+  // As c30trace map makes from a foreign log: every reply was an "extra" divergence (exit 1).
+  c30::test::TempDir dir;
+  const auto firmware = c30::test::build(firmware_source());
+  Trace t = capture_trace(dir, firmware);
+  size_t replies = 0;
+  std::erase_if(t.messages, [&](const Message& m) { return m.direction == Direction::kDspToHost && ++replies; });
+  REQUIRE(replies > 0u);
+  const ReplayResult r = replay(t, firmware);
+  CHECK_FALSE(r.diverged);
+  CHECK(r.replies_expected == 0u);
+  CHECK(r.replies_unrecorded == replies);  // the last post's reply too (the tail runs as with --record)
+  CHECK(r.replies_extra == 0u);
+  CHECK_THAT(r.totals(), Catch::Contains("replies: none recorded (a trace of host messages alone), " +
+                                         std::to_string(replies) + " from the firmware, not compared"));
+}
+
 TEST_CASE("a divergence only in joint 0 is caught at the sample where q_0 leaves 0", "[trace][replay]") {
   c30::test::TempDir dir;
   const Trace t = capture_trace(dir, c30::test::build(firmware_source()));
