@@ -259,8 +259,17 @@ def test_run_experiment_takes_a_dict_and_reports_bad_configs(tmp_path):
     ex = L.run_experiment(cfg)
     assert list(ex.runs) == ["pid"] and ex.runs["pid"].link == "native" and len(ex.runs["pid"].samples) == 20
     assert 'link = "native"' in L.resolve_config(cfg) or "link = 'native'" in L.resolve_config(cfg)
-    with pytest.raises(RuntimeError, match=r"<dict>:\d+:\d+"):
+    # a dict has no lines: its errors name the key, not a position in its TOML rendering
+    with pytest.raises(RuntimeError, match=r"^<dict>: unknown key 'duraton' in \[experiment\]$"):
         L.run_experiment({"experiment": {"duraton": 1.0}})
+    with pytest.raises(RuntimeError, match=r"^<dict>: plant.payload must be a number$"):
+        L.resolve_config({"plant": {"payload": "x"}})
+    # a path with '=' in it is still a path; one override may be a string; an empty config is refused
+    (tmp_path / "payload=2.toml").write_text("[plant]\npayload = 2.0\n")
+    assert "payload = 2" in L.resolve_config(str(tmp_path / "payload=2.toml"))
+    assert "payload = 3" in L.resolve_config(str(tmp_path / "payload=2.toml"), overrides="plant.payload=3")
+    with pytest.raises(ValueError, match="config is empty"):
+        L.resolve_config("")
     with pytest.raises(RuntimeError, match="no such firmware"):
         L.run_experiment({"experiment": {"duration": 0.01}}, firmware=tmp_path / "none.out")
 

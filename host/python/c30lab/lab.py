@@ -10,6 +10,7 @@ structured arrays.
 import json
 import os
 import pathlib
+import re
 import sys
 
 import numpy as np
@@ -59,13 +60,33 @@ def config_text(config):
 
 
 def _source(config):
+    """(TOML text, origin) of a config given as a dict, a path or TOML text: a string
+    is a path when it names a file, or is one line without '=' (TOML text has one)."""
     if isinstance(config, dict):
         return config_text(config), "<dict>"
-    if isinstance(config, pathlib.Path) or (isinstance(config, str) and "\n" not in config and
-                                            "=" not in config):
+    if isinstance(config, str) and not config.strip():
+        raise ValueError("config is empty: give a TOML file's path, TOML text or a dict of sections")
+    if isinstance(config, pathlib.Path) or (isinstance(config, str) and (
+            ("\n" not in config and "=" not in config) or os.path.isfile(config))):
         p = pathlib.Path(config)
         return p.read_text(), str(p)
     return str(config), "<text>"
+
+
+def _overrides(overrides):
+    # One "section.key=value" string is one override, not a sequence of characters.
+    return [overrides] if isinstance(overrides, str) else list(overrides)
+
+
+def _run_config(call, config, *rest):
+    text, origin = _source(config)
+    try:
+        return call(text, origin, *rest)
+    except RuntimeError as e:
+        if origin != "<dict>":
+            raise
+        # A dict has no lines: the position is in its TOML rendering, which no one wrote.
+        raise RuntimeError(re.sub(r"^<dict>:\d+:\d+: ", "<dict>: ", str(e))) from None
 
 
 class Run:
@@ -113,13 +134,11 @@ def run_experiment(config, overrides=(), out_dir=None, firmware=None):
     takes. With `out_dir` the run folder is written as `c30lab run -o` writes it
     (plots with this interpreter). Bad configs raise RuntimeError naming
     file:line:column."""
-    text, origin = _source(config)
-    result = _emu.run_experiment(text, origin, list(overrides), str(out_dir) if out_dir else "",
-                                 str(firmware or ""), sys.executable, default_firmware())
+    result = _run_config(_emu.run_experiment, config, _overrides(overrides), str(out_dir) if out_dir else "",
+                         str(firmware or ""), sys.executable, default_firmware())
     return Experiment(result, out_dir)
 
 
 def resolve_config(config, overrides=()):
     """The resolved config (every key) as TOML text."""
-    text, origin = _source(config)
-    return _emu.resolve_config(text, origin, list(overrides))
+    return _run_config(_emu.resolve_config, config, _overrides(overrides))
