@@ -7,6 +7,8 @@
 #include "asm/assembly.hpp"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_map>
 
 #include "coff/coff.hpp"
 
@@ -307,22 +309,42 @@ void Assembly::pass(int number) {
 }
 
 void Assembly::resolve_deferred_sets() {
-  // Repeat until nothing changes: a .set may depend on a later .set.
-  bool progress = true;
-  while (progress && !deferred_sets_.empty()) {
-    progress = false;
-    for (auto it = deferred_sets_.begin(); it != deferred_sets_.end();) {
-      statement_index_ = *it;
-      const Statement& st = statements_[*it];
-      const bool known = set_symbol(st, *st.first);
-      if (known) {
-        it = deferred_sets_.erase(it);
-        progress = true;
-      } else {
-        ++it;
+  // A .set may depend on a later .set. Each one is tried again only when a
+  // name its value mentions becomes known, so a chain of any length (or
+  // order) settles in time linear in it (sweeping the list until nothing
+  // changed was quadratic: 20000 chained .sets took minutes).
+  std::unordered_map<std::string_view, std::vector<std::size_t>> waiting;  // name -> .sets mentioning it
+  for (std::size_t k = 0; k < deferred_sets_.size(); ++k) {
+    const Half& h = *statements_[deferred_sets_[k]].first;
+    for (const std::vector<Token>& operand : h.operand_tokens) {
+      for (const Token& t : operand) {
+        if (t.kind == TokenKind::kIdentifier) waiting[t.text].push_back(k);
       }
     }
   }
+  std::vector<bool> settled(deferred_sets_.size(), false);
+  std::vector<std::size_t> queue(deferred_sets_.size());
+  for (std::size_t k = 0; k < queue.size(); ++k) queue[k] = queue.size() - 1 - k;  // popped in source order
+  while (!queue.empty()) {
+    const std::size_t k = queue.back();
+    queue.pop_back();
+    if (settled[k]) continue;
+    statement_index_ = deferred_sets_[k];
+    const Statement& st = statements_[deferred_sets_[k]];
+    if (!set_symbol(st, *st.first)) continue;  // still unknown: retried when a name it needs is
+    settled[k] = true;
+    const std::string_view name = st.label ? st.label->text : st.first->operand_tokens[0][0].text;
+    if (const auto it = waiting.find(name); it != waiting.end()) {
+      for (auto d = it->second.rbegin(); d != it->second.rend(); ++d) {
+        if (!settled[*d]) queue.push_back(*d);
+      }
+    }
+  }
+  std::vector<std::size_t> unresolved;
+  for (std::size_t k = 0; k < deferred_sets_.size(); ++k) {
+    if (!settled[k]) unresolved.push_back(deferred_sets_[k]);
+  }
+  deferred_sets_ = std::move(unresolved);
   for (std::size_t index : deferred_sets_) {
     statement_index_ = index;
     const Statement& st = statements_[index];

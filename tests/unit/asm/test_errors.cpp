@@ -194,3 +194,25 @@ TEST_CASE("integer arithmetic that leaves 64 bits is an error, not a wrapped val
   CHECK(first_diagnostic(" .word (-1<<31)>>31") == "(no diagnostics)");  // -1, as before
   CHECK(first_diagnostic(" .word 0xFFFFFFFF*1+0") == "(no diagnostics)");
 }
+
+TEST_CASE("a long chain of .set forward references settles, in either order", "[asm][errors]") {
+  // s_i .set s_(i+1) + 1, the last one 0: resolving one link per sweep of the
+  // list took minutes at 20000 (found by a fuzzing review).
+  const int n = 20000;
+  std::string forward, backward;
+  for (int i = 0; i < n; ++i) forward += "s" + std::to_string(i) + " .set s" + std::to_string(i + 1) + "+1\n";
+  forward += "s" + std::to_string(n) + " .set 0\n .word s0, s" + std::to_string(n / 2) + "\n";
+  const Result f = test::assemble_text(forward);
+  INFO(test::diagnostics_text(f));
+  CHECK(test::words_of(f) == std::vector<uint32_t>{static_cast<uint32_t>(n), static_cast<uint32_t>(n / 2)});
+  // the same values defined in the other order, ending in a label defined after them all
+  for (int i = n; i > 0; --i) backward += "t" + std::to_string(i) + " .set t" + std::to_string(i - 1) + "+2\n";
+  backward += " .word t" + std::to_string(n) + "\nt0: .word 7\n";
+  const Result b = test::assemble_text(backward);
+  INFO(test::diagnostics_text(b));
+  // (t_n is t0 + 2n, relocatable: the word holds the addend, the relocation adds t0's address)
+  CHECK(test::words_of(b) == std::vector<uint32_t>{static_cast<uint32_t>(2 * n), 7u});
+  // what never settles is still one error per .set, in source order
+  CHECK(first_diagnostic("a .set b+1\nb .set a+1\n") ==
+        "test.asm:1:8: error: this .set/.equ value depends on a symbol that is not defined in this file");
+}
