@@ -177,6 +177,26 @@ def test_machine_register_values_are_checked_against_the_register():
     assert m.get("PC") == 0x40
 
 
+def test_mailbox_words_cycles_and_floats_out_of_range_are_value_errors():
+    # These raised nanobind's TypeError with a signature dump, or stored NaN as 0.
+    m = c30lab.Machine(mode="functional")
+    for call, said in ((lambda: m.post(-1, []), "type is a 32-bit word, 0x00000000-0xffffffff; got -0x1"),
+                       (lambda: m.post(0x10, [1, 2**32]), "a message word is a 32-bit word, 0x00000000-0xffffffff; "
+                                                          "got 0x100000000"),
+                       (lambda: m.run_until(-5), "cycle must be 0 or more; got -5"),
+                       (lambda: m.run_until_idle(-1), "limit must be 0 or more; got -1"),
+                       (lambda: m.set_float(0, float("nan")), "no NaN or infinity"),
+                       (lambda: m.set_float(0, float("-inf")), "no NaN or infinity")):
+        with pytest.raises(ValueError) as e:
+            call()
+        assert said in str(e.value)
+    with pytest.raises(TypeError, match="type must be an integer"):
+        m.post("x", [])
+    assert m.post(0xFFFFFFFF, [0, 0xFFFFFFFF]) == "accepted"
+    m.set_float(1, 1e300)  # saturates, as the chip's arithmetic does
+    assert m.get_extended(1) == (127, 0x7FFFFFFF)
+
+
 @pytest.mark.parametrize("hz", [1e12, 0.5e6, 100e6 + 1, 0, -40e6, float("nan"), float("inf")])
 def test_machine_clock_is_1_to_100_mhz_as_c30run_says(hz):
     with pytest.raises(ValueError, match="CLKIN must be from 1 MHz to 100 MHz"):

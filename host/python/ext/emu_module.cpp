@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <iomanip>
 #include <memory>
@@ -122,6 +123,23 @@ uint32_t checked_register_value(const std::string& name, bool is_pc, nb::handle 
                            "; got " + v.hex + (v.value < 0 ? " (write a negative as its two's complement, v & 0xffffffff)" : ""))
                               .c_str());
   return static_cast<uint32_t>(v.value);
+}
+
+// A 32-bit word (a mailbox message's type or word): 0-0xffffffff, else ValueError.
+uint32_t checked_word(nb::handle h, const char* what) {
+  const PyInt v = python_int(h, what);
+  if (v.value < 0 || v.value >= kWordLimit)
+    throw nb::value_error((std::string(what) + " is a 32-bit word, 0x00000000-0xffffffff; got " + v.hex +
+                           (v.value < 0 ? " (write a negative as its two's complement, v & 0xffffffff)" : ""))
+                              .c_str());
+  return static_cast<uint32_t>(v.value);
+}
+
+// A cycle count: 0 or more, else ValueError.
+uint64_t checked_cycle(nb::handle h, const char* what) {
+  const PyInt v = python_int(h, what);
+  if (v.value < 0) throw nb::value_error((std::string(what) + " must be 0 or more; got " + std::to_string(v.value)).c_str());
+  return static_cast<uint64_t>(v.value);
 }
 
 void check_clkin(double hz) {
@@ -334,16 +352,18 @@ NB_MODULE(_emu, mod) {
            "clkin_hz"_a = 40e6, "inbound_depth"_a = 1, "outbound_depth"_a = 4, "interrupt_pin"_a = 0)
       .def("load", &PyMachine::load, "path"_a, "Loads a COFF executable and resets; PC = its entry point.")
       .def("reset", [](PyMachine& p) { p.m().reset(); })
-      .def("run_until", [](PyMachine& p, uint64_t cycle) { return run_end_key(p.m().run_until(cycle)); },
-           "cycle"_a, "Runs until the cycle count reaches `cycle` or the program stops; returns why it ended.")
+      .def("run_until", [](PyMachine& p, nb::handle cycle) { return run_end_key(p.m().run_until(checked_cycle(cycle, "cycle"))); },
+           "cycle"_a, nb::sig("def run_until(self, cycle: int) -> str"),
+           "Runs until the cycle count reaches `cycle` or the program stops; returns why it ended.")
       .def("step", [](PyMachine& p) {
             p.m().step_over_breakpoint();  // one instruction: also the one a breakpoint sits on
             const RunEnd e = p.m().step();  // kCycleLimit here only means "go on"
             return e == RunEnd::kCycleLimit ? "stepped" : run_end_key(e);
           }, "Executes the instruction at PC (a breakpoint there does not hold it): 'stepped', or why it "
              "stopped ('halted', 'illegal', 'bus_fault', ...).")
-      .def("run_until_idle", [](PyMachine& p, uint64_t limit) { return run_end_key(p.run_until_idle(limit)); },
-           "limit"_a, "Runs until the DSP sleeps in IDLE with nothing pending, or cycle `limit`.")
+      .def("run_until_idle", [](PyMachine& p, nb::handle limit) { return run_end_key(p.run_until_idle(checked_cycle(limit, "limit"))); },
+           "limit"_a, nb::sig("def run_until_idle(self, limit: int) -> str"),
+           "Runs until the DSP sleeps in IDLE with nothing pending, or cycle `limit`.")
       .def_prop_ro("sleeping", &PyMachine::sleeping)
       .def_prop_ro("idle", [](PyMachine& p) { return p.m().cpu().idle(); })
       .def_prop_ro("cycle", [](PyMachine& p) { return p.m().cycle(); })
@@ -385,8 +405,10 @@ NB_MODULE(_emu, mod) {
       .def("get_float", [](PyMachine& p, int n) { return c30::to_double(p.m().cpu().state().r[extended_index(n)]); },
            "n"_a, "The exact value of Rn as a 40-bit extended float.")
       .def("set_float", [](PyMachine& p, int n, double v) {
+        // The C30 has no NaN or infinity (c30float warns for them): refused, not stored as 0 or saturated.
+        if (!std::isfinite(v)) throw nb::value_error("the C30's floats have no NaN or infinity: give a finite value");
         p.m().cpu().state().r[extended_index(n)] = c30::encode_extended(v).value;
-      }, "n"_a, "value"_a, "Rn = the extended float nearest to value.")
+      }, "n"_a, "value"_a, "Rn = the extended float nearest to value (saturated beyond the largest; NaN and infinity raise ValueError).")
       .def("get_extended", [](PyMachine& p, int n) {
         const c30::Extended x = p.m().cpu().state().r[extended_index(n)];
         return std::make_tuple(static_cast<int>(x.exponent), x.mantissa);
@@ -425,14 +447,19 @@ NB_MODULE(_emu, mod) {
            "address"_a, nb::sig("def add_breakpoint(self, address: int) -> None"))
       .def("clear_breakpoints", [](PyMachine& p) { p.m().clear_breakpoints(); })
       // the mailbox host API (docs/mailbox.md)
-      .def("post", [](PyMachine& p, uint32_t type, const std::vector<uint32_t>& words) {
-        switch (p.m().post(type, words)) {
+      .def("post", [](PyMachine& p, nb::handle type, nb::handle message) {
+        const uint32_t t = checked_word(type, "type");
+        std::vector<uint32_t> words;
+        for (nb::handle w : message) words.push_back(checked_word(w, "a message word"));
+        switch (p.m().post(t, words)) {
           case c30::sim::Mailbox::PostResult::kAccepted: return "accepted";
           case c30::sim::Mailbox::PostResult::kOverrun: return "overrun";
           case c30::sim::Mailbox::PostResult::kTooLong: return "too_long";
         }
         return "unknown";
-      }, "type"_a, "words"_a, "Posts a message stamped with the current cycle: 'accepted', 'overrun' or 'too_long'.")
+      }, "type"_a, "words"_a, nb::sig("def post(self, type: int, words: collections.abc.Sequence[int]) -> str"),
+         "Posts a message stamped with the current cycle: 'accepted', 'overrun' or 'too_long'. The type and "
+         "each word are 32-bit words (0-0xffffffff), else ValueError.")
       .def("take_replies", [](PyMachine& p) {
         std::vector<Reply> out;
         for (c30::sim::MailboxMessage& r : p.m().take_replies())
