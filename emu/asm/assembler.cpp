@@ -345,11 +345,29 @@ void Assembly::resolve_deferred_sets() {
     if (!settled[k]) unresolved.push_back(deferred_sets_[k]);
   }
   deferred_sets_ = std::move(unresolved);
+  // What is left depends on a name defined nowhere (said so), or on another
+  // .set left here (a circle, or a chain to such a name): said apart.
+  std::unordered_map<std::string_view, bool> unsettled;
+  for (std::size_t index : deferred_sets_) {
+    const Statement& st = statements_[index];
+    unsettled[st.label ? st.label->text : st.first->operand_tokens[0][0].text] = true;
+  }
   for (std::size_t index : deferred_sets_) {
     statement_index_ = index;
     const Statement& st = statements_[index];
-    error(st.line, operand_column(*st.first, st.first->operand_tokens.size() > 1 && !st.label ? 1 : 0),
-          "this .set/.equ value depends on a symbol that is not defined in this file");
+    const std::size_t value_operand = st.first->operand_tokens.size() > 1 && !st.label ? 1 : 0;
+    std::string_view circular;  // (or a chain: the message says both)
+    for (const Token& t : st.first->operand_tokens[value_operand]) {
+      if (t.kind == TokenKind::kIdentifier && unsettled.count(t.text)) {
+        circular = t.text;
+        break;
+      }
+    }
+    error(st.line, operand_column(*st.first, value_operand),
+          circular.empty() ? "this .set/.equ value depends on a symbol that is not defined in this file"
+                           : "this .set/.equ value depends on '" + std::string(circular) +
+                                 "', a .set whose value is never known either (the .sets refer to each other in a "
+                                 "circle, or the chain ends in an undefined symbol)");
   }
 }
 

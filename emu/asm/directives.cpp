@@ -342,8 +342,13 @@ void Assembly::user_section(const Statement& st, const Half& h) {
   int64_t size = 0, alignment = 1;
   if (!constant(h, 1, size, "the .usect size")) return;
   if (h.operand_tokens.size() > 2 && !constant(h, 2, alignment, "the .usect alignment")) return;
-  if (size < 0 || size > 0xFFFFFF || alignment < 1 || (alignment & (alignment - 1)) != 0 || alignment > 0x8000) {
-    error(h.line, operand_column(h, 1), ".usect size must be 0-0xFFFFFF and the alignment a power of two up to 0x8000");
+  if (size < 0 || size > 0xFFFFFF) {
+    error(h.line, operand_column(h, 1), ".usect size must be 0-0xFFFFFF, got " + std::to_string(size));
+    return;
+  }
+  if (alignment < 1 || (alignment & (alignment - 1)) != 0 || alignment > 0x8000) {
+    error(h.line, operand_column(h, 2),
+          ".usect alignment must be a power of two from 1 to 0x8000, got " + std::to_string(alignment));
     return;
   }
   const int32_t index = section_named(name, coff::kStyBss, true);

@@ -1,6 +1,7 @@
 #include "asm/numbers.hpp"
 
 #include <cstdlib>
+#include <limits>
 
 namespace c30::as {
 namespace {
@@ -71,7 +72,12 @@ bool parse_number(std::string_view text, Number& out, std::string& error) {
     return false;
   }
   const std::string copy(text);
-  out = {true, 0, std::strtod(copy.c_str(), nullptr)};
+  double value = std::strtod(copy.c_str(), nullptr);
+  // Below even a double's range (1e-400) strtod gives 0: keep it a non-zero
+  // value, which every C30 format underflows, so that the caller warns as for 1e-46.
+  const bool nonzero_digit = text.substr(0, text.find_first_of("eE")).find_first_of("123456789") != std::string_view::npos;
+  if (value == 0.0 && nonzero_digit) value = std::numeric_limits<double>::denorm_min();
+  out = {true, 0, value};
   return true;
 }
 

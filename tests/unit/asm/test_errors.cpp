@@ -213,6 +213,29 @@ TEST_CASE("a long chain of .set forward references settles, in either order", "[
   // (t_n is t0 + 2n, relocatable: the word holds the addend, the relocation adds t0's address)
   CHECK(test::words_of(b) == std::vector<uint32_t>{static_cast<uint32_t>(2 * n), 7u});
   // what never settles is still one error per .set, in source order
-  CHECK(first_diagnostic("a .set b+1\nb .set a+1\n") ==
-        "test.asm:1:8: error: this .set/.equ value depends on a symbol that is not defined in this file");
+  CHECK(first_diagnostic("a .set b+1\nb .set a+1\n").find("test.asm:1:8: error: this .set/.equ value depends on 'b'") == 0);
+}
+
+TEST_CASE(".set values that never settle say whether another .set or an undefined name is why", "[asm][errors]") {
+  // 'x .set x' said it depended on a symbol not defined in this file.
+  CHECK(first_diagnostic("x .set x\n") ==
+        "test.asm:1:8: error: this .set/.equ value depends on 'x', a .set whose value is never known either (the .sets "
+        "refer to each other in a circle, or the chain ends in an undefined symbol)");
+  const Result r = test::assemble_text("a .set b+1\nb .set zz\n");
+  const std::string d = test::diagnostics_text(r);
+  CHECK(d.find("test.asm:1:8: error: this .set/.equ value depends on 'b', a .set whose value is never known") != std::string::npos);
+  CHECK(d.find("test.asm:2:8: error: this .set/.equ value depends on a symbol that is not defined in this file") != std::string::npos);
+  // .usect: the bad alignment is named at its own column, apart from the size
+  CHECK(first_diagnostic("x .usect \"u\",5,3\n") ==
+        "test.asm:1:16: error: .usect alignment must be a power of two from 1 to 0x8000, got 3");
+  CHECK(first_diagnostic("x .usect \"u\",0x1000000\n") == "test.asm:1:14: error: .usect size must be 0-0xFFFFFF, got 16777216");
+}
+
+TEST_CASE("a float below even a double's range warns as any C30 underflow does", "[asm][errors]") {
+  // .float 1e-400 stored 0 without a word: strtod had already made it 0.
+  CHECK(first_diagnostic(" .float 1e-400") == "test.asm:1:9: warning: '1e-400' is too small for the C30 format; stored as 0");
+  CHECK(first_diagnostic(" .float 1e-46") == "test.asm:1:9: warning: '1e-46' is too small for the C30 format; stored as 0");
+  const Result r = test::assemble_text(" .float 1e-400, -1e-400, 0e-400, 0.000e5");
+  CHECK(test::words_of(r) == std::vector<uint32_t>{0x80000000u, 0x80000000u, 0x80000000u, 0x80000000u});
+  CHECK(r.diagnostics.all().size() == 2u);  // the true zeros do not warn
 }
