@@ -547,6 +547,8 @@ def test_bad_asc_blf_sidecar_and_image_name_are_errors_not_tracebacks(lab, tmp_p
     assert "e.blf: empty file: not a BLF log" in _error("info", tmp_path / "e.blf")
     (tmp_path / "a.blf").write_text("".join(asc))
     assert "a.blf: not a BLF log (it does not start with a 'LOGG' header" in _error("info", tmp_path / "a.blf")
+    (tmp_path / "t.blf").write_bytes(blf[:10])  # it does start with LOGG: cut inside its header
+    assert "t.blf: truncated: 10 bytes, less than a BLF file header" in _error("--no-sidecar", "info", tmp_path / "t.blf")
     (tmp_path / "b.asc").write_bytes(blf)
     assert "b.asc:1: non-ASCII byte (an ASC log is ASCII text" in _error("info", tmp_path / "b.asc")
     # A sidecar that is not UTF-8, or not a file at all (c30replay: "not valid JSON").

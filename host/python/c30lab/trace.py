@@ -211,9 +211,12 @@ def _blf_messages(path, name):
     size = path.stat().st_size
     with open(path, "rb") as fh:
         head = fh.read(FILE_HEADER_STRUCT.size)
-    if len(head) < FILE_HEADER_STRUCT.size or head[:4] != b"LOGG":
-        raise TraceError(name, 0, "empty file: not a BLF log" if not size else
-                         "not a BLF log (it does not start with a 'LOGG' header: is this an ASC or another file?)")
+    if not size:
+        raise TraceError(name, 0, "empty file: not a BLF log")
+    if head[:4] != b"LOGG" or len(head) < 4:
+        raise TraceError(name, 0, "not a BLF log (it does not start with a 'LOGG' header: is this an ASC or another file?)")
+    if len(head) < FILE_HEADER_STRUCT.size:
+        raise TraceError(name, 0, f"truncated: {size} bytes, less than a BLF file header ({FILE_HEADER_STRUCT.size})")
     header = FILE_HEADER_STRUCT.unpack(head)
     if header[10] != size:
         raise TraceError(name, 0, f"truncated: its header says {header[10]} bytes, the file has {size}"
