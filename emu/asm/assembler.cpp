@@ -86,7 +86,10 @@ Value Assembly::lookup(std::string_view name, uint32_t column) {
   const int32_t id = symbols_.intern(name);
   Symbol& s = symbols_[id];
   const Statement& st = statements_[statement_index_];
-  if (!s.used) s.first_use = where(st.line, column);
+  if (!s.used) {
+    s.first_use = where(st.line, column);
+    s.first_use_text = st.line ? &st.line->text : nullptr;
+  }
   s.used = true;
   Value v;
   v.address = true;
@@ -374,7 +377,8 @@ void Assembly::resolve_deferred_sets() {
 void Assembly::finish() {
   for (Symbol& s : symbols_.all()) {
     if (s.must_define && s.kind == SymbolKind::kUndefined) {
-      report({Severity::kError, s.first_use, "'" + s.name + "' is declared with .def but never defined", {}},
+      report({Severity::kError, s.first_use, "'" + s.name + "' is declared with .def but never defined",
+              s.first_use_text ? *s.first_use_text : std::string()},
              statements_.size());
     }
   }

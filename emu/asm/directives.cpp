@@ -404,7 +404,10 @@ void Assembly::linkage(const Half& h, std::string_view kind) {
       continue;
     }
     Symbol& s = symbols_[symbols_.intern(tokens[0].text)];
-    if (!s.used && !s.first_use.line) s.first_use = where(h.line, tokens[0].column);
+    if (!s.used && !s.first_use.line) {
+      s.first_use = where(h.line, tokens[0].column);
+      s.first_use_text = h.line ? &h.line->text : nullptr;
+    }
     if (same_word(kind, ".ref")) {
       s.declared_ref = true;
     } else {

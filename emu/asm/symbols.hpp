@@ -35,6 +35,7 @@ struct Symbol {
   SourceLocation defined_at;
   std::size_t defining_statement = SIZE_MAX;  // the .set/.equ or label line (the assembler's index)
   SourceLocation first_use;
+  const std::string* first_use_text = nullptr;  // its source line, for the excerpt of a diagnostic there
 };
 
 class SymbolTable {

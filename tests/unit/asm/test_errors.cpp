@@ -239,3 +239,9 @@ TEST_CASE("a float below even a double's range warns as any C30 underflow does",
   CHECK(test::words_of(r) == std::vector<uint32_t>{0x80000000u, 0x80000000u, 0x80000000u, 0x80000000u});
   CHECK(r.diagnostics.all().size() == 2u);  // the true zeros do not warn
 }
+
+TEST_CASE("a .def never defined is reported with its line's excerpt, as other errors are", "[asm][errors]") {
+  const Result r = test::assemble_text(" nop\n .def foo\n");
+  CHECK(test::diagnostics_text(r) == "test.asm:2:7: error: 'foo' is declared with .def but never defined\n"
+                                     "     .def foo\n          ^\n");
+}
