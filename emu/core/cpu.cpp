@@ -41,6 +41,7 @@ void Cpu::reset() {
   delay_taken_ = false;
   repeat_single_ = false;
   idle_ = false;
+  woke_at_ = 0;
   stop_ = StopReason::kNone;
   invalidate_decode_cache();
   // XF input levels show in IOF bits 3 and 7 (c30-facts.md §1.5).
@@ -483,6 +484,7 @@ StopReason Cpu::step() {
   if (idle_) {
     if (!interrupt_pending()) return (s_.ie & kInterruptMask) ? StopReason::kIdle : StopReason::kHalted;
     idle_ = false;
+    woke_at_ = cycle_;
   }
   // (take_interrupt() does nothing unless a pin is asserted or GIE and a pending bit are set.)
   if (delay_slots_ == 0 && !repeat_single_ && (pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask)))) {

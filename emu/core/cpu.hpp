@@ -163,6 +163,9 @@ class Cpu {
   bool xf_output(unsigned n) const;  // level driven when the pin is an output
 
   bool idle() const { return idle_; }
+  // The cycle at which an interrupt last woke the CPU from IDLE (0: never
+  // since reset): a profiler books the wait before it as idle time.
+  uint64_t woke_at() const { return woke_at_; }
   // True when an enabled interrupt is pending (what wakes IDLE).
   bool interrupt_pending() const;
 
@@ -393,6 +396,7 @@ class Cpu {
   const Predecoded* jump_from_ = nullptr;
   uint32_t store_map_version_ = 0;  // the bus map the store was filled under
   bool peripheral_touched_ = false;
+  uint64_t woke_at_ = 0;
   bool cache_clear_requested_ = false;  // ST.CC written: the cycle model clears the instruction cache
 };
 

@@ -37,6 +37,9 @@ void Profiler::step(const core::Cpu& cpu) {
   const core::StepInfo& info = cpu.last_step();
   const std::string& fn = function_at(info.pc);
   const CallEffect effect = call_effect(info);
+  // An interrupt that woke the CPU from IDLE in this step: the wait is idle
+  // time, not the handler's (a host that posts books it itself, book_idle()).
+  if (effect.interrupt && cpu.woke_at() > last_cycle_) book_idle(cpu.woke_at());
   if (!started_) {
     started_ = true;
     set_current(fn);

@@ -82,7 +82,7 @@ nlohmann::json BudgetRecorder::to_json(uint32_t samples, uint64_t busy_max) cons
           {"functions", functions}};
 }
 
-void BudgetRecorder::write_table(std::ostream& out, uint32_t samples, uint64_t busy_max) const {
+void BudgetRecorder::write_table(std::ostream& out, uint32_t samples, uint64_t busy_max, uint32_t missed) const {
   const double n = samples ? static_cast<double>(samples) : 1.0;
   const uint64_t budget = link_.cycles_per_sample();
   const double us = link_.machine().cycle_seconds() * 1e6;
@@ -124,8 +124,14 @@ void BudgetRecorder::write_table(std::ostream& out, uint32_t samples, uint64_t b
   out << "  stalls per sample: " << causes << "\n";
   // A function's cycles are its instructions (one each), their stalls, and the
   // interrupt entries that led into it: the entry from IDLE (vector read, PC
-  // push, the pipeline refilling) is neither an instruction nor a stall.
-  if (total > instructions + stalled) {
+  // push, the pipeline refilling) is neither an instruction nor a stall. In
+  // functional mode there are no stalls and no entry is timed: the rest is
+  // the base cycles of the multi-cycle instructions (branches, calls, ...).
+  const bool functional = link_.machine().config().mode == sim::Mode::kFunctional;
+  if (functional) {
+    out << "  functional mode: each instruction's base cycles only; no stalls or interrupt entries are modelled "
+           "(dsp.mode = \"cycle\" times them)\n";
+  } else if (total > instructions + stalled) {
     std::snprintf(line, sizeof line,
                   "  interrupt entries per sample: %.1f cycles (in the handler's cycles: not instructions, not stalls)\n",
                   as_double(total - instructions - stalled) / n);
@@ -136,6 +142,13 @@ void BudgetRecorder::write_table(std::ostream& out, uint32_t samples, uint64_t b
                 static_cast<unsigned long long>(budget > busy_max ? budget - busy_max : 0),
                 budget ? 100.0 * static_cast<double>(budget > busy_max ? budget - busy_max : 0) / as_double(budget) : 0.0);
   out << line;
+  if (missed) {
+    std::snprintf(line, sizeof line,
+                  "  %u of the %u samples missed their deadline: a missed sample's work is partly or not counted, so "
+                  "the means above are lower bounds (summary.txt, incidents.csv)\n",
+                  missed, samples);
+    out << line;
+  }
 }
 
 void BudgetRecorder::write_chrome_trace(std::ostream& out) {

@@ -209,7 +209,7 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
       run.summary = summarise(config, run.result);
       if (budget) {
         const auto n = static_cast<uint32_t>(run.result.rows.size());
-        write_file(dir / "budget.txt", [&](std::ostream& o) { budget->write_table(o, n, run.summary.cycles_max); });
+        write_file(dir / "budget.txt", [&](std::ostream& o) { budget->write_table(o, n, run.summary.cycles_max, run.summary.deadline_misses); });
         write_file(dir / "budget.json",
                    [&](std::ostream& o) { o << budget->to_json(n, run.summary.cycles_max).dump(2) << "\n"; });
         write_file(dir / "stacks.folded", [&](std::ostream& o) { budget->write_folded(o); });

@@ -89,6 +89,35 @@ def test_profile_folded_chrome(run_tool, program, tmp_path):
     assert all("cycle" in e["args"] for e in trace["traceEvents"])
 
 
+def test_profile_books_idle_waits_to_idle_not_to_the_waking_interrupt(run_tool, tmp_path):
+    # The IDLE wait before a timer interrupt was charged to its handler (10x its own cycles).
+    src = tmp_path / "idle.c"
+    src.write_text("#include <c30.h>\nvolatile int ticks;\n"
+                   "__interrupt(C30_VECTOR_TINT0) void on_tick(void) { ticks = ticks + 1; }\n"
+                   "int main(void) {\n  *(volatile unsigned *)0x808028 = 500;\n  *(volatile unsigned *)0x808020 = 0x3C1;\n"
+                   "  c30_set_ie(0x100);\n  c30_enable_interrupts();\n  while (ticks < 3) c30_idle();\n"
+                   "  c30_disable_interrupts();\n  return ticks;\n}\n")
+    exe, chrome = tmp_path / "idle.out", tmp_path / "idle.json"
+    assert run_tool("c30cc", "-g", "-O1", src, "-o", exe).returncode == 0
+    p = run_tool("c30run", exe, "--profile", "--stats", "--chrome-trace", chrome)
+    assert p.returncode == 0, p.stderr
+    rows = {m[0]: [int(x) for x in m[1:]] for m in re.findall(r"^(\S+) +(\d+) +[\d.]+% +(\d+) +(\d+)$", p.stdout, re.M)}
+    cycles, instructions, stalls = rows["_on_tick"]
+    # the handler's cycles: its instructions, their stalls and the three entries (5 cycles each, TI-UG 7-34)
+    assert cycles == instructions + stalls + 3 * 5, rows
+    assert rows["(idle)"][0] > 2000 and rows["(idle)"][1] == 0
+    assert sum(r[0] for r in rows.values()) == int(re.search(r"cycles: (\d+)", p.stdout).group(1))
+    # each interrupt span opens at the wake-up: none is longer than the handler's whole work
+    spans, opened = [], None
+    for e in json.loads(chrome.read_text())["traceEvents"]:
+        if e["name"] == "_on_tick":
+            if e["ph"] == "B":
+                opened = e["args"]["cycle"]
+            else:
+                spans.append(e["args"]["cycle"] - opened)
+    assert len(spans) == 3 and sum(spans) == cycles, (spans, cycles)
+
+
 def test_debugger_session(run_tool, program):
     p = run_tool("c30run", program, "--debug", stdin="b scale\nc\nx result\nw result\nc\nfoo\nq\n")
     assert p.returncode == 0

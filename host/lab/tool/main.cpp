@@ -51,6 +51,34 @@ void warn_stale_files(const std::string& out_dir, const std::vector<std::string>
   }
 }
 
+// What `run` and `budget` say after a run: folders and files left from an
+// earlier one, and every outcome that fails the run (exit 1). True if none did.
+bool report_outcome(const ExperimentConfig& config, const std::string& out_dir, const ExperimentOutcome& outcome) {
+  for (const std::string& stale : outcome.stale_folders) {
+    std::fprintf(stderr, "c30lab: warning: %s/%s/ is from an earlier run, not this one (left as it was)\n",
+                 out_dir.c_str(), stale.c_str());
+  }
+  warn_stale_files(out_dir, outcome.stale_files);
+  bool ok = true;
+  for (const ControllerRun& r : outcome.runs) {
+    const char* who = r.summary.controller.c_str();
+    if (r.summary.diverged)
+      std::fprintf(stderr, "c30lab: error: %s: the plant diverged after %u samples (incidents.csv)\n", who, r.summary.samples);
+    if (r.summary.deadline_misses)
+      std::fprintf(stderr, "c30lab: error: %s: %u deadline misses, the first at %.6f s (incidents.csv)\n", who,
+                   r.summary.deadline_misses, r.summary.first_miss_t);
+    if (r.summary.overruns)
+      std::fprintf(stderr, "c30lab: error: %s: %u mailbox overruns (incidents.csv)\n", who, r.summary.overruns);
+    ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0;
+    if (r.summary.cycles_per_sample && r.summary.budget_used_max > config.budget_limit) {
+      std::fprintf(stderr, "c30lab: error: %s used %.2f %% of the sample period in its slowest sample (limit %.4g %%, "
+                   "dsp.budget_limit)\n", who, 100 * r.summary.budget_used_max, 100 * config.budget_limit);
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 bool is_subcommand(CLI::App& app, const std::string& name) {
   try {
     app.get_subcommand(name);
@@ -163,8 +191,13 @@ int main(int argc, char** argv) {
         std::ifstream b(std::filesystem::path(options.out_dir) / controller / "budget.txt");
         std::cout << controller << ":\n" << b.rdbuf() << "\n";
       }
-      std::cout << "Chrome/Perfetto trace and folded stacks: " << options.out_dir << "/<controller>/trace.json, stacks.folded\n";
-      return 0;
+      std::cout << (config.chrome_trace_samples > 0 ? "Chrome/Perfetto trace and folded stacks: " + options.out_dir +
+                                                          "/<controller>/trace.json, stacks.folded\n"
+                                                    : "Folded stacks: " + options.out_dir +
+                                                          "/<controller>/stacks.folded (no trace.json: "
+                                                          "report.chrome_trace_samples = 0)\n");
+      // A budget of a run that missed deadlines or overran counts only the samples computed: it fails as `run` does.
+      return report_outcome(config, options.out_dir, outcome) ? 0 : 1;
     }
     if (no_plots) config.plots = false;
     if (no_capture) config.capture = false;
@@ -172,28 +205,7 @@ int main(int argc, char** argv) {
     options.progress = !quiet && isatty(2);
     if (!quiet) options.log = &std::cout;
     const ExperimentOutcome outcome = run_experiment_to_folder(config, options);
-    for (const std::string& stale : outcome.stale_folders) {
-      std::fprintf(stderr, "c30lab: warning: %s/%s/ is from an earlier run, not this one (left as it was)\n",
-                   options.out_dir.c_str(), stale.c_str());
-    }
-    warn_stale_files(options.out_dir, outcome.stale_files);
-    bool ok = true;
-    for (const ControllerRun& r : outcome.runs) {
-      const char* who = r.summary.controller.c_str();
-      if (r.summary.diverged)
-        std::fprintf(stderr, "c30lab: error: %s: the plant diverged after %u samples (incidents.csv)\n", who, r.summary.samples);
-      if (r.summary.deadline_misses)
-        std::fprintf(stderr, "c30lab: error: %s: %u deadline misses, the first at %.6f s (incidents.csv)\n", who,
-                     r.summary.deadline_misses, r.summary.first_miss_t);
-      if (r.summary.overruns)
-        std::fprintf(stderr, "c30lab: error: %s: %u mailbox overruns (incidents.csv)\n", who, r.summary.overruns);
-      ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0;
-      if (r.summary.cycles_per_sample && r.summary.budget_used_max > config.budget_limit) {
-        std::fprintf(stderr, "c30lab: error: %s used %.2f %% of the sample period (limit %.0f %%, dsp.budget_limit)\n",
-                     r.summary.controller.c_str(), 100 * r.summary.budget_used_max, 100 * config.budget_limit);
-        ok = false;
-      }
-    }
+    const bool ok = report_outcome(config, options.out_dir, outcome);
     if (!outcome.plots_ok) std::fprintf(stderr, "c30lab: error: %s\n", outcome.plot_error.c_str());
     std::cout << "run folder: " << options.out_dir << "/ (summary.txt, summary.json, <controller>/samples.csv"
               << (config.plots && outcome.plots_ok ? ", plots/*.png" : "") << ")\n";
