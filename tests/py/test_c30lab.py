@@ -93,6 +93,22 @@ def test_default_experiment_writes_the_run_folder_with_plots(run_tool, tmp_path)
     assert first.startswith("# firmware used: ") and "scara.out (sha256 " in first
 
 
+def test_budget_fails_as_run_does_and_says_what_its_figures_are(run_tool, tmp_path):
+    # budget exited 0 on a run that missed every deadline (its table halving the real figures, unsaid)
+    r = run_tool("c30lab", "budget", "--set", "experiment.duration=0.01", "--set", "dsp.clkin_hz=1e6",
+                 "--set", "experiment.controllers=[\"adaptive\"]", "-o", tmp_path / "miss")
+    assert r.returncode == 1, r.stdout
+    assert "adaptive: 10 deadline misses" in r.stderr and "mailbox overruns" in r.stderr
+    assert "10 of the 10 samples missed their deadline" in r.stdout and "lower bounds" in r.stdout
+    r = run_tool("c30lab", "budget", "--set", "experiment.duration=0.005", "--set", "dsp.mode=\"functional\"",
+                 "--set", "report.chrome_trace_samples=0", "--set", "experiment.controllers=[\"pid\"]",
+                 "-o", tmp_path / "func")
+    assert r.returncode == 0, r.stderr
+    assert "functional mode: each instruction's base cycles only" in r.stdout and "interrupt entries per sample" not in r.stdout
+    assert "no trace.json: report.chrome_trace_samples = 0" in r.stdout
+    assert not (tmp_path / "func" / "pid" / "trace.json").exists()
+
+
 def test_budget_prints_functions_and_stalls(run_tool, tmp_path):
     r = run_tool("c30lab", "budget", "--set", "experiment.duration=0.05", "-o", tmp_path / "b")
     assert r.returncode == 0, r.stderr
