@@ -145,7 +145,9 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
   if (fs::exists(root) && !fs::is_directory(root)) {
     throw std::runtime_error(root.string() + ": is a file, not a folder for the run (-o names the run's folder)");
   }
-  fs::create_directories(root);
+  std::error_code made;
+  fs::create_directories(root, made);
+  if (made) throw std::runtime_error(root.string() + ": cannot create the run folder: " + made.message());
   for (const auto& entry : fs::directory_iterator(root)) {
     const std::string name = entry.path().filename().string();
     if (entry.is_directory() && fs::exists(entry.path() / "summary.json") &&

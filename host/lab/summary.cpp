@@ -108,7 +108,7 @@ void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig&
   }
   if (s.cycles_per_sample) {
     std::snprintf(line, sizeof line,
-                  "  DSP: %llu / %.1f / %llu cycles per sample (min/mean/max), %.2f %% of the %llu-cycle budget "
+                  "  DSP: %llu / %.1f / %llu cycles per sample (min/mean/max), max %.2f %% of the %llu-cycle budget "
                   "(%.3g ms at %g MHz)\n",
                   static_cast<unsigned long long>(s.cycles_min), s.cycles_mean,
                   static_cast<unsigned long long>(s.cycles_max), 100.0 * s.budget_used_max,
