@@ -52,6 +52,7 @@ add_library(c30_cc STATIC
   cc/columns.cpp
   cc/types.cpp
   cc/parser.cpp
+  cc/initializers.cpp
   cc/checker.cpp
   cc/lower.cpp
   cc/optimize.cpp

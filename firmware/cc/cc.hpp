@@ -3,6 +3,7 @@
 //   lexer.cpp    text (after the host `cpp`) -> tokens, honouring line markers
 //   columns.cpp  each token's column in the original line (macro expansions too)
 //   parser.cpp   tokens -> AST with names resolved (grammar above each function)
+//                (initializers.cpp: the braces an initialiser leaves out, filled in)
 //   checker.cpp  types of every expression, implicit conversions, C errors
 //   lower.cpp    AST -> IR (ir.hpp): virtual registers, frame objects, labels
 //   isel.cpp     IR -> IR legal for the C30 (immediate ranges, constant pool)
@@ -132,6 +133,9 @@ struct Init {  // an initialiser: an expression or a brace list
   bool is_list = false;
   Loc loc;
 };
+// Fills in the braces an aggregate's initialiser may leave out (C11 6.7.9p20;
+// initializers.cpp): afterwards each list entry is one element or member.
+void elide_braces(Init& init, const Type& type);
 
 struct Var {
   std::string name;

@@ -619,8 +619,10 @@ class Checker {
         return;
       }
       if (!in.is_list) { ctx_.error(in.loc, "invalid initializer for array '" + name + "'"); return; }
-      if (t->len >= 0 && static_cast<int>(in.list.size()) > t->len) ctx_.error(in.list[static_cast<size_t>(t->len)].loc, "excess elements in array initializer");
-      for (auto& e : in.list) init(e, t->base, constant, name);
+      const bool excess = t->len >= 0 && static_cast<int>(in.list.size()) > t->len;
+      if (excess) ctx_.error(in.list[static_cast<size_t>(t->len)].loc, "excess elements in array initializer");
+      const size_t checked = excess ? static_cast<size_t>(t->len) : in.list.size();  // one error for the excess
+      for (size_t i = 0; i < checked; ++i) init(in.list[i], t->base, constant, name);
       return;
     }
     if (t->kind == TK::kStruct) {

@@ -525,6 +525,7 @@ class Parser {
       v->has_init = true;
       v->defined = true;
       unbrace_string(*v);
+      elide_braces(v->init, *v->type);
       fix_array_length(*v);
     }
   }
@@ -621,6 +622,7 @@ class Parser {
           v->init = initializer();
           v->has_init = true;
           unbrace_string(*v);
+          elide_braces(v->init, *v->type);
           fix_array_length(*v);
         }
         NodeP d = new_node(NK::kDecl, at);

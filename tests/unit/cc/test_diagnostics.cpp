@@ -257,3 +257,15 @@ TEST_CASE("diagnostics: an object larger than the C30's address space is one err
         "t.c:1:20: error: object too large: 16781312" + msg);
   CHECK(diagnostics_of("int a[16777215];").empty());  // the bound itself (the linker then says where it does not fit)
 }
+
+TEST_CASE("diagnostics: an initialiser that leaves out inner braces fills the aggregate; its excess is one error", "[cc][diag]") {
+  // Brace elision (C11 6.7.9p20) was refused with one 'invalid initializer' per entry.
+  CHECK(diagnostics_of("int a[2][2] = {1, 2, 3, 4};\nstruct P { int x, y; } ps[2] = {1, 2, 3, 4};").empty());
+  CHECK(diagnostics_of("int a[2][2] = {1, 2, 3, 4, 5};") == "t.c:1:28: error: excess elements in array initializer\n");
+  CHECK(diagnostics_of("struct P { int x, y; };\nstruct P ps[1] = {1, 2, 3};") ==
+        "t.c:2:25: error: excess elements in array initializer\n");
+  // For a struct element only constants elide (the parser does not know an expression's type yet):
+  // a variable stands for the whole struct, as a struct value would.
+  CHECK(diagnostics_of("struct P { int x, y; };\nint f(int u) { struct P ps[1] = {u}; return ps[0].x; }") ==
+        "t.c:2:34: error: incompatible types in initialization ('struct P' from 'int')\n");
+}
