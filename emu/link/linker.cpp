@@ -249,7 +249,6 @@ class Linker {
 
   // Final value of symbol-table entry `index` of object `o`, for a relocation.
   std::optional<uint32_t> symbol_value(size_t o, int32_t index, const std::string& where) {
-    const coff::File& f = in_[o].file;
     const coff::Symbol* s = symbol_index_[o].at(index);
     if (!s) {
       diags_.error({in_[o].name, 0, 0}, where + ": relocation names symbol index " + std::to_string(index) +
