@@ -24,7 +24,11 @@ struct Parser {
 
   ExprPtr too_deep(uint32_t column) {
     return fail(column, "expression more than " + std::to_string(kMaxExpressionDepth) +
-                            " levels deep (operators and parentheses); split it with .set");
+                            " levels deep (a chain of operators); split it with .set");
+  }
+  ExprPtr too_nested(uint32_t column) {
+    return fail(column, "expression nested more than " + std::to_string(kMaxExpressionNesting) +
+                            " levels deep (parentheses and unary operators)");
   }
 
   ExprPtr binary(ExprPtr lhs, const Token& op, ExprPtr rhs) {
@@ -80,7 +84,7 @@ struct Parser {
       const Token op = *t;
       ++pos;
       const Nested level(nesting);
-      if (nesting > kMaxExpressionDepth) return too_deep(op.column);
+      if (nesting > kMaxExpressionNesting) return too_nested(op.column);
       ExprPtr operand = parse_unary();
       if (!operand) return nullptr;
       auto node = std::make_unique<Expr>();
@@ -137,7 +141,7 @@ struct Parser {
           const uint32_t open = t->column;
           ++pos;
           const Nested level(nesting);
-          if (nesting > kMaxExpressionDepth) return too_deep(open);
+          if (nesting > kMaxExpressionNesting) return too_nested(open);
           ExprPtr inner = parse_or();
           if (!inner) return nullptr;
           if (!at(")")) {

@@ -39,9 +39,11 @@ struct Expr {
   uint32_t depth = 1;         // levels of the tree from here down (bounded: kMaxExpressionDepth)
   std::unique_ptr<Expr> lhs, rhs;
 };
-// Evaluation recurses over the tree: a deeper one (20000 terms of `1+1+...`,
+// Evaluation recurses over the tree, and parsing over parentheses and unary
+// operators (several frames a level): a deeper one (20000 terms of `1+1+...`,
 // 10000 nested parentheses) is an error, not a stack overflow.
 inline constexpr uint32_t kMaxExpressionDepth = 1000;
+inline constexpr uint32_t kMaxExpressionNesting = 256;
 using ExprPtr = std::unique_ptr<Expr>;
 
 inline constexpr int32_t kNoBase = -1;

@@ -172,14 +172,15 @@ TEST_CASE("an expression too deep to evaluate is an error, not a stack overflow"
     for (int i = 0; i < n; ++i) r += s;
     return r;
   };
-  const std::string msg = "error: expression more than 1000 levels deep (operators and parentheses); split it with .set";
-  // The 1001st '(' is at column 1008 (" .word " is 7 columns).
-  CHECK(first_diagnostic(" .word " + repeat("(", 10000) + "1" + repeat(")", 10000)) == "test.asm:1:1008: " + msg);
-  CHECK(first_diagnostic(" .word " + repeat("-", 100000) + "1") == "test.asm:1:1008: " + msg);
+  const std::string nested = "error: expression nested more than 256 levels deep (parentheses and unary operators)";
+  const std::string deep = "error: expression more than 1000 levels deep (a chain of operators); split it with .set";
+  // The 257th '(' is at column 264 (" .word " is 7 columns).
+  CHECK(first_diagnostic(" .word " + repeat("(", 10000) + "1" + repeat(")", 10000)) == "test.asm:1:264: " + nested);
+  CHECK(first_diagnostic(" .word " + repeat("-", 100000) + "1") == "test.asm:1:264: " + nested);
   // A flat sum is a tree as deep as it is long: the 1000th '+' (column 7 + 2 * 1000) is the 1001st level.
-  CHECK(first_diagnostic(" .word 1" + repeat("+1", 20000)) == "test.asm:1:2007: " + msg);
+  CHECK(first_diagnostic(" .word 1" + repeat("+1", 20000)) == "test.asm:1:2007: " + deep);
   CHECK(first_diagnostic(" .word 1" + repeat("+1", 998)) == "(no diagnostics)");
-  CHECK(first_diagnostic(" .word " + repeat("(", 900) + "1" + repeat(")", 900)) == "(no diagnostics)");
+  CHECK(first_diagnostic(" .word " + repeat("(", 250) + "1" + repeat(")", 250)) == "(no diagnostics)");
 }
 
 TEST_CASE("integer arithmetic that leaves 64 bits is an error, not a wrapped value", "[asm][errors]") {
