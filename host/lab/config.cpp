@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -420,6 +421,52 @@ uint32_t sample_count(const ExperimentConfig& c) {
   return static_cast<uint32_t>(std::llround(c.duration / c.sample_period));
 }
 
+namespace {
+
+// The shortest text that reads back to the same double (0.1, not toml++'s
+// 0.10000000000000001: the Debian library is built without float
+// std::to_chars), with ".0" so that TOML reads it as a float.
+std::string float_text(double v) {
+  char buf[400];  // fixed notation of a double is at most ~330 characters
+  const double a = std::fabs(v);
+  const bool fixed = a == 0.0 || (a >= 1e-5 && a < 1e16);  // 40000000.0 and 0.0001, not 4e+07 and 1e-04
+  const auto end = std::to_chars(buf, buf + sizeof buf, v, fixed ? std::chars_format::fixed : std::chars_format::general).ptr;
+  std::string s(buf, end);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // (n: inf, nan)
+  return s;
+}
+
+void write_value(std::ostream& out, const toml::node& n) {
+  if (const auto* d = n.as_floating_point()) {
+    out << float_text(d->get());
+  } else if (const auto* a = n.as_array()) {
+    out << '[';
+    for (size_t k = 0; k < a->size(); ++k) {
+      out << (k == 0 ? " " : ", ");
+      write_value(out, *a->get(k));
+    }
+    out << (a->empty() ? "]" : " ]");
+  } else {
+    n.visit([&](const auto& v) { out << v; });  // strings quoted and escaped by toml++
+  }
+}
+
+// [section] tables of key = value lines, as toml++ prints them, floats shortest.
+void write_tables(std::ostream& out, const toml::table& root) {
+  bool first = true;
+  for (const auto& [name, section] : root) {
+    out << (first ? "" : "\n") << '[' << name.str() << "]\n";
+    first = false;
+    for (const auto& [key, value] : *section.as_table()) {
+      out << key.str() << " = ";
+      write_value(out, value);
+      out << '\n';
+    }
+  }
+}
+
+}  // namespace
+
 std::string to_toml(const ExperimentConfig& c) {
   toml::table root{
       {"experiment", toml::table{{"name", c.name}, {"trajectory", c.trajectory}, {"duration", c.duration},
@@ -440,7 +487,8 @@ std::string to_toml(const ExperimentConfig& c) {
       {"pid", toml::table{{"bandwidth", c.pid.bandwidth}, {"clamp", c.pid.clamp}}},
   };
   std::ostringstream out;
-  out << "# c30lab experiment, resolved (every key, defaults included)\n" << root << "\n";
+  out << "# c30lab experiment, resolved (every key, defaults included)\n";
+  write_tables(out, root);
   return out.str();
 }
 

@@ -232,6 +232,14 @@ TEST_CASE("the resolved config reads back to the same settings", "[lab][config]"
   CHECK(back.payload == 3.0);
   CHECK(back.adaptive.freeze == std::vector<std::string>{"a"});
   CHECK(back.velocity_noise[3] == 0.4);
+  // Shortest round-trip floats: what a person wrote, not 17 digits.
+  CHECK(to_toml(c).find("budget_limit = 0.1\n") != std::string::npos);
+  CHECK(to_toml(c).find("velocity_noise = [ 0.1, 0.2, 0.3, 0.4 ]") != std::string::npos);
+  CHECK(to_toml(c).find("clkin_hz = 40000000.0\n") != std::string::npos);
+  CHECK(to_toml(c).find("substep = 0.0001\n") != std::string::npos);
+  apply_override(c, "sensor.position_noise=[1e-9, 0, 2.5e20, 3]");
+  CHECK(to_toml(c).find("position_noise = [ 1e-09, 0.0, 2.5e+20, 3.0 ]") != std::string::npos);
+  CHECK(parse_config(to_toml(c), "resolved.toml").position_noise[0] == 1e-9);
 }
 
 namespace {
