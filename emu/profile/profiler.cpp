@@ -142,7 +142,7 @@ void Profiler::write_folded(std::ostream& out) const {
   for (const auto& [stack, cycles] : folded_) out << stack << " " << cycles << "\n";
 }
 
-void Profiler::write_chrome_trace(std::ostream& out, double cycle_us) {
+void Profiler::write_chrome_trace(std::ostream& out, double cycle_us, const std::string& process) {
   // Close whatever is still open at the end of the run.
   std::vector<std::string> open;
   for (const Event& e : events_) {
@@ -154,6 +154,10 @@ void Profiler::write_chrome_trace(std::ostream& out, double cycle_us) {
     open.pop_back();
   }
   out << "{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n";
+  // Metadata events ("ph":"M"): the names Perfetto shows for the track.
+  out << "{\"name\":\"process_name\",\"ph\":\"M\",\"pid\":1,\"tid\":1,\"args\":{\"name\":\"" << json_escape(process)
+      << "\"}},\n{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":1,\"tid\":1,\"args\":{\"name\":\"TMS320C30 CPU\"}}"
+      << (events_.empty() ? "\n" : ",\n");
   for (size_t i = 0; i < events_.size(); ++i) {
     const Event& e = events_[i];
     char ts[64];

@@ -51,7 +51,9 @@ class Profiler {
   std::vector<LineRow> line_rows() const;
   void write_line_profile(std::ostream& out) const;
   void write_folded(std::ostream& out) const;
-  void write_chrome_trace(std::ostream& out, double cycle_us);
+  // Chrome/Perfetto JSON: metadata naming the process (`process`, e.g. the
+  // program) and its one thread (the CPU), then the function spans.
+  void write_chrome_trace(std::ostream& out, double cycle_us, const std::string& process);
 
   const std::map<std::string, FunctionStats>& functions() const { return functions_; }
   const std::map<std::string, uint64_t>& folded() const { return folded_; }

@@ -151,8 +151,8 @@ void BudgetRecorder::write_table(std::ostream& out, uint32_t samples, uint64_t b
   }
 }
 
-void BudgetRecorder::write_chrome_trace(std::ostream& out) {
-  profiler_.write_chrome_trace(out, link_.machine().cycle_seconds() * 1e6);
+void BudgetRecorder::write_chrome_trace(std::ostream& out, const std::string& process) {
+  profiler_.write_chrome_trace(out, link_.machine().cycle_seconds() * 1e6, process);
 }
 
 void BudgetRecorder::write_folded(std::ostream& out) const { profiler_.write_folded(out); }

@@ -30,7 +30,7 @@ class BudgetRecorder {
   nlohmann::json to_json(uint32_t samples, uint64_t busy_max) const;
   // `missed`: the run's deadline misses (the table then says its means are lower bounds).
   void write_table(std::ostream& out, uint32_t samples, uint64_t busy_max, uint32_t missed = 0) const;
-  void write_chrome_trace(std::ostream& out);
+  void write_chrome_trace(std::ostream& out, const std::string& process);
   void write_folded(std::ostream& out) const;
 
  private:

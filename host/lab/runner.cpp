@@ -218,7 +218,7 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
         outcome.files.insert(outcome.files.end(), {controller + "/budget.txt", controller + "/budget.json",
                                                    controller + "/stacks.folded"});
         if (config.chrome_trace_samples > 0) {
-          write_file(dir / "trace.json", [&](std::ostream& o) { budget->write_chrome_trace(o); });
+          write_file(dir / "trace.json", [&](std::ostream& o) { budget->write_chrome_trace(o, controller + " firmware (emulated C30)"); });
           outcome.files.push_back(controller + "/trace.json");
         }
         budget.reset();

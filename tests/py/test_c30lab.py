@@ -80,6 +80,8 @@ def test_default_experiment_writes_the_run_folder_with_plots(run_tool, tmp_path)
     trace = json.loads((out / "adaptive/trace.json").read_text())
     names = {e["name"] for e in trace["traceEvents"]}
     assert {"_host_isr", "_scara_compute", "_adaptive_step"} <= names
+    assert trace["traceEvents"][0] == {"name": "process_name", "ph": "M", "pid": 1, "tid": 1,
+                                       "args": {"name": "adaptive firmware (emulated C30)"}}
     budget = json.loads((out / "adaptive/budget.json").read_text())
     assert budget["cycles_per_sample_budget"] == 20000
     assert budget["functions"][0]["function"] == "_adaptive_step"

@@ -84,9 +84,12 @@ def test_profile_folded_chrome(run_tool, program, tmp_path):
     stacks = dict(l.rsplit(" ", 1) for l in folded.read_text().splitlines())
     assert "start;fir" in stacks and "start;scale" in stacks
     trace = json.loads(chrome.read_text())
-    names = {e["name"] for e in trace["traceEvents"]}
-    assert {"start", "fir", "scale"} <= names
-    assert all("cycle" in e["args"] for e in trace["traceEvents"])
+    spans = [e for e in trace["traceEvents"] if e["ph"] != "M"]
+    assert {"start", "fir", "scale"} <= {e["name"] for e in spans}
+    assert all("cycle" in e["args"] for e in spans)
+    # Perfetto names the track after the program and the CPU (metadata events)
+    meta = {e["name"]: e["args"]["name"] for e in trace["traceEvents"] if e["ph"] == "M"}
+    assert meta == {"process_name": str(program), "thread_name": "TMS320C30 CPU"}, meta
 
 
 def test_profile_books_idle_waits_to_idle_not_to_the_waking_interrupt(run_tool, tmp_path):

@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   };
   if (!folded_file.empty()) write_out(folded_file, [&](std::ostream& o) { profiler.write_folded(o); });
   if (!chrome_file.empty()) {
-    write_out(chrome_file, [&](std::ostream& o) { profiler.write_chrome_trace(o, machine.cycle_seconds() * 1e6); });
+    write_out(chrome_file, [&](std::ostream& o) { profiler.write_chrome_trace(o, machine.cycle_seconds() * 1e6, program); });
   }
   return status;
 }
