@@ -237,3 +237,19 @@ def test_a_rerun_names_files_an_earlier_run_left_in_its_folders(run_tool, tmp_pa
     assert r.returncode == 0 and "earlier run" not in r.stderr
     r = run_tool("c30lab", "params", "--help")
     assert "Exit status: 0 printed; 2 bad usage or bad input" in r.stdout and "deadline" not in r.stdout
+
+
+def test_firmware_option_is_recorded_so_the_config_reruns(run_tool, bin_dir, tmp_path):
+    # --firmware won over dsp.firmware but config.toml kept the key: a rerun failed (or took another image)
+    image = tmp_path / "fw.out"
+    image.write_bytes((bin_dir.parent / "firmware" / "scara.out").read_bytes())
+    out = tmp_path / "first"
+    r = run_tool("c30lab", "run", "--set", "dsp.firmware=/nonexistent.out", "--firmware", image,
+                 "--set", "experiment.duration=0.01", "-o", out, "--no-plots", "-q")
+    assert r.returncode == 0, r.stderr
+    assert f"firmware = '{image}'" in (out / "config.toml").read_text()
+    r = run_tool("c30lab", "run", out / "config.toml", "-o", tmp_path / "again", "--no-plots", "-q")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "again/adaptive/samples.csv").read_bytes() == (out / "adaptive/samples.csv").read_bytes()
+    r = run_tool("c30lab", "params", "--firmware", image)
+    assert r.returncode == 2 and "--firmware" in r.stderr  # params sends nothing to a firmware

@@ -132,10 +132,15 @@ int main(int argc, char** argv) {
     sub->add_option("--set", sets, "override a setting: section.key=value (e.g. plant.payload=10, "
                                    "experiment.controllers=[\"adaptive\",\"pid\"])")
         ->allow_extra_args(false);
-    sub->add_option("--firmware", firmware, "DSP firmware image (default: the one c30lab builds)");
+  };
+  // --firmware is dsp.firmware (given after every --set, it wins), so the
+  // resolved config.toml names the image the run used.
+  auto add_firmware = [&](CLI::App* sub) {
+    sub->add_option("--firmware", firmware, "DSP firmware image, as --set dsp.firmware=PATH (default: the one c30lab builds)");
   };
   CLI::App* run = app.add_subcommand("run", "run an experiment and write its run folder");
   add_common(run);
+  add_firmware(run);
   run->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>)");
   run->add_option("--python", python, "Python for the plots (default: the project's .venv)");
   run->add_flag("--no-plots", no_plots, "skip the PNG plots");
@@ -144,7 +149,12 @@ int main(int argc, char** argv) {
   CLI::App* budget = app.add_subcommand("budget", "run an experiment with the profiler, write its run folder "
                                                 "(runs/<experiment name>-budget) and print the DSP cycle budget");
   add_common(budget);
+  add_firmware(budget);
   budget->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>-budget)");
+  budget->add_flag("--no-capture", no_capture, "do not record the mailbox traffic (mailbox.log, docs/traces.md)");
+  budget->add_flag("-q,--quiet", quiet, "no progress bar (the budget tables are still printed)");
+  budget->footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun or a controller over "
+                 "dsp.budget_limit (each said on stderr); 2 bad usage or bad input (experiment file, --set, firmware).");
   CLI::App* params = app.add_subcommand("params", "print the controller parameter blocks sent to the firmware");
   add_common(params);
   params->footer("Exit status: 0 printed; 2 bad usage or bad input (experiment file, --set).");
@@ -176,8 +186,8 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (!firmware.empty()) config.firmware = firmware;  // recorded in config.toml
     RunnerOptions options;
-    options.firmware = firmware;
     options.python = python;
     if (sub->get_option("-o")->count() > 0 && out_dir.empty()) throw std::runtime_error("-o: an empty folder name");
     if (budget->parsed()) {
@@ -185,7 +195,8 @@ int main(int argc, char** argv) {
       config.plots = false;
       if (config.link != "emulator") throw std::runtime_error("budget needs dsp.link = emulator");
       options.out_dir = out_dir.empty() ? "runs/" + config.name + "-budget" : out_dir;
-      options.progress = isatty(2);
+      if (no_capture) config.capture = false;
+      options.progress = !quiet && isatty(2);
       const ExperimentOutcome outcome = run_experiment_to_folder(config, options);
       for (const std::string& controller : config.controllers) {
         std::ifstream b(std::filesystem::path(options.out_dir) / controller / "budget.txt");

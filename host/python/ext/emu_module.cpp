@@ -288,8 +288,10 @@ nb::dict run_experiment(const std::string& text, const std::string& origin, cons
   c30::lab::ExperimentConfig config = c30::lab::parse_config(text, origin);
   for (const std::string& o : overrides) c30::lab::apply_override(config, o);
   c30::lab::validate(config);
-  // The firmware: the argument, else the config's dsp.firmware, else the fallback
-  // (the module has no firmware of its own: c30lab.lab finds the built one).
+  // The firmware: the argument (as dsp.firmware, so the resolved config names
+  // it, as c30lab --firmware does), else the config's dsp.firmware, else the
+  // fallback (the module has no firmware of its own: c30lab.lab finds the built one).
+  if (!firmware.empty()) config.firmware = firmware;
   if (firmware.empty()) firmware = config.firmware.empty() ? fallback_firmware : config.firmware;
   nb::dict out;
   nb::list runs;
