@@ -45,6 +45,13 @@ class Comparer {
       r_.first_message = index;
     }
   }
+  // The firmware halted or faulted before message `index`: finish() makes it
+  // the first divergence if it is the earliest, else says it after that one
+  // (the replies it never sent are found missing only at the end).
+  void stopped(size_t index, const std::string& text) {
+    stop_index_ = index;
+    stop_text_ = text;
+  }
 
   void actual(const Message& a) {
     if (expected_.empty()) {
@@ -132,6 +139,14 @@ class Comparer {
       ++r_.replies_missing;
       diverge(index, describe(t_, index, t_.messages[index]) + "\n  missing: the firmware sent no such reply");
     }
+    if (!stop_text_.empty()) {
+      if (r_.diverged && r_.first_message < stop_index_) {
+        r_.first_divergence += "\nthen " + stop_text_;
+      } else {
+        r_.diverged = false;  // the stop is the earliest (or ties with a reply it left missing)
+        diverge(stop_index_, stop_text_);
+      }
+    }
     for (auto& [name, st] : signals_) r_.signals.push_back(st);
   }
 
@@ -151,6 +166,8 @@ class Comparer {
   size_t next_ = 0;
   uint64_t end_cycle_ = 0;
   std::map<std::string, SignalStats> signals_;
+  size_t stop_index_ = 0;
+  std::string stop_text_;
 };
 
 }  // namespace
@@ -216,7 +233,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
       result.halted = true;
       char pc[16];
       std::snprintf(pc, sizeof pc, "0x%06X", machine.cpu().state().pc);
-      cmp.diverge(index, "the firmware halted at cycle " + std::to_string(machine.cycle()) + " (PC " + pc + ") before " +
+      cmp.stopped(index, "the firmware halted at cycle " + std::to_string(machine.cycle()) + " (PC " + pc + ") before " +
                              (index < trace.messages.size() ? describe(trace, index, trace.messages[index])
                                                             : std::string("the end")) +
                              ": a branch to itself or IDLE with interrupts disabled");
@@ -225,7 +242,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     if (end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault || end == sim::RunEnd::kSoftwareBreak) {
       result.fault = true;
       std::string what = end == sim::RunEnd::kSoftwareBreak ? "SWI" : machine.cpu().fault().message;
-      cmp.diverge(index, "the firmware stopped at cycle " + std::to_string(machine.cycle()) + " before " +
+      cmp.stopped(index, "the firmware stopped at cycle " + std::to_string(machine.cycle()) + " before " +
                              (index < trace.messages.size() ? describe(trace, index, trace.messages[index])
                                                             : std::string("the end")) +
                              ": " + run_end_name(end) + " " + what);

@@ -270,6 +270,30 @@ start:  br    start
   CHECK_THAT(h.first_divergence, Catch::Contains("the firmware halted at cycle") && Catch::Contains(pc) &&
                                      Catch::Contains("before message 0"));
   CHECK(h.replies_missing == 9u);
+  // One that halts later, after the first post: its missing reply is the first
+  // divergence, and the halt is said after it (it was lost).
+  size_t second_post = 0;
+  for (size_t i = 1; i < t.messages.size() && second_post == 0; ++i) {
+    if (t.messages[i].direction == Direction::kHostToDsp) second_post = i;
+  }
+  REQUIRE(second_post > 1);
+  const uint64_t halt_after = (t.messages[0].cycle + t.messages[second_post].cycle) / 2;
+  REQUIRE(halt_after > t.messages[0].cycle + 10);
+  const auto halts_later = c30::test::build(R"(
+        .sect ".vectors"
+        .word start
+        .text
+start:  rpts  )" + std::to_string(halt_after) + R"(
+        nop
+stop:   br    stop
+)");
+  const ReplayResult later = replay(t, halts_later);
+  REQUIRE(later.diverged);
+  CHECK(later.halted);
+  CHECK(later.first_message == 1u);
+  CHECK_THAT(later.first_divergence, Catch::Contains("missing: the firmware sent no such reply") &&
+                                         Catch::Contains("\nthen the firmware halted at cycle") &&
+                                         Catch::Contains("before message " + std::to_string(second_post)));
   // A firmware that runs into an illegal instruction.
   const auto bad = c30::test::build(R"(
         .sect ".vectors"
