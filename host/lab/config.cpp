@@ -421,6 +421,36 @@ uint32_t sample_count(const ExperimentConfig& c) {
   return static_cast<uint32_t>(std::llround(c.duration / c.sample_period));
 }
 
+std::string setup_text(const ExperimentConfig& c) {
+  const ExperimentConfig d;
+  std::string s = "trajectory " + c.trajectory + ", payload " + number_text(c.payload) + " kg, link scale " +
+                  number_text(c.link_scale);
+  auto add = [&](const std::string& part) { s += ", " + part; };
+  if (c.adaptive.preset != d.adaptive.preset) add("preset " + c.adaptive.preset);
+  if (c.adaptive.form != d.adaptive.form) add(c.adaptive.form + " form");
+  if (!c.adaptive.freeze.empty()) {
+    std::string laws;
+    for (const std::string& law : c.adaptive.freeze) laws += (laws.empty() ? "" : " ") + law;
+    add("frozen laws " + laws);
+  }
+  if (c.pid.bandwidth != d.pid.bandwidth) add("PID bandwidth " + number_text(c.pid.bandwidth) + " rad/s");
+  if (c.pid.clamp != d.pid.clamp) add("PID clamp " + number_text(c.pid.clamp));
+  if (c.drive != d.drive) add(c.drive + " drive");
+  if (c.quantisation != d.quantisation) {
+    add(c.quantisation + " quantisation at " + number_text(c.pulses_per_rev) + " pulses/rev");
+  }
+  if (c.velocity != d.velocity) add("velocity by " + c.velocity);
+  if (c.position_noise != d.position_noise) add("position noise");
+  if (c.velocity_noise != d.velocity_noise) add("velocity noise");
+  if (c.delay_samples != d.delay_samples) add(std::to_string(c.delay_samples) + "-sample delay");
+  if (c.sample_period != d.sample_period) add("sample period " + number_text(c.sample_period * 1e3) + " ms");
+  if (c.substep != d.substep) add("sub-step " + number_text(c.substep * 1e3) + " ms");
+  if (c.link != d.link) add(c.link + " link");
+  if (c.mode != d.mode && c.link == "emulator") add(c.mode + " mode");
+  if (c.clkin_hz != d.clkin_hz && c.link == "emulator") add("CLKIN " + number_text(c.clkin_hz / 1e6) + " MHz");
+  return s;
+}
+
 namespace {
 
 // The shortest text that reads back to the same double (0.1, not toml++'s

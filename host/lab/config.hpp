@@ -84,5 +84,10 @@ void validate(const ExperimentConfig& config);
 uint32_t sample_count(const ExperimentConfig& config);
 // The whole configuration as TOML, every key present.
 std::string to_toml(const ExperimentConfig& config);
+// One line saying what this run is: trajectory, payload and link scale, then
+// every other setting that differs from the defaults ("preset han1996_literal,
+// central form, nearest quantisation at 8096 pulses/rev, ..."): the summary's
+// header and the plots' titles, so that variants are told apart.
+std::string setup_text(const ExperimentConfig& config);
 
 }  // namespace c30::lab

@@ -170,6 +170,7 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
 
   nlohmann::json all = nlohmann::json::object();
   all["experiment"] = config.name;
+  all["setup"] = setup_text(config);  // what the plots' titles say
   all["runs"] = nlohmann::json::array();
   std::ostringstream tables;
   for (const std::string& controller : config.controllers) {

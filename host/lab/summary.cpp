@@ -93,8 +93,8 @@ nlohmann::json to_json(const RunSummary& s) {
 
 void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig& config) {
   char line[200];
-  out << "controller " << s.controller << " (" << s.link << "), trajectory " << config.trajectory << ", payload "
-      << config.payload << " kg, link scale " << config.link_scale << ", " << s.samples << " samples\n";
+  out << "controller " << s.controller << " (" << s.link << "), " << setup_text(config) << ", " << s.samples
+      << (s.samples == 1 ? " sample\n" : " samples\n");
   std::snprintf(line, sizeof line, "  %-6s %12s %12s %14s %14s %12s\n", "joint", "rms |E|", "max |E|", "rms |E'|",
                 "max |E'|", "max |tau|");
   out << line;

@@ -253,3 +253,18 @@ def test_firmware_option_is_recorded_so_the_config_reruns(run_tool, bin_dir, tmp
     assert (tmp_path / "again/adaptive/samples.csv").read_bytes() == (out / "adaptive/samples.csv").read_bytes()
     r = run_tool("c30lab", "params", "--firmware", image)
     assert r.returncode == 2 and "--firmware" in r.stderr  # params sends nothing to a firmware
+
+
+def test_variants_are_named_in_summary_and_plots(run_tool, tmp_path):
+    # every variant's plots and summary said only "trajectory A, payload 5 kg, link scale 1"
+    out = tmp_path / "variant"
+    r = run_tool("c30lab", "run", "--set", "adaptive.form=central", "--set", "dsp.clkin_hz=8e6",
+                 "--set", "adaptive.preset=han1996_literal", "--set", "experiment.duration=0.02", "-o", out, "-q")
+    assert r.returncode == 1 and "deadline" in r.stderr  # 8 MHz is too slow for the central form
+    setup = json.loads((out / "summary.json").read_text())["setup"]
+    assert setup == "trajectory A, payload 5 kg, link scale 1, preset han1996_literal, central form, CLKIN 8 MHz"
+    assert (out / "summary.txt").read_text().startswith(f"controller adaptive (emulator), {setup}, 20 samples\n")
+    assert (out / "plots" / "dsp_cycles.png").stat().st_size > 10_000  # the misses and the deadline drawn
+    one = tmp_path / "one"
+    assert run_tool("c30lab", "run", "--set", "experiment.duration=0.001", "-o", one, "-q").returncode == 0
+    assert ", 1 sample\n" in (one / "summary.txt").read_text().splitlines(keepends=True)[0]

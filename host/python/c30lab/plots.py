@@ -11,6 +11,7 @@ Several controllers (e.g. adaptive and PID) are overlaid.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import tomllib
 from pathlib import Path
@@ -52,12 +53,18 @@ def plot_run(run_dir: Path) -> list[Path]:
     config = tomllib.loads((run_dir / "config.toml").read_text())
     exp = config["experiment"]
     runs = {c: load_samples(run_dir / c / "samples.csv") for c in exp["controllers"]}
-    where = (f"trajectory {exp['trajectory']}, payload {config['plant']['payload']:g} kg, "
-             f"link scale {config['plant']['link_scale']:g}")
+    summary = run_dir / "summary.json"
+    setup = json.loads(summary.read_text()).get("setup") if summary.exists() else None
+    # c30lab's setup line names every setting off its default (preset, form, quantisation, ...)
+    where = setup or (f"trajectory {exp['trajectory']}, payload {config['plant']['payload']:g} kg, "
+                      f"link scale {config['plant']['link_scale']:g}")
+    where = f"{exp['name']}\n{where}"
     out_dir = run_dir / "plots"
     out_dir.mkdir(exist_ok=True)
     written: list[Path] = []
     first = next(iter(runs.values()))
+    # A short run draws its samples as dots too (a one-sample line is invisible).
+    dots = {"marker": ".", "ms": 4} if len(first) < 50 else {}
 
     for kind, ref, act, units, label in (
         ("position", "qr", "q", JOINT_UNITS, "position"),
@@ -65,9 +72,9 @@ def plot_run(run_dir: Path) -> list[Path]:
     ):
         fig, axes = _figure(f"{label.capitalize()} tracking: {where}")
         for j, ax in enumerate(axes):
-            ax.plot(first["t"], first[f"{ref}{j + 1}"], "k--", lw=1.2, label="reference")
+            ax.plot(first["t"], first[f"{ref}{j + 1}"], "k--", lw=1.2, label="reference", **dots)
             for name, d in runs.items():
-                ax.plot(d["t"], d[f"{act}{j + 1}"], lw=1.0, label=name, **STYLES.get(name, {}))
+                ax.plot(d["t"], d[f"{act}{j + 1}"], lw=1.0, label=name, **dots, **STYLES.get(name, {}))
             ax.set_ylabel(f"joint {j + 1} [{units[j]}]")
             ax.grid(alpha=0.3)
         axes[0].legend(loc="best", fontsize=8)
@@ -83,7 +90,7 @@ def plot_run(run_dir: Path) -> list[Path]:
         for j, ax in enumerate(axes):
             for name, d in runs.items():
                 scale, unit = (1e3, "mm" if j == 2 else "mrad") if col == "e" else (1.0, units[j])
-                ax.plot(d["t"], d[f"{col}{j + 1}"] * scale, lw=1.0, label=name, **STYLES.get(name, {}))
+                ax.plot(d["t"], d[f"{col}{j + 1}"] * scale, lw=1.0, label=name, **dots, **STYLES.get(name, {}))
             ax.set_ylabel(f"joint {j + 1} [{unit}]")
             ax.grid(alpha=0.3)
         axes[0].legend(loc="best", fontsize=8)
@@ -95,14 +102,21 @@ def plot_run(run_dir: Path) -> list[Path]:
         period = config["loop"]["sample_period"]
         budget = period * config["dsp"]["clkin_hz"] / 2.0
         for name, d in runs.items():
-            ax.plot(d["t"], d["busy_cycles"], lw=1.0, label=name, **STYLES.get(name, {}))
+            ax.plot(d["t"], d["busy_cycles"], lw=1.0, label=name, **dots, **STYLES.get(name, {}))
+            missed = d["missed"] > 0
+            if missed.any():  # no reply by the next sample: where, and how many
+                ax.plot(d["t"][missed], d["busy_cycles"][missed], "x", color="tab:red", ms=5,
+                        label=f"{name}: deadline missed ({int(missed.sum())} samples)")
         ax.axhline(budget * config["dsp"]["budget_limit"], color="tab:orange", ls="--",
                    label=f"{config['dsp']['budget_limit']:.0%} of the sample period")
-        ax.set_ylim(0, max(budget * config["dsp"]["budget_limit"] * 1.2,
-                           max(float(d["busy_cycles"].max()) for d in runs.values()) * 1.2))
+        top = max(float(d["busy_cycles"].max()) for d in runs.values())
+        if top > 0.5 * budget or any((d["missed"] > 0).any() for d in runs.values()):
+            ax.axhline(budget, color="tab:red", ls="-", lw=1.0, label="the sample period (deadline)")
+            top = max(top, budget)
+        ax.set_ylim(0, max(budget * config["dsp"]["budget_limit"], top) * 1.2)
         ax.set_xlabel("time [s]")
         ax.set_ylabel("DSP cycles per sample")
-        ax.set_title(f"Controller cycles per {period * 1e3:g} ms sample ({budget:.0f} cycles)")
+        ax.set_title(f"{exp['name']}: controller cycles per {period * 1e3:g} ms sample ({budget:.0f} cycles)")
         ax.grid(alpha=0.3)
         ax.legend(loc="best", fontsize=8)
         _save(fig, out_dir / "dsp_cycles.png", written)
