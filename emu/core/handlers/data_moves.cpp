@@ -56,7 +56,12 @@ void sti(ExecContext& x) { x.cpu.write_data(x.address(1), x.s().get(x.reg(0))); 
 // STF src, dst: truncated to single precision (UG 5-13).
 void stf(ExecContext& x) { x.cpu.write_data(x.address(1), c30::stf(x.s().r[x.reg(0) & 7u])); }
 
-void push(ExecContext& x) { x.cpu.push(x.s().get(x.reg(0))); }
+// PUSH SP pushes the incremented SP: the decode stage increments SP before the
+// execute stage reads the source (c30-facts.md §5.2: *++SP = src).
+void push(ExecContext& x) {
+  const unsigned r = x.reg(0);
+  x.cpu.push(r == isa::reg::kSP ? x.s().sp + 1 : x.s().get(r));
+}
 void pushf(ExecContext& x) { x.cpu.push(c30::stf(x.s().r[x.reg(0) & 7u])); }
 
 void pop(ExecContext& x) {

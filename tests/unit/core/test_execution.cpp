@@ -309,6 +309,27 @@ TEST_CASE("conditional loads never change flags", "[core]") {
   CHECK(r.state.r[3] == ext(0x01, 0x00000000));
 }
 
+TEST_CASE("PUSH SP pushes SP as the decode stage incremented it", "[core]") {
+  // *++SP = SP: the decode stage's SP + 1 is what the execute stage reads (it
+  // pushed the old SP).
+  for (const auto mode : {c30::sim::Mode::kCycle, c30::sim::Mode::kFunctional}) {
+    const auto r = run_source(R"(
+        .text
+        ldp   stk
+        ldi   @stk, sp
+        push  sp
+        push  sp
+        pop   r1
+        pop   r0
+        br    $
+stk:    .word 0809f00h
+)", mode);
+    CHECK(r.state.r[0].mantissa == 0x809F01u);
+    CHECK(r.state.r[1].mantissa == 0x809F02u);
+    CHECK(r.state.sp == 0x809F00u);
+  }
+}
+
 TEST_CASE("stack: PUSH, PUSHF, POP, POPF", "[core]") {
   const auto r = run_source(R"(
         .text
