@@ -513,10 +513,12 @@ StopReason Cpu::step() {
   const isa::DecodedInstruction& d = p.decoded;
   if (!d.legal()) {
     report_bus_faults();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "illegal instruction 0x%08X at PC 0x%06X, cycle %llu: %s", word, pc & kLow24,
-                  static_cast<unsigned long long>(cycle_), isa::describe_illegal(d).c_str());
-    fault_ = {buf, pc, cycle_};
+    // (The cycle is the CPU's count when the word is reached: the previous
+    // instruction's completion. The reason can be long: not in the buffer.)
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "illegal instruction 0x%08X at PC 0x%06X, cycle %llu: ", word, pc & kLow24,
+                  static_cast<unsigned long long>(cycle_));
+    fault_ = {buf + isa::describe_illegal(d), pc, cycle_};
     return StopReason::kIllegal;
   }
   info_.row = d.row;

@@ -299,6 +299,15 @@ def test_exit_codes(run_tool, tmp_path):
     bad = build("        .text\n        nop\n        .word 03FFFFFFFh\n", "bad")
     p = run_tool("c30run", bad)
     assert p.returncode == 4 and "illegal instruction 0x3FFFFFFF at PC" in p.stderr
+    # a long reason after a five-digit cycle was cut off at 160 characters
+    late = build("        .text\n        ldi 2000, rc\n        rptb e\n        nop\ne:      nop\n"
+                 "        .word 030000000h\n", "late")
+    p = run_tool("c30run", late)
+    line = next(l for l in p.stderr.splitlines() if "illegal instruction 0x30000000" in l)
+    assert p.returncode == 4 and line.endswith(")") and line.count("(") == line.count(")"), line
+    swi = build("        .text\n        nop\n        swi\n", "swi")
+    p = run_tool("c30run", swi)  # the word and the cycle, as the other stops say them
+    assert p.returncode == 4 and re.search(r"stopped: SWI \(0x66000000\) at PC 0x[0-9a-f]{6}, cycle \d+$", p.stderr.strip())
     slot = build("        .text\n        bned done\n        nop\n        callz done\n        nop\ndone:   br $\n", "slot")
     p = run_tool("c30run", slot)  # the instruction as c30dis shows it, not its table row CALL<c>
     assert p.returncode == 4 and re.fullmatch(

@@ -195,7 +195,8 @@ int main(int argc, char** argv) {
       status = kExitFault;
       break;
     case c30::sim::RunEnd::kSoftwareBreak:
-      std::cerr << "c30run: stopped: SWI at PC " << c30::format_word(cpu.last_step().pc, 6) << "\n";
+      std::cerr << "c30run: stopped: SWI (" << c30::format_word(cpu.last_step().word, 8) << ") at PC "
+                << c30::format_word(cpu.last_step().pc, 6) << ", cycle " << cpu.cycle() << "\n";
       status = kExitFault;
       break;
     case c30::sim::RunEnd::kBreakpoint: break;
