@@ -219,18 +219,23 @@ def cmd_plot(args):
             raise TraceError(args.trace, 0, f"{spec}: the trace holds no {mname} message: nothing to plot")
         unit = next((u for n, _, u in protocol.layout(mname)[1] if n == field), "")
         curves.setdefault(unit, []).append((spec, table["time"], table[field]))
-    fig, axes = plt.subplots(len(curves), 1, figsize=(10, 3.2 * len(curves) + 0.8), sharex=True, squeeze=False)
+    # constrained layout keeps the title clear of the top panel
+    fig, axes = plt.subplots(len(curves), 1, figsize=(10, 3.2 * len(curves) + 0.8), sharex=True, squeeze=False,
+                             layout="constrained")
     for ax, (unit, group) in zip(axes[:, 0], curves.items()):
         for spec, time, values in group:
-            ax.plot(time, values, label=spec)
-        ax.set_ylabel(unit or "(no unit)")
+            # a sparse signal (ACK.code, a few CONFIGs) as dots too: a line of 5 points hardly shows
+            ax.plot(time, values, label=spec, **({"marker": ".", "ms": 5} if len(values) < 50 else {}))
+        # the DBC keeps ASCII units (N*m); the figure writes them as c30lab's plots do
+        ax.set_ylabel(f"[{unit.replace('N*m', 'N·m')}]" if unit else "(no unit)")
         ax.legend(loc="best")
-        ax.grid(True)
-    axes[-1, 0].set_xlabel("emulated time (s)")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("emulated time [s]")
     fig.suptitle(pathlib.Path(args.trace).name)
-    fig.tight_layout()
-    fig.savefig(args.output, dpi=100)
-    print(f"{args.output}: {len(args.signals)} signals on {len(curves)} axes (one per unit)")
+    fig.savefig(args.output, dpi=110)
+    n = len(args.signals)
+    print(f"{args.output}: {n} signal{'s' if n != 1 else ''} on {len(curves)} "
+          f"ax{'es' if len(curves) != 1 else 'is'} (one per unit)")
     return 0
 
 
