@@ -142,6 +142,17 @@ def test_debugger_delete_says_when_there_was_no_breakpoint(run_tool, program):
     assert "stopped: halted" in p.stdout
 
 
+def test_debugger_stays_where_the_program_halted(run_tool, program):
+    # s, n and c after the halt ran the branch-to-itself on, the cycle climbing (472 -> 476 -> 480)
+    p = run_tool("c30run", program, "--debug", stdin="c\ns\nc\nr\nq\n")
+    assert p.returncode == 0, p.stderr
+    out = p.stdout.replace("(c30) ", "")
+    assert out.count("stopped: halted") == 1
+    refusals = re.findall(r"the program has halted at PC (0x[0-9a-f]{6}), cycle (\d+): nothing more to run", out)
+    assert len(refusals) == 2 and refusals[0] == refusals[1], out
+    assert "R0 = " in out  # r still inspects it
+
+
 def test_debugger_refuses_extra_words_and_keeps_one_breakpoint_and_watch_per_address(run_tool, program):
     script = "c 5\nx result 3 junk\nr now\nb scale\nb scale\nw result\nw result\nunwatch result\nunwatch result\n" \
              "delete scale\ndelete scale\nc\nq\n"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,6 +63,7 @@ void show_stop(std::ostream& out, sim::Machine& m, const SourceView& source) {
 int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTable& lines, std::istream& in,
                  std::ostream& out, uint64_t max_cycles) {
   std::vector<Watch> watches;
+  std::optional<sim::RunEnd> ended;  // the program halted or faulted: s, n and c refuse
   const SourceView source(lines);
   const profile::FunctionSymbols functions(program);
   // Every step is watched from reset on, so the stack holds every frame entered.
@@ -203,6 +205,14 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
       out << "error: the program has no line numbers (compile it with c30cc -g)\n";
       continue;
     }
+    if ((cmd == "s" || cmd == "c" || by_line) && ended) {
+      // A halted (or faulted) program stays where it ended: stepping on would
+      // run the branch-to-itself and count cycles the program never has.
+      out << "the program " << (*ended == sim::RunEnd::kHalted ? "has halted" : "has stopped") << " at PC "
+          << format_word(m.cpu().state().pc, 6) << ", cycle " << m.cycle()
+          << ": nothing more to run (r, x, d still inspect it; q quits)\n";
+      continue;
+    }
     if (cmd == "s" || cmd == "c" || by_line) {
       uint64_t count = cmd == "c" ? UINT64_MAX : 1;
       if (cmd != "c" && !a.empty()) {
@@ -242,6 +252,10 @@ int run_debugger(sim::Machine& m, const coff::File& program, const coff::LineTab
           }
         }
         if (end != sim::RunEnd::kCycleLimit || watched) break;
+      }
+      if (end == sim::RunEnd::kHalted || end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault ||
+          end == sim::RunEnd::kSoftwareBreak) {
+        ended = end;
       }
       if (end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault) out << "stopped: " << m.cpu().fault().message << "\n";
       else if (end != sim::RunEnd::kCycleLimit) out << "stopped: " << sim::run_end_name(end) << "\n";
