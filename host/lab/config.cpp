@@ -305,6 +305,16 @@ void check_ranges(const ExperimentConfig& c) {
        std::string("must be at least one loop.sample_period") + span);
   need(c.delay_samples == 0 || c.delay_samples == 1, "loop.delay_samples", "must be 0 or 1");
   need(c.clkin_hz >= 1e6 && c.clkin_hz <= 100e6, "dsp.clkin_hz", "must be in [1, 100] MHz");
+  if (c.link == "emulator") {
+    // A sample is a whole number of instruction cycles (2 CLKIN periods), as
+    // DspLink requires: said here with the key's origin, not when the DSP starts.
+    const double cycles = c.sample_period * c.clkin_hz / 2.0;
+    char got[96];
+    std::snprintf(got, sizeof got, " (%.12g cycles per %g s sample)", cycles, c.sample_period);
+    need(cycles >= 1 && std::fabs(cycles - std::round(cycles)) <= 1e-12 * cycles,
+         where.count("dsp.clkin_hz") || !where.count("loop.sample_period") ? "dsp.clkin_hz" : "loop.sample_period",
+         std::string("must make loop.sample_period a whole number of instruction cycles (2 CLKIN periods each)") + got);
+  }
   need(c.budget_limit > 0 && c.budget_limit <= 1, "dsp.budget_limit", "must be in (0, 1]");
   need(c.chrome_trace_samples >= 0, "report.chrome_trace_samples", "must be >= 0");
   need(c.pid.bandwidth > 0, "pid.bandwidth", "must be > 0");

@@ -106,6 +106,12 @@ TEST_CASE("errors name the file, line and column and what was expected", "[lab][
   CHECK(error_of("[sensor]\nposition_noise = [1, 2]\n") ==
         "exp.toml:2:18: sensor.position_noise must be an array of 4 numbers (joints 1-4)");
   CHECK(error_of("[loop]\ndelay_samples = 2\n") == "exp.toml:2:17: loop.delay_samples must be 0 or 1");
+  // A clock that makes a sample a fraction of a cycle: said with its origin
+  // (it surfaced only when the DSP started, without one).
+  const std::string fraction = " must make loop.sample_period a whole number of instruction cycles (2 CLKIN periods each)";
+  CHECK(error_of("[dsp]\nclkin_hz = 33.333e6\n") == "exp.toml:2:12: dsp.clkin_hz" + fraction + " (16666.5 cycles per 0.001 s sample)");
+  CHECK(error_of("[loop]\nsample_period = 1.00003e-3\nsubstep = 1.00003e-3\n").find("loop.sample_period" + fraction) != std::string::npos);
+  CHECK(error_of("[dsp]\nlink = \"native\"\nclkin_hz = 33.333e6\n").empty());  // no DSP cycles on the host
 }
 
 TEST_CASE("command-line overrides: bare words are strings, TOML values as written", "[lab][config]") {
