@@ -278,6 +278,12 @@ void check_ranges(const ExperimentConfig& c) {
       need(c.controllers[k] != c.controllers[i], "experiment.controllers", "names '" + c.controllers[i] + "' twice");
     }
   }
+  const auto& laws = c.adaptive.freeze;
+  for (size_t i = 0; i < laws.size(); ++i) {
+    for (size_t k = 0; k < i; ++k) {  // a law named twice is a typo for another one, as with controllers
+      need(laws[k] != laws[i], "adaptive.freeze", "names '" + laws[i] + "' twice");
+    }
+  }
   need(c.payload >= 0 && c.payload <= 50, "plant.payload", "must be in [0, 50] kg");
   need(c.link_scale >= 0.5 && c.link_scale <= 2.0, "plant.link_scale", "must be in [0.5, 2]");
   // A count of encoder lines: whole, and at most 1e9 (beyond any encoder, even

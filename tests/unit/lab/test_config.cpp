@@ -106,6 +106,7 @@ TEST_CASE("errors name the file, line and column and what was expected", "[lab][
   CHECK(error_of("[sensor]\nposition_noise = [1, 2]\n") ==
         "exp.toml:2:18: sensor.position_noise must be an array of 4 numbers (joints 1-4)");
   CHECK(error_of("[loop]\ndelay_samples = 2\n") == "exp.toml:2:17: loop.delay_samples must be 0 or 1");
+  CHECK(error_of("[adaptive]\nfreeze = [\"a\", \"v\", \"a\"]\n") == "exp.toml:2:10: adaptive.freeze names 'a' twice");
   // A clock that makes a sample a fraction of a cycle: said with its origin
   // (it surfaced only when the DSP started, without one).
   const std::string fraction = " must make loop.sample_period a whole number of instruction cycles (2 CLKIN periods each)";
