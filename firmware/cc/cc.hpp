@@ -199,10 +199,28 @@ struct StringLit {
   std::string text;
 };
 
+// Every struct definition of a unit. A self-referential struct (struct S {
+// struct S *next; }) is a cycle of shared_ptrs (its member's pointer type
+// holds the definition): the registry breaks it when the unit is done.
+class StructRegistry {
+ public:
+  StructRegistry() = default;
+  StructRegistry(StructRegistry&&) = default;
+  StructRegistry& operator=(StructRegistry&&) = default;
+  ~StructRegistry() {
+    for (const auto& d : defs_) d->members.clear();
+  }
+  std::shared_ptr<StructDef> make() { return defs_.emplace_back(std::make_shared<StructDef>()); }
+
+ private:
+  std::vector<std::shared_ptr<StructDef>> defs_;
+};
+
 struct Program {
   std::vector<VarP> globals;     // in declaration order (statics included)
   std::vector<FuncP> funcs;
   std::vector<StringLit> strings;
+  StructRegistry structs;  // last: destroyed first, while the rest still holds the definitions
 };
 
 Program parse(Context& ctx, const std::vector<Token>& tokens);

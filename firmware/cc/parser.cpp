@@ -230,7 +230,7 @@ class Parser {
         if (f != it->end()) def = f->second;
       }
       if (!def) {
-        def = std::make_shared<StructDef>();
+        def = prog_.structs.make();
         def->tag = tag;
         tags_.back()[tag] = def;
       }
@@ -240,7 +240,7 @@ class Parser {
       if (f != tags_.back().end() && !f->second->complete) def = f->second;
       else {
         if (f != tags_.back().end()) ctx_.error(at, "redefinition of 'struct " + tag + "'");
-        def = std::make_shared<StructDef>();
+        def = prog_.structs.make();
         def->tag = tag;
         if (!tag.empty()) tags_.back()[tag] = def;
       }
