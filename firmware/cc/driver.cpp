@@ -146,8 +146,6 @@ CompileResult compile_text(Context& ctx, const std::string& text, const std::str
   if (!ctx.diags.has_errors()) {
     LowerOptions lo;
     lo.opt_level = opt.opt_level;
-    lo.source_comments = opt.source_comments;
-    lo.line_info = opt.line_info;
     lo.fast_mpyi = opt.fast_mpyi;
     IrUnit unit = lower(ctx, prog, lo);
     std::vector<Allocation> allocs;

@@ -111,10 +111,9 @@ struct IrUnit {
   std::set<std::string> data_refs;  // symbols those words name (the emitter declares the undefined ones .ref)
 };
 
+// (Source lines are always lowered as kLine markers; EmitOptions says what to print.)
 struct LowerOptions {
   int opt_level = 1;
-  bool source_comments = false;
-  bool line_info = false;  // -g: source-line markers (kLine) even without comments
   bool fast_mpyi = false;  // int * int with MPYI (24-bit operands) instead of __mpyi
 };
 

@@ -262,8 +262,11 @@ class Lowerer {
     c = std::move(out);
   }
 
+  // A statement's source line as a kLine marker, always: whether it is printed
+  // (a comment, a .line) is the emitter's choice, so the passes see the same
+  // code with comments, without them and with -g (they changed -O2's choices).
   void line(Loc at) {
-    if (!(opt_.source_comments || opt_.line_info) || at.line == 0 || at.line == last_line_) return;
+    if (at.line == 0 || at.line == last_line_) return;
     last_line_ = at.line;
     const std::string* t = ctx_.line_text(at.file, at.line);
     Inst i;

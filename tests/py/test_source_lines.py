@@ -416,3 +416,28 @@ def test_debugger_where_shows_an_interrupt_handler_and_its_call(run_tool, tmp_pa
     assert inside[0] == f"#0  {bump}  _bump  at isr.c:3"
     assert re.fullmatch(r"#1  [0-9A-F]{6}  _tick\+\d+  at isr\.c:4  \[interrupt TINT0\]", inside[1])
     assert inside[2:] == ["#2" + entry[1][2:], "#3  " + CRT0_FRAME]
+
+
+MAT_VEC = """void mat_vec(int rows, int cols, const float *M, const float *v, float *out) {
+  int i, j;
+  for (i = 0; i < rows; i++) {
+    float s = 0.0f;
+    for (j = 0; j < cols; j++) s += M[i * cols + j] * v[j];
+    out[i] = s;
+  }
+}
+"""
+
+
+@pytest.mark.parametrize("level", ["-O0", "-O1", "-O2"])
+def test_comments_and_line_info_change_no_instruction(run_tool, tmp_path, level):
+    # --no-source-comments lost mat_vec's *AR5++ strength reduction at -O2 (the passes saw fewer markers)
+    src = tmp_path / "mv.c"
+    src.write_text(MAT_VEC)
+    listings = []
+    for flags in ([], ["--no-source-comments"], ["-g"], ["-g", "--no-source-comments"]):
+        out = tmp_path / f"mv{len(listings)}.asm"
+        assert run_tool("c30cc", level, *flags, "-S", src, "-o", out).returncode == 0
+        listings.append([l for l in out.read_text().splitlines()
+                         if l and not l.startswith(";") and not l.startswith(("\t.line", "\t.file", "\t.func", "\t.endfunc"))])
+    assert all(l == listings[0] for l in listings[1:])
