@@ -136,6 +136,10 @@ class Checker {
       if (ret->kind == TK::kStruct) ctx_.unsupported(f->loc, "returning a struct by value");
       if (f->is_interrupt && (ret->kind != TK::kVoid || !f->params.empty()))
         ctx_.error(f->loc, "an __interrupt function must be 'void " + f->name + "(void)'");
+      // The vector table is the 64 words at 0: 0 is the reset vector (_c_int00's).
+      if (f->is_interrupt && f->vector != -1 && (f->vector < 1 || f->vector > 63))
+        ctx_.error(f->loc, "__interrupt(" + std::to_string(f->vector) + "): the vector number must be 1-63 "
+                           "(0 is the reset vector; <c30.h> names them, e.g. C30_VECTOR_INT0 = 1)");
       for (auto& p : f->params)
         if (p->type->kind == TK::kStruct) ctx_.unsupported(p->loc, "passing a struct by value");
       const size_t errors_before = ctx_.diags.error_count();

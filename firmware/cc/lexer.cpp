@@ -90,7 +90,7 @@ class Lexer {
         size_t p = pos_;
         while (p < s_.size() && (s_[p] == ' ' || s_[p] == '\t')) ++p;
         if (p < s_.size() && s_[p] == '#') {
-          directive(p + 1);
+          directive(p + 1, static_cast<uint32_t>(p - pos_ + 1));
           continue;
         }
         line_start_ = pos_;
@@ -121,7 +121,7 @@ class Lexer {
 
   // `# 12 "file.c" 2` (cpp line marker) or `#line 12 "file.c"`; other
   // directives (#pragma) are skipped with a warning.
-  void directive(size_t p) {
+  void directive(size_t p, uint32_t hash_column) {
     size_t e = s_.find('\n', p);
     if (e == std::string::npos) e = s_.size();
     std::string d = s_.substr(p, e - p);
@@ -139,8 +139,21 @@ class Lexer {
       }
       line_ = n;
     } else {
-      const Loc at{file_, line_, static_cast<uint32_t>(p)};
-      if (d.compare(i, 6, "pragma") != 0) ctx_.error(at, "unexpected preprocessor directive '#" + d.substr(i) + "'");
+      const Loc at{file_, line_, hash_column};  // the '#'
+      if (d.compare(i, 6, "pragma") != 0) {
+        ctx_.error(at, "unexpected preprocessor directive '#" + d.substr(i) + "'");
+      } else {
+        // TI's pragmas do nothing here: say so, with what c30cc has instead.
+        size_t n = i + 6;
+        while (n < d.size() && std::isspace(static_cast<unsigned char>(d[n]))) ++n;
+        size_t end = n;
+        while (end < d.size() && (std::isalnum(static_cast<unsigned char>(d[end])) || d[end] == '_')) ++end;
+        const std::string name = d.substr(n, end - n);
+        std::string instead;
+        if (name == "INTERRUPT") instead = ": write the handler as __interrupt(N) void f(void) (docs/c-subset.md)";
+        else if (name == "CODE_SECTION" || name == "DATA_SECTION") instead = ": place sections with a linker command file (-T)";
+        ctx_.warning(at, "#pragma" + (name.empty() ? std::string() : " " + name) + " is ignored by c30cc" + instead);
+      }
       ++line_;
     }
     pos_ = e < s_.size() ? e + 1 : e;

@@ -184,7 +184,10 @@ class Parser {
         ds.is_interrupt = true;
         ++p_;
         if (consume("(")) {
-          if (tok().kind == Tok::kInt) { ds.vector = static_cast<int>(tok().ival); ++p_; }
+          if (tok().kind == Tok::kInt) {  // (a huge N stays out of range: the checker says so)
+            ds.vector = static_cast<int>(std::min<int64_t>(tok().ival, 1'000'000));
+            ++p_;
+          }
           else error_here("expected a vector number in __interrupt(N)");
           expect(")");
         }
@@ -263,6 +266,11 @@ class Parser {
           TypeP mt = declarator(ds.type, name, nloc);
           if (is(":")) { ctx_.unsupported(tok().loc, "bit-field"); ++p_; assign(); }
           if (has_incomplete_struct(*mt)) ctx_.error(nloc, "field '" + name + "' has incomplete type");
+          // `int d[];` as the last member (C99's flexible array member): it has
+          // no storage here, so an initialiser's entries for it were dropped.
+          if (mt->kind == TK::kArray && mt->len < 0) {
+            ctx_.error(nloc, "flexible array member '" + name + "[]' is not supported by c30cc: give the array a size");
+          }
           if (def->find(name)) ctx_.error(nloc, "duplicate member '" + name + "'");
           def->members.push_back({name, mt, offset, nloc});
           if (int64_t{offset} + size_words(*mt) > kMaxObjectWords) {
@@ -766,9 +774,28 @@ class Parser {
       NodeP n = new_node(NK::kAsm, at);
       while (consume("volatile")) {}
       expect("(");
-      if (tok().kind == Tok::kString) { n->str = tok().text; ++p_; }
-      else error_here("expected a string literal in __asm");
-      if (is(":")) ctx_.unsupported(tok().loc, "extended asm (operands after a colon)");
+      if (tok().kind == Tok::kString) {
+        n->str = tok().text;
+        // The line goes out verbatim, and in column 1 the assembler reads a
+        // word as a label (TI syntax): "NOP" would define NOP, emit nothing.
+        const std::string& s = n->str;
+        const size_t word_end = s.find_first_of(" \t:;");
+        if (!s.empty() && s[0] != ' ' && s[0] != '\t' && s[0] != ';' && (word_end == std::string::npos || s[word_end] != ':')) {
+          ctx_.warning(tok().loc, "__asm(\"" + s + "\") starts in column 1, where the assembler reads '" +
+                                      s.substr(0, word_end) + "' as a label: begin the text with a tab for an "
+                                      "instruction (\"\\t" + s + "\"), or end a label with ':'");
+        }
+        ++p_;
+      } else {
+        error_here("expected a string literal in __asm");
+      }
+      if (is(":")) {  // one error, not one per token of the operand lists
+        ctx_.unsupported(tok().loc, "extended asm (operands after a colon)");
+        for (int depth = 0; !at_eof() && !(depth == 0 && is(")")); ++p_) {
+          if (is("(")) ++depth;
+          else if (is(")")) --depth;
+        }
+      }
       expect(")");
       expect(";");
       return n;

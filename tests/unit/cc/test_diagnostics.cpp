@@ -17,6 +17,21 @@ TEST_CASE("diagnostics: out-of-subset constructs", "[diagnostics]") {
                        "return b.x; }") ==
         "t.c:1:39: error: designated initializer is not supported by c30cc\n"
         "t.c:1:84: error: designated initializer is not supported by c30cc\n");
+  CHECK(diagnostics_of("struct S { int n; int d[]; };") ==
+        "t.c:1:23: error: flexible array member 'd[]' is not supported by c30cc: give the array a size\n");
+  CHECK(diagnostics_of("__interrupt(64) void isr(void) {}") ==
+        "t.c:1:22: error: __interrupt(64): the vector number must be 1-63 (0 is the reset vector; <c30.h> names "
+        "them, e.g. C30_VECTOR_INT0 = 1)\n");
+  CHECK(diagnostics_of("__interrupt(0) void isr(void) {}").find("__interrupt(0): the vector number must be 1-63") != std::string::npos);
+  CHECK(diagnostics_of("__interrupt(4294967295u) void isr(void) {}").find("must be 1-63") != std::string::npos);  // not wrapped to -1 (no vector)
+  CHECK(diagnostics_of("#pragma INTERRUPT(isr)\nvoid isr(void) {}") ==
+        "t.c:1:1: warning: #pragma INTERRUPT is ignored by c30cc: write the handler as __interrupt(N) void f(void) "
+        "(docs/c-subset.md)\n");
+  CHECK(diagnostics_of("void f(void) { __asm(\"NOP\"); __asm(\"\\tNOP\"); __asm(\"l1:\"); }") ==
+        "t.c:1:22: warning: __asm(\"NOP\") starts in column 1, where the assembler reads 'NOP' as a label: begin "
+        "the text with a tab for an instruction (\"\\tNOP\"), or end a label with ':'\n");
+  CHECK(diagnostics_of("int x; void f(void) { __asm(\"\\tNOP\" : \"=r\"(x) : \"r\"(x)); }") ==
+        "t.c:1:37: error: extended asm (operands after a colon) is not supported by c30cc\n");
   // a struct where the prototype wants an int is a type error, not the subset's limit
   CHECK(diagnostics_of("struct s { int a; }; int f(int); int g(struct s *p) { return f(*p); }") ==
         "t.c:1:64: error: incompatible type for argument 1 of 'f' (have 'struct s', expected 'int')\n");
