@@ -9,7 +9,8 @@
 // interrupt pin (default INT0) once, setting its IF bit (docs/mailbox.md).
 // Outbound (DSP -> host): the DSP writes the OUT window and OUT_TYPE, then
 // rings the doorbell with the word count; the message joins a FIFO the host
-// drains. Optionally XF0 pulses as a second "reply ready" signal.
+// drains. (A firmware that wants a second "reply ready" signal drives XF0
+// itself through IOF; the mailbox has none of its own.)
 // Overruns: posting into a full FIFO (either side) rejects the message; it is
 // counted, recorded with its cycle, flagged in STATUS — never dropped silently.
 #pragma once
@@ -34,7 +35,7 @@ inline constexpr uint32_t kInSequence = kBase + 0x03; // R: its sequence number
 inline constexpr uint32_t kInAck = kBase + 0x04;      // W: done with the inbound head (any value)
 inline constexpr uint32_t kOutType = kBase + 0x05;    // W: type of the reply being written
 inline constexpr uint32_t kDoorbell = kBase + 0x06;   // W: reply ready, value = word count (0-64)
-inline constexpr uint32_t kControl = kBase + 0x07;    // R/W: bits 1-0 INT pin, bit 2 disable the pin, bit 3 XF0 pulse
+inline constexpr uint32_t kControl = kBase + 0x07;    // R/W: bits 1-0 INT pin, bit 2 disable the pin, bit 3 reserved (kept, no effect)
 inline constexpr uint32_t kClearFlags = kBase + 0x08; // W: 1 bits clear the sticky STATUS bits 2-3
 inline constexpr uint32_t kInWindow = kBase + 0x100;  // R: 64 words of the inbound head message
 inline constexpr uint32_t kOutWindow = kBase + 0x200; // R/W: 64 words of the reply being built
