@@ -3,6 +3,7 @@
 // const rules, call and return checks, initialiser checks. Reports C errors
 // like a host compiler ("file:line:col: error: ..."), as many as it finds.
 #include <cstdio>
+#include <map>
 
 #include "arith/formats.hpp"
 #include "cc/cc.hpp"
@@ -137,9 +138,18 @@ class Checker {
       if (f->is_interrupt && (ret->kind != TK::kVoid || !f->params.empty()))
         ctx_.error(f->loc, "an __interrupt function must be 'void " + f->name + "(void)'");
       // The vector table is the 64 words at 0: 0 is the reset vector (_c_int00's).
-      if (f->is_interrupt && f->vector != -1 && (f->vector < 1 || f->vector > 63))
+      if (f->is_interrupt && f->vector != -1 && (f->vector < 1 || f->vector > 63)) {
         ctx_.error(f->loc, "__interrupt(" + std::to_string(f->vector) + "): the vector number must be 1-63 "
                            "(0 is the reset vector; <c30.h> names them, e.g. C30_VECTOR_INT0 = 1)");
+      } else if (f->is_interrupt && f->vector != -1) {
+        // (two in one unit: said here, in C terms, not as the assembler's duplicate __c30_vector_N)
+        const auto [it, fresh] = vectors_.emplace(f->vector, f.get());
+        if (!fresh) {
+          ctx_.error(f->loc, "__interrupt(" + std::to_string(f->vector) + "): vector " + std::to_string(f->vector) +
+                                 " is already taken by '" + it->second->name + "' (line " +
+                                 std::to_string(it->second->loc.line) + ")");
+        }
+      }
       for (auto& p : f->params)
         if (p->type->kind == TK::kStruct) ctx_.unsupported(p->loc, "passing a struct by value");
       const size_t errors_before = ctx_.diags.error_count();
@@ -680,6 +690,7 @@ class Checker {
   Context& ctx_;
   Program& prog_;
   Function* fn_ = nullptr;
+  std::map<int, const Function*> vectors_;  // __interrupt(N) handlers of this unit
 };
 
 }  // namespace

@@ -41,6 +41,11 @@ struct ObjectResult {
   DiagnosticList diagnostics;
 };
 ObjectResult assemble(const std::string& assembly, const std::string& name);
+// The assembly c30cc generated from the C file `c_name`: its diagnostics (an
+// __asm line the assembler refuses, say) are put at the C line that the
+// nearest source comment above names ("; file.c:12: ..."), with the generated
+// line quoted; without such a comment they stay at `c_name`.asm's line.
+ObjectResult assemble_generated(const std::string& assembly, const std::string& c_name);
 
 // The runtime's assembly sources (embedded at build time): crt0 first, crtend last.
 const std::vector<std::pair<std::string, std::string>>& runtime_sources();

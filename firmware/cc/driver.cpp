@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -224,6 +225,56 @@ ObjectResult assemble(const std::string& assembly, const std::string& name) {
   return r;
 }
 
+ObjectResult assemble_generated(const std::string& assembly, const std::string& c_name) {
+  const std::string asm_name = c_name + ".asm";
+  ObjectResult r = assemble(assembly, asm_name);
+  if (r.diagnostics.all().empty()) return r;
+  // Per generated line: the C file and line of the last source comment at or above it.
+  struct CLine {
+    std::string file;
+    uint32_t line = 0;
+    std::string text;
+  };
+  std::vector<CLine> at{CLine{}};  // 1-based
+  std::vector<std::string> generated{""};
+  {
+    std::istringstream in(assembly);
+    std::string l;
+    CLine current;
+    while (std::getline(in, l)) {
+      // "; file.c:12: source text" (emit.cpp); the file is the base name
+      const size_t colon = l.find(':');
+      if (l.rfind("; ", 0) == 0 && colon != std::string::npos) {
+        const size_t end = l.find(':', colon + 1);
+        const std::string number = end == std::string::npos ? "" : l.substr(colon + 1, end - colon - 1);
+        if (!number.empty() && number.find_first_not_of("0123456789") == std::string::npos) {
+          current.file = l.substr(2, colon - 2);
+          current.line = static_cast<uint32_t>(std::stoul(number));
+          current.text = end + 2 <= l.size() ? l.substr(end + 2) : "";
+        }
+      }
+      at.push_back(current);
+      generated.push_back(l);
+    }
+  }
+  const std::string base = std::filesystem::path(c_name).filename().string();
+  DiagnosticList mapped;
+  for (Diagnostic d : r.diagnostics.all()) {
+    const uint32_t n = d.where.line;
+    if (d.where.file == asm_name && n > 0 && n < at.size() && at[n].line > 0) {
+      const CLine& c = at[n];
+      d.message += " (in the assembly generated for this line: '" + generated[n] + "')";
+      d.where.file = c.file == base ? c_name : c.file;  // a header's lines keep its own name
+      d.where.line = c.line;
+      d.where.column = 0;
+      d.source_line = c.text;
+    }
+    mapped.report(std::move(d));
+  }
+  r.diagnostics = std::move(mapped);
+  return r;
+}
+
 namespace {
 
 bool defines(const coff::File& f, const std::string& name) {
@@ -338,7 +389,7 @@ BuildResult build_program(const std::vector<std::pair<std::string, std::string>>
     for (const auto& d : c.diagnostics.all()) b.diagnostics.report(d);
     b.assembly.push_back(c.assembly);
     if (!c.ok()) continue;
-    ObjectResult o = assemble(c.assembly, name + ".asm");
+    ObjectResult o = assemble_generated(c.assembly, name);
     for (const auto& d : o.diagnostics.all()) b.diagnostics.report(d);
     if (o.object) objs.push_back({name, std::move(*o.object)});
   }

@@ -87,3 +87,17 @@ def test_a_preprocessor_error_is_one_line_of_ours(run_tool, tmp_path):
     r = run_tool("c30cc", "-S", src, "-o", tmp_path / "pp2.asm")
     assert r.returncode == 1
     assert r.stderr == f"{src}:2:3: error: unterminated #if\n      #if 1\n      ^\n"
+
+
+def test_errors_in_generated_assembly_point_at_the_c_line(run_tool, tmp_path):
+    # an __asm line the assembler refused was reported at the generated .asm's line under the .c name
+    src = tmp_path / "inl.c"
+    src.write_text("int x;\nvoid f(void) {\n  x = 1;\n  __asm(\"\\tFROB R0\");\n}\n")
+    for mode in ("-c", None):
+        args = [mode] if mode else []
+        r = run_tool("c30cc", *args, src, "-o", tmp_path / ("inl.obj" if mode else "inl.out"))
+        assert r.returncode == 1
+        assert f"{src}:4: error: unknown instruction 'FROB' (in the assembly generated for this line: " in r.stderr, r.stderr
+        assert '__asm("\\tFROB R0");' in r.stderr  # the C line is quoted
+    r = run_tool("c30cc", "-c", "--no-source-comments", src, "-o", tmp_path / "inl.obj")
+    assert r.returncode == 1 and f"{src}.asm:" in r.stderr  # no comment to map by: the generated file's own line

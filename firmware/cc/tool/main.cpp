@@ -110,7 +110,9 @@ int main(int argc, char** argv) {
         continue;
       }
     }
-    auto o = c30::cc::assemble(assembly, in);
+    // (generated from C: its errors at the C line; an .asm input is its own source)
+    const bool generated = !(ends_with(in, ".asm") || ends_with(in, ".s"));
+    auto o = generated ? c30::cc::assemble_generated(assembly, in) : c30::cc::assemble(assembly, in);
     c30::print_diagnostics(std::cerr, o.diagnostics);
     if (!o.object) { failed = true; continue; }
     if (object_only) {

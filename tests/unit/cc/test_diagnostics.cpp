@@ -24,6 +24,8 @@ TEST_CASE("diagnostics: out-of-subset constructs", "[diagnostics]") {
         "them, e.g. C30_VECTOR_INT0 = 1)\n");
   CHECK(diagnostics_of("__interrupt(0) void isr(void) {}").find("__interrupt(0): the vector number must be 1-63") != std::string::npos);
   CHECK(diagnostics_of("__interrupt(4294967295u) void isr(void) {}").find("must be 1-63") != std::string::npos);  // not wrapped to -1 (no vector)
+  CHECK(diagnostics_of("__interrupt(1) void a(void) {}\n__interrupt(1) void b(void) {}") ==
+        "t.c:2:21: error: __interrupt(1): vector 1 is already taken by 'a' (line 1)\n");
   CHECK(diagnostics_of("#pragma INTERRUPT(isr)\nvoid isr(void) {}") ==
         "t.c:1:1: warning: #pragma INTERRUPT is ignored by c30cc: write the handler as __interrupt(N) void f(void) "
         "(docs/c-subset.md)\n");
