@@ -229,4 +229,18 @@ void check(Context& ctx, Program& prog);
 // Integer constant expression (array sizes, case labels, enum values).
 bool eval_const_int(const Node& n, int64_t& out);
 
+// A shift count as LSH/ASH take it: its 7 LSBs, sign-extended (-64..63;
+// c30-facts.md §2.5). C leaves counts outside 0..31 undefined; c30cc gives
+// what the instruction gives, folded or at run time alike.
+inline int c30_shift_count(int64_t count) { return static_cast<int>(((count & 0x7F) ^ 0x40) - 0x40); }
+// x shifted by LSH (arithmetic = false) or ASH: left for a positive count,
+// right for a negative one; 32 places or more leave 0 (or the sign, ASH right).
+inline uint32_t c30_shift(uint32_t x, int64_t count, bool arithmetic) {
+  const int c = c30_shift_count(count);
+  if (c >= 0) return c >= 32 ? 0u : x << c;
+  const int r = -c;
+  if (arithmetic) return r >= 32 ? (static_cast<int32_t>(x) < 0 ? ~0u : 0u) : static_cast<uint32_t>(static_cast<int32_t>(x) >> r);
+  return r >= 32 ? 0u : x >> r;
+}
+
 }  // namespace c30::cc

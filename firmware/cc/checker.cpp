@@ -47,8 +47,10 @@ bool eval_const_int(const Node& n, int64_t& out) {
       } else if (o == "&") out = a & b;
       else if (o == "|") out = a | b;
       else if (o == "^") out = a ^ b;
-      else if (o == "<<") out = a << (b & 31);
-      else if (o == ">>") out = a >> (b & 31);
+      // Counts outside 0..31 (undefined in C; warned) as LSH/ASH give them at
+      // run time (c30_shift). (The constant is an int here: >> is ASH.)
+      else if (o == "<<") out = static_cast<int64_t>(c30_shift(static_cast<uint32_t>(a), b, false));
+      else if (o == ">>") out = static_cast<int32_t>(c30_shift(static_cast<uint32_t>(a), -b, true));
       else if (o == "<") out = a < b;
       else if (o == "<=") out = a <= b;
       else if (o == ">") out = a > b;

@@ -120,9 +120,10 @@ class Lowerer {
         case Bin::kAnd: return imm(x & y);
         case Bin::kOr: return imm(x | y);
         case Bin::kXor: return imm(x ^ y);
-        case Bin::kShl: return imm(static_cast<int64_t>(ux << (uy & 31)));
-        case Bin::kSar: return imm(static_cast<int32_t>(x) >> (uy & 31));
-        case Bin::kShr: return imm(static_cast<int64_t>(ux >> (uy & 31)));
+        // as LSH/ASH shift at run time, counts outside 0..31 included (c30_shift)
+        case Bin::kShl: return imm(static_cast<int64_t>(c30_shift(ux, static_cast<int32_t>(uy), false)));
+        case Bin::kSar: return imm(static_cast<int64_t>(c30_shift(ux, -int64_t{static_cast<int32_t>(uy)}, true)));
+        case Bin::kShr: return imm(static_cast<int64_t>(c30_shift(ux, -int64_t{static_cast<int32_t>(uy)}, false)));
         // INT_MIN / -1 overflows (undefined in C, a trap on the host): folded to
         // what the runtime's __divi/__modi give, INT_MIN and 0.
         case Bin::kDiv:
@@ -676,7 +677,12 @@ class Lowerer {
       return reg(d);
     }
     if (!is_float(to) && is_float(*from)) {
-      if (v.kind == Opnd::kFImm) return imm(static_cast<int64_t>(std::trunc(v.f)));
+      if (v.kind == Opnd::kFImm) {
+        // As the run-time sequence converts (docs/c-subset.md): toward zero,
+        // saturated to INT_MIN..INT_MAX by FIX; (unsigned)f is (unsigned)(int)f.
+        const double t = std::trunc(v.f);
+        return imm(!(t < 2147483647.0) ? (std::isnan(t) ? 0 : INT32_MAX) : t <= -2147483648.0 ? INT32_MIN : static_cast<int64_t>(t));
+      }
       int d = vreg(Cls::kInt, is_pointer(to));
       Inst i; i.op = Op::kFtoI; i.d = reg(d); i.a = in_reg(v, Cls::kFloat); add(i);
       return reg(d);
@@ -815,7 +821,8 @@ class Lowerer {
     else if (o == "^") op = Bin::kXor;
     else if (o == "<<") op = Bin::kShl;
     else op = u ? Bin::kShr : Bin::kSar;
-    if ((op == Bin::kShl || op == Bin::kShr || op == Bin::kSar) && b.kind == Opnd::kImm) b.imm &= 31;
+    // (A constant count is not masked to 0..31: it shifts as a variable one
+    // does, c30_shift; the checker warns about counts outside 0..31.)
     return bin(op, a, b, Cls::kInt);
   }
 

@@ -827,7 +827,19 @@ class Parser {
     NodeP e = conditional();
     int64_t v = 0;
     if (!eval_const_int(*e, v)) ctx_.error(at, "expected an integer constant expression");
+    else warn_shift_counts(*e);
     return v;
+  }
+  // The checker's warning for an out-of-range shift count, for the constant
+  // expressions the parser evaluates itself (enum values, array sizes, case labels).
+  void warn_shift_counts(const Node& n) {
+    int64_t k = 0;
+    if (n.kind == NK::kBinary && (n.op == "<<" || n.op == ">>") && n.rhs && eval_const_int(*n.rhs, k) && (k < 0 || k > 31)) {
+      ctx_.warning(n.rhs->loc, "shift count " + std::to_string(k) + " is outside 0..31 (undefined in C)");
+    }
+    for (const NodeP* c : {&n.lhs, &n.rhs, &n.cond, &n.then, &n.els}) {
+      if (*c) warn_shift_counts(**c);
+    }
   }
 
   // expr = assign ("," assign)*

@@ -427,7 +427,10 @@ void Emitter::binop(const Inst& i) {
   const std::string a = in_reg(i.a, c, kR0);
   std::string b;
   const bool right = op == Bin::kSar || op == Bin::kShr;
-  if (right && i.b.kind == Opnd::kImm) b = std::to_string(-(i.b.imm & 31));
+  // A constant count as the instruction reads it (its 7 LSBs, c30_shift_count):
+  // the same shift a register count gives (it was masked to 0..31 to the right).
+  const bool shift = right || op == Bin::kShl;
+  if (shift && i.b.kind == Opnd::kImm) b = std::to_string(c30_shift_count(right ? -i.b.imm : i.b.imm));
   else if (right) {
     ins("NEGI", src(i.b, ImmKind::kSigned, Cls::kInt) + ",R1");
     b = "R1";
