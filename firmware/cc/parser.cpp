@@ -394,7 +394,8 @@ class Parser {
       if (!is("]")) {
         const Loc at = tok().loc;
         const size_t errors = ctx_.diags.error_count();
-        const int64_t n = const_expr();
+        const int64_t n = const_expr("an array size must be an integer constant expression "
+                                     "(a variable-length array is not supported by c30cc)");
         if (n <= 0 && ctx_.diags.error_count() == errors) ctx_.error(at, "array size must be positive");
         len = n > kMaxObjectWords ? 1 : static_cast<int>(n);
         if (n > kMaxObjectWords) too_large(at, n);
@@ -455,7 +456,10 @@ class Parser {
   void external_declaration() {
     if (consume(";")) return;
     if (!is_typename()) {
-      error_here("expected a declaration before " + describe(tok()));
+      // TI's C compiler spells it `interrupt`; c30cc's keyword is __interrupt
+      const bool ti_interrupt = tok().kind == Tok::kIdent && tok().text == "interrupt";
+      error_here("expected a declaration before " + describe(tok()) +
+                 (ti_interrupt ? " (c30cc writes TI's interrupt keyword as __interrupt or __interrupt(N))" : ""));
       recover();
       return;
     }
@@ -490,6 +494,8 @@ class Parser {
     if (e && e->fn) {
       fn = e->fn;
       if (!same_type(*fn->type, *ty)) ctx_.error(at, "conflicting types for '" + name + "'");
+      // internal after external linkage (C11 6.2.2p7; the reverse inherits `static`)
+      if (ds.is_static && !fn->is_static) ctx_.error(at, "static declaration of '" + name + "' follows non-static declaration");
     } else {
       if (e && e->var && scopes_.size() == 1) ctx_.error(at, "'" + name + "' redeclared as a different kind of symbol");
       fn = std::make_shared<Function>();
@@ -512,6 +518,7 @@ class Parser {
     if (e && e->var) {
       v = e->var;
       if (!same_type(*unqualified(v->type), *unqualified(ty))) ctx_.error(at, "conflicting types for '" + name + "'");
+      if (ds.is_static && !v->is_static) ctx_.error(at, "static declaration of '" + name + "' follows non-static declaration");
       if (v->type->kind == TK::kArray && v->type->len < 0) v->type = ty;
     } else {
       if (e && (e->fn || e->is_enum_const || e->typedef_type)) ctx_.error(at, "'" + name + "' redeclared as a different kind of symbol");
@@ -822,11 +829,11 @@ class Parser {
     return n;
   }
 
-  int64_t const_expr() {
+  int64_t const_expr(const char* not_constant = "expected an integer constant expression") {
     const Loc at = tok().loc;
     NodeP e = conditional();
     int64_t v = 0;
-    if (!eval_const_int(*e, v)) ctx_.error(at, "expected an integer constant expression");
+    if (!eval_const_int(*e, v)) ctx_.error(at, not_constant);
     else warn_shift_counts(*e);
     return v;
   }

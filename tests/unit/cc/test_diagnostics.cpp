@@ -24,6 +24,16 @@ TEST_CASE("diagnostics: out-of-subset constructs", "[diagnostics]") {
         "them, e.g. C30_VECTOR_INT0 = 1)\n");
   CHECK(diagnostics_of("__interrupt(0) void isr(void) {}").find("__interrupt(0): the vector number must be 1-63") != std::string::npos);
   CHECK(diagnostics_of("__interrupt(4294967295u) void isr(void) {}").find("must be 1-63") != std::string::npos);  // not wrapped to -1 (no vector)
+  CHECK(diagnostics_of("int f(int n) { int a[n]; return 0; }") ==
+        "t.c:1:22: error: an array size must be an integer constant expression (a variable-length array is not "
+        "supported by c30cc)\n");
+  CHECK(diagnostics_of("interrupt void c_int09(void) {}") ==
+        "t.c:1:1: error: expected a declaration before 'interrupt' (c30cc writes TI's interrupt keyword as "
+        "__interrupt or __interrupt(N))\n");
+  CHECK(diagnostics_of("extern int n;\nstatic int n;") == "t.c:2:12: error: static declaration of 'n' follows non-static declaration\n");
+  CHECK(diagnostics_of("int f(void);\nstatic int f(void) { return 0; }") ==
+        "t.c:2:12: error: static declaration of 'f' follows non-static declaration\n");
+  CHECK(diagnostics_of("static int m;\nextern int m;\nint g(void) { return m; }").empty());  // extern inherits static
   CHECK(diagnostics_of("__interrupt(1) void a(void) {}\n__interrupt(1) void b(void) {}") ==
         "t.c:2:21: error: __interrupt(1): vector 1 is already taken by 'a' (line 1)\n");
   CHECK(diagnostics_of("#pragma INTERRUPT(isr)\nvoid isr(void) {}") ==
