@@ -104,6 +104,7 @@ class Emitter {
   // Does operand text s name register r (as a whole word: AR3 does not name R3)?
   static bool mentions(const std::string& s, const std::string& r);
   static bool is_register_text(const std::string& s);
+  static bool is_three_operand_indirect(const std::string& s);
 
   std::string in_reg(const Opnd& o, Cls c, int scratch, ImmKind k = ImmKind::kSigned);
   // destination register (scratch when spilled) and its write-back

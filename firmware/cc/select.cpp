@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <regex>
 
 #include "arith/formats.hpp"
 #include "cc/ir.hpp"
@@ -140,6 +141,15 @@ bool Emitter::mentions(const std::string& s, const std::string& r) {
 }
 
 bool Emitter::is_register_text(const std::string& s) { return !s.empty() && s[0] != '*' && s[0] != '@' && (s[0] == 'R' || s[0] == 'A'); }
+
+// An indirect operand the three-operand (T format) instructions take: the
+// 8-bit mode field, whose displacement is 0 or 1 or an index register
+// (c30-facts.md §4.2, "T-format and parallel operands"). The forms mem() writes.
+bool Emitter::is_three_operand_indirect(const std::string& s) {
+  static const std::regex kForm(
+      R"(\*AR[0-7]|\*(\+\+|--|\+|-)AR[0-7](\((0|1|IR0|IR1)\))?|\*AR[0-7](\+\+|--)(\((0|1|IR0|IR1)\))?)");
+  return std::regex_match(s, kForm);
+}
 
 std::string Emitter::in_reg(const Opnd& o, Cls c, int scratch, ImmKind k) {
   const int r = phys(o);
@@ -444,6 +454,8 @@ void Emitter::binop(const Inst& i) {
     ins(ld, a + ",R0");
     ins(mn, b + ",R0");
     ins(ld, "R0," + d);
+  } else if (is_three_operand_indirect(b)) {
+    ins(std::string(mn) + "3", b + "," + a + "," + d);  // d = a op *ARn: one word, not a load and the op
   } else {
     ins(ld, a + "," + d);
     ins(mn, b + "," + d);

@@ -15,6 +15,17 @@ TEST_CASE("codegen: leaf arithmetic stays in registers with 3-operand forms", "[
   CHECK(has(a, "RETS"));
 }
 
+TEST_CASE("codegen: a three-operand form takes an *ARn operand of displacement 0 or 1", "[codegen]") {
+  // `LDF x,d; MPYF *ARn,d` was two words where MPYF3 *ARn,x,d is one (T format: disp 0/1 or IR0/IR1)
+  const std::string a =
+      assembly_of("float f(const float *p, float x, float *out) { out[0] = x * p[0] + x * p[1] + x * p[2]; return x; }");
+  INFO(a);
+  CHECK(has(a, "MPYF3\t*AR1,R2,"));
+  CHECK(has(a, "MPYF3\t*+AR1(1),R2,"));
+  CHECK(has(a, "MPYF\t*+AR1(2),"));  // displacement 2: only the G format has it
+  CHECK_FALSE(has(a, "MPYF3\t*+AR1(2)"));
+}
+
 TEST_CASE("codegen: globals use direct addressing", "[codegen]") {
   const std::string a = assembly_of("int g; void f(void) { g = g + 1; }");
   INFO(a);
