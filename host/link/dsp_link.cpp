@@ -1,5 +1,6 @@
 #include "host/link/dsp_link.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -113,7 +114,9 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   reply.post_cycle = post_cycle;
   post(SCARA_MSG_SAMPLE, words, &reply.overrun);
   check(machine_->run_until_idle(deadline), "a sample");
-  reply.busy_cycles = machine_->cycle() - post_cycle;
+  // Busy until IDLE, timed to the deadline when it missed it (docs/experiments.md):
+  // the instruction running at the deadline ends a cycle or two past it.
+  reply.busy_cycles = std::min(machine_->cycle() - post_cycle, cycles_per_sample_);
   for (const sim::MailboxMessage& r : take()) {
     if (r.type != SCARA_MSG_TORQUE || r.words.size() != SCARA_TORQUE_WORDS) continue;
     if (r.words[SCARA_TORQUE_INDEX] != input.index) {  // the DSP finished an overdue sample first

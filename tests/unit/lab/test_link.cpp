@@ -229,6 +229,9 @@ TEST_CASE("a controller slower than the sample period: deadline misses and overr
   }
   CHECK(late_rows == late);
   CHECK(r.summary.reply_cycles_max > r.run.cycles_per_sample);
+  // a missed sample is busy the whole period, not the period plus the last instruction's overshoot
+  for (const auto& row : r.run.rows) CHECK(row.busy_cycles <= r.run.cycles_per_sample);
+  CHECK(r.summary.cycles_max == r.run.cycles_per_sample);
   size_t replied = 0;
   for (const auto& row : r.run.rows) replied += !row.missed;
   CHECK(replied + late + r.summary.overruns <= r.run.rows.size() + 1);  // each accepted sample answered once at most
