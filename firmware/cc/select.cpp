@@ -454,8 +454,10 @@ void Emitter::binop(const Inst& i) {
     ins(ld, a + ",R0");
     ins(mn, b + ",R0");
     ins(ld, "R0," + d);
-  } else if (is_three_operand_indirect(b)) {
-    ins(std::string(mn) + "3", b + "," + a + "," + d);  // d = a op *ARn: one word, not a load and the op
+  } else if (is_three_operand_indirect(b) && !mentions(b, a)) {
+    // d = a op *ARn: one word, not a load and the op. (Not when a is that ARn:
+    // the decode stage's update of *ARn++ would come before the register read.)
+    ins(std::string(mn) + "3", b + "," + a + "," + d);
   } else {
     ins(ld, a + "," + d);
     ins(mn, b + "," + d);
