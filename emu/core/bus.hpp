@@ -93,6 +93,12 @@ class Bus {
   // Loader / debugger access: no wait states, no faults, no device side effects
   // for memory; devices are not touched (peek returns 0 for them).
   uint32_t peek(uint32_t address) const;
+  // A peripheral or device register (a timer, the DMA, a serial port, the
+  // mailbox): peek cannot show its state (its reads may have side effects).
+  bool is_device_register(uint32_t address) const {
+    address &= 0xFFFFFFu;
+    return device_at(address) != nullptr && address != kPrimaryBusControl && address != kExpansionBusControl;
+  }
   bool poke(uint32_t address, uint32_t value);  // false if the address holds no memory
 
   // The word of internal RAM at `address` (24-bit), or nullptr: the CPU's

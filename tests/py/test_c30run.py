@@ -142,6 +142,19 @@ def test_debugger_delete_says_when_there_was_no_breakpoint(run_tool, program):
     assert "stopped: halted" in p.stdout
 
 
+def test_dump_marks_device_registers(run_tool, tmp_path):
+    # a timer's, the DMA's or the mailbox's registers dumped as 0x00000000, silently
+    src = tmp_path / "d.asm"
+    src.write_text("        .text\n        ldi 5, r0\n        br $\n")
+    exe = tmp_path / "d.out"
+    assert run_tool("c30as", "-o", exe, src).returncode == 0
+    p = run_tool("c30run", exe, "--dump", "0x808024:1", "--dump", "0x808000:1", "--dump", "0x804000:1",
+                 "--dump", "0x808064:1")
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.splitlines()[-4:] == ["0x808024: (device register)", "0x808000: (device register)",
+                                          "0x804000: (device register)", "0x808064: 0x000010F8"]
+
+
 def test_debugger_stays_where_the_program_halted(run_tool, program):
     # s, n and c after the halt ran the branch-to-itself on, the cycle climbing (472 -> 476 -> 480)
     p = run_tool("c30run", program, "--debug", stdin="c\ns\nc\nr\nq\n")

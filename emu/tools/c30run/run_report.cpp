@@ -87,7 +87,11 @@ void print_dump(std::ostream& out, core::Bus& bus, const DumpRequest& r) {
   char line[48];
   for (uint32_t i = 0; i < r.count; ++i) {
     const uint32_t a = (r.address + i) & 0xFFFFFFu;
-    std::snprintf(line, sizeof line, "0x%06X: 0x%08X\n", a, bus.peek(a));
+    if (bus.is_device_register(a)) {  // not a silent 0: the register's state is the device's
+      std::snprintf(line, sizeof line, "0x%06X: (device register)\n", a);
+    } else {
+      std::snprintf(line, sizeof line, "0x%06X: 0x%08X\n", a, bus.peek(a));
+    }
     out << line;
   }
 }
