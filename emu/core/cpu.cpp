@@ -43,6 +43,7 @@ void Cpu::reset() {
   idle_ = false;
   woke_at_ = 0;
   stop_ = StopReason::kNone;
+  forced_interrupts_ = 0;
   invalidate_decode_cache();
   // XF input levels show in IOF bits 3 and 7 (c30-facts.md §1.5).
   set_xf_input(0, xf_inputs_[0]);
@@ -374,7 +375,18 @@ void Cpu::write_special_register(unsigned reg, uint32_t value) {
       return;
     }
     case kIE: s_.ie = value & kIeWritable; return;
-    case kIF: s_.if_ = value & kIfWritable; return;
+    case kIF: {
+      // A bit the program sets forces that interrupt (TI-UG 7-32), for the DMA's
+      // synchronisation too (docs/peripherals.md): the batch ends so that the
+      // machine hands it over at this cycle (take_forced_interrupts).
+      const uint32_t v = value & kIfWritable;
+      if (const uint32_t forced = v & ~s_.if_) {
+        forced_interrupts_ |= forced;
+        peripheral_touched_ = true;
+      }
+      s_.if_ = v;
+      return;
+    }
     case kIOF: s_.iof = (s_.iof & ~kIofOutputs) | (value & kIofOutputs); return;
     default: s_.set(reg, value); return;
   }

@@ -131,6 +131,13 @@ class Cpu {
     peripheral_touched_ = false;
     return t;
   }
+  // IF bits the program set (0 -> 1) since the last take: software-forced
+  // interrupts, which can synchronise the DMA as a pin's can.
+  uint32_t take_forced_interrupts() {
+    const uint32_t f = forced_interrupts_;
+    forced_interrupts_ = 0;
+    return f;
+  }
 
   CpuState& state() { return s_; }
   const CpuState& state() const { return s_; }
@@ -396,6 +403,7 @@ class Cpu {
   const Predecoded* jump_from_ = nullptr;
   uint32_t store_map_version_ = 0;  // the bus map the store was filled under
   bool peripheral_touched_ = false;
+  uint32_t forced_interrupts_ = 0;  // take_forced_interrupts()
   uint64_t woke_at_ = 0;
   bool cache_clear_requested_ = false;  // ST.CC written: the cycle model clears the instruction cache
 };

@@ -135,6 +135,10 @@ void Machine::sync_peripherals() {
   const bool touched = cpu_.take_peripheral_touched();
   if (!touched && now < next_peripheral_event_) return;
   periph_.advance_to(now);
+  // IF bits the program set: the DMA's synchronisation events, as INTn pulses are
+  for (uint32_t forced = cpu_.take_forced_interrupts(); forced != 0; forced &= forced - 1) {
+    periph_.notify_interrupt(static_cast<unsigned>(__builtin_ctz(forced)), now);
+  }
   next_peripheral_event_ = periph_.next_event_cycle();
 }
 

@@ -117,3 +117,54 @@ TEST_CASE("T8: batched and step-by-step runs give the same DMA timing", "[sim][d
     CHECK(fast.state == slow.state);
   }
 }
+
+TEST_CASE("an IF bit the program sets synchronises the DMA as an INTn pulse does", "[sim][dma]") {
+  // docs/peripherals.md: the DMA's events are interrupts, a software-forced one
+  // (IF 0 -> 1, TI-UG 7-32) included; the count stayed at 3 before.
+  const char* source = R"(
+        .sect ".vectors"
+        .word start
+        .text
+start:  ldp   pdma
+        ldi   @pdma, ar1
+        ldi   @psrc, r0
+        sti   r0, *+ar1(4)
+        ldi   @pdst, r0
+        sti   r0, *+ar1(6)
+        ldi   3, r0
+        sti   r0, *+ar1(8)
+        ldi   1, r0
+        lsh   16, r0
+        ldi   r0, ie              ; the DMA's INT0 enable only (no CPU interrupt)
+        ldi   @ctl, r0
+        sti   r0, *ar1            ; INCSRC | INCDST | TC | SYNC = 01 | START = 11
+        rpts  20
+        nop
+        ldi   *+ar1(8), r2        ; 3: nothing to wait for yet
+        or    1, if               ; INT0 forced: one read may go
+        rpts  20
+        nop
+        ldi   *+ar1(8), r3        ; 2
+        or    1, if               ; already set: not a new event
+        rpts  20
+        nop
+        ldi   *+ar1(8), r4        ; 2
+        andn  1, if
+        or    1, if               ; set again: an event
+        rpts  20
+        nop
+        ldi   *+ar1(8), r5        ; 1
+        br    $
+pdma:   .word 0808000h
+psrc:   .word 0809C00h
+pdst:   .word 0809C10h
+ctl:    .word 0553h              ; START = 11, INCSRC, INCDST, SYNC = 01, TC
+)";
+  for (const auto mode : {c30::sim::Mode::kCycle, c30::sim::Mode::kFunctional}) {
+    const auto r = c30::test::run_source(source, mode);
+    CHECK(r.state.r[2].mantissa == 3u);
+    CHECK(r.state.r[3].mantissa == 2u);
+    CHECK(r.state.r[4].mantissa == 2u);
+    CHECK(r.state.r[5].mantissa == 1u);
+  }
+}
