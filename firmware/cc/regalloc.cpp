@@ -159,19 +159,8 @@ Allocation allocate(IrFunc& f, int opt_level) {
   // cheapest to spill is the one used least often for the registers it blocks
   auto spill_cost = [&](size_t v) { return weight[v] / static_cast<double>(end[v] - start[v] + 4); };
 
-  std::vector<bool> busy(kNumRegs, false);
-  std::vector<size_t> active;
-  for (size_t v : order) {
-    // expire: an interval that ends where v starts gives v its register (the
-    // instruction reads its sources before it writes: `ADDF R2,R2` for d = a + b)
-    for (auto it = active.begin(); it != active.end();) {
-      if (end[*it] < start[v] || (end[*it] == start[v] && end[*it] > start[*it])) {
-        busy[static_cast<size_t>(al.reg[*it])] = false;
-        it = active.erase(it);
-      } else {
-        ++it;
-      }
-    }
+  // the registers v may live in, in order of preference
+  auto pool_of = [&](size_t v) {
     const VReg& vr = f.vregs[v];
     const bool across = crosses_call(v);
     std::vector<int> pool;
@@ -193,6 +182,28 @@ Allocation allocate(IrFunc& f, int opt_level) {
       if (!across) append(Target::kCallerInt);
       append(Target::kCalleeInt);
     }
+    return pool;
+  };
+
+  std::vector<bool> busy(kNumRegs, false);
+  // the last instruction at which each register holds a value so far: a
+  // register no interval has touched since an interval's start could have
+  // held that interval from its start
+  std::vector<long> last_end(kNumRegs, -1);
+  std::vector<size_t> active;
+  for (size_t v : order) {
+    // expire: an interval that ends where v starts gives v its register (the
+    // instruction reads its sources before it writes: `ADDF R2,R2` for d = a + b)
+    for (auto it = active.begin(); it != active.end();) {
+      if (end[*it] < start[v] || (end[*it] == start[v] && end[*it] > start[*it])) {
+        busy[static_cast<size_t>(al.reg[*it])] = false;
+        it = active.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    const VReg& vr = f.vregs[v];
+    const std::vector<int> pool = pool_of(v);
     int chosen = -1;
     for (int r : pool) if (!busy[static_cast<size_t>(r)]) { chosen = r; break; }
     if (chosen < 0) {
@@ -207,11 +218,28 @@ Allocation allocate(IrFunc& f, int opt_level) {
       }
       if (victim == v) { spill(v); continue; }
       chosen = al.reg[victim];
-      spill(victim);
-      active.erase(std::find(active.begin(), active.end(), victim));
+      // rather than spill the victim, move it to a register of its own pool
+      // that has been free for its whole life so far (an integer in R4 to a
+      // free AR6, so that a float can have R4)
+      int moved = -1;
+      for (int r : pool_of(victim)) {
+        const size_t k = static_cast<size_t>(r);
+        if (r != chosen && !busy[k] && last_end[k] < start[victim]) { moved = r; break; }
+      }
+      if (moved >= 0) {
+        al.reg[victim] = moved;
+        busy[static_cast<size_t>(moved)] = true;
+        al.used[static_cast<size_t>(moved)] = true;
+        if (f.vregs[victim].cls == Cls::kFloat) al.used_float[static_cast<size_t>(moved)] = true;
+        last_end[static_cast<size_t>(moved)] = std::max(last_end[static_cast<size_t>(moved)], end[victim]);
+      } else {
+        spill(victim);
+        active.erase(std::find(active.begin(), active.end(), victim));
+      }
     }
     al.reg[v] = chosen;
     busy[static_cast<size_t>(chosen)] = true;
+    last_end[static_cast<size_t>(chosen)] = std::max(last_end[static_cast<size_t>(chosen)], end[v]);
     al.used[static_cast<size_t>(chosen)] = true;
     if (vr.cls == Cls::kFloat) al.used_float[static_cast<size_t>(chosen)] = true;
     active.push_back(v);

@@ -123,6 +123,43 @@ TEST_CASE("opt: long-lived floats of a leaf stay in registers (no frame spill)",
   }
 }
 
+// The same law in a loop over joints (the firmware's adaptive_step): four
+// pointers, a count and the six floats. The count first gets a register the
+// floats need later; the allocator must move it to a free AR, not spill it.
+static const std::string kLawLoop =
+    "typedef struct { float w1[6], w2[6], k1[6], k2T[6], P0[6]; } P;\n"
+    "typedef struct { float S[6]; } Z;\n"
+    "void steps(const P *p, Z *z, const float *in, float *out, int n) {\n"
+    "  for (; n > 0; --n) {\n"
+    "  float E = in[2] - in[0], Ed = in[3] - in[1], r, tau;\n"
+    "  r = p->w1[0] * E + p->w2[0] * Ed; z->S[5] = z->S[5] + r; tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];\n" +
+    law(0, "E") + law(1, "Ed") + law(2, "in[2]") + law(3, "in[3]") + law(4, "in[4]") +
+    "  *out = tau; out = out + 1; p = p + 1; z = z + 1; in = in + 5; } }\n"
+    "P p[3]; Z z[3]; float in[15] = {1.0f, 0.5f, 2.0f, 1.5f, 0.25f, 1.0f, 0.5f, 2.0f, 1.5f, 0.25f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};\n"
+    "float out[3] = {0.0f, 0.0f, 7.0f};\n"
+    "int main(void) { int x, j;\n"
+    "  for (j = 0; j < 3; j++) for (x = 0; x < 6; x++) { p[j].w1[x] = 1.0f; p[j].w2[x] = 0.5f; p[j].k1[x] = 0.25f;\n"
+    "    p[j].k2T[x] = 2.0f; p[j].P0[x] = 0.125f; z[j].S[x] = 0.0f; }\n"
+    "  steps(p, z, in, out, 2);\n"
+    "  if (z[1].S[5] != 1.5f || z[1].S[4] != 0.375f || z[2].S[5] != 0.0f || out[2] != 7.0f) return 1;\n"
+    "  if (out[0] != out[1]) return 2;\n"
+    "  return out[1] == 3.5f + (0.125f + 2.25f * 1.5f) * 1.0f + (0.125f + 2.25f * 1.5f) * 1.0f + (0.125f + 2.25f * 3.0f) * 2.0f\n"
+    "              + (0.125f + 2.25f * 2.25f) * 1.5f + (0.125f + 2.25f * 0.375f) * 0.25f ? 0 : 3; }\n";
+
+TEST_CASE("opt: a count that loses its register to a float moves to a free AR instead of the frame",
+          "[opt][regalloc]") {
+  for (int level : {1, 2}) {
+    const std::string f = function_text(assembly_of(kLawLoop, level), "_steps");
+    INFO(f);
+    REQUIRE(!f.empty());
+    CHECK_FALSE(has(f, "*+AR3("));  // no frame slot at all (the arguments are *-AR3(n))
+    CHECK_FALSE(has(f, ",AR0"));
+    Outcome o = run_c(kLawLoop, level);
+    INFO(o.log);
+    CHECK(o.exit_code == 0);
+  }
+}
+
 TEST_CASE("opt: a value loaded once is read in place by the instruction that uses it", "[opt][fold]") {
   const char* src =
       "float v[4] = {0.5f, 3.0f, 0.25f, 8.0f}; int n[3] = {5, 7, 100};\n"
