@@ -36,35 +36,43 @@ void adaptive_reset(AdaptiveState *z) {
     tau = tau + (p->P0[x] + p->k1[x] * u + p->k2T[x] * S) * (s);  \
   }
 
-float adaptive_step(const AdaptiveParams *p, AdaptiveState *z, const float *in) {
-  /* q_r, q_r', q_r'' are read from `in` where they are used: fewer values
-   * live at once, so they all stay in the eight extended registers. */
-  float E = in[2] - in[0];
-  float Ed = in[3] - in[1];
-  float r;
-  float tau;
-  /* law f (s = 1) first: its P_f is the constant term of tau */
-  if (p->shared) {
-    r = p->w1[0] * E + p->w2[0] * Ed;
-    z->S[5] = z->S[5] + r;
-    tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];
-    ADAPTIVE_LAW(0, r, E)
-    ADAPTIVE_LAW(1, r, Ed)
-    ADAPTIVE_LAW(2, r, in[2])
-    ADAPTIVE_LAW(3, r, in[3])
-    ADAPTIVE_LAW(4, r, in[4])
-  } else {
-    /* Han's literal form: every law has its own weighting r_x */
-    r = p->w1[5] * E + p->w2[5] * Ed;
-    z->S[5] = z->S[5] + r;
-    tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];
-    ADAPTIVE_LAW(0, p->w1[0] * E + p->w2[0] * Ed, E)
-    ADAPTIVE_LAW(1, p->w1[1] * E + p->w2[1] * Ed, Ed)
-    ADAPTIVE_LAW(2, p->w1[2] * E + p->w2[2] * Ed, in[2])
-    ADAPTIVE_LAW(3, p->w1[3] * E + p->w2[3] * Ed, in[3])
-    ADAPTIVE_LAW(4, p->w1[4] * E + p->w2[4] * Ed, in[4])
+void adaptive_step(const AdaptiveParams *p, AdaptiveState *z, const float *in, float *out, int joints) {
+  /* One call for a run of joints: the registers are saved and restored once
+   * per sample, not once per joint (docs/performance.md, "Firmware"). */
+  for (; joints > 0; --joints) {
+    /* q_r, q_r', q_r'' are read from `in` where they are used: fewer values
+     * live at once, so they all stay in the eight extended registers. */
+    float E = in[2] - in[0];
+    float Ed = in[3] - in[1];
+    float r;
+    float tau;
+    /* law f (s = 1) first: its P_f is the constant term of tau */
+    if (p->shared) {
+      r = p->w1[0] * E + p->w2[0] * Ed;
+      z->S[5] = z->S[5] + r;
+      tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];
+      ADAPTIVE_LAW(0, r, E)
+      ADAPTIVE_LAW(1, r, Ed)
+      ADAPTIVE_LAW(2, r, in[2])
+      ADAPTIVE_LAW(3, r, in[3])
+      ADAPTIVE_LAW(4, r, in[4])
+    } else {
+      /* Han's literal form: every law has its own weighting r_x */
+      r = p->w1[5] * E + p->w2[5] * Ed;
+      z->S[5] = z->S[5] + r;
+      tau = p->P0[5] + p->k1[5] * r + p->k2T[5] * z->S[5];
+      ADAPTIVE_LAW(0, p->w1[0] * E + p->w2[0] * Ed, E)
+      ADAPTIVE_LAW(1, p->w1[1] * E + p->w2[1] * Ed, Ed)
+      ADAPTIVE_LAW(2, p->w1[2] * E + p->w2[2] * Ed, in[2])
+      ADAPTIVE_LAW(3, p->w1[3] * E + p->w2[3] * Ed, in[3])
+      ADAPTIVE_LAW(4, p->w1[4] * E + p->w2[4] * Ed, in[4])
+    }
+    *out = tau;
+    out = out + 1;
+    p = p + 1;
+    z = z + 1;
+    in = in + ADAPTIVE_IN_WORDS;
   }
-  return tau;
 }
 
 void central_reset(CentralState *z) {
@@ -81,7 +89,7 @@ void central_step(const AdaptiveParams *p, CentralState *z, const float *in, flo
   float Ed[CENTRAL_JOINTS];
   int i, k, x;
   for (k = 0; k < CENTRAL_JOINTS; ++k) {
-    const float *j = in + 5 * k;
+    const float *j = in + ADAPTIVE_IN_WORDS * k;
     E[k] = j[2] - j[0];
     Ed[k] = j[3] - j[1];
     s[0][k] = E[k];

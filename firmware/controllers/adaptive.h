@@ -24,8 +24,11 @@ typedef struct {
 /* Copies a SCARA_ADAPTIVE_PARAMS-float block (scara_protocol.h layout). */
 void adaptive_load(AdaptiveParams *p, const float *block);
 void adaptive_reset(AdaptiveState *z);
-/* One sample of joint i, decentralized form. `in` = q, q', q_r, q_r', q_r''. */
-float adaptive_step(const AdaptiveParams *p, AdaptiveState *z, const float *in);
+/* One joint's inputs: q, q', q_r, q_r', q_r'' (scara_protocol.h's sample stride). */
+#define ADAPTIVE_IN_WORDS 5
+/* One sample of `joints` consecutive joints, decentralized form: joint j uses
+ * p[j] and z[j], reads in[ADAPTIVE_IN_WORDS * j ...] and writes out[j]. */
+void adaptive_step(const AdaptiveParams *p, AdaptiveState *z, const float *in, float *out, int joints);
 
 /* Centralized form (Eqs. 16-21 as outer products): the law of row i uses
  * row i's weights and gains over all four joints' signals. */
@@ -36,7 +39,7 @@ typedef struct {
 } CentralState;
 
 void central_reset(CentralState *z);
-/* `in` = the four joints' 5-word blocks back to back; writes tau[0..3]. */
+/* `in` = the four joints' ADAPTIVE_IN_WORDS-word blocks back to back; writes tau[0..3]. */
 void central_step(const AdaptiveParams *p, CentralState *z, const float *in, float *tau);
 
 #endif

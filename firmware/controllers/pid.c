@@ -10,14 +10,20 @@ void pid_load(PidParams *p, const float *block) {
 
 void pid_reset(PidState *z) { z->sum = 0.0f; }
 
-float pid_step(const PidParams *p, PidState *z, const float *in) {
-  float E = in[2] - in[0];
-  float Ed = in[3] - in[1];
-  float sum = z->sum + E;
-  if (p->clamp > 0.0f) {
-    if (sum > p->clamp) sum = p->clamp;
-    if (sum < -p->clamp) sum = -p->clamp;
+void pid_step(const PidParams *p, PidState *z, const float *in, float *out, int joints) {
+  for (; joints > 0; --joints) {
+    float E = in[2] - in[0];
+    float Ed = in[3] - in[1];
+    float sum = z->sum + E;
+    if (p->clamp > 0.0f) {
+      if (sum > p->clamp) sum = p->clamp;
+      if (sum < -p->clamp) sum = -p->clamp;
+    }
+    z->sum = sum;
+    *out = p->kp * E + p->kiT * sum + p->kd * Ed;
+    out = out + 1;
+    p = p + 1;
+    z = z + 1;
+    in = in + PID_IN_WORDS;
   }
-  z->sum = sum;
-  return p->kp * E + p->kiT * sum + p->kd * Ed;
 }

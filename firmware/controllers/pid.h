@@ -15,7 +15,10 @@ typedef struct {
 
 void pid_load(PidParams *p, const float *block);
 void pid_reset(PidState *z);
-/* tau = Kp E + Ki T sum(E) + Kd E' (derivative on the error); `in` as adaptive_step. */
-float pid_step(const PidParams *p, PidState *z, const float *in);
+/* One joint's inputs: q, q', q_r, q_r', q_r'' (scara_protocol.h's sample stride). */
+#define PID_IN_WORDS 5
+/* One sample of `joints` consecutive joints: tau = Kp E + Ki T sum(E) + Kd E'
+ * (derivative on the error); joint j uses p[j], z[j], in[PID_IN_WORDS * j ...], out[j]. */
+void pid_step(const PidParams *p, PidState *z, const float *in, float *out, int joints);
 
 #endif

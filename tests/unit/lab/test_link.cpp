@@ -273,6 +273,55 @@ TEST_CASE("the cycle model's timing memo changes no reply, stamp or stall of the
   CHECK(b.machine().pipeline().memo_counts().replayed == 0);
 }
 
+TEST_CASE("the firmware's dispatch plan: each joint gets its own law whatever its neighbours run",
+          "[lab][link][plan]") {
+  // scara_compute calls each law once per run of neighbouring joints that use
+  // it; a joint's torque must not depend on how the joints are grouped.
+  ExperimentConfig config = base_config("B", 5.0);
+  const link::ControllerParameters adaptive = controller_parameters(config, "adaptive");
+  const link::ControllerParameters pid = controller_parameters(config, "pid");
+  link::ControllerParameters mixed = adaptive;  // PID, adaptive, adaptive, centralized
+  mixed[0] = pid[0];
+  mixed[3].kind = SCARA_CTRL_ADAPTIVE_CENTRAL;  // the centralized law on one joint only: no torque
+  link::ControllerParameters alternating = adaptive;  // PID, adaptive, PID, adaptive
+  alternating[0] = pid[0];
+  alternating[2] = pid[2];
+  link::DspLink all_adaptive(firmware(), {}), all_pid(firmware(), {}), dsp_mixed(firmware(), {}),
+      dsp_alternating(firmware(), {});
+  all_adaptive.configure(adaptive);
+  all_pid.configure(pid);
+  dsp_mixed.configure(mixed);
+  dsp_alternating.configure(alternating);
+  link::SampleInput in;
+  for (uint32_t k = 0; k < 50; ++k) {
+    in.index = k;
+    for (size_t i = 0; i < in.joints.size(); ++i) in.joints[i] = 0.01 * static_cast<double>((i * 7 + k * 3) % 23) - 0.1;
+    const link::SampleReply a = all_adaptive.exchange(in), p = all_pid.exchange(in), m = dsp_mixed.exchange(in),
+                            alt = dsp_alternating.exchange(in);
+    REQUIRE((a.replied && p.replied && m.replied && alt.replied));
+    CHECK(a.status == 0);
+    CHECK(p.status == 0);
+    CHECK(alt.status == 0);
+    CHECK(m.status == SCARA_STATUS_NOT_CONFIGURED);
+    CHECK(m.tau[0] == p.tau[0]);
+    CHECK(m.tau[1] == a.tau[1]);
+    CHECK(m.tau[2] == a.tau[2]);
+    CHECK(m.tau[3] == 0.0);
+    CHECK(alt.tau[0] == p.tau[0]);
+    CHECK(alt.tau[1] == a.tau[1]);
+    CHECK(alt.tau[2] == p.tau[2]);
+    CHECK(alt.tau[3] == a.tau[3]);
+  }
+  // Reconfiguring a joint rebuilds the plan: all four centralized is one coupled law.
+  link::ControllerParameters central = adaptive;
+  for (auto& j : central) j.kind = SCARA_CTRL_ADAPTIVE_CENTRAL;
+  dsp_mixed.configure(central);
+  in.index = 50;
+  const link::SampleReply c = dsp_mixed.exchange(in);
+  CHECK(c.status == 0);
+  for (int j = 0; j < 4; ++j) CHECK(c.tau[j] != 0.0);
+}
+
 TEST_CASE("the same configuration gives bit-identical samples", "[lab][link][determinism]") {
   ExperimentConfig config = base_config("B", 3.0);
   config.duration = 0.5;
