@@ -218,6 +218,15 @@ void Cpu::fill(Predecoded& p, uint32_t word, const uint32_t* source) {
   for (uint8_t k = 0; k < p.memory_count; ++k) updating += updates_ar(p.memory[k]);
   if (updating != p.update_count) p.independent_updates = false;  // a third update is dropped: keep the order
   if (p.memory_count > 2) p.independent_updates = false;  // ExecContext::decode_stage() forms two
+  // PUSH(F), POP(F) and CALL always move SP in the decode stage (UG 8-2): the
+  // record says so once, and their handlers use push_named_sp()/pop_named_sp().
+  // (The conditional calls, returns and traps note SP only when taken.)
+  using S = isa::Semantics;
+  if (row.semantics == S::kPush || row.semantics == S::kPushF || row.semantics == S::kPop ||
+      row.semantics == S::kPopF || row.semantics == S::kCall) {
+    p.address_registers |= 1u << isa::reg::kSP;
+    p.decode_write_mask |= 1u << isa::reg::kSP;
+  }
   for (uint8_t u = 0; u < p.update_count; ++u) {
     const Predecoded::MemoryOperand& m = p.memory[p.update_order[u]];
     p.decode_write_mask |= 1u << (isa::reg::kAR0 + m.ar);

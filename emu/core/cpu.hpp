@@ -229,6 +229,18 @@ class Cpu {
   }
   void push(uint32_t value);
   uint32_t pop();
+  // PUSH(F), POP(F) and CALL, whose predecoded record names SP among its
+  // address registers and decode-stage writes (Cpu::predecode): the same as
+  // push()/pop() without noting SP again per step.
+  void push_named_sp(uint32_t value) {
+    s_.sp += 1;
+    write_data(s_.sp & 0x00FFFFFFu, value);
+  }
+  uint32_t pop_named_sp() {
+    const uint32_t v = read_data(s_.sp & 0x00FFFFFFu);
+    s_.sp -= 1;
+    return v;
+  }
   void jump(uint32_t target);                   // standard: next PC = target
   void delayed_jump(uint32_t target, bool taken);  // after the next three instructions
   void start_repeat_single(uint32_t count);     // RPTS

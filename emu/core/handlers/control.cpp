@@ -46,7 +46,7 @@ void br(ExecContext& x) { x.cpu.jump(target(x, 0)); }
 void brd(ExecContext& x) { x.cpu.delayed_jump(target(x, 0), true); }
 
 void call(ExecContext& x) {
-  x.cpu.push(x.cpu.pc() + 1);
+  x.cpu.push_named_sp(x.cpu.pc() + 1);
   x.cpu.jump(target(x, 0));
 }
 

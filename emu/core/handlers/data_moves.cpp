@@ -60,18 +60,18 @@ void stf(ExecContext& x) { x.cpu.write_data(x.address(1), c30::stf(x.s().r[x.reg
 // execute stage reads the source (c30-facts.md §5.2: *++SP = src).
 void push(ExecContext& x) {
   const unsigned r = x.reg(0);
-  x.cpu.push(r == isa::reg::kSP ? x.s().sp + 1 : x.s().get(r));
+  x.cpu.push_named_sp(r == isa::reg::kSP ? x.s().sp + 1 : x.s().get(r));
 }
-void pushf(ExecContext& x) { x.cpu.push(c30::stf(x.s().r[x.reg(0) & 7u])); }
+void pushf(ExecContext& x) { x.cpu.push_named_sp(c30::stf(x.s().r[x.reg(0) & 7u])); }
 
 void pop(ExecContext& x) {
-  const uint32_t v = x.cpu.pop();
+  const uint32_t v = x.cpu.pop_named_sp();
   x.write_int(0, v, alu::load_flags(x.s().st, v));
 }
 
 void popf(ExecContext& x) {
   uint32_t st = x.s().st;
-  const Extended v = c30::ldf(from_single(x.cpu.pop()), st);
+  const Extended v = c30::ldf(from_single(x.cpu.pop_named_sp()), st);
   x.write_float(0, v, st);
 }
 
