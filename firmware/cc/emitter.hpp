@@ -95,6 +95,8 @@ class Emitter {
   // A spilled float holds 40 bits in two words: the single (exponent, sign,
   // 23 fraction bits) and the mantissa word; LDF then LDI brings all back.
   bool spilled_float(const Opnd& o) const;
+  const Inst* remat_lea(int v) const;
+  std::string global_address_word(const Opnd& m);
   std::string reload(const Opnd& o, int r);
 
   // A G-format source: register, immediate, direct or indirect. A spilled

@@ -136,6 +136,11 @@ void decrement_branches(IrFunc& f);  // counted branching loops -> kDb (DBU ARn)
 struct Allocation {
   std::vector<int> reg;    // per vreg: physical register or -1
   std::vector<int> spill;  // per vreg: frame object or -1
+  // per vreg: for a spilled address constant (its only definition a kLea of a
+  // global, never stepped), the index of that kLea, else -1: its uses read the
+  // pool word the kLea would load, so the value needs no frame slot and its
+  // definition no store (rematerialised)
+  std::vector<int> remat;
   std::vector<bool> used;  // per physical register
   std::vector<bool> used_float;  // per physical register: ever holds a float
 };

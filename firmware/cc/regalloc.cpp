@@ -25,6 +25,32 @@ void uses_defs(const Inst& i, std::vector<int>& uses, std::vector<int>& defs) {
 
 bool is_call(const Inst& i) { return i.op == Op::kCall || (i.op == Op::kBin && is_helper(static_cast<Bin>(i.sub))); }
 
+// A spilled value that is an address constant (defined once, by a kLea of a
+// global, and never stepped by a post-modify) is read from its pool word
+// where it is used: storing it to a frame slot first would cost a store and
+// save nothing (`LDI @LC4,R0` reads as fast as `LDI *+AR3(1),R0`). Loop
+// hoisting makes such values: &adaptive[0] out of a loop that calls.
+void mark_rematerialised(IrFunc& f, Allocation& al) {
+  const size_t nv = f.vregs.size();
+  std::vector<int> defs(nv, 0), lea_at(nv, -1);
+  std::vector<bool> stepped(nv, false);
+  for (size_t k = 0; k < f.code.size(); ++k) {
+    const Inst& i = f.code[k];
+    for (const Opnd* o : {&i.a, &i.b, &i.d}) {
+      if (o->kind == Opnd::kInd && o->post != 0 && o->reg >= 0) stepped[static_cast<size_t>(o->reg)] = true;
+    }
+    if (i.d.kind != Opnd::kReg || i.d.reg < 0) continue;
+    const size_t v = static_cast<size_t>(i.d.reg);
+    ++defs[v];
+    if (i.op == Op::kLea && i.a.kind == Opnd::kGlobal) lea_at[v] = static_cast<int>(k);
+  }
+  for (size_t v = 0; v < nv; ++v) {
+    if (al.spill[v] < 0 || defs[v] != 1 || lea_at[v] < 0 || stepped[v] || f.vregs[v].cls == Cls::kFloat) continue;
+    al.remat[v] = lea_at[v];
+    f.frame[static_cast<size_t>(al.spill[v])].size = 0;  // no word in the frame
+  }
+}
+
 }  // namespace
 
 Allocation allocate(IrFunc& f, int opt_level) {
@@ -33,6 +59,7 @@ Allocation allocate(IrFunc& f, int opt_level) {
   Allocation al;
   al.reg.assign(nv, -1);
   al.spill.assign(nv, -1);
+  al.remat.assign(nv, -1);
   al.used.assign(kNumRegs, false);
   al.used_float.assign(kNumRegs, false);
 
@@ -244,6 +271,7 @@ Allocation allocate(IrFunc& f, int opt_level) {
     if (vr.cls == Cls::kFloat) al.used_float[static_cast<size_t>(chosen)] = true;
     active.push_back(v);
   }
+  mark_rematerialised(f, al);
   return al;
 }
 

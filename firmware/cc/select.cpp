@@ -119,6 +119,7 @@ std::string Emitter::src(const Opnd& o, ImmKind k, Cls c, int scratch) {
       const int r = phys(o);
       if (r >= 0) return reg_name(r);
       if (spilled_float(o)) return reload(o, scratch);
+      if (const Inst* l = remat_lea(o.reg)) return global_address_word(l->a);
       return slot(spill_obj(o.reg));
     }
     case Opnd::kImm:
@@ -167,6 +168,7 @@ std::string Emitter::dst(const Opnd& d, int scratch) {
 
 void Emitter::commit(const Opnd& d, const std::string& reg_text, Cls c) {
   if (phys(d) >= 0) return;
+  if (remat_lea(d.reg)) return;  // read from its pool word where used
   const int obj = spill_obj(d.reg);
   if (c == Cls::kFloat && f_->vregs[static_cast<size_t>(d.reg)].cls == Cls::kFloat) {
     const std::string w0 = slot(obj, 0);
@@ -354,15 +356,28 @@ void Emitter::mov(const Inst& i) {
   commit(i.d, a, c);
 }
 
+// The pool word holding the address of global operand m (sym + offset).
+std::string Emitter::global_address_word(const Opnd& m) {
+  std::string v = m.sym;
+  refs_.insert(m.sym);
+  if (m.imm > 0) v += "+" + std::to_string(m.imm);
+  else if (m.imm < 0) v += std::to_string(m.imm);
+  return "@" + pool(v);
+}
+
+// The kLea that defines spilled vreg v, if v is rematerialised (regalloc.cpp).
+const Inst* Emitter::remat_lea(int v) const {
+  if (v < 0 || al_->remat.empty()) return nullptr;
+  const int k = al_->remat[static_cast<size_t>(v)];
+  return k < 0 ? nullptr : &f_->code[static_cast<size_t>(k)];
+}
+
 void Emitter::lea(const Inst& i) {
   const std::string d = dst(i.d, kR0);
   const Opnd& m = i.a;
   if (m.kind == Opnd::kGlobal) {
-    std::string v = m.sym;
-    refs_.insert(m.sym);
-    if (m.imm > 0) v += "+" + std::to_string(m.imm);
-    else if (m.imm < 0) v += std::to_string(m.imm);
-    ins("LDI", "@" + pool(v) + "," + d);
+    if (i.d.kind == Opnd::kReg && remat_lea(i.d.reg)) return;  // its uses read the pool word
+    ins("LDI", global_address_word(m) + "," + d);
   } else {
     std::string base;
     int64_t k = m.imm;

@@ -160,6 +160,37 @@ TEST_CASE("opt: a count that loses its register to a float moves to a free AR in
   }
 }
 
+TEST_CASE("opt: a spilled address constant is read from its pool word, never stored to the frame",
+          "[opt][regalloc][remat]") {
+  // Ten arrays' addresses hoisted out of a loop that calls: more values live
+  // across the call than there are callee-saved registers.
+  std::string decl, sum;
+  for (int k = 0; k < 10; ++k) {
+    const std::string a = "a" + std::to_string(k);
+    decl += "int " + a + "[4] = {0, 0, " + std::to_string(k + 2) + ", 0};\n";
+    sum += " + " + a + "[n]";
+  }
+  const std::string src = decl + "int n = 2;\nint g(int x) { return x + 1; }\n"
+                                 "int main(void) { int i, s = 0;\n"
+                                 "  for (i = 0; i < 4; i++) s += g(i)" + sum + ";\n"
+                          // (1 + 2 + 3 + 4) + 4 (2 + 0 + 2 + 1 + ... + 2 + 9) = 10 + 4 * 65
+                          "  return s == 270 ? 0 : 1; }\n";
+  for (int level : {1, 2}) {
+    const std::string f = function_text(assembly_of(src, level), "_main");
+    INFO(f);
+    REQUIRE(!f.empty());
+    // Some addresses did not fit: the loop reads them from their pool words ...
+    const size_t loop = f.find("\nL");
+    REQUIRE(loop != std::string::npos);
+    CHECK(has(f.substr(loop), "LDI\t@LC"));
+    // ... and none is copied into the frame first (`LDI @LCn,R0` then `STI R0,*+AR3(m)`)
+    CHECK_FALSE(has(f, "*+AR3("));
+    Outcome o = run_c(src, level);
+    INFO(o.log);
+    CHECK(o.exit_code == 0);
+  }
+}
+
 TEST_CASE("opt: a value loaded once is read in place by the instruction that uses it", "[opt][fold]") {
   const char* src =
       "float v[4] = {0.5f, 3.0f, 0.25f, 8.0f}; int n[3] = {5, 7, 100};\n"
