@@ -655,8 +655,11 @@ class Lowerer {
     }
   }
   int ptr_reg(Opnd p) {
-    if (p.kind == Opnd::kReg) { f_->vregs[static_cast<size_t>(p.reg)].ptr = true; return p.reg; }
-    return in_reg(p, Cls::kInt).reg;
+    // a base address belongs in an AR (regalloc.cpp), also a constant one:
+    // `*(volatile unsigned *)0x804005 = x` is LDI @LC,AR1; STI x,*AR1
+    const int r = p.kind == Opnd::kReg ? p.reg : in_reg(p, Cls::kInt).reg;
+    f_->vregs[static_cast<size_t>(r)].ptr = true;
+    return r;
   }
 
   Opnd load(Opnd m, const Type& t) {

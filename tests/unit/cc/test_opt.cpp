@@ -191,6 +191,20 @@ TEST_CASE("opt: a spilled address constant is read from its pool word, never sto
   }
 }
 
+TEST_CASE("opt: a constant base address is loaded into an AR, not into an R and copied to AR0",
+          "[opt][regalloc]") {
+  const char* src =
+      "unsigned w[8];\n"
+      "void put(unsigned x) { *(volatile unsigned *)0x809C05 = x; ((volatile unsigned *)0x809C00)[3] = x + 1u; }\n"
+      "int main(void) { put(7u); return w[5] == 7u && w[3] == 8u ? 0 : 1; }\n";
+  for (int level : {1, 2}) {
+    const std::string f = function_text(assembly_of(src, level), "_put");
+    INFO(f);
+    REQUIRE(!f.empty());
+    CHECK_FALSE(has(f, ",AR0"));
+  }
+}
+
 TEST_CASE("opt: a value loaded once is read in place by the instruction that uses it", "[opt][fold]") {
   const char* src =
       "float v[4] = {0.5f, 3.0f, 0.25f, 8.0f}; int n[3] = {5, 7, 100};\n"
