@@ -48,12 +48,9 @@ static void handle_sample(unsigned length) {
   mbox_send(SCARA_MSG_TORQUE, SCARA_TORQUE_WORDS);
 }
 
-static void handle_message(void) {
-  unsigned type = MBOX_IN_TYPE;
-  unsigned length = MBOX_IN_LENGTH;
-  if (type == SCARA_MSG_SAMPLE) {
-    handle_sample(length);
-  } else if (type == SCARA_MSG_CONFIG) {
+/* Every message but SAMPLE (host_isr hands that one to handle_sample itself). */
+static void handle_message(unsigned type, unsigned length) {
+  if (type == SCARA_MSG_CONFIG) {
     unsigned joint = MBOX_IN[SCARA_CONFIG_JOINT];
     unsigned code = SCARA_ACK_BAD_LENGTH;
     if (length >= SCARA_CONFIG_PARAMS)
@@ -68,11 +65,16 @@ static void handle_message(void) {
   } else {
     reply_ack(type, 0, SCARA_ACK_BAD_TYPE);
   }
-  mbox_ack();
 }
 
+/* The sample that comes every millisecond takes the shortest way: one call
+ * from the interrupt to its handler. */
 __interrupt(C30_VECTOR_INT0) void host_isr(void) {
-  while (mbox_in_ready()) handle_message();
+  while (mbox_in_ready()) {
+    if (MBOX_IN_TYPE == SCARA_MSG_SAMPLE) handle_sample(MBOX_IN_LENGTH);
+    else handle_message(MBOX_IN_TYPE, MBOX_IN_LENGTH);
+    mbox_ack();
+  }
 }
 
 int main(void) {

@@ -1,12 +1,26 @@
 /* A deliberately changed SCARA firmware for the golden-trace tests
  * (tests/py/test_golden_traces.py): the a-law's initial gain P_a(0) is 1 %
  * larger than the host sent. Replaying a golden trace must catch it at the
- * first sample whose q_r'' is not zero (sample 1 of trajectory A). */
+ * first sample whose q_r'' is not zero (sample 1 of trajectory A).
+ *
+ * adaptive_load is written out here with its one extra line rather than
+ * wrapped: the host posts each CONFIG the moment the DSP idles after the last
+ * one, so a wrapper's call would make this firmware take the next CONFIG
+ * later than recorded, and the replay would report that first. */
 #define adaptive_load adaptive_load_unchanged
 #include "adaptive.c"
 #undef adaptive_load
 
 void adaptive_load(AdaptiveParams *p, const float *block) {
-  adaptive_load_unchanged(p, block);
-  p->P0[4] = p->P0[4] * 1.01f;
+  int x;
+  p->shared = 1;
+  for (x = 0; x < ADAPTIVE_LAWS; ++x) {
+    p->w1[x] = block[x];
+    p->w2[x] = block[ADAPTIVE_LAWS + x];
+    p->k1[x] = block[2 * ADAPTIVE_LAWS + x];
+    p->k2T[x] = block[3 * ADAPTIVE_LAWS + x];
+    p->P0[x] = block[4 * ADAPTIVE_LAWS + x];
+    if (p->w1[x] != p->w1[0] || p->w2[x] != p->w2[0]) p->shared = 0;
+  }
+  p->P0[4] = p->P0[4] * 1.01f; /* the change */
 }
