@@ -12,14 +12,9 @@ Vector4d applied_torque(const ScaraModel& model, const DriveModel& drive,
 PlantDerivative plant_derivative(const ScaraModel& model, const DriveModel& drive,
                                  ScaraData& data, const PlantState& state,
                                  const Vector4d& command) {
-  return plant_derivative(model, scara_constants(model), drive, data, state, command);
-}
-
-PlantDerivative plant_derivative(const ScaraModel& model, const ScaraConstants& k, const DriveModel& drive,
-                                 ScaraData& data, const PlantState& state, const Vector4d& command) {
   PlantDerivative d;
   d.qd = state.qd;
-  d.qdd = forward_dynamics(model, k, data, state.q, state.qd,
+  d.qdd = forward_dynamics(model, data, state.q, state.qd,
                            applied_torque(model, drive, state, command));
   if (drive.mode == DriveMode::kVoltage) {
     d.di = armature_current_rate(model, drive, state.i, command, state.qd);

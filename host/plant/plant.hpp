@@ -32,9 +32,6 @@ Vector4d applied_torque(const ScaraModel& model, const DriveModel& drive,
 PlantDerivative plant_derivative(const ScaraModel& model, const DriveModel& drive,
                                  ScaraData& data, const PlantState& state,
                                  const Vector4d& command);
-// The same with the model's constants computed beforehand (k = scara_constants(model)).
-PlantDerivative plant_derivative(const ScaraModel& model, const ScaraConstants& k, const DriveModel& drive,
-                                 ScaraData& data, const PlantState& state, const Vector4d& command);
 
 // Total mechanical energy kinetic + potential [J].
 double mechanical_energy(const ScaraModel& model, const PlantState& state);

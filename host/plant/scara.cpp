@@ -39,44 +39,28 @@ struct MassEntries {
   double m11, m12, m22, m33, m14, m44;  // m14 = m24 = I4
 };
 
-MassEntries mass_entries(const ScaraConstants& k, double c2) {
-  return {k.n11_base + k.two_k * c2 + k.rotor1, k.n22 + k.k * c2, k.m22, k.m33, k.m14, k.m44};
-}
-
-}  // namespace
-
-ScaraConstants scara_constants(const ScaraModel& model) {
+MassEntries mass_entries(const ScaraModel& model, double c2) {
   const double m1 = model.mass[0], m2 = model.mass[1];
   const double l1 = model.length[0], l2 = model.length[1];
   const double lc1 = model.centroid[0], lc2 = model.centroid[1];
   const double I1 = model.inertia[0], I2 = model.inertia[1], I4 = model.inertia[3];
   const double I3 = model.include_i3 ? model.inertia[2] : 0.0;
   const double m34 = moving_mass(model);
+  const double K = coriolis_coefficient(model);
   const Vector4d rotor = reflected_rotor_inertia(model);
-  ScaraConstants k;
-  k.k = coriolis_coefficient(model);
+
   // N22: everything outboard of joint 2 that turns with q2 (I4 because q4 is
   // measured in the same sense, I3 only with the flag).
-  k.n22 = m2 * lc2 * lc2 + I2 + m34 * l2 * l2 + I3 + I4;
-  // N11 = n11_base + 2 K c2, N12 = N22 + K c2 (coefficient 1 on l1 lc2 c2 [R], §1.2.2)
-  k.n11_base = m1 * lc1 * lc1 + I1 + m2 * l1 * l1 + m34 * l1 * l1 + k.n22;
-  k.two_k = 2.0 * k.k;
-  k.rotor1 = rotor[0];
-  k.m22 = k.n22 + rotor[1];
-  k.m33 = m34 + rotor[2];
-  k.m14 = I4;
-  k.m44 = I4 + rotor[3];
-  // The elimination's constant part (forward_dynamics): joint 4 first.
-  k.r44 = 1.0 / k.m44;
-  k.l4 = k.m14 * k.r44;
-  k.sigma = k.m14 * k.l4;
-  k.r22 = 1.0 / (k.m22 - k.sigma);
-  k.gravity_z = -model.gravity * m34;
-  return k;
+  const double n22 = m2 * lc2 * lc2 + I2 + m34 * l2 * l2 + I3 + I4;
+  const double n11 = m1 * lc1 * lc1 + I1 + m2 * l1 * l1 + m34 * l1 * l1 + n22 + 2.0 * K * c2;
+  const double n12 = n22 + K * c2;  // coefficient 1 on l1 lc2 c2 [R] (§1.2.2)
+  return {n11 + rotor[0], n12, n22 + rotor[1], m34 + rotor[2], I4, I4 + rotor[3]};
 }
 
+}  // namespace
+
 Matrix4d mass_matrix(const ScaraModel& model, const Vector4d& q) {
-  const MassEntries e = mass_entries(scara_constants(model), std::cos(q[1]));
+  const MassEntries e = mass_entries(model, std::cos(q[1]));
   Matrix4d M = Matrix4d::Zero();
   M(0, 0) = e.m11;
   M(0, 1) = M(1, 0) = e.m12;
@@ -127,13 +111,7 @@ Vector4d inverse_dynamics(const ScaraModel& model, const Vector4d& q, const Vect
 
 Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector4d& q,
                           const Vector4d& qd, const Vector4d& tau) {
-  return forward_dynamics(model, scara_constants(model), data, q, qd, tau);
-}
-
-Vector4d forward_dynamics(const ScaraModel& model, const ScaraConstants& k, ScaraData& data, const Vector4d& q,
-                          const Vector4d& qd, const Vector4d& tau) {
-  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
-  const MassEntries e = mass_entries(k, c2);
+  const MassEntries e = mass_entries(model, std::cos(q[1]));
   Matrix4d& M = data.M;  // only the structurally non-zero entries are written
   M(0, 0) = e.m11;
   M(0, 1) = M(1, 0) = e.m12;
@@ -141,26 +119,26 @@ Vector4d forward_dynamics(const ScaraModel& model, const ScaraConstants& k, Scar
   M(2, 2) = e.m33;
   M(0, 3) = M(3, 0) = M(1, 3) = M(3, 1) = e.m14;
   M(3, 3) = e.m44;
-  // C q' (coriolis()), g (gravity()) and F (friction()), from the constants
-  const double h = k.k * s2;
-  data.bias = Vector4d(-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0], 0.0, 0.0) +
-              Vector4d(0.0, 0.0, k.gravity_z, 0.0) + friction(model, qd);
+  data.bias = coriolis(model, q, qd) + gravity(model, q) + friction(model, qd);
   const Vector4d b = tau - data.bias;
 
   // M q'' = b by symmetric Gaussian elimination on M's zeros (M13 = M23 = M34 =
   // 0), pivoting on joint 3, 4, 2, then 1. M is symmetric positive definite, so
   // every pivot order is stable; in this one only the last pivot depends on q.
   // Joint 4 is coupled to joints 1 and 2 by the same I4: eliminating it lowers
-  // their whole 2×2 block by sigma = I4²/m44 (k.sigma; k.r44 = 1/m44, k.r22 =
-  // 1/(m22 − sigma)).
-  const double a11 = e.m11 - k.sigma, a12 = e.m12 - k.sigma;
-  const double b1 = b[0] - k.l4 * b[3], b2 = b[1] - k.l4 * b[3];
-  const double t = a12 * k.r22;
+  // their whole 2×2 block by sigma = I4²/m44.
+  const double r44 = 1.0 / e.m44;
+  const double l4 = e.m14 * r44;
+  const double sigma = e.m14 * l4;
+  const double a11 = e.m11 - sigma, a12 = e.m12 - sigma, a22 = e.m22 - sigma;
+  const double r22 = 1.0 / a22;
+  const double b1 = b[0] - l4 * b[3], b2 = b[1] - l4 * b[3];
+  const double t = a12 * r22;
   Vector4d& qdd = data.qdd;
   qdd[0] = (b1 - t * b2) / (a11 - t * a12);
-  qdd[1] = (b2 - a12 * qdd[0]) * k.r22;
+  qdd[1] = (b2 - a12 * qdd[0]) * r22;
   qdd[2] = b[2] / e.m33;
-  qdd[3] = (b[3] - e.m14 * (qdd[0] + qdd[1])) * k.r44;
+  qdd[3] = (b[3] - e.m14 * (qdd[0] + qdd[1])) * r44;
   return qdd;
 }
 

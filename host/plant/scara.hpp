@@ -76,24 +76,6 @@ double moving_mass(const ScaraModel& model);            // m34 = m3 + m4 + paylo
 double coriolis_coefficient(const ScaraModel& model);   // K = m2 l1 lc2 + m34 l1 l2 [kg·m²]
 Vector4d reflected_rotor_inertia(const ScaraModel& model);  // N² J_m (zero if excluded)
 
-// What forward_dynamics needs of the model that does not depend on q or q':
-// the constant parts of M's entries and of the elimination that solves for
-// q'' (1/m44, I4²/m44, 1/(m22 − I4²/m44)), K and the gravity term. An
-// integrator step evaluates the dynamics four times with one model, so it
-// takes these once (scara_constants) instead of per evaluation; the results
-// are the same to the bit (the same operations in the same order).
-struct ScaraConstants {
-  double n11_base = 0;   // N11 less its 2 K c2 term (controls.md §1.2.2)
-  double two_k = 0;      // 2 K
-  double n22 = 0;        // N22, also N12 less its K c2 term
-  double k = 0;          // K = coriolis_coefficient(model)
-  double rotor1 = 0;     // N1² J_m1 (0 if excluded): added to M11 after N11
-  double m22 = 0, m33 = 0, m14 = 0, m44 = 0;  // the entries of M that q does not move
-  double r44 = 0, l4 = 0, sigma = 0, r22 = 0;  // 1/m44, m14/m44, m14²/m44, 1/(m22 − sigma)
-  double gravity_z = 0;  // g(q)[2] = −m34 g
-};
-ScaraConstants scara_constants(const ScaraModel& model);
-
 // The mutable workspace of forward_dynamics (no allocation; fixed-size types).
 // forward_dynamics writes only the entries of M that are not zero by the arm's
 // structure; the others keep the zeros they start with.
@@ -120,10 +102,6 @@ Vector4d inverse_dynamics(const ScaraModel& model, const Vector4d& q, const Vect
                           const Vector4d& qdd);
 // q'' = M⁻¹ (tau − C q' − g − F); fills data.M, data.bias, data.qdd.
 Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector4d& q,
-                          const Vector4d& qd, const Vector4d& tau);
-// The same with the model's constants computed beforehand (`k` must be
-// scara_constants(model)): what the integrators call.
-Vector4d forward_dynamics(const ScaraModel& model, const ScaraConstants& k, ScaraData& data, const Vector4d& q,
                           const Vector4d& qd, const Vector4d& tau);
 
 // ½ q'ᵀ M q' (links and, if included, rotors) [J].

@@ -37,9 +37,8 @@ int substeps_per_sample(const StepperConfig& config) {
 void integrate_step(const plant::ScaraModel& model, const plant::DriveModel& drive,
                     plant::ScaraData& data, PlantState& state, const Vector4d& command,
                     double h, Method method) {
-  const plant::ScaraConstants k = plant::scara_constants(model);  // once for the step's evaluations
   auto f = [&](double /*t*/, const PlantVector& x) {
-    const plant::PlantDerivative d = plant::plant_derivative(model, k, drive, data, unpack(x), command);
+    const plant::PlantDerivative d = plant::plant_derivative(model, drive, data, unpack(x), command);
     PlantVector dx;
     dx << d.qd, d.qdd, d.di;
     return dx;
