@@ -206,6 +206,13 @@ void Bus::remember_window(uint32_t address, const Access& where) {
     return;
   }
   window_ = {r, mine->device, timing_version_, where};
+  AddressRange plain{1, 0};
+  // (Not on the peripheral bus: every access there ends the CPU's batch.)
+  if (const uint32_t* words = mine->device->plain_words(plain);
+      words && where.resource != Resource::kPeripheralBus && r.contains(plain.first) && r.contains(plain.last)) {
+    window_.plain_range = plain;
+    window_.plain = words;
+  }
 }
 
 uint32_t Bus::read(uint32_t address, uint64_t cycle, Access* access) {

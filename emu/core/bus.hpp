@@ -31,6 +31,12 @@ struct Access {
   bool synchronise = false;
 };
 
+struct AddressRange {
+  uint32_t first = 0;
+  uint32_t last = 0;
+  bool contains(uint32_t a) const { return a >= first && a <= last; }
+};
+
 // A memory-mapped device: peripherals and the mailbox. `cycle` is the CPU
 // cycle of the access, so a device can catch up its own state first.
 class Device {
@@ -45,12 +51,11 @@ class Device {
   // before the CPU goes on (start a transfer, call the host, raise a pin).
   // The CPU ends a batch after such an access. Default: every access.
   virtual bool synchronises(uint32_t /*address*/, bool /*write*/) const { return true; }
-};
-
-struct AddressRange {
-  uint32_t first = 0;
-  uint32_t last = 0;
-  bool contains(uint32_t a) const { return a >= first && a <= last; }
+  // Registers that read as plain storage: reading them changes nothing and
+  // synchronises nothing, and the words at the returned pointer are at any
+  // time what read() gives for `range` (the device keeps them current). The
+  // CPU then reads them as it reads memory (the mailbox's IN window). Default: none.
+  virtual const uint32_t* plain_words(AddressRange& /*range*/) const { return nullptr; }
 };
 
 struct BusConfig {
@@ -138,6 +143,15 @@ class Bus {
     }
     return plain_external_miss(address, where);
   }
+  // A word of a device's plain_words() and how reading it is timed, when the
+  // last device reached (the remembered window) has them; else nullptr (use
+  // read()). What read() would give, without its call.
+  const uint32_t* plain_device_word(uint32_t address, Access& where) const {
+    if (window_.version != timing_version_ || !window_.plain_range.contains(address)) return nullptr;
+    where = window_.where;
+    where.device = true;  // as read() marks a device's access
+    return window_.plain + (address - window_.plain_range.first);
+  }
   // Changes whenever what an access to some address costs or reaches may
   // have changed: a device attached, a bus-control register written, reset.
   uint32_t timing_version() const { return timing_version_; }
@@ -185,6 +199,8 @@ class Bus {
     Device* device = nullptr;
     uint32_t version = 0;
     Access where{};
+    AddressRange plain_range{1, 0};  // the device's plain_words(), if any, inside `range`
+    const uint32_t* plain = nullptr;
   };
   Device* window_device(uint32_t address, Access* access) {
     if (window_.version != timing_version_ || !window_.range.contains(address)) return nullptr;

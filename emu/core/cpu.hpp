@@ -210,6 +210,10 @@ class Cpu {
       record_access(address, *w, false, where);
       return *w;
     }
+    if (const uint32_t* w = bus_.plain_device_word(address, where)) {  // a device's plain words (the mailbox's IN window)
+      record_access(address, *w, false, where);
+      return *w;
+    }
     return read_bus(address);
   }
   void write_data(uint32_t address, uint32_t value) {

@@ -8,8 +8,14 @@ using namespace mailbox_reg;
 
 Mailbox::Mailbox(MailboxConfig config) : config_(config) { reset(); }
 
+void Mailbox::refresh_in_window() {
+  in_window_.fill(0);
+  if (!inbound_.empty()) std::copy(inbound_.front().words.begin(), inbound_.front().words.end(), in_window_.begin());
+}
+
 void Mailbox::reset() {
   inbound_.clear();
+  in_window_.fill(0);
   outbound_.clear();
   out_window_.fill(0);
   out_type_ = 0;
@@ -23,10 +29,7 @@ void Mailbox::reset() {
 
 uint32_t Mailbox::read(uint32_t address, uint64_t) {
   const MailboxMessage* head = inbound_.empty() ? nullptr : &inbound_.front();
-  if (address >= kInWindow && address < kInWindow + kWords) {
-    const uint32_t i = address - kInWindow;
-    return head && i < head->words.size() ? head->words[i] : 0;
-  }
+  if (address >= kInWindow && address < kInWindow + kWords) return in_window_[address - kInWindow];
   if (address >= kOutWindow && address < kOutWindow + kWords) return out_window_[address - kOutWindow];
   switch (address) {
     case kStatus:
@@ -47,6 +50,7 @@ void Mailbox::write(uint32_t address, uint32_t value, uint64_t cycle) {
   switch (address) {
     case kInAck:
       if (!inbound_.empty()) inbound_.pop_front();
+      refresh_in_window();
       return;
     case kOutType: out_type_ = value; return;
     case kControl: control_ = value & 0xFu; return;
@@ -77,6 +81,7 @@ Mailbox::PostResult Mailbox::post(uint32_t type, std::span<const uint32_t> words
     return PostResult::kOverrun;
   }
   inbound_.push_back(std::move(m));
+  if (inbound_.size() == 1) refresh_in_window();  // a new head
   ++posted_;
   ++pulses_;
   return PostResult::kAccepted;

@@ -75,6 +75,12 @@ class Mailbox : public core::Device {
   bool synchronises(uint32_t address, bool write) const override {
     return write && address == mailbox_reg::kDoorbell;
   }
+  // The IN window: the head message's words, zero past its length or with
+  // none pending, kept current at every post, IN_ACK and reset.
+  const uint32_t* plain_words(core::AddressRange& range) const override {
+    range = {mailbox_reg::kInWindow, mailbox_reg::kInWindow + mailbox_reg::kWords - 1};
+    return in_window_.data();
+  }
 
   // ---- the host side ----
   enum class PostResult : uint8_t { kAccepted, kOverrun, kTooLong };
@@ -105,6 +111,8 @@ class Mailbox : public core::Device {
   MailboxConfig config_;
   std::deque<MailboxMessage> inbound_;
   std::deque<MailboxMessage> outbound_;
+  void refresh_in_window();  // in_window_ from the head message
+  std::array<uint32_t, mailbox_reg::kWords> in_window_{};
   std::array<uint32_t, mailbox_reg::kWords> out_window_{};
   uint32_t out_type_ = 0;
   uint32_t control_ = 0;

@@ -1,6 +1,9 @@
 // The host mailbox and the host API (docs/mailbox.md): posts raise the host
 // interrupt, replies come back stamped with their cycle, overruns are flagged
 // and counted, an idle DSP fast-forwards.
+#include <span>
+#include <tuple>
+
 #include "../core/run_program.hpp"
 
 namespace {
@@ -82,6 +85,56 @@ TEST_CASE("replies the host does not take overrun the outbound FIFO", "[sim][mai
   CHECK_FALSE(box.overruns()[0].inbound);
   CHECK(box.overruns()[0].cycle == 102u);
   CHECK(box.take_replies().size() == 2u);
+}
+
+TEST_CASE("the IN window reads the head message as plain words, kept current at post, IN_ACK and reset",
+          "[sim][mailbox]") {
+  c30::sim::Mailbox box({0, 2, 4});
+  c30::core::AddressRange range;
+  const uint32_t* window = box.plain_words(range);
+  REQUIRE(window);
+  CHECK(range.first == c30::sim::mailbox_reg::kInWindow);
+  CHECK(range.last == c30::sim::mailbox_reg::kInWindow + 63);
+  auto word = [&](uint32_t i) { return box.read(c30::sim::mailbox_reg::kInWindow + i, 0); };
+  CHECK(window[0] == 0u);
+  const uint32_t first[] = {5, 6, 7}, second[] = {9};
+  REQUIRE(box.post(1, first, 10) == c30::sim::Mailbox::PostResult::kAccepted);
+  REQUIRE(box.post(2, second, 11) == c30::sim::Mailbox::PostResult::kAccepted);
+  for (uint32_t i = 0; i < 4; ++i) CHECK(window[i] == word(i));
+  CHECK(window[2] == 7u);  // the head is still the first message
+  box.write(c30::sim::mailbox_reg::kInAck, 1, 20);
+  CHECK(window[0] == 9u);
+  CHECK(window[1] == 0u);  // past the new head's length: 0, not the old message's word
+  CHECK(window[2] == word(2));
+  box.write(c30::sim::mailbox_reg::kInAck, 1, 21);
+  CHECK(window[0] == 0u);
+  REQUIRE(box.post(3, first, 30) == c30::sim::Mailbox::PostResult::kAccepted);
+  CHECK(window[1] == 6u);
+  box.reset();
+  CHECK(window[1] == 0u);
+}
+
+TEST_CASE("each message reaches the ISR word for word through the CPU's reads of the IN window",
+          "[sim][mailbox]") {
+  // The echo ISR's first read of the window goes through the bus and its
+  // device; the later ones, in this message and the next, take the plain-word
+  // path (Bus::plain_device_word), which must see each new head.
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(c30::test::build(kEcho), error));
+  m.run_until(1000);
+  const uint32_t a[] = {1, 2, 3, 4}, b[] = {10, 20}, c[] = {7, 8, 9};
+  for (const auto& [type, words, expect] :
+       {std::tuple{7u, std::span<const uint32_t>(a), std::vector<uint32_t>{2, 4, 6, 8}},
+        std::tuple{9u, std::span<const uint32_t>(b), std::vector<uint32_t>{20, 40}},
+        std::tuple{3u, std::span<const uint32_t>(c), std::vector<uint32_t>{14, 16, 18}}}) {
+    REQUIRE(m.post(type, words) == c30::sim::Mailbox::PostResult::kAccepted);
+    m.run_until(m.cycle() + 5000);
+    auto replies = m.take_replies();
+    REQUIRE(replies.size() == 1);
+    CHECK(replies[0].type == type + 1);
+    CHECK(replies[0].words == expect);
+  }
 }
 
 TEST_CASE("an idle DSP fast-forwards to the next event", "[sim][mailbox]") {
