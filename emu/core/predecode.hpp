@@ -48,7 +48,8 @@ struct Predecoded {
   isa::FlagRule flag_rule = isa::FlagRule::kNever;
   Handler handler = nullptr;
   const isa::ConditionRow* condition = nullptr;  // nullptr for a reserved code
-  // Registers the decode stage addresses with (DP, ARn, IR0/IR1/BK): static per word.
+  // Registers the decode stage addresses with (DP, ARn, IR0/IR1/BK; SP for
+  // PUSH(F), POP(F) and CALL): static per word.
   uint32_t address_registers = 0;
   // Integer / float source values of register and immediate operands
   // (nullptr: a memory operand, read through the CPU).
@@ -79,7 +80,7 @@ struct Predecoded {
   // No ARn is both updated by one operand and used by another (the usual
   // case): the updates may be written as each address is formed.
   bool independent_updates = true;
-  uint32_t decode_write_mask = 0;  // the ARs the decode stage writes (StepInfo::decode_writes), in either order
+  uint32_t decode_write_mask = 0;  // the ARs (and the SP of PUSH/POP/CALL) the decode stage writes (StepInfo::decode_writes), in either order
   std::array<uint32_t, isa::kMaxOperands> immediate_int{};
   std::array<Extended, isa::kMaxOperands> immediate_float{};
   isa::DecodedInstruction decoded{};

@@ -5,6 +5,7 @@
 // and the printed unit. At -O2 a function's buffered lines go through
 // schedule.cpp (reordering, parallel pairs, delayed branches) before they are
 // printed.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -243,7 +244,8 @@ void Emitter::layout() {
     }
   }
   locals_ = next - 1;
-  need_fp_ = !fr.empty();
+  // AR3 for the parameters and the frame's words (a rematerialised spill has none)
+  need_fp_ = std::any_of(fr.begin(), fr.end(), [](const FrameObj& o) { return o.fixed || o.size > 0; });
   saved_.clear();
   if (f_->is_interrupt) {
     // everything this handler (or what it calls) may touch

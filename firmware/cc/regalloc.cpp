@@ -1,9 +1,11 @@
 // Register allocation: liveness over basic blocks (iterative dataflow), one
 // live interval per virtual register over the linear code, then linear scan
 // (Poletto & Sarkar). An interval live across a call (or a runtime helper)
-// gets a callee-saved register; when none is free the interval is spilled to
-// a frame slot (emit.cpp reloads through the scratch registers). At -O0
-// every virtual register is spilled.
+// gets a callee-saved register; when none is free the cheapest interval moves
+// to a register that has been free all its life, or is spilled to a frame
+// slot (emit.cpp reloads through the scratch registers), or, for an address
+// constant, to its pool word (mark_rematerialised). At -O0 every virtual
+// register is spilled.
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -38,7 +38,7 @@ void adaptive_reset(AdaptiveState *z) {
 
 void adaptive_step(const AdaptiveParams *p, AdaptiveState *z, const float *in, float *out, int joints) {
   /* One call for a run of joints: the registers are saved and restored once
-   * per sample, not once per joint (docs/performance.md, "Firmware"). */
+   * per sample, not once per joint (docs/performance.md, "Eleventh round"). */
   for (; joints > 0; --joints) {
     /* q_r, q_r', q_r'' are read from `in` where they are used: fewer values
      * live at once, so they all stay in the eight extended registers. */

@@ -183,8 +183,10 @@ TEST_CASE("opt: a spilled address constant is read from its pool word, never sto
     const size_t loop = f.find("\nL");
     REQUIRE(loop != std::string::npos);
     CHECK(has(f.substr(loop), "LDI\t@LC"));
-    // ... and none is copied into the frame first (`LDI @LCn,R0` then `STI R0,*+AR3(m)`)
+    // ... and none is copied into the frame first (`LDI @LCn,R0` then `STI R0,*+AR3(m)`),
+    // so main, with no parameters either, sets up no frame pointer
     CHECK_FALSE(has(f, "*+AR3("));
+    CHECK_FALSE(has(f, "PUSH\tAR3"));
     Outcome o = run_c(src, level);
     INFO(o.log);
     CHECK(o.exit_code == 0);
