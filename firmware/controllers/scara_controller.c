@@ -4,6 +4,11 @@
 #include "adaptive.h"
 #include "pid.h"
 
+/* The laws step through the sample's joints by their own stride: it must be the protocol's
+ * (a negative array size stops the build otherwise, on the DSP and on the host). */
+typedef char adaptive_stride_is_the_protocol_s[ADAPTIVE_IN_WORDS == SCARA_SAMPLE_STRIDE ? 1 : -1];
+typedef char pid_stride_is_the_protocol_s[PID_IN_WORDS == SCARA_SAMPLE_STRIDE ? 1 : -1];
+
 static unsigned kind[SCARA_JOINTS]; /* 0 = not configured */
 static AdaptiveParams adaptive[SCARA_JOINTS];
 static AdaptiveState adaptive_state[SCARA_JOINTS];
