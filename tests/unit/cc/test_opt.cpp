@@ -195,15 +195,19 @@ TEST_CASE("opt: a spilled address constant is read from its pool word, never sto
 
 TEST_CASE("opt: a constant base address is loaded into an AR, not into an R and copied to AR0",
           "[opt][regalloc]") {
+  // (the last words of internal RAM block 0, which this program's .data does not reach)
   const char* src =
-      "unsigned w[8];\n"
-      "void put(unsigned x) { *(volatile unsigned *)0x809C05 = x; ((volatile unsigned *)0x809C00)[3] = x + 1u; }\n"
-      "int main(void) { put(7u); return w[5] == 7u && w[3] == 8u ? 0 : 1; }\n";
+      "void put(unsigned x) { *(volatile unsigned *)0x809BF5 = x; ((volatile unsigned *)0x809BF0)[3] = x + 1u; }\n"
+      "int main(void) { put(7u);\n"
+      "  return *(volatile unsigned *)0x809BF5 == 7u && *(volatile unsigned *)0x809BF3 == 8u ? 0 : 1; }\n";
   for (int level : {1, 2}) {
     const std::string f = function_text(assembly_of(src, level), "_put");
     INFO(f);
     REQUIRE(!f.empty());
     CHECK_FALSE(has(f, ",AR0"));
+    Outcome o = run_c(src, level);
+    INFO(o.log);
+    CHECK(o.exit_code == 0);
   }
 }
 
