@@ -234,7 +234,7 @@ class Cpu {
   void push(uint32_t value);
   uint32_t pop();
   // PUSH(F), POP(F) and CALL, whose predecoded record names SP among its
-  // address registers and decode-stage writes (Cpu::predecode): the same as
+  // address registers and decode-stage writes (Cpu::fill): the same as
   // push()/pop() without noting SP again per step.
   void push_named_sp(uint32_t value) {
     s_.sp += 1;

@@ -1,4 +1,4 @@
-/* scara_controller.c: per-joint dispatch to the adaptive law or the PID. */
+/* scara_controller.c: the dispatch to the adaptive law or the PID, one call per run of joints. */
 #include "scara_controller.h"
 
 #include "adaptive.h"
