@@ -91,11 +91,20 @@ Vector4d gravity(const ScaraModel& model, const Vector4d& /*q*/) {
   return Vector4d(0.0, 0.0, -model.gravity * moving_mass(model), 0.0);
 }
 
+double coulomb_tanh(double x) {
+  if (std::fabs(x) >= 0x1p-6) return std::tanh(x);
+  // tanh x = x - x³/3 + 2x⁵/15 - 17x⁷/315 + 62x⁹/2835 - ...: the sum of the
+  // terms after x is below 1e-4 of x here, so its rounding errors cost
+  // little beside the last addition's half ulp.
+  const double x2 = x * x;
+  return x + x * x2 * (-1.0 / 3.0 + x2 * (2.0 / 15.0 + x2 * (-17.0 / 315.0 + x2 * (62.0 / 2835.0))));
+}
+
 Vector4d friction(const ScaraModel& model, const Vector4d& qd) {
   Vector4d sign;
   for (int j = 0; j < 4; ++j) {
     if (model.friction_sign == FrictionSign::kSmooth) {
-      sign[j] = std::tanh(qd[j] / model.coulomb_velocity);
+      sign[j] = coulomb_tanh(qd[j] / model.coulomb_velocity);
     } else {
       sign[j] = qd[j] > 0.0 ? 1.0 : (qd[j] < 0.0 ? -1.0 : 0.0);
     }

@@ -97,6 +97,13 @@ Vector4d coriolis(const ScaraModel& model, const Vector4d& q, const Vector4d& qd
 Vector4d gravity(const ScaraModel& model, const Vector4d& q);
 // F(q') = f ⊙ q' + k ⊙ sgn(q') with sgn chosen by model.friction_sign.
 Vector4d friction(const ScaraModel& model, const Vector4d& qd);
+// tanh(x), as the smooth Coulomb term evaluates it: by its Taylor series
+// through x⁹ where |x| < 2^-6, libm's tanh elsewhere. An arm holding still
+// keeps q' within ~1e-5 of 0, |x| < 2^-6 at the default width, where glibc's
+// tanh takes its slow expm1 path (docs/performance.md, "Twelfth round"); the
+// series' remainder there is below 1e-20 relative, so the result is within an
+// ulp of tanh (tests/unit/host/test_scara.cpp checks it against tanhl).
+double coulomb_tanh(double x);
 // tau = M q'' + C q' + g + F.
 Vector4d inverse_dynamics(const ScaraModel& model, const Vector4d& q, const Vector4d& qd,
                           const Vector4d& qdd);

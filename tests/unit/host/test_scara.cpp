@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -284,6 +285,39 @@ TEST_CASE("I3 flag adds I3 to N11, N12, N22 only", "[host][scara]") {
   Matrix4d expect = Matrix4d::Zero();
   expect(0, 0) = expect(0, 1) = expect(1, 0) = expect(1, 1) = 0.045;
   CHECK(max_abs(d - expect) < 1e-15);
+}
+
+TEST_CASE("friction: the smooth sign is tanh within an ulp, the series near 0", "[host][scara]") {
+  // Reference: long double tanhl (64-bit significand), rounded to double
+  // only for the ulp; the series is used below 2^-6, libm's tanh above.
+  const auto ulps_off = [](double x) {
+    const long double exact = tanhl(static_cast<long double>(x));
+    const double ulp = std::nextafter(std::fabs(static_cast<double>(exact)), INFINITY) -
+                       std::fabs(static_cast<double>(exact));
+    return static_cast<double>(std::fabs(static_cast<long double>(coulomb_tanh(x)) - exact) / ulp);
+  };
+  std::mt19937_64 random(20261215);
+  for (int e = 6; e <= 60; ++e) {  // |x| in [2^-e-1, 2^-e): the series' whole range, and tiny values
+    for (int i = 0; i < 2000; ++i) {
+      const double x = std::ldexp(std::uniform_real_distribution<double>(0.5, 1.0)(random), -e) * (i % 2 ? -1 : 1);
+      if (std::fabs(x) >= 0x1p-6) continue;
+      INFO("x = " << x);
+      REQUIRE(ulps_off(x) <= 1.0);
+      REQUIRE(coulomb_tanh(-x) == -coulomb_tanh(x));
+    }
+  }
+  CHECK(coulomb_tanh(0.0) == 0.0);
+  CHECK(coulomb_tanh(1e-300) == 1e-300);
+  // Above the threshold it is libm's tanh itself, and the two sides meet:
+  // monotone across 2^-6.
+  for (const double x : {0x1p-6, 0.1, 1.0, -3.0, 25.0}) CHECK(coulomb_tanh(x) == std::tanh(x));
+  const double below = std::nextafter(0x1p-6, 0.0);
+  CHECK(coulomb_tanh(below) <= coulomb_tanh(0x1p-6));
+  CHECK(ulps_off(below) <= 1.0);
+  // friction() uses it: a joint creeping at 1e-6 rad/s.
+  ScaraModel m;
+  const Vector4d creep = Vector4d::Constant(1e-6);
+  CHECK(friction(m, creep)[0] == 1.0 * 1e-6 + 0.5 * coulomb_tanh(1e-6 / m.coulomb_velocity));
 }
 
 TEST_CASE("friction: viscous plus Coulomb, smooth and exact sign", "[host][scara]") {
