@@ -178,6 +178,9 @@ std::string ReplayResult::totals() const {
   std::ostringstream s;
   s << "posts: " << posts << " fed";
   if (posts_off_cycle) s << ", " << posts_off_cycle << " after their recorded cycle";
+  if (posts_waited) {
+    s << " (" << posts_waited << " held until the inbound FIFO had room, up to " << max_wait << " cycles)";
+  }
   if (replies_expected == 0) {
     s << "\nreplies: none recorded (a trace of host messages alone), " << replies_unrecorded
       << " from the firmware, not compared\n";
@@ -250,6 +253,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     }
     return true;
   };
+  auto inbound_has_room = [&]() { return machine.mailbox().inbound_pending() < config.mailbox.inbound_depth; };
   uint64_t last_cycle = 0;
   for (size_t i = 0; i < trace.messages.size() && !result.fault && !result.halted; ++i) {
     const Message& m = trace.messages[i];
@@ -258,6 +262,19 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     if (machine.cycle() < m.cycle && !run_to(m.cycle, i)) break;
     collect();
     ++result.posts;
+    // The recorded post went in; if this firmware has not taken the message
+    // before, post this one once it has, as a host would wait for room, and
+    // count it late (a divergence only with --strict-timing).
+    if (!m.rejected && !options.strict_timing && !inbound_has_room()) {
+      const uint64_t from = machine.cycle();
+      while (!inbound_has_room() && machine.cycle() - from < options.wait_cycles) {
+        if (!run_to(machine.cycle() + 1, i)) break;
+      }
+      if (result.fault || result.halted) break;
+      collect();
+      ++result.posts_waited;
+      result.max_wait = std::max(result.max_wait, machine.cycle() - from);
+    }
     if (machine.cycle() != m.cycle) {
       ++result.posts_off_cycle;
       if (options.strict_timing) {

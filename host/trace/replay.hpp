@@ -18,6 +18,10 @@ struct ReplayOptions {
   double tolerance = 0.0;       // largest |actual - expected| a float field may differ by
   bool strict_timing = false;   // a reply at another cycle, or a post that cannot go in at its cycle, diverges
   uint64_t tail_cycles = 1'000'000;  // after the last message: how long to wait for missing replies
+  // A post the recording has accepted that finds the inbound FIFO full (a
+  // firmware slower than the recorded one has not taken the message before):
+  // how long to wait for room before posting it anyway (not with strict_timing).
+  uint64_t wait_cycles = 1'000'000;
   TraceWriter* record = nullptr;     // if set: records the replayed run (posts and actual replies) as a new trace
 };
 
@@ -38,6 +42,8 @@ struct ReplayResult {
   std::string first_divergence;   // the report of the first one (several lines), "" if none
   size_t first_message = 0;       // its trace index
   size_t posts = 0, posts_off_cycle = 0;  // posts fed; posts the DSP reached only after the recorded cycle
+  size_t posts_waited = 0;        // of those: posts held until the inbound FIFO had room (ReplayOptions::wait_cycles)
+  uint64_t max_wait = 0;          // the longest such wait [cycles]
   size_t replies_expected = 0, replies_compared = 0, replies_identical = 0, replies_differing = 0;
   size_t replies_within_tolerance = 0;  // --tolerance: not bit-identical, every float within it
   size_t replies_unrecorded = 0;        // replies to a trace that records none (host messages alone)

@@ -44,8 +44,7 @@ def test_a_changed_firmware_is_caught_at_the_first_affected_message(run_tool, bi
     changed = tmp_path / "perturbed.out"
     src = ROOT / "firmware"
     # Built like build/firmware/scara.out (-O2, SCARA_FIRMWARE_OPT) so that only the law
-    # differs: a slower build would also answer the CONFIG messages later than recorded,
-    # and the replay (posts at their recorded cycles) would report that first.
+    # differs (a slower build only shifts the timing: the test below).
     r = subprocess.run([str(bin_dir / "c30cc"), "-O2", str(src / "scara/scara_main.c"),
                         str(ROOT / "tests/traces/scara_perturbed_a_law.c"), str(src / "controllers/pid.c"),
                         str(src / "controllers/scara_controller.c"), "-o", str(changed),
@@ -57,3 +56,25 @@ def test_a_changed_firmware_is_caught_at_the_first_affected_message(run_tool, bi
     assert "first divergence: message 13 (line 20), DSP->host TORQUE seq 6" in r.stdout
     assert "word 1 (tau0)" in r.stdout
     assert "result: DIVERGED" in r.stdout
+
+
+def test_a_slower_build_of_the_same_firmware_replays_identically(run_tool, bin_dir, tmp_path):
+    # -O1 code takes longer for each message. The host recorded each CONFIG the
+    # moment the DSP idled after the last, so at its recorded cycle the next one
+    # finds the previous unread: the replay waits for room instead of reporting
+    # an overrun, and the words compare identical; only the cycles differ.
+    slow = tmp_path / "scara_O1.out"
+    src = ROOT / "firmware"
+    r = subprocess.run([str(bin_dir / "c30cc"), "-O1", str(src / "scara/scara_main.c"),
+                        *(str(src / "controllers" / c) for c in ("adaptive.c", "pid.c", "scara_controller.c")),
+                        "-o", str(slow), "-I", str(src / "controllers")], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    r = run_tool("c30replay", ROOT / "traces/scara_adaptive_5kg_A.log", "--firmware", slow)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "result: identical" in r.stdout
+    assert "held until the inbound FIFO had room" in r.stdout
+    assert " 0 as recorded," in r.stdout  # every reply came later than recorded
+    # With --strict-timing that is a divergence, at the first late reply (the ACK of CONFIG 0).
+    r = run_tool("c30replay", ROOT / "traces/scara_adaptive_5kg_A.log", "--firmware", slow, "--strict-timing")
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "first divergence: message 1 " in r.stdout

@@ -2,11 +2,8 @@
  * (tests/py/test_golden_traces.py): the a-law's initial gain P_a(0) is 1 %
  * larger than the host sent. Replaying a golden trace must catch it at the
  * first sample whose q_r'' is not zero (sample 1 of trajectory A).
- *
- * adaptive_load is written out here with its one extra line rather than
- * wrapped: the host posts each CONFIG the moment the DSP idles after the last
- * one, so a wrapper's call would make this firmware take the next CONFIG
- * later than recorded, and the replay would report that first. */
+ * adaptive_load is written out here with its one extra line, so that the
+ * firmware differs from the built one in that line alone. */
 #define adaptive_load adaptive_load_unchanged
 #include "adaptive.c"
 #undef adaptive_load

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   std::string trace_path, firmware_path;
   double tolerance = -1;
   bool strict_timing = false, no_sidecar = false, quiet = false;
-  uint64_t tail = 1'000'000;
+  uint64_t tail = 1'000'000, wait = 1'000'000;
   double clock_mhz = 40.0;
   std::string record_path;
   app.add_option("TRACE", trace_path, "candump .log or .log.gz written by the capture (its .json sidecar is read too)")->required();
@@ -54,13 +54,19 @@ int main(int argc, char** argv) {
                  "compare float fields numerically: pass when |actual - expected| <= this; prints RMS/max per signal")
       ->check(number_in("NUMBER>=0", "a finite number >= 0", [](double d) { return d >= 0; }));
   app.add_flag("--strict-timing", strict_timing, "a reply at another cycle than recorded is a divergence too");
+  const CLI::Validator whole_cycles(
+      [](std::string& v) {  // CLI11 would wrap "-5" into a huge unsigned
+        const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+        return digits ? std::string() : "expected a whole number of cycles, got '" + v + "'";
+      },
+      "CYCLES");
   app.add_option("--tail-cycles", tail, "after the last message, cycles to wait for missing replies (default 1000000)")
-      ->check(CLI::Validator(
-          [](std::string& v) {  // CLI11 would wrap "-5" into a huge unsigned
-            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
-            return digits ? std::string() : "expected a whole number of cycles, got '" + v + "'";
-          },
-          "CYCLES"));
+      ->check(whole_cycles);
+  app.add_option("--wait-cycles", wait,
+                 "a post the recording has accepted that finds the inbound FIFO full (this firmware has not taken "
+                 "the last message yet) waits this long for room, then goes in late (default 1000000; not with "
+                 "--strict-timing, where it is rejected and diverges)")
+      ->check(whole_cycles);
   app.add_flag("--no-sidecar", no_sidecar, "ignore the sidecar: cycles from the 1 us timestamps (inexact)");
   CLI::Option* clock_option =
       app.add_option("--clock-mhz", clock_mhz, "CLKIN in MHz when there is no sidecar (default 40)")
@@ -125,6 +131,7 @@ int main(int argc, char** argv) {
   options.tolerance = tolerance >= 0 ? tolerance : 0;
   options.strict_timing = strict_timing;
   options.tail_cycles = tail;
+  options.wait_cycles = wait;
   // A firmware that cannot run is bad input before anything is written.
   if (const std::string why = c30::core::not_runnable(*file.file); !why.empty()) {
     std::cerr << "c30replay: error: " << firmware_path << ": " << why << "\n";

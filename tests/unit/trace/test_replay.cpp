@@ -184,6 +184,41 @@ TEST_CASE("a changed gain is caught at the first reply it changes", "[trace][rep
   CHECK(replay(t, changed, {.tolerance_mode = true, .tolerance = 0.1}).diverged);
 }
 
+TEST_CASE("a post that finds the FIFO full waits for room unless timing is strict", "[trace][replay]") {
+  // The changed firmware answers the CONFIG (posted at cycle 1000) 3000 cycles
+  // later: SAMPLE 0, recorded at 3000, finds it still unread. Its words are
+  // the recorded ones, so only the timing differs.
+  c30::test::TempDir dir;
+  const Trace t = capture_trace(dir, c30::test::build(firmware_source()));
+  std::string src = firmware_source();
+  const size_t at = src.find("other:  sti   r1, *ar1");
+  REQUIRE(at != std::string::npos);
+  src.replace(at, 6, "other:  rpts  2999\n        nop\n       ");
+  const auto slow = c30::test::build(src);
+  const ReplayResult r = replay(t, slow);
+  INFO(r.first_divergence);
+  CHECK_FALSE(r.diverged);
+  CHECK(r.replies_identical == 9u);
+  CHECK(r.posts_waited == 1u);
+  CHECK(r.posts_off_cycle == 1u);
+  CHECK(r.max_wait >= 1000u);  // the NOPs alone end ~4000
+  CHECK(r.max_wait < 1100u);
+  CHECK(r.reply_cycles_differing >= 2u);  // the ACK, and TORQUE 0 after the late SAMPLE
+  CHECK_THAT(r.totals(), Catch::Contains("1 after their recorded cycle (1 held until the inbound FIFO had room, up to "));
+  // Strict timing: no waiting. The late ACK is the first divergence; the
+  // SAMPLE posted into the full FIFO is rejected, so its TORQUE never comes.
+  const ReplayResult strict = replay(t, slow, {.strict_timing = true});
+  REQUIRE(strict.diverged);
+  CHECK(strict.first_message == 1u);  // CONFIG, ACK
+  CHECK_THAT(strict.first_divergence, Catch::Contains("DSP->host ACK seq 0"));
+  CHECK(strict.posts_waited == 0u);
+  CHECK(strict.replies_identical < 9u);
+  // A wait too short to reach the ACK posts anyway: rejected, a divergence.
+  const ReplayResult short_wait = replay(t, slow, {.wait_cycles = 100});
+  REQUIRE(short_wait.diverged);
+  CHECK_THAT(short_wait.first_divergence, Catch::Contains("rejected the post"));
+}
+
 TEST_CASE("a trace of host messages alone is replayed, its replies counted but not compared", "[trace][replay]") {
   // As c30trace map makes from a foreign log: every reply was an "extra" divergence (exit 1).
   c30::test::TempDir dir;
