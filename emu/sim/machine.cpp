@@ -178,6 +178,7 @@ bool Machine::sleeping() const {
 }
 
 RunEnd Machine::run_until_idle(uint64_t limit) {
+  limit = std::min(limit, kLastCycle);
   while (cpu_.cycle() < limit) {
     sync_interrupt_pins();
     if (sleeping()) return RunEnd::kCycleLimit;
@@ -188,6 +189,7 @@ RunEnd Machine::run_until_idle(uint64_t limit) {
 }
 
 RunEnd Machine::run_until(uint64_t cycle) {
+  cycle = std::min(cycle, kLastCycle);
   while (cpu_.cycle() < cycle) {
     sync_interrupt_pins();
     fast_forward_idle(cycle);

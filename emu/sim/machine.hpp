@@ -63,7 +63,10 @@ class Machine {
   bool load(const coff::File& executable, std::string& error);
   void reset();
 
-  // Runs until the cycle count reaches `cycle` or the program stops.
+  // The last cycle a run can reach: the peripherals' schedule says "no event"
+  // with UINT64_MAX, so run_until() and run_until_idle() stop one short of it.
+  static constexpr uint64_t kLastCycle = UINT64_MAX - 1;
+  // Runs until the cycle count reaches `cycle` (at most kLastCycle) or the program stops.
   RunEnd run_until(uint64_t cycle);
   // True when the CPU waits in IDLE with nothing to wake it: no interrupt
   // pending and no message in the mailbox's inbound FIFO (a post's pulse

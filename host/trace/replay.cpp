@@ -53,24 +53,98 @@ class Comparer {
     stop_text_ = text;
   }
 
-  void actual(const Message& a) {
+  // The firmware's replies, in order; compared with the recording at finish().
+  void actual(const Message& a) { actual_.push_back(a); }
+
+  // Aligns the firmware's replies with the recorded ones and compares each
+  // pair. In step while they are alike (same type and words: only a changed
+  // output tells them apart); where they are not, a reply missing or one extra
+  // is recognised by the next two being alike again after skipping it (within
+  // kResyncWindow), so that one lost or added reply is counted as such and the
+  // rest still compare with their own recordings. Otherwise the two are a
+  // pair that differs.
+  void finish() {
     if (expected_.empty()) {
-      ++r_.replies_unrecorded;  // host messages alone (c30trace map): nothing to compare with
-      return;
+      r_.replies_unrecorded = actual_.size();  // host messages alone (c30trace map): nothing to compare with
+    } else {
+      size_t i = 0, j = 0;
+      while (i < expected_.size() && j < actual_.size()) {
+        if (!alike(i, j)) {
+          for (size_t k = 1; k <= kResyncWindow; ++k) {
+            if (i + k < expected_.size() && alike(i + k, j) && alike_or_end(i + k + 1, j + 1)) {
+              while (k-- > 0) missing(i++);
+              break;
+            }
+            if (j + k < actual_.size() && alike(i, j + k) && alike_or_end(i + 1, j + k + 1)) {
+              while (k-- > 0) extra(j++, expected_[i]);
+              break;
+            }
+          }
+        }
+        compare(expected_[i++], actual_[j++]);
+      }
+      for (; j < actual_.size(); ++j) {
+        if (actual_[j].cycle > end_cycle_) {
+          ++r_.replies_after_end;  // the recording had stopped by then
+        } else {
+          extra(j, t_.messages.size());
+        }
+      }
+      while (i < expected_.size()) missing(i++);
     }
-    if (next_ >= expected_.size() && a.cycle > end_cycle_) {
-      ++r_.replies_after_end;  // the recording had stopped by then
-      return;
+    if (!stop_text_.empty()) {
+      if (r_.diverged && r_.first_message < stop_index_) {
+        r_.first_divergence += "\nthen " + stop_text_;
+      } else {
+        r_.diverged = false;  // the stop is the earliest (or ties with a reply it left missing)
+        diverge(stop_index_, stop_text_);
+      }
     }
-    if (next_ >= expected_.size()) {
-      ++r_.replies_extra;
-      std::ostringstream s;
-      s << "an extra DSP->host " << message_type_name(a.direction, a.type) << " (seq " << a.sequence << ", cycle "
-        << a.cycle << ") after the last recorded reply";
-      diverge(t_.messages.size(), s.str());
-      return;
+    for (auto& [name, st] : signals_) r_.signals.push_back(st);
+  }
+
+ private:
+  static constexpr size_t kResyncWindow = 8;
+
+  // Recorded reply i and actual reply j carry the same message (cycles aside):
+  // bit for bit, or with --tolerance every float within it.
+  bool alike(size_t i, size_t j) const {
+    const Message& e = t_.messages[expected_[i]];
+    const Message& a = actual_[j];
+    if (a.type != e.type || a.rejected != e.rejected || a.words.size() != e.words.size()) return false;
+    if (a.words == e.words) return true;
+    if (!o_.tolerance_mode) return false;
+    for (size_t k = 0; k < e.words.size(); ++k) {
+      if (a.words[k] == e.words[k]) continue;
+      if (message_field(e.direction, e.type, e.words, k).kind != FieldKind::kFloat) return false;
+      if (!(std::fabs(single_to_double(a.words[k]) - single_to_double(e.words[k])) <= o_.tolerance)) return false;
     }
-    const size_t index = expected_[next_++];
+    return true;
+  }
+  bool alike_or_end(size_t i, size_t j) const { return i >= expected_.size() || j >= actual_.size() || alike(i, j); }
+
+  void missing(size_t i) {
+    const size_t index = expected_[i];
+    ++r_.replies_missing;
+    diverge(index, describe(t_, index, t_.messages[index]) + "\n  missing: the firmware sent no such reply");
+  }
+  // Actual reply j has no recorded counterpart; `before` is the trace index
+  // of the recorded reply it came before (the trace's size: after the last).
+  void extra(size_t j, size_t before) {
+    const Message& a = actual_[j];
+    ++r_.replies_extra;
+    std::ostringstream s;
+    s << "an extra DSP->host " << message_type_name(a.direction, a.type) << " (seq " << a.sequence << ", cycle "
+      << a.cycle << ") ";
+    if (before < t_.messages.size()) {
+      s << "before " << describe(t_, before, t_.messages[before]);
+    } else {
+      s << "after the last recorded reply";
+    }
+    diverge(before, s.str());
+  }
+
+  void compare(size_t index, const Message& a) {
     const Message& e = t_.messages[index];
     ++r_.replies_compared;
     if (a.cycle != e.cycle) {
@@ -133,24 +207,6 @@ class Comparer {
     }
   }
 
-  void finish() {
-    while (next_ < expected_.size()) {
-      const size_t index = expected_[next_++];
-      ++r_.replies_missing;
-      diverge(index, describe(t_, index, t_.messages[index]) + "\n  missing: the firmware sent no such reply");
-    }
-    if (!stop_text_.empty()) {
-      if (r_.diverged && r_.first_message < stop_index_) {
-        r_.first_divergence += "\nthen " + stop_text_;
-      } else {
-        r_.diverged = false;  // the stop is the earliest (or ties with a reply it left missing)
-        diverge(stop_index_, stop_text_);
-      }
-    }
-    for (auto& [name, st] : signals_) r_.signals.push_back(st);
-  }
-
- private:
   SignalStats& signal(const std::string& name) {
     auto it = signals_.find(name);
     if (it == signals_.end()) {
@@ -162,8 +218,8 @@ class Comparer {
   const Trace& t_;
   const ReplayOptions& o_;
   ReplayResult& r_;
-  std::vector<size_t> expected_;
-  size_t next_ = 0;
+  std::vector<size_t> expected_;  // trace indices of the recorded replies
+  std::vector<Message> actual_;
   uint64_t end_cycle_ = 0;
   std::map<std::string, SignalStats> signals_;
   size_t stop_index_ = 0;
@@ -232,6 +288,14 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
   };
   auto run_to = [&](uint64_t cycle, size_t index) {
     const sim::RunEnd end = machine.run_until(cycle);
+    if (end == sim::RunEnd::kHalted || end == sim::RunEnd::kIllegal || end == sim::RunEnd::kBusFault ||
+        end == sim::RunEnd::kSoftwareBreak) {
+      // It stopped before the first message recorded after this cycle (a
+      // reply it owed may come before the post being run to).
+      const auto later = std::upper_bound(trace.messages.begin(), trace.messages.begin() + static_cast<std::ptrdiff_t>(index),
+                                          machine.cycle(), [](uint64_t c, const Message& m) { return c < m.cycle; });
+      index = static_cast<size_t>(later - trace.messages.begin());
+    }
     if (end == sim::RunEnd::kHalted) {  // it will never answer again: say so rather than count missing replies
       result.halted = true;
       char pc[16];
@@ -267,7 +331,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     // count it late (a divergence only with --strict-timing).
     if (!m.rejected && !options.strict_timing && !inbound_has_room()) {
       const uint64_t from = machine.cycle();
-      while (!inbound_has_room() && machine.cycle() - from < options.wait_cycles) {
+      while (!inbound_has_room() && machine.cycle() - from < options.wait_cycles && machine.cycle() != UINT64_MAX) {
         if (!run_to(machine.cycle() + 1, i)) break;
       }
       if (result.fault || result.halted) break;
@@ -290,14 +354,13 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     }
   }
   if (!result.fault && !result.halted) {
-    if (run_to(std::max(last_cycle, machine.cycle()), trace.messages.size())) {
+    // Through the last recorded cycle (a reply stamped with it included), then
+    // the tail: for late or missing replies, and so that replies after the end
+    // are counted whatever the options (a recording, or not).
+    if (run_to(std::max(last_cycle + 1, machine.cycle()), trace.messages.size())) {
       collect();
-      // The tail: for missing replies, for a recording, and for the replies to a
-      // trace of host messages alone (counted the same with --record or without).
-      if ((result.replies_compared < result.replies_expected || options.record || result.replies_expected == 0) &&
-          run_to(machine.cycle() + options.tail_cycles, trace.messages.size())) {
-        collect();
-      }
+      const uint64_t tail = std::min(options.tail_cycles, UINT64_MAX - machine.cycle());
+      if (tail != 0 && run_to(machine.cycle() + tail, trace.messages.size())) collect();
     }
   }
   cmp.finish();

@@ -332,7 +332,7 @@ def test_replay_refuses_an_empty_trace_and_a_negative_tail(tmp_path, bin_dir, la
     assert p.returncode == 2 and "holds no messages" in p.stderr
     p = subprocess.run([str(bin_dir / "c30replay"), str(lab / "golden.log"), "--firmware", str(lab / "echo.out"),
                         "--tail-cycles", "-5"], capture_output=True, text=True)
-    assert p.returncode == 2 and "expected a whole number of cycles, got '-5'" in p.stderr
+    assert p.returncode == 2 and "expected a whole number of cycles from 0 to 1000000000000, got '-5'" in p.stderr
     p = c30trace("export", lab / "golden.log", "-o", tmp_path / "x.csv", "--bus-view")
     assert p.returncode == 2 and "--bus-view applies to frame formats" in p.stderr
 

@@ -57,7 +57,9 @@ int main(int argc, char** argv) {
   const CLI::Validator whole_cycles(
       [](std::string& v) {  // CLI11 would wrap "-5" into a huge unsigned
         const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
-        return digits ? std::string() : "expected a whole number of cycles, got '" + v + "'";
+        // 10^12 cycles: 14 hours at 40 MHz; more is a typo (and would wrap the cycle counter).
+        if (digits && (v.size() < 13 || v == "1000000000000")) return std::string();
+        return "expected a whole number of cycles from 0 to 1000000000000, got '" + v + "'";
       },
       "CYCLES");
   app.add_option("--tail-cycles", tail, "after the last message, cycles to wait for missing replies (default 1000000)")

@@ -144,3 +144,29 @@ outw:   .word 0804200h
   CHECK(replies[0].type == 42u);
   CHECK(replies[0].words == std::vector<uint32_t>{42});
 }
+
+TEST_CASE("run_until the end of time stops at the last cycle, idle or running", "[sim][batches]") {
+  // UINT64_MAX is the peripherals' "no event": a run to it once spun for ever
+  // in the serial ports' schedule. Both modes.
+  const char* kSleeper = R"(
+        .sect ".vectors"
+        .word start
+        .word isr
+        .text
+start:  ldi   1, ie
+        or    2000h, st
+wait:   idle
+        br    wait
+isr:    reti
+)";
+  for (const auto mode : {c30::sim::Mode::kCycle, c30::sim::Mode::kFunctional}) {
+    c30::sim::MachineConfig cfg;
+    cfg.mode = mode;
+    c30::sim::Machine m(cfg);
+    std::string error;
+    REQUIRE(m.load(c30::test::build(kSleeper), error));
+    CHECK(m.run_until(UINT64_MAX) == c30::sim::RunEnd::kCycleLimit);
+    CHECK(m.cycle() == c30::sim::Machine::kLastCycle);
+    CHECK(m.run_until_idle(UINT64_MAX) == c30::sim::RunEnd::kCycleLimit);
+  }
+}

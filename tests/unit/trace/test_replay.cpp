@@ -219,6 +219,63 @@ TEST_CASE("a post that finds the FIFO full waits for room unless timing is stric
   CHECK_THAT(short_wait.first_divergence, Catch::Contains("rejected the post"));
 }
 
+TEST_CASE("one reply missing or extra is counted as such; the others still compare with their own", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const auto fw = c30::test::build(firmware_source());
+  const Trace t = capture_trace(dir, fw);
+  // Trace order: CONFIG, ACK, then SAMPLE k / TORQUE k pairs: TORQUE 4 is message 11.
+  REQUIRE(t.messages[11].type == SCARA_MSG_TORQUE);
+  REQUIRE(t.messages[11].words[0] == 4u);
+  {  // The recording without TORQUE 4: the firmware's is one extra.
+    Trace fewer = t;
+    fewer.messages.erase(fewer.messages.begin() + 11);
+    fewer.first_line.erase(fewer.first_line.begin() + 11);
+    const ReplayResult r = replay(fewer, fw);
+    REQUIRE(r.diverged);
+    CHECK(r.replies_extra == 1u);
+    CHECK(r.replies_identical == 8u);
+    CHECK(r.replies_missing == 0u);
+    CHECK(r.replies_differing == 0u);
+    CHECK(r.reply_cycles_differing == 0u);  // each compared with its own recording
+    CHECK_THAT(r.first_divergence, Catch::StartsWith("an extra DSP->host TORQUE (seq 5, cycle "));
+    CHECK_THAT(r.first_divergence, Catch::Contains(") before message 12 "));
+  }
+  {  // The recording with TORQUE 4 twice: one is missing.
+    Trace more = t;
+    more.messages.insert(more.messages.begin() + 12, t.messages[11]);
+    more.first_line.insert(more.first_line.begin() + 12, t.first_line[11]);
+    const ReplayResult r = replay(more, fw);
+    REQUIRE(r.diverged);
+    CHECK(r.replies_missing == 1u);
+    CHECK(r.replies_identical == 9u);
+    CHECK(r.replies_extra == 0u);
+    CHECK(r.reply_cycles_differing == 0u);
+    CHECK_THAT(r.first_divergence, Catch::Contains("missing: the firmware sent no such reply"));
+  }
+  {  // With a changed gain no reply is alike: they pair in order, every TORQUE differing.
+    Trace fewer = t;
+    fewer.messages.erase(fewer.messages.begin() + 11);
+    fewer.first_line.erase(fewer.first_line.begin() + 11);
+    const ReplayResult r = replay(fewer, c30::test::build(firmware_source("2.5")));
+    CHECK(r.replies_compared == 8u);
+    CHECK(r.replies_extra == 1u);  // the last: nothing recorded is left for it
+  }
+}
+
+TEST_CASE("the replay runs through the last recorded cycle, with or without a tail", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const auto fw = c30::test::build(firmware_source());
+  const Trace t = capture_trace(dir, fw);
+  // The last message is a reply: with no tail, the run must still reach its cycle.
+  REQUIRE(t.messages.back().direction == Direction::kDspToHost);
+  const ReplayResult r = replay(t, fw, {.tail_cycles = 0});
+  INFO(r.first_divergence);
+  CHECK_FALSE(r.diverged);
+  CHECK(r.replies_identical == 9u);
+  // A tail near the cycle counter's end saturates instead of wrapping.
+  CHECK_FALSE(replay(t, fw, {.tail_cycles = UINT64_MAX}).diverged);
+}
+
 TEST_CASE("a trace of host messages alone is replayed, its replies counted but not compared", "[trace][replay]") {
   // As c30trace map makes from a foreign log: every reply was an "extra" divergence (exit 1).
   c30::test::TempDir dir;
