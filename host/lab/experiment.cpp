@@ -110,6 +110,10 @@ RunResult run_experiment(const ExperimentConfig& config, const std::string& cont
         << "); not applied";
       result.incidents.push_back({t, k, l.cycle, s.str()});
     }
+    for (const link::SampleReply::Unexpected& u : reply.unexpected) {
+      ++result.unexpected_replies;
+      result.incidents.push_back({t, k, u.cycle, "unexpected reply: " + u.what + "; not applied"});
+    }
     if (reply.replied && reply.status != 0) {
       std::ostringstream s;
       s << "the controller reported status 0x" << std::hex << reply.status;

@@ -50,6 +50,7 @@ struct RunResult {
   bool diverged = false;            // the plant state left the finite range: the run stopped
   uint64_t cycles_per_sample = 0;   // 0 natively
   uint64_t late_replies = 0;
+  uint64_t unexpected_replies = 0;  // replies the protocol has no place for (SampleReply::unexpected)
   double wall_seconds = 0;
 };
 

@@ -16,6 +16,7 @@ RunSummary summarise(const ExperimentConfig& config, const RunResult& run) {
   s.clock_mhz = config.clkin_hz / 2e6;
   s.diverged = run.diverged;
   s.late_replies = run.late_replies;
+  s.unexpected_replies = run.unexpected_replies;
   s.wall_seconds = run.wall_seconds;
   s.realtime_factor = run.wall_seconds > 0 ? s.samples * config.sample_period / run.wall_seconds : 0;
   std::array<double, 4> se{}, sed{};
@@ -85,6 +86,7 @@ nlohmann::json to_json(const RunSummary& s) {
           {"first_deadline_miss_s", s.first_miss_t < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.first_miss_t)},
           {"mailbox_overruns", s.overruns},
           {"late_replies", s.late_replies},
+          {"unexpected_replies", s.unexpected_replies},
           {"status_reports", s.status_reports},
           {"diverged", s.diverged},
           {"wall_seconds", s.wall_seconds},
@@ -126,9 +128,11 @@ void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig&
   } else {
     out << "  DSP: n/a (" << s.link << " link: no DSP, no cycles)\n";
   }
-  std::snprintf(line, sizeof line, "  deadline misses %u%s, mailbox overruns %u, late replies %llu%s\n",
+  std::snprintf(line, sizeof line, "  deadline misses %u%s, mailbox overruns %u, late replies %llu%s%s\n",
                 s.deadline_misses, s.deadline_misses ? (" (first at " + std::to_string(s.first_miss_t) + " s)").c_str() : "",
-                s.overruns, static_cast<unsigned long long>(s.late_replies), s.diverged ? ", DIVERGED" : "");
+                s.overruns, static_cast<unsigned long long>(s.late_replies),
+                s.unexpected_replies ? (", unexpected replies " + std::to_string(s.unexpected_replies)).c_str() : "",
+                s.diverged ? ", DIVERGED" : "");
   out << line;
   std::snprintf(line, sizeof line, "  wall time %.3f s (%.1f x real time)\n", s.wall_seconds, s.realtime_factor);
   out << line;

@@ -32,6 +32,7 @@ struct RunSummary {
   double clock_mhz = 0;                     // instruction cycles per µs
   uint32_t deadline_misses = 0, overruns = 0, status_reports = 0;
   uint64_t late_replies = 0;
+  uint64_t unexpected_replies = 0;
   bool diverged = false;
   double first_miss_t = -1;                 // [s], −1: none
   double wall_seconds = 0, realtime_factor = 0;

@@ -49,6 +49,14 @@ struct SampleReply {
     uint32_t status = 0;
   };
   std::vector<Late> late;
+  // Replies the protocol has no place for (DspLink): not a TORQUE of the
+  // right size, a second TORQUE for this sample (the first is applied), or a
+  // TORQUE for a sample not posted yet. Counted and reported, never applied.
+  struct Unexpected {
+    uint64_t cycle = 0;  // its doorbell
+    std::string what;    // "a second torque for sample 12", ...
+  };
+  std::vector<Unexpected> unexpected;
 };
 
 class ControllerLink {

@@ -92,12 +92,18 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   SampleReply reply;
   const uint64_t post_cycle = start_cycle_ + uint64_t{input.index} * cycles_per_sample_;
   const uint64_t deadline = post_cycle + cycles_per_sample_;
+  auto unexpected = [&](const sim::MailboxMessage& r, const std::string& what) {
+    reply.unexpected.push_back({r.cycle, what});
+  };
   // A TORQUE for an earlier sample comes after that sample's deadline: late.
   auto late = [&](const sim::MailboxMessage& r) {
-    ++late_replies_;
     SampleReply::Late l;
-    l.index = r.words.size() > SCARA_TORQUE_INDEX ? r.words[SCARA_TORQUE_INDEX] : 0;
-    if (l.index >= input.index) return;  // not an earlier sample's (a firmware's bad index): counted only
+    l.index = r.words[SCARA_TORQUE_INDEX];
+    if (l.index >= input.index) {  // a firmware's bad index
+      unexpected(r, "a torque for sample " + std::to_string(l.index) + ", which was not posted yet");
+      return;
+    }
+    ++late_replies_;
     l.cycle = r.cycle;
     l.post = start_cycle_ + uint64_t{l.index} * cycles_per_sample_;
     l.deadline = l.post + cycles_per_sample_;
@@ -106,8 +112,18 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   };
   // Finish whatever the DSP still does (an overdue sample), then idle to the post.
   check(machine_->run_until(post_cycle), "the wait for a sample");
+  // Anything but a torque of the right size has no place in the protocol.
+  auto is_torque = [&](const sim::MailboxMessage& r) {
+    if (r.type == SCARA_MSG_TORQUE && r.words.size() == SCARA_TORQUE_WORDS) return true;
+    std::ostringstream m;
+    m << "a message of type 0x" << std::hex << r.type << std::dec << " with " << r.words.size()
+      << " words, where only torques (type 0x" << std::hex << SCARA_MSG_TORQUE << std::dec << ", "
+      << SCARA_TORQUE_WORDS << " words) belong";
+    unexpected(r, m.str());
+    return false;
+  };
   for (const sim::MailboxMessage& r : take())
-    if (r.type == SCARA_MSG_TORQUE) late(r);
+    if (is_torque(r)) late(r);
   std::vector<uint32_t> words(SCARA_SAMPLE_WORDS);
   words[SCARA_SAMPLE_INDEX] = input.index;
   for (size_t i = 0; i < input.joints.size(); ++i) words[SCARA_SAMPLE_JOINT0 + i] = to_c30_word(input.joints[i]);
@@ -118,9 +134,13 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   // the instruction running at the deadline ends a cycle or two past it.
   reply.busy_cycles = std::min(machine_->cycle() - post_cycle, cycles_per_sample_);
   for (const sim::MailboxMessage& r : take()) {
-    if (r.type != SCARA_MSG_TORQUE || r.words.size() != SCARA_TORQUE_WORDS) continue;
+    if (!is_torque(r)) continue;
     if (r.words[SCARA_TORQUE_INDEX] != input.index) {  // the DSP finished an overdue sample first
       late(r);
+      continue;
+    }
+    if (reply.replied) {  // the first one is applied
+      unexpected(r, "a second torque for sample " + std::to_string(input.index));
       continue;
     }
     reply.replied = true;

@@ -69,7 +69,11 @@ bool report_outcome(const ExperimentConfig& config, const std::string& out_dir, 
                    r.summary.deadline_misses, r.summary.first_miss_t);
     if (r.summary.overruns)
       std::fprintf(stderr, "c30lab: error: %s: %u mailbox overruns (incidents.csv)\n", who, r.summary.overruns);
-    ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0;
+    if (r.summary.unexpected_replies)
+      std::fprintf(stderr, "c30lab: error: %s: %llu unexpected replies from the firmware (incidents.csv)\n", who,
+                   static_cast<unsigned long long>(r.summary.unexpected_replies));
+    ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0 &&
+         r.summary.unexpected_replies == 0;
     if (r.summary.cycles_per_sample && r.summary.budget_used_max > config.budget_limit) {
       std::fprintf(stderr, "c30lab: error: %s used %.2f %% of the sample period in its slowest sample (limit %.4g %%, "
                    "dsp.budget_limit)\n", who, 100 * r.summary.budget_used_max, 100 * config.budget_limit);
@@ -119,7 +123,7 @@ int parse_command_line(CLI::App& app, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   CLI::App app{"c30lab: the SCARA robot DSP-in-the-loop lab on an emulated TMS320C30 (docs/experiments.md)"};
-  app.footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun, divergence, a controller over "
+  app.footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun, unexpected reply, divergence, a controller over "
              "dsp.budget_limit, or failed plots (each said on stderr); 2 bad usage or bad input (experiment file, --set, firmware).");
   app.require_subcommand(1);
   std::string config_path, out_dir, firmware, python;
@@ -153,8 +157,9 @@ int main(int argc, char** argv) {
   budget->add_option("-o,--out", out_dir, "run folder (default runs/<experiment name>-budget)");
   budget->add_flag("--no-capture", no_capture, "do not record the mailbox traffic (mailbox.log, docs/traces.md)");
   budget->add_flag("-q,--quiet", quiet, "no progress bar (the budget tables are still printed)");
-  budget->footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun or a controller over "
-                 "dsp.budget_limit (each said on stderr); 2 bad usage or bad input (experiment file, --set, firmware).");
+  budget->footer("Exit status: 0 clean run; 1 a deadline miss, mailbox overrun, unexpected reply, divergence or a "
+                 "controller over dsp.budget_limit (each said on stderr); 2 bad usage or bad input (experiment file, --set, "
+                 "firmware).");
   CLI::App* params = app.add_subcommand("params", "print the controller parameter blocks sent to the firmware");
   add_common(params);
   params->footer("Exit status: 0 printed; 2 bad usage or bad input (experiment file, --set).");

@@ -92,7 +92,8 @@ def _run_config(call, config, *rest):
 class Run:
     """One controller's run: `samples` (SAMPLE_DTYPE, one row per sample, as
     samples.csv), `summary` (the summary.json dict), `incidents` ((t, sample,
-    cycle, what) tuples), `diverged`, `cycles_per_sample`, `late_replies`."""
+    cycle, what) tuples), `diverged`, `cycles_per_sample`, `late_replies`,
+    `unexpected_replies`."""
 
     def __init__(self, record):
         cols = record["columns"]
@@ -106,6 +107,7 @@ class Run:
         self.diverged = record["diverged"]
         self.cycles_per_sample = record["cycles_per_sample"]
         self.late_replies = record["late_replies"]
+        self.unexpected_replies = record["unexpected_replies"]
         self.wall_seconds = record["wall_seconds"]
 
     def __repr__(self):

@@ -277,6 +277,7 @@ nb::dict run_record(const c30::lab::RunResult& r, const c30::lab::RunSummary& s)
   d["diverged"] = r.diverged;
   d["cycles_per_sample"] = r.cycles_per_sample;
   d["late_replies"] = r.late_replies;
+  d["unexpected_replies"] = r.unexpected_replies;
   d["wall_seconds"] = r.wall_seconds;
   d["summary_json"] = c30::lab::to_json(s).dump();
   return d;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "../core/run_program.hpp"
 #include "coff/coff.hpp"
 #include "host/lab/experiment.hpp"
 #include "host/lab/gains.hpp"
@@ -345,4 +346,34 @@ TEST_CASE("a missing or corrupt firmware image is a clear error", "[lab][link]")
   std::ofstream(junk) << "this is not COFF";
   CHECK_THROWS_WITH(run_controller(config, "adaptive", junk), Catch::Contains("not a valid C30 COFF image"));
   std::remove(junk.c_str());
+}
+
+TEST_CASE("replies the protocol has no place for are incidents, never applied", "[lab][link]") {
+  // tests/unit/lab/stray_replies.asm: sample 2 answered twice, sample 3 also
+  // with an ACK, sample 4 with a TORQUE numbered 9.
+  std::ifstream in(std::string(C30_LAB_TEST_DIR) + "/stray_replies.asm");
+  std::stringstream src;
+  src << in.rdbuf();
+  link::DspLinkConfig cfg;
+  link::DspLink dsp(c30::test::build(src.str()), cfg);
+  ExperimentConfig config = base_config("A", 5.0);
+  config.duration = 0.006;
+  const RunResult r = run_experiment(config, "pid", dsp, nullptr);
+  REQUIRE(r.rows.size() == 6u);
+  CHECK(r.unexpected_replies == 3u);
+  std::vector<std::string> what;
+  for (const Incident& i : r.incidents) {
+    if (i.what.rfind("unexpected reply: ", 0) == 0) {
+      what.push_back(i.what);
+      CHECK(i.cycle > 0);
+    }
+  }
+  REQUIRE(what.size() == 3u);
+  CHECK(what[0] == "unexpected reply: a second torque for sample 2; not applied");
+  CHECK(what[1] == "unexpected reply: a message of type 0x21 with 3 words, where only torques (type 0x20, 6 words) "
+                   "belong; not applied");
+  CHECK(what[2] == "unexpected reply: a torque for sample 9, which was not posted yet; not applied");
+  CHECK(r.rows[4].missed);  // its only torque was numbered 9
+  CHECK_FALSE(r.rows[2].missed);
+  CHECK(r.late_replies == 0u);
 }
