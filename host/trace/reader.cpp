@@ -4,8 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "diag/input_file.hpp"
@@ -328,7 +330,22 @@ void apply_sidecar(Trace& t, const Parsed& parsed, std::string_view log_text, co
   info.channel = get_string(j, "channel", "", file);
   const json& clock = member(j, "clock", "", file);
   info.clkin_hz = get_uint(clock, "clkin_hz", "clock.", file);
-  if (info.clkin_hz == 0) throw TraceError(file, 0, "sidecar clock.clkin_hz is 0");
+  if (info.clkin_hz < 1'000'000 || info.clkin_hz > 100'000'000) {
+    throw TraceError(file, 0, "sidecar clock.clkin_hz " + std::to_string(info.clkin_hz) +
+                                  " is outside 1 MHz to 100 MHz (the C30 tools' range)");
+  }
+  {
+    if (!clock.contains("cycle_seconds")) throw TraceError(file, 0, "sidecar lacks 'clock.cycle_seconds'");
+    const json* cs = &clock["cycle_seconds"];
+    if (!cs->is_number()) throw TraceError(file, 0, "sidecar 'clock.cycle_seconds' is not a number");
+    const double want = 2.0 / static_cast<double>(info.clkin_hz);
+    if (!(std::fabs(cs->get<double>() - want) <= 1e-12 * want)) {
+      std::ostringstream m;
+      m << std::setprecision(17) << "sidecar clock.cycle_seconds " << cs->get<double>() << " is not 2 / clock.clkin_hz ("
+        << want << ")";
+      throw TraceError(file, 0, m.str());
+    }
+  }
   const json& machine = member(j, "machine", "", file);
   info.mode = get_string(machine, "mode", "machine.", file);
   if (info.mode != "cycle" && info.mode != "functional") throw TraceError(file, 0, "sidecar machine.mode is neither cycle nor functional");

@@ -661,7 +661,9 @@ def test_python_reader_refuses_the_sidecars_c30replay_refuses(lab, tmp_path, bin
              ("machine.bus.expansion_ready_wait_states", -1), ("machine.bus.expansion_ready_wait_states", KeyError),
              ("machine.bus", []), ("machine.on_unmapped", "explode"), ("machine.on_unmapped", KeyError),
              ("machine.timer_match", "sometimes"), ("machine.timer_match", 1), ("log_sha256", 5),
-             ("messages.count", True), ("clock.clkin_hz", 4e7)]
+             ("messages.count", True), ("clock.clkin_hz", 4e7), ("clock.clkin_hz", 0), ("clock.clkin_hz", 2**64),
+             ("clock.clkin_hz", 10**20), ("clock.clkin_hz", 10**9), ("clock.cycle_seconds", 1.0),
+             ("clock.cycle_seconds", "5e-8"), ("clock.cycle_seconds", KeyError)]
     for path, value in cases:
         j = _json.loads(_json.dumps(base))
         setter(path, value)(j)
@@ -688,3 +690,27 @@ def test_info_and_plot_use_the_names_export_and_plot_take_and_help_says_the_exit
     assert "1 diff found differences or replay diverged" in " ".join(p.stdout.split())
     p = c30trace("replay", "--help")
     assert p.returncode == 0 and "every option not listed here" in p.stdout and "go to c30replay" in " ".join(p.stdout.split())
+
+
+def test_diff_counts_a_message_only_in_one_trace_and_compares_the_rest_with_their_own(lab, tmp_path):
+    # One reply dropped from B: as c30replay, the rest are aligned again (not one place off).
+    from c30lab import capture
+    t = T.read_trace(lab / "golden.log")
+    drop = next(i for i, m in enumerate(t.messages) if i > 4 and int(m["direction"]) == 1)
+    events = []
+    for i, m in enumerate(t.messages):
+        if i == drop:
+            continue
+        n = int(m["nwords"])
+        events.append((int(m["direction"]), bool(m["rejected"]), int(m["type"]), [int(w) for w in m["words"][:n]],
+                       int(m["sequence"]), int(m["cycle"])))
+    capture.write_trace(tmp_path / "fewer.log", events, t.clkin_hz)
+    p = c30trace("diff", lab / "golden.log", tmp_path / "fewer.log")
+    assert p.returncode == 1, p.stdout
+    assert p.stdout.startswith(f"first difference: message {drop} "), p.stdout
+    assert f": only in {lab / 'golden.log'}\n" in p.stdout
+    n = len(t.messages)
+    assert f"messages: {n} vs {n - 1}; 0 of {n - 1} compared differ; 1 only in {lab / 'golden.log'}, 0 only in " in p.stdout
+    assert "; 0 at other cycles" in p.stdout
+    p = c30trace("diff", tmp_path / "fewer.log", lab / "golden.log")  # the other way round: one only in B
+    assert p.returncode == 1 and f"0 only in {tmp_path / 'fewer.log'}, 1 only in {lab / 'golden.log'}" in p.stdout

@@ -322,6 +322,9 @@ def _assemble(frames, name, clkin_hz, where="line"):
     return msgs, channel
 
 
+CLKIN_MIN_HZ, CLKIN_MAX_HZ = 1_000_000, 100_000_000  # as c30run, c30lab and Machine
+
+
 def _get(j, path, kind, file):
     cur = j
     for key in path.split("."):
@@ -329,10 +332,11 @@ def _get(j, path, kind, file):
             raise TraceError(file, 0, f"sidecar lacks '{path}'")
         cur = cur[key]
     ok = {"str": isinstance(cur, str), "uint": _is_uint(cur), "bool": isinstance(cur, bool),
-          "list": isinstance(cur, list), "dict": isinstance(cur, dict)}[kind]
+          "list": isinstance(cur, list), "dict": isinstance(cur, dict),
+          "number": isinstance(cur, (int, float)) and not isinstance(cur, bool)}[kind]
     if not ok:
         what = {"str": "a string", "uint": "an unsigned integer", "bool": "true or false", "list": "an array",
-                "dict": "an object"}[kind]
+                "dict": "an object", "number": "a number"}[kind]
         raise TraceError(file, 0, f"sidecar '{path}' is not {what}")
     return cur
 
@@ -373,8 +377,11 @@ def _apply_sidecar(msgs, channel, side_text, side_name, log_name, log_sha256, wh
     if _get(j, "format_version", "uint", side_name) != 1:
         raise TraceError(side_name, 0, "sidecar format_version is not 1")
     clk = _get(j, "clock.clkin_hz", "uint", side_name)
-    if clk == 0:
-        raise TraceError(side_name, 0, "sidecar clock.clkin_hz is 0")
+    if not CLKIN_MIN_HZ <= clk <= CLKIN_MAX_HZ:
+        raise TraceError(side_name, 0, f"sidecar clock.clkin_hz {clk} is outside 1 MHz to 100 MHz (the C30 tools' range)")
+    cs = _get(j, "clock.cycle_seconds", "number", side_name)
+    if not abs(cs - 2.0 / clk) <= 1e-12 * (2.0 / clk):
+        raise TraceError(side_name, 0, f"sidecar clock.cycle_seconds {cs:.17g} is not 2 / clock.clkin_hz ({2.0 / clk:.17g})")
     for key in ("c30lab_version", "channel", "machine.mode", "firmware.path", "firmware.sha256", "experiment.config"):
         _get(j, key, "str", side_name)
     for key in ("machine.inbound_depth", "machine.outbound_depth", "machine.interrupt_pin", "messages.count"):
@@ -530,8 +537,8 @@ def read_trace(path, use_sidecar=True, require_sidecar=False, clkin_hz=40_000_00
     if side_text is not None:
         try:
             clk = json.loads(side_text)["clock"]["clkin_hz"]
-            if not isinstance(clk, int) or clk <= 0:
-                clk = clkin_hz
+            if not _is_uint(clk) or not CLKIN_MIN_HZ <= clk <= CLKIN_MAX_HZ:
+                clk = clkin_hz  # (_apply_sidecar reports it)
         except (ValueError, KeyError, TypeError):
             clk = clkin_hz  # _apply_sidecar reports it
     if path.name.endswith((".asc", ".blf")):

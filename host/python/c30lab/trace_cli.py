@@ -239,52 +239,115 @@ def cmd_plot(args):
     return 0
 
 
+_RESYNC_WINDOW = 8  # as c30replay: how far ahead a missing or extra message is looked for
+
+
+def _same_content(x, y):
+    """The same message apart from its sequence number and cycle."""
+    n = int(x["nwords"])
+    return (x["direction"] == y["direction"] and x["rejected"] == y["rejected"] and x["type"] == y["type"]
+            and n == int(y["nwords"]) and np.array_equal(x["words"][:n], y["words"][:n]))
+
+
+def _align(ma, mb):
+    """Pairs (i, j) of the messages of two traces, in order; (i, None) or (None, j) for a
+    message only one has. In step while they carry the same content; where they stop, a
+    message only in one trace is recognised by the next two being alike again after skipping
+    it (docs/traces.md, as c30replay), so one added message does not shift every later pair."""
+    na, nb = len(ma), len(mb)
+
+    def alike(i, j):
+        return i >= na or j >= nb or _same_content(ma[i], mb[j])
+
+    pairs = []
+    i = j = 0
+    while i < na and j < nb:
+        if not _same_content(ma[i], mb[j]):
+            for k in range(1, _RESYNC_WINDOW + 1):
+                if i + k < na and _same_content(ma[i + k], mb[j]) and alike(i + k + 1, j + 1):
+                    pairs.extend((i + s, None) for s in range(k))
+                    i += k
+                    break
+                if j + k < nb and _same_content(ma[i], mb[j + k]) and alike(i + 1, j + k + 1):
+                    pairs.extend((None, j + s) for s in range(k))
+                    j += k
+                    break
+        pairs.append((i, j))
+        i += 1
+        j += 1
+    pairs.extend((s, None) for s in range(i, na))
+    pairs.extend((None, s) for s in range(j, nb))
+    return pairs
+
+
+def _print_word_differences(x, y):
+    d = int(x["direction"])
+    nx, ny = int(x["nwords"]), int(y["nwords"])
+    # Field names only where both messages have the same layout; words past
+    # a message's end are "absent", never shown as zeros.
+    lay_x = protocol.LAYOUTS.get((d, int(x["type"]), nx))
+    lay_y = protocol.LAYOUTS.get((int(y["direction"]), int(y["type"]), ny))
+    lay = lay_x if lay_x is not None and lay_x == lay_y else None
+    for k in range(max(nx, ny)):
+        wx = f"0x{int(x['words'][k]):08X}" if k < nx else "absent"
+        wy = f"0x{int(y['words'][k]):08X}" if k < ny else "absent"
+        if wx != wy:
+            label = f" ({lay[1][k][0]})" if lay and k < len(lay[1]) else ""
+            print(f"  word {k}{label}: {wx} vs {wy}")
+
+
 def cmd_diff(args):
     a, b = _read(args, args.a), _read(args, args.b)
     ma, mb = a.messages, b.messages
-    n = min(len(ma), len(mb))
     keys = ("direction", "rejected", "type", "nwords", "sequence")
+    pairs = _align(ma, mb)
     first = None
     first_cycle = None
-    differing = 0
+    differing = compared = only_a = only_b = 0
     cycles = 0
-    for i in range(n):
-        x, y = ma[i], mb[i]
-        same = all(x[k] == y[k] for k in keys) and np.array_equal(x["words"], y["words"])
+    for pair in pairs:
+        i, j = pair
+        if i is None or j is None:
+            only_a += j is None
+            only_b += i is None
+            if first is None:
+                first = pair
+            continue
+        compared += 1
+        x, y = ma[i], mb[j]
         if x["cycle"] != y["cycle"]:
             cycles += 1
             if first_cycle is None:
-                first_cycle = i
-        if not same:
+                first_cycle = pair
+        if not (x["sequence"] == y["sequence"] and _same_content(x, y)):
             differing += 1
             if first is None:
-                first = i
+                first = pair
     if first is not None:
-        x, y = ma[first], mb[first]
-        d = int(x["direction"])
-        print(f"first difference: message {first} ({args.a} line {int(x['line'])}, {args.b} line {int(y['line'])}), "
-              f"{protocol.type_name(d, int(x['type']))} seq {int(x['sequence'])}")
-        for k in keys:  # (the header line names A's sequence number; a different one in B is shown too)
-            if x[k] != y[k]:
-                print(f"  {k}: {int(x[k])} vs {int(y[k])}")
-        nx, ny = int(x["nwords"]), int(y["nwords"])
-        # Field names only where both messages have the same layout; words past
-        # a message's end are "absent", never shown as zeros.
-        lay_x = protocol.LAYOUTS.get((d, int(x["type"]), nx))
-        lay_y = protocol.LAYOUTS.get((int(y["direction"]), int(y["type"]), ny))
-        lay = lay_x if lay_x is not None and lay_x == lay_y else None
-        for k in range(max(nx, ny)):
-            wx = f"0x{int(x['words'][k]):08X}" if k < nx else "absent"
-            wy = f"0x{int(y['words'][k]):08X}" if k < ny else "absent"
-            if wx != wy:
-                label = f" ({lay[1][k][0]})" if lay and k < len(lay[1]) else ""
-                print(f"  word {k}{label}: {wx} vs {wy}")
+        i, j = first
+        if j is None or i is None:
+            name, t, k = (args.a, ma, i) if j is None else (args.b, mb, j)
+            x = t[k]
+            print(f"first difference: message {k} ({name} line {int(x['line'])}), "
+                  f"{protocol.type_name(int(x['direction']), int(x['type']))} seq {int(x['sequence'])}: "
+                  f"only in {name}")
+        else:
+            x, y = ma[i], mb[j]
+            where = f"{args.b} line {int(y['line'])}" + (f", its message {j}" if j != i else "")
+            print(f"first difference: message {i} ({args.a} line {int(x['line'])}, {where}), "
+                  f"{protocol.type_name(int(x['direction']), int(x['type']))} seq {int(x['sequence'])}")
+            for k in keys:  # (the header line names A's sequence number; a different one in B is shown too)
+                if x[k] != y[k]:
+                    print(f"  {k}: {int(x[k])} vs {int(y[k])}")
+            _print_word_differences(x, y)
     if first_cycle is not None:
-        x, y = ma[first_cycle], mb[first_cycle]
-        print(f"first cycle difference: message {first_cycle} ({args.a} line {int(x['line'])}), "
+        i, j = first_cycle
+        x, y = ma[i], mb[j]
+        print(f"first cycle difference: message {i} ({args.a} line {int(x['line'])}), "
               f"{protocol.type_name(int(x['direction']), int(x['type']))} seq {int(x['sequence'])}: "
               f"cycle {int(x['cycle'])} vs {int(y['cycle'])} ({int(y['cycle']) - int(x['cycle']):+d})")
-    print(f"messages: {len(ma)} vs {len(mb)}; {differing} of {n} compared differ; {cycles} at other cycles")
+    only = f"; {only_a} only in {args.a}, {only_b} only in {args.b}" if only_a or only_b else ""
+    print(f"messages: {len(ma)} vs {len(mb)}; {differing} of {compared} compared differ{only}; {cycles} at other cycles")
     if a.clkin_hz != b.clkin_hz:  # a cycle of one is not a cycle of the other
         print(f"note: the clocks differ ({a.clkin_hz / 1e6:g} vs {b.clkin_hz / 1e6:g} MHz CLKIN): cycles are compared "
               "as numbers, not as times")
@@ -294,8 +357,8 @@ def cmd_diff(args):
                 print(f"note: {name} has no sidecar: its cycles come from the 1 us timestamps, so they differ from exact ones")
     # As c30replay: timing alone is not a difference unless asked for.
     timing = cycles and args.strict_timing
-    if differing or len(ma) != len(mb) or timing:
-        print("result: different" + (" (timing)" if not differing and len(ma) == len(mb) else ""))
+    if differing or only_a or only_b or timing:
+        print("result: different" + (" (timing)" if not (differing or only_a or only_b) else ""))
         return 1
     print("result: identical" + (" (cycles differ; --strict-timing makes that a difference)" if cycles else ""))
     return 0

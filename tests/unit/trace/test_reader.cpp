@@ -122,7 +122,23 @@ TEST_CASE("a sidecar that does not match its log is an error", "[trace][reader][
   // A gap the ID's 10 sequence bits cannot show: the sidecar has the full number.
   CHECK(error(log, edit([](json& j) { j["messages"]["sequence"][2] = 1025; })).empty());
   CHECK(parse_trace(log, nullptr, "run.log", "").messages[2].sequence == 1u);
-  CHECK(error(log, edit([](json& j) { j["clock"]["clkin_hz"] = 30000000; })).find("run.log:1: timestamp 0.000005 does not match") == 0);
+  CHECK(error(log, edit([](json& j) {
+          j["clock"]["clkin_hz"] = 30000000;
+          j["clock"]["cycle_seconds"] = 2.0 / 30e6;
+        })).find("run.log:1: timestamp 0.000005 does not match") == 0);
+  // The clock: inside the tools' 1-100 MHz, and cycle_seconds agreeing with it.
+  CHECK(error(log, edit([](json& j) { j["clock"]["clkin_hz"] = 30000000; })) ==
+        "run.json: sidecar clock.cycle_seconds 4.9999999999999998e-08 is not 2 / clock.clkin_hz (6.6666666666666668e-08)");
+  CHECK(error(log, edit([](json& j) { j["clock"]["clkin_hz"] = 0; })) ==
+        "run.json: sidecar clock.clkin_hz 0 is outside 1 MHz to 100 MHz (the C30 tools' range)");
+  CHECK(error(log, edit([](json& j) { j["clock"]["clkin_hz"] = uint64_t{1} << 63; })) ==
+        "run.json: sidecar clock.clkin_hz 9223372036854775808 is outside 1 MHz to 100 MHz (the C30 tools' range)");
+  CHECK(error(log, edit([](json& j) { j["clock"]["cycle_seconds"] = 1.0; })) ==
+        "run.json: sidecar clock.cycle_seconds 1 is not 2 / clock.clkin_hz (4.9999999999999998e-08)");
+  CHECK(error(log, edit([](json& j) { j["clock"].erase("cycle_seconds"); })) ==
+        "run.json: sidecar lacks 'clock.cycle_seconds'");
+  CHECK(error(log, edit([](json& j) { j["clock"]["cycle_seconds"] = "5e-8"; })) ==
+        "run.json: sidecar 'clock.cycle_seconds' is not a number");
   CHECK(error(log, edit([](json& j) { j["format"] = "other"; })) == "run.json: sidecar 'format' is not \"c30lab-trace\"");
   CHECK(error(log, side.substr(0, side.size() / 2)).find("run.json: sidecar is not valid JSON") == 0);
   CHECK(error(log, edit([](json& j) { j["machine"]["mode"] = 3; })) == "run.json: sidecar 'machine.mode' is not a string");
