@@ -295,12 +295,18 @@ void check_ranges(const ExperimentConfig& c) {
     need(c.velocity_noise[j] >= 0, "sensor.velocity_noise", "must be >= 0");
   }
   need(c.sample_period >= 1e-5 && c.sample_period <= 0.1, "loop.sample_period", "must be in [10 us, 100 ms]");
-  need(c.substep > 0 && c.substep <= c.sample_period, "loop.substep", "must be in (0, loop.sample_period]");
-  const double ratio = c.sample_period / c.substep;
   // Name the key the file set (the other may be a default), with both values.
   const bool blame_substep = where.count("loop.substep") || !where.count("loop.sample_period");
   char values[96];
   std::snprintf(values, sizeof values, " (%g s and %g s)", c.substep, c.sample_period);
+  need(c.substep > 0, "loop.substep", "must be > 0");
+  if (blame_substep) {
+    need(c.substep <= c.sample_period, "loop.substep", "must be in (0, loop.sample_period]" + std::string(values));
+  } else {
+    need(c.substep <= c.sample_period, "loop.sample_period",
+         "must be at least loop.substep" + std::string(values) + "; set loop.substep too");
+  }
+  const double ratio = c.sample_period / c.substep;
   need(std::fabs(ratio - std::round(ratio)) <= 1e-9 * ratio, blame_substep ? "loop.substep" : "loop.sample_period",
        std::string(blame_substep ? "must divide loop.sample_period" : "must be a whole number of loop.substep") + values);
   // Rounded to samples, a duration under a period is 0 or 1 sample, and a run of

@@ -165,7 +165,11 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
     // tree it is run in; the image's hash says which one this run used.
     firmware_note = "# firmware used: " + path + " (sha256 " + trace::sha256_file(path) + ")\n";
   }
-  write_file(root / "config.toml", [&](std::ostream& o) { o << firmware_note << to_toml(config); });
+  // A relative dsp.firmware is taken from the current directory: the file
+  // names it absolutely, so that it reproduces the run from anywhere.
+  ExperimentConfig resolved = config;
+  if (!resolved.firmware.empty()) resolved.firmware = fs::absolute(resolved.firmware).lexically_normal().string();
+  write_file(root / "config.toml", [&](std::ostream& o) { o << firmware_note << to_toml(resolved); });
   outcome.files.push_back("config.toml");
 
   nlohmann::json all = nlohmann::json::object();

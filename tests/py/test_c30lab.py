@@ -253,6 +253,14 @@ def test_firmware_option_is_recorded_so_the_config_reruns(run_tool, bin_dir, tmp
     assert (tmp_path / "again/adaptive/samples.csv").read_bytes() == (out / "adaptive/samples.csv").read_bytes()
     r = run_tool("c30lab", "params", "--firmware", image)
     assert r.returncode == 2 and "--firmware" in r.stderr  # params sends nothing to a firmware
+    # A relative --firmware is recorded absolute: the run folder's config reruns from anywhere.
+    r = run_tool("c30lab", "run", "--firmware", "fw.out", "--set", "experiment.duration=0.01", "-o", tmp_path / "rel",
+                 "--no-plots", "-q", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert f"firmware = '{image}'" in (tmp_path / "rel" / "config.toml").read_text()
+    r = run_tool("c30lab", "run", tmp_path / "rel" / "config.toml", "-o", tmp_path / "rel2", "--no-plots", "-q",
+                 cwd=tmp_path / "first")
+    assert r.returncode == 0, r.stderr
 
 
 def test_variants_are_named_in_summary_and_plots(run_tool, tmp_path):

@@ -343,11 +343,15 @@ def test_replay_options_are_checked_and_record_never_overwrites_its_input(tmp_pa
 
     for opt, value, said in (("--tolerance", "nan", "expected a finite number >= 0, got 'nan'"),
                              ("--tolerance", "-1", "expected a finite number >= 0, got '-1'"),
+                             ("--tolerance", "", "expected a finite number >= 0, got ''"),
+                             ("--wait-cycles", "-1", "expected a whole number of cycles from 0 to 1000000000000"),
                              ("--clock-mhz", "-5", "from 1 MHz to 100 MHz, as c30run, c30lab and Machine, got '-5'"),
                              ("--clock-mhz", "0", "from 1 MHz to 100 MHz, as c30run, c30lab and Machine, got '0'"),
                              ("--clock-mhz", "500", "got '500'")):
         p = replay(lab / "golden.log", "--firmware", lab / "echo.out", "--no-sidecar", opt, value)
         assert p.returncode == 2 and said in p.stderr, (opt, value, p.stderr)
+    p = replay(lab / "golden.log", "--firmware", lab / "alt.out", "--tolerance", "-0")  # is 0, and printed so
+    assert p.returncode == 1 and "> tolerance 0\n" in p.stdout and "-0" not in p.stdout, p.stdout
     p = replay(lab / "golden.log", "--firmware", lab / "echo.out", "--clock-mhz", "33", "-q")
     assert p.returncode == 0 and "--clock-mhz is ignored: the sidecar gives the clock (40 MHz)" in p.stderr
     # --record onto the trace itself (or onto its sidecar) would replace the recording being compared.

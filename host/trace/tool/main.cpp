@@ -33,7 +33,9 @@ CLI::Validator number_in(const char* name, const std::string& expected, Ok ok) {
         } catch (const std::exception&) {
           used = 0;
         }
-        if (used != v.size() || !std::isfinite(d) || !ok(d)) return "expected " + expected + ", got '" + v + "'";
+        if (v.empty() || used != v.size() || !std::isfinite(d) || !ok(d)) {
+          return "expected " + expected + ", got '" + v + "'";
+        }
         return std::string();
       },
       name);
@@ -130,7 +132,7 @@ int main(int argc, char** argv) {
   }
   c30::trace::ReplayOptions options;
   options.tolerance_mode = tolerance >= 0;
-  options.tolerance = tolerance >= 0 ? tolerance : 0;
+  options.tolerance = tolerance >= 0 ? tolerance + 0.0 : 0;  // (+ 0.0: "-0" is 0, not printed as -0)
   options.strict_timing = strict_timing;
   options.tail_cycles = tail;
   options.wait_cycles = wait;

@@ -103,6 +103,12 @@ TEST_CASE("errors name the file, line and column and what was expected", "[lab][
   CHECK(error_of("[plant\n").rfind("exp.toml:1:", 0) == 0);  // a TOML syntax error
   CHECK(error_of("[plant]\npayload = -1\n") == "exp.toml:2:11: plant.payload must be in [0, 50] kg");
   CHECK(error_of("[loop]\nsubstep = 3e-4\n") == "exp.toml:2:11: loop.substep must divide loop.sample_period (0.0003 s and 0.001 s)");
+  // A period shorter than the default sub-step blames the key the file set, not the default.
+  CHECK(error_of("[loop]\nsample_period = 1e-5\n") ==
+        "exp.toml:2:17: loop.sample_period must be at least loop.substep (0.0001 s and 1e-05 s); set loop.substep too");
+  CHECK(error_of("[loop]\nsubstep = 2e-3\n") ==
+        "exp.toml:2:11: loop.substep must be in (0, loop.sample_period] (0.002 s and 0.001 s)");
+  CHECK(error_of("[loop]\nsubstep = 0\n") == "exp.toml:2:11: loop.substep must be > 0");
   CHECK(error_of("[sensor]\nposition_noise = [1, 2]\n") ==
         "exp.toml:2:18: sensor.position_noise must be an array of 4 numbers (joints 1-4)");
   CHECK(error_of("[loop]\ndelay_samples = 2\n") == "exp.toml:2:17: loop.delay_samples must be 0 or 1");
