@@ -210,6 +210,7 @@ ExperimentOutcome run_experiment_to_folder(const ExperimentConfig& config, const
       run.result.late_replies = dsp.late_replies();
       if (capture) {
         dsp.drain();
+        capture->set_end_cycle(dsp.machine().cycle());
         capture->close();
         outcome.files.insert(outcome.files.end(), {controller + "/mailbox.log", controller + "/mailbox.json"});
       }

@@ -412,6 +412,13 @@ void apply_sidecar(Trace& t, const Parsed& parsed, std::string_view log_text, co
     m.cycle = cycle;
     m.sequence = seq;
   }
+  if (msgs.contains("end_cycle")) {
+    info.end_cycle = get_uint(msgs, "end_cycle", "messages.", file);
+    if (!t.messages.empty() && *info.end_cycle < t.messages.back().cycle) {
+      throw TraceError(file, 0, "sidecar messages.end_cycle " + std::to_string(*info.end_cycle) +
+                                    " is before the last message's cycle " + std::to_string(t.messages.back().cycle));
+    }
+  }
   if (j.contains("log_sha256")) {
     const std::string want = get_string(j, "log_sha256", "", file);
     if (want != t.log_sha256) {

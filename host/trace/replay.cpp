@@ -36,6 +36,7 @@ class Comparer {
     }
     r_.replies_expected = expected_.size();
     for (const Message& m : t.messages) end_cycle_ = std::max(end_cycle_, m.cycle);
+    end_cycle_ = std::max(end_cycle_, t.info.end_cycle.value_or(0));
   }
 
   void diverge(size_t index, const std::string& text) {
@@ -318,7 +319,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     return true;
   };
   auto inbound_has_room = [&]() { return machine.mailbox().inbound_pending() < config.mailbox.inbound_depth; };
-  uint64_t last_cycle = 0;
+  uint64_t last_cycle = trace.info.end_cycle.value_or(0);  // where the recording stopped watching
   for (size_t i = 0; i < trace.messages.size() && !result.fault && !result.halted; ++i) {
     const Message& m = trace.messages[i];
     last_cycle = std::max(last_cycle, m.cycle);
@@ -363,6 +364,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
       if (tail != 0 && run_to(machine.cycle() + tail, trace.messages.size())) collect();
     }
   }
+  if (options.record) options.record->set_end_cycle(machine.cycle());
   cmp.finish();
   return result;
 }

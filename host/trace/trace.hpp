@@ -97,6 +97,10 @@ struct TraceInfo {
   std::string firmware_sha256;     // hex SHA-256 of the firmware image file ("" = unknown)
   std::string experiment_config;   // the experiment config text (TOML), verbatim
   std::string c30lab_version;      // filled in by the writer
+  // The cycle the capture watched the mailbox to (a reply up to it would have
+  // been recorded); absent in older sidecars and traces written without it:
+  // then the last message's cycle.
+  std::optional<uint64_t> end_cycle;
   friend bool operator==(const TraceInfo&, const TraceInfo&) = default;
 };
 

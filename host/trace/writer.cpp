@@ -103,6 +103,7 @@ std::string sidecar_json(const TraceInfo& info, const std::vector<Message>& mess
     sequences.push_back(m.sequence);
   }
   j["messages"] = {{"count", messages.size()}, {"cycle", cycles}, {"sequence", sequences}};
+  if (info.end_cycle) j["messages"]["end_cycle"] = *info.end_cycle;
   return j.dump(1) + "\n";
 }
 
@@ -160,6 +161,14 @@ void TraceWriter::flush_buffer() {
   hash_.update(buffer_);
   if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) failed_ = true;
   buffer_.clear();
+}
+
+void TraceWriter::set_end_cycle(uint64_t cycle) {
+  if (!cycles_.empty() && cycle < last_cycle_) {
+    throw std::invalid_argument("trace end cycle " + std::to_string(cycle) + " is before the last message's cycle " +
+                                std::to_string(last_cycle_));
+  }
+  info_.end_cycle = cycle;
 }
 
 void TraceWriter::close() {

@@ -36,6 +36,10 @@ class TraceWriter {
   // the previous one in its direction.
   void add(const Message& m);
 
+  // The cycle the capture watched the mailbox to (sidecar messages.end_cycle):
+  // no earlier than the last message's. Throws std::invalid_argument if it is.
+  void set_end_cycle(uint64_t cycle);
+
   // Flushes the log and writes the sidecar. Throws TraceError on an I/O error.
   // Idempotent; add() after close() throws std::logic_error.
   void close();

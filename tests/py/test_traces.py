@@ -667,7 +667,8 @@ def test_python_reader_refuses_the_sidecars_c30replay_refuses(lab, tmp_path, bin
              ("machine.timer_match", "sometimes"), ("machine.timer_match", 1), ("log_sha256", 5),
              ("messages.count", True), ("clock.clkin_hz", 4e7), ("clock.clkin_hz", 0), ("clock.clkin_hz", 2**64),
              ("clock.clkin_hz", 10**20), ("clock.clkin_hz", 10**9), ("clock.cycle_seconds", 1.0),
-             ("clock.cycle_seconds", "5e-8"), ("clock.cycle_seconds", KeyError)]
+             ("clock.cycle_seconds", "5e-8"), ("clock.cycle_seconds", KeyError), ("messages.end_cycle", -1),
+             ("messages.end_cycle", 5)]
     for path, value in cases:
         j = _json.loads(_json.dumps(base))
         setter(path, value)(j)

@@ -439,6 +439,11 @@ def _apply_sidecar(msgs, channel, side_text, side_name, log_name, log_sha256, wh
             k = int(idx[int(np.nonzero(s[1:] <= s[:-1])[0][0]) + 1])
             raise TraceError(log_name, int(msgs["line"][k]), f"sidecar sequence {seqs[k]} is not above the previous "
                              "message's in its direction")
+    if "end_cycle" in j["messages"]:  # optional: where the capture stopped watching (docs/traces.md)
+        end = _get(j, "messages.end_cycle", "uint", side_name)
+        if len(cycles) and end < cycles[-1]:
+            raise TraceError(side_name, 0, f"sidecar messages.end_cycle {end} is before the last message's cycle "
+                             f"{cycles[-1]}")
     if "log_sha256" in j:
         _get(j, "log_sha256", "str", side_name)
     if log_sha256 is not None and "log_sha256" in j and j["log_sha256"] != log_sha256:

@@ -262,6 +262,50 @@ TEST_CASE("one reply missing or extra is counted as such; the others still compa
   }
 }
 
+TEST_CASE("the sidecar's end cycle says how long the capture watched: a reply before it was not sent", "[trace][replay]") {
+  c30::test::TempDir dir;
+  const auto fw = c30::test::build(firmware_source());
+  Trace t = capture_trace(dir, fw);
+  REQUIRE(t.messages.back().type == SCARA_MSG_TORQUE);
+  const uint64_t last = t.messages.back().cycle;
+  // The recording without its last TORQUE: the firmware's comes after the last
+  // recorded message. Without an end cycle nothing says the capture saw it.
+  t.messages.pop_back();
+  t.first_line.pop_back();
+  const ReplayResult open_end = replay(t, fw);
+  CHECK_FALSE(open_end.diverged);
+  CHECK(open_end.replies_after_end == 1u);
+  // With one, the capture was still watching then: the reply is extra.
+  t.info.end_cycle = last + 100;
+  const ReplayResult closed = replay(t, fw);
+  REQUIRE(closed.diverged);
+  CHECK(closed.replies_extra == 1u);
+  CHECK(closed.replies_after_end == 0u);
+  CHECK_THAT(closed.first_divergence, Catch::Contains("after the last recorded reply"));
+  // Writer and reader keep it; it may not come before the last message.
+  {
+    TraceWriter w(dir / "end.log", t.info);
+    for (const Message& m : t.messages) w.add(m);
+    CHECK_THROWS_AS(w.set_end_cycle(t.messages.back().cycle - 1), std::invalid_argument);
+    w.set_end_cycle(last + 7);
+    w.close();
+  }
+  const Trace back = read_trace(dir / "end.log", {.require_sidecar = true});
+  CHECK(back.info.end_cycle == std::optional<uint64_t>(last + 7));
+  // --record writes where the replay stopped.
+  {
+    TraceWriter w(dir / "again.log", t.info);
+    ReplayOptions o;
+    o.record = &w;
+    o.tail_cycles = 500;
+    replay(t, fw, o);
+    w.close();
+  }
+  const Trace again = read_trace(dir / "again.log", {.require_sidecar = true});
+  REQUIRE(again.info.end_cycle.has_value());
+  CHECK(*again.info.end_cycle >= last + 100 + 500);
+}
+
 TEST_CASE("the replay runs through the last recorded cycle, with or without a tail", "[trace][replay]") {
   c30::test::TempDir dir;
   const auto fw = c30::test::build(firmware_source());
