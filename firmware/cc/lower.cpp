@@ -716,10 +716,16 @@ class Lowerer {
         // has a 32-bit mantissa; a written (float) gives it the 24 bits a store
         // keeps. (The checker's own conversions, double to float among them, keep
         // the register's bits: docs/c-subset.md, "Float precision".)
+        // An integer converted to float at run time (FLOAT) has all 32 bits
+        // too: the written cast narrows it the same way. (A constant is
+        // converted at compile time, to the nearest single.)
         const Opnd v = value(e->lhs);
         if (e->written_cast && is_float(*e->type) && is_float(*e->lhs->type) && v.kind == Opnd::kReg)
           return un(Un::kNarrowF, v, Cls::kFloat);
-        return convert(v, *e->lhs->type, *e->type);
+        const Opnd converted = convert(v, *e->lhs->type, *e->type);
+        if (e->written_cast && is_float(*e->type) && !is_float(*e->lhs->type) && converted.kind == Opnd::kReg)
+          return un(Un::kNarrowF, converted, Cls::kFloat);
+        return converted;
       }
       case NK::kComma: expr(e->lhs); return value(e->rhs);
       case NK::kAssign: return assign(e);

@@ -116,7 +116,7 @@ int main(void) {
   p = (unsigned *)&gf2;
   if (p[0] != 0x027C0000u) return 7;
   p = (unsigned *)&gu0;
-  if (p[0] != 0x1567B50Au) return 8;
+  if (p[0] != 0x1567B500u) return 8;
   p = (unsigned *)&gw;
   if (p[0] != 0x80000000u) return 9;
   p = (unsigned *)&ga[0];

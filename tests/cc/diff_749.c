@@ -149,7 +149,7 @@ int main(void) {
   p = (unsigned *)&ga[0];
   if (p[0] != 0xB9084563u) return 10;
   if (p[1] != 0xFFFFFFF1u) return 11;
-  if (p[2] != 0x88F7E7F9u) return 12;
+  if (p[2] != 0x88F7E780u) return 12;
   if (p[3] != 0x00000001u) return 13;
   if (p[4] != 0xFFFFFFF9u) return 14;
   if (p[5] != 0x00000008u) return 15;

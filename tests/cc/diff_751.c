@@ -127,7 +127,7 @@ int main(void) {
   p = (unsigned *)&gu0;
   if (p[0] != 0xFFFFFFF1u) return 8;
   p = (unsigned *)&gw;
-  if (p[0] != 0x1F7FFFFFu) return 9;
+  if (p[0] != 0x1F7FFFFEu) return 9;
   p = (unsigned *)&ga[0];
   if (p[0] != 0xFFFFFFF2u) return 10;
   if (p[1] != 0x00000004u) return 11;

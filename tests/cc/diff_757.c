@@ -121,7 +121,7 @@ int main(void) {
   p = (unsigned *)&gu0;
   if (p[0] != 0xFF9A9AF0u) return 8;
   p = (unsigned *)&gw;
-  if (p[0] != 0x1E865E9Du) return 9;
+  if (p[0] != 0x1E865E9Eu) return 9;
   p = (unsigned *)&ga[0];
   if (p[0] != 0xFFFFFFEDu) return 10;
   if (p[1] != 0x00000005u) return 11;

@@ -179,7 +179,7 @@ int main(void) {
   if (p[2] != 0x00600000u) return 20;
   if (p[3] != 0x02080000u) return 21;
   if (p[4] != 0x056DDC00u) return 22;
-  if (p[5] != 0x1DCD5B89u) return 23;
+  if (p[5] != 0x1DCD5B88u) return 23;
   if (p[6] != 0xF4340000u) return 24;
   if (p[7] != 0x0345C000u) return 25;
   p = (unsigned *)&gc[0];

@@ -197,7 +197,7 @@ int main(void) {
   if (p[4] != 0x02300000u) return 22;
   if (p[5] != 0x056CB700u) return 23;
   if (p[6] != 0x02B00000u) return 24;
-  if (p[7] != 0x1F800000u) return 25;
+  if (p[7] != 0x1F800001u) return 25;
   p = (unsigned *)&gc[0];
   if (p[0] != 0x8D460A28u) return 26;
   if (p[1] != 0x90115265u) return 27;

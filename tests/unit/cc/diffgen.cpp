@@ -903,6 +903,8 @@ class Oracle {
             const bool neg = static_cast<int32_t>(a.i) < 0;
             v.f = c30::addf(v.f, neg ? constant(4294967296.0) : kZero, st);
           }
+          // The generated casts are written ones: narrowed to what a store keeps (docs/c-subset.md).
+          v.f = c30::from_single(c30::stf(v.f));
         } else if (from == Ty::kFloat) {
           v.i = fix_trunc(a.f);
         } else {
