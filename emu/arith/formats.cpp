@@ -64,6 +64,20 @@ Rounded round_to(double v, const FormatSpec& f) {
   const bool negative = std::signbit(v);
   if (std::isinf(v)) return {negative ? most_negative(f) : most_positive(f), true, true, false, false};
 
+  // Below the least magnitude of its sign (2^min_exp for a positive value;
+  // (1 + 2^-nf) * 2^min_exp for a negative one, since -2^min_exp would need
+  // exponent min_exp - 1) the nearest value is that least one or zero; a tie
+  // goes away from zero, as everywhere.
+  const auto one = static_cast<uint64_t>(1) << f.fraction_bits;
+  const double least = negative ? std::ldexp(1.0 + std::ldexp(1.0, -f.fraction_bits), f.min_exp)
+                                : std::ldexp(1.0, f.min_exp);
+  if (std::fabs(v) < least) {
+    if (std::fabs(v) < least / 2) return {kZero, true, false, true, false};
+    return {negative ? make(f.min_exp, true, static_cast<uint32_t>(one - 1), f.fraction_bits)
+                     : make(f.min_exp, false, 0, f.fraction_bits),
+            true, false, false, false};
+  }
+
   // |v| = m * 2^e with m in [1, 2); q = m * 2^fraction_bits rounded half-up.
   int e2 = 0;
   const double fr = std::frexp(std::fabs(v), &e2);  // fr in [0.5, 1)
@@ -72,7 +86,6 @@ Rounded round_to(double v, const FormatSpec& f) {
   double q = std::floor(scaled);
   const bool inexact = q != scaled;
   if (scaled - q >= 0.5) q += 1.0;
-  const auto one = static_cast<uint64_t>(1) << f.fraction_bits;
   auto mag = static_cast<uint64_t>(q);
   if (mag == 2 * one) {  // rounding carried into the next binade
     mag = one;

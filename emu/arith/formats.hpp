@@ -59,8 +59,10 @@ double short_to_double(uint16_t word);
 // Rounding: to the nearest representable value; a tie goes away from zero (the
 // magnitude is rounded half-up, as GNU's tic4x assembler does).
 // Out of range: magnitudes above the most positive value saturate to the most
-// positive / most negative value (overflow = true; +-inf too); magnitudes that
-// round below the least positive value become zero (underflow = true).
+// positive / most negative value (overflow = true; +-inf too). Below the least
+// magnitude of its sign (2^-127 for a positive single, (1 + 2^-23) * 2^-127 for
+// a negative one; 2^-7 and (1 + 2^-11) * 2^-7 for a short) a value becomes that
+// least value from half of it up, else zero (underflow = true).
 // The C30 has no NaN: a NaN becomes zero with nan = true.
 struct Encoded {
   Extended value;         // the result as an extended register value

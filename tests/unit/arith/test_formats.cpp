@@ -118,8 +118,22 @@ TEST_CASE("encode range: saturation, underflow, NaN", "[formats]") {
   CHECK(tiny.underflow);
   // Just below the least positive value rounds up to it.
   CHECK(c30::encode_single(std::ldexp(1.0 - std::ldexp(1.0, -30), -127)).word == 0x81000000u);
-  // -2^-127 would need exponent -128: it underflows.
-  CHECK(c30::encode_single(-std::ldexp(1.0, -127)).underflow);
+  // -2^-127 would need exponent -128: the nearest single is -(1 + 2^-23) * 2^-127
+  // (2^-150 away), not 0 (2^-127 away). Found by review: it was flushed to 0.
+  CHECK(c30::encode_single(-std::ldexp(1.0, -127)).word == 0x81FFFFFFu);
+  CHECK_FALSE(c30::encode_single(-std::ldexp(1.0, -127)).underflow);
+  // Between 0 and the least value of each sign: half of it and up rounds to it
+  // (a tie away from zero), below that to zero.
+  CHECK(c30::encode_single(5e-39).word == 0x81000000u);                      // 2^-127 = 5.88e-39 is nearer
+  CHECK(c30::encode_single(std::ldexp(1.0, -128)).word == 0x81000000u);      // the tie
+  CHECK(c30::encode_single(std::nextafter(std::ldexp(1.0, -128), 0.0)).underflow);
+  CHECK(c30::encode_single(-std::ldexp(1.0 + std::ldexp(1.0, -23), -128)).word == 0x81FFFFFFu);  // the tie
+  CHECK(c30::encode_single(-std::ldexp(1.0, -128)).underflow);
+  CHECK(c30::encode_short(-0.0078125).word == 0x9FFFu);   // -2^-7: -(1 + 2^-11) * 2^-7 is nearer
+  CHECK(c30::encode_short(0.005859375).word == 0x9000u);  // 0.75 * 2^-7
+  CHECK(c30::encode_short(0.00390625).word == 0x9000u);   // 2^-8: the tie, away from zero
+  CHECK(c30::encode_short(0.0038).underflow);
+  CHECK(c30::encode_extended(-std::ldexp(1.0, -127)).value == c30::Extended{-127, 0xFFFFFFFFu});
   auto nan = c30::encode_single(NAN);
   CHECK(nan.word == 0x80000000u);
   CHECK(nan.nan);

@@ -60,6 +60,13 @@ int64_t ulp_distance(uint32_t got, uint32_t want) {
 }
 
 uint32_t single(double v) { return c30::encode_single(v).word; }
+// The reference a library function is held to: libm's value as a single, but
+// 0 below the least magnitude of its sign, as the C30's arithmetic flushes an
+// underflowing result (UG 13-29) where an assembler's encoding rounds to it.
+uint32_t reference_single(double v) {
+  const double least = v < 0 ? std::ldexp(1.0 + std::ldexp(1.0, -23), -127) : std::ldexp(1.0, -127);
+  return std::fabs(v) < least ? 0x80000000u : single(v);
+}
 double value(uint32_t w) { return c30::single_to_double(w); }
 
 // A single of magnitude 2^lo .. 2^hi (log-uniform), random sign if `signs`.
@@ -89,7 +96,7 @@ Sweep check(const char* name, const std::vector<uint32_t>& a, const std::vector<
             const std::function<double(double)>& ref, int64_t bound) {
   Sweep s;
   for (size_t i = 0; i < a.size(); ++i) {
-    const uint32_t want = single(ref(value(a[i])));
+    const uint32_t want = reference_single(ref(value(a[i])));
     const int64_t d = ulp_distance(q[i], want);
     INFO(name << "(" << value(a[i]) << " = 0x" << std::hex << a[i] << ") = " << value(q[i]) << " (0x" << q[i]
               << "), libm " << value(want) << " (0x" << want << std::dec << "): " << d << " ulp");

@@ -37,7 +37,7 @@ TEST_CASE("float immediates print shortest or exact", "[disassembler]") {
   exact.floats = FloatStyle::kExact;
   CHECK(disassemble(0x01E077FE) == "ADDF 255.9,R0");
   CHECK(disassemble(0x01E077FE, exact) == "ADDF 255.875,R0");
-  CHECK(disassemble(0x01E09000) == "ADDF 0.007812,R0");  // nearest short float to 0.007812 is 2^-7
+  CHECK(disassemble(0x01E09000) == "ADDF 0.0078,R0");  // 0.0078 reads back as 2^-7, the least positive short
   CHECK(disassemble(0x01E09000, exact) == "ADDF 0.0078125,R0");
   CHECK(disassemble(0x01E08000) == "ADDF 0.0,R0");
   CHECK(disassemble(0x0760F800) == "LDF -1.0,R0");
