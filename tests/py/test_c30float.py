@@ -87,7 +87,8 @@ def test_encode_in_range_values_print_no_warning(run_tool):
 
 def test_decode_shortest_and_exact(run_tool):
     p = c30float(run_tool, "decode", "0xFC4CCCCD", "0x81000000", "80000000")
-    assert p.stdout.split() == ["0.1", "5.877472e-39", "0"]
+    # 2^-127, the least positive single: every value from 2^-128 up encodes to it
+    assert p.stdout.split() == ["0.1", "5.877e-39", "0"]
     p = c30float(run_tool, "decode", "--exact", "0xFC4CCCCD")
     assert p.stdout == "0.100000001490116119384765625\n"
     # Shortest for the short format: 255.94 reads back as 0x77ff; --exact gives every digit.
