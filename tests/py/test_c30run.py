@@ -318,6 +318,14 @@ def test_exit_codes(run_tool, tmp_path):
     spin = build("        .text\n        or 2000h, st\nloop:   br loop\n", "spin")
     p = run_tool("c30run", spin, "--max-cycles", "1000")
     assert p.returncode == 3 and "--max-cycles 1000 reached" in p.stderr
+    # A halt whose last instruction ends past the limit did not finish within it (it exited 0).
+    halt = build("        .text\n        nop\n        nop\nh:      br h\n", "halt")
+    p = run_tool("c30run", halt, "--stats")
+    assert p.returncode == 0, p.stderr
+    cycles = int(next(l for l in p.stdout.splitlines() if l.strip().startswith("cycles:")).split()[1])
+    p = run_tool("c30run", halt, "--max-cycles", str(cycles - 1))
+    assert p.returncode == 3 and f"the program halted at cycle {cycles}, after the limit" in p.stderr, p.stderr
+    assert run_tool("c30run", halt, "--max-cycles", str(cycles)).returncode == 0
     p = run_tool("c30run", spin, "--max-cycles", "-5")  # not a wrapped 2^64 - 5
     assert p.returncode == 2 and "expected a whole number of cycles, got '-5'" in p.stderr
     bad = build("        .text\n        nop\n        .word 03FFFFFFFh\n", "bad")

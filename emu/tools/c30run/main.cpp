@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
   bool regs = false, stats = false;
   std::vector<std::string> dumps;
   app.add_option("PROGRAM", program, "COFF executable (.out) from c30as/c30ld")->required();
-  app.add_option("--max-cycles", max_cycles, "stop after this many cycles (exit 3); default 100000000")
+  app.add_option("--max-cycles", max_cycles,
+                 "stop after this many cycles (exit 3; checked between instructions, so a run ends up to one "
+                 "instruction past it, and a halt that ends past it counts as reaching it); default 100000000")
       ->check(CLI::Validator(
           [](std::string& v) {  // CLI11 would wrap "-5" into a huge unsigned
             const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
@@ -176,6 +178,12 @@ int main(int argc, char** argv) {
   const auto& cpu = machine.cpu();
   switch (end) {
     case c30::sim::RunEnd::kHalted:
+      if (machine.cycle() > max_cycles) {  // its last instruction ended past the limit: not within it
+        std::cerr << "c30run: stopped: --max-cycles " << max_cycles << " reached: the program halted at cycle "
+                  << machine.cycle() << ", after the limit\n";
+        status = kExitCycleLimit;
+        break;
+      }
       // crt0 ends at __c30_halt; any other branch to itself with GIE = 0 (a C
       // `for (;;);`) halts too, which the user should hear about.
       if (const c30::coff::Symbol* h = file.file->find_symbol("__c30_halt");
