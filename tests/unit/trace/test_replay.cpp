@@ -62,6 +62,14 @@ Trace capture_trace(const c30::test::TempDir& dir, const c30::coff::File& fw, co
   return read_trace(dir / "run.log", {.require_sidecar = true});
 }
 
+// The trace with message `i` taken out (the log lines of the others kept).
+Trace without(const Trace& t, size_t i) {
+  Trace r = t;
+  r.messages.erase(r.messages.begin() + static_cast<std::ptrdiff_t>(i));
+  r.first_line.erase(r.first_line.begin() + static_cast<std::ptrdiff_t>(i));
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("capture records every message with its cycle and sequence", "[trace][capture]") {
@@ -227,9 +235,7 @@ TEST_CASE("one reply missing or extra is counted as such; the others still compa
   REQUIRE(t.messages[11].type == SCARA_MSG_TORQUE);
   REQUIRE(t.messages[11].words[0] == 4u);
   {  // The recording without TORQUE 4: the firmware's is one extra.
-    Trace fewer = t;
-    fewer.messages.erase(fewer.messages.begin() + 11);
-    fewer.first_line.erase(fewer.first_line.begin() + 11);
+    const Trace fewer = without(t, 11);
     const ReplayResult r = replay(fewer, fw);
     REQUIRE(r.diverged);
     CHECK(r.replies_extra == 1u);
@@ -253,9 +259,7 @@ TEST_CASE("one reply missing or extra is counted as such; the others still compa
     CHECK_THAT(r.first_divergence, Catch::Contains("missing: the firmware sent no such reply"));
   }
   {  // With a changed gain no reply is alike: they pair in order, every TORQUE differing.
-    Trace fewer = t;
-    fewer.messages.erase(fewer.messages.begin() + 11);
-    fewer.first_line.erase(fewer.first_line.begin() + 11);
+    const Trace fewer = without(t, 11);
     const ReplayResult r = replay(fewer, c30::test::build(firmware_source("2.5")));
     CHECK(r.replies_compared == 8u);
     CHECK(r.replies_extra == 1u);  // the last: nothing recorded is left for it
