@@ -144,6 +144,7 @@ struct Var {
   Loc loc;
   bool is_global = false, is_static = false, is_extern = false, is_param = false;
   bool address_taken = false;
+  bool is_register = false; // declared `register`: its address may not be taken
   bool defined = false;     // globals: has a definition in this unit
   bool has_init = false;
   Init init;

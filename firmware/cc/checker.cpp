@@ -259,6 +259,15 @@ class Checker {
     return true;
   }
 
+  // The `register` variable whose storage `n` is (itself, or a member or
+  // element of it), or null.
+  static const Node* register_base(const Node& n) {
+    if (n.kind == NK::kVar) return n.var->is_register ? &n : nullptr;
+    if ((n.kind == NK::kMember || n.kind == NK::kIndex) && n.lhs && n.lhs->type && n.lhs->type->kind != TK::kPtr)
+      return register_base(*n.lhs);
+    return nullptr;
+  }
+
   void mark_address_taken(Node& n) {
     if (n.kind == NK::kVar) n.var->address_taken = true;
     else if (n.kind == NK::kMember || n.kind == NK::kIndex) {
@@ -396,6 +405,9 @@ class Checker {
         if (l.kind == NK::kError) { e.type = pointer_to(int_type()); return; }
         if (l.kind == NK::kFuncRef) { e.type = pointer_to(l.type); return; }
         if (!is_lvalue(l)) { ctx_.error(e.loc, "lvalue required as unary '&' operand"); e.type = pointer_to(int_type()); return; }
+        if (const Node* base = register_base(l)) {
+          ctx_.error(e.loc, "address of register variable '" + base->var->name + "' requested");
+        }
         mark_address_taken(l);
         e.type = pointer_to(l.type);
         return;

@@ -19,6 +19,7 @@ struct ScopeEntry {
 struct DeclSpec {
   TypeP type;
   bool is_typedef = false, is_static = false, is_extern = false, is_interrupt = false;
+  bool is_register = false;  // no effect on code; & of such a variable is an error (C11 6.5.3.2p1)
   int vector = -1;
 };
 
@@ -176,7 +177,8 @@ class Parser {
       else if (w == "unsigned") is_unsigned = true;
       else if (w == "const") is_const = true;
       else if (w == "volatile") is_volatile = true;
-      else if (w == "restrict" || w == "register" || w == "auto" || w == "inline") {}
+      else if (w == "register") ds.is_register = true;
+      else if (w == "restrict" || w == "auto" || w == "inline") {}
       else if (w == "static") ds.is_static = true;
       else if (w == "extern") ds.is_extern = true;
       else if (w == "typedef") ds.is_typedef = true;
@@ -377,6 +379,7 @@ class Parser {
           v->type = pt;
           v->loc = ploc;
           v->is_param = true;
+          v->is_register = ds.is_register;
           params.push_back(v);
           f->params.push_back(pt);
           if (!consume(",")) break;
@@ -621,6 +624,7 @@ class Parser {
         v->type = ty;
         v->loc = at;
         v->is_static = ds.is_static;
+        v->is_register = ds.is_register;
         if (ds.is_static) {
           v->is_global = true;
           v->asm_name = static_name(name);

@@ -219,3 +219,13 @@ def test_bad_input_is_one_line_error_exit_2(run_tool, args, needle):
     assert len(err) == 1, p.stderr
     assert needle in err[0]
     assert err[0].startswith("c30float: error:")
+
+
+def test_the_separator_may_follow_a_first_value(run_tool):
+    # `--` after a first operand ended up as an operand itself ("ADDF takes 2 operands, got 3").
+    p = c30float(run_tool, "eval", "ADDF", "1.0", "--", "-inf")
+    assert p.returncode == 0 and p.stdout.startswith("result=7f:80000000"), p.stdout + p.stderr
+    p = c30float(run_tool, "eval", "FIX", "--", "-2.75")
+    assert p.returncode == 0 and p.stdout.startswith("result=0xfffffffd"), p.stdout + p.stderr
+    p = c30float(run_tool, "encode", "1.0", "--", "-inf")
+    assert p.returncode == 0 and p.stdout.split() == ["0x00000000", "0x7f800000"], p.stdout + p.stderr

@@ -129,6 +129,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // After a first positional, CLI11 passes a `--` on as a value: it is the
+  // separator wherever it stands (`c30float eval ADDF 1.0 -- -inf`).
+  std::erase(values, "--");
   c30::tools::Calculator calc(std::cout, std::cerr);
   const c30::FloatFormat format = pick_format(short_fmt, extended);
   if (*encode) return calc.encode(values, format);

@@ -51,6 +51,14 @@ TEST_CASE("diagnostics: out-of-subset constructs", "[diagnostics]") {
 
 TEST_CASE("diagnostics: C errors, several per run", "[diagnostics]") {
   CHECK(diagnostics_of("int f(void) { return y; }") == "t.c:1:22: error: 'y' undeclared\n");
+  // C11 6.5.3.2p1: no & of a register variable (it was accepted silently), nor of its elements.
+  CHECK(diagnostics_of("int f(void) { register int r = 1; int *p = &r; return *p; }") ==
+        "t.c:1:44: error: address of register variable 'r' requested\n");
+  CHECK(diagnostics_of("int f(register int a) { return *&a; }") ==
+        "t.c:1:33: error: address of register variable 'a' requested\n");
+  CHECK(diagnostics_of("struct s { int v[2]; }; int f(void) { register struct s x; x.v[0] = 1; return *&x.v[1]; }") ==
+        "t.c:1:80: error: address of register variable 'x' requested\n");
+  CHECK(diagnostics_of("int f(void) { register int r = 1; return r + 1; }").empty());
   CHECK(diagnostics_of("int f(void) { int a; a = q; b = 2; return a; }") ==
         "t.c:1:26: error: 'q' undeclared\nt.c:1:29: error: 'b' undeclared\n");
   CHECK(diagnostics_of("int f(void) { return g(1); }") == "t.c:1:22: error: implicit declaration of function 'g'\n");
