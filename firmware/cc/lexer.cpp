@@ -442,7 +442,15 @@ class Lexer {
     t.is_long_long = ll;
     // C: a decimal constant too big for int is long (here: 32 bits, so unsigned);
     // a hex/octal one that does not fit int is unsigned.
-    if (v > 0x7FFFFFFFull) t.is_unsigned = true;
+    if (v > 0x7FFFFFFFull) {
+      // C99 would make it a long long, which c30cc does not have: say so, as
+      // `-2147483648 < 0` is then false (GCC warns the same way).
+      if (base == 10 && !u) {
+        ctx_.warning(t.loc, "decimal constant " + body + " does not fit in int or long (32 bits): it is unsigned here, "
+                            "so -" + body + " is unsigned too (write " + body + "u, or (-2147483647 - 1) for INT_MIN)");
+      }
+      t.is_unsigned = true;
+    }
     push(std::move(t));
   }
 

@@ -175,7 +175,7 @@ int gen_main(void) {
 
 int main(void) {
   unsigned *p;
-  if (gen_main() != -2147483648) return 1;
+  if (gen_main() != (-2147483647 - 1)) return 1;
   p = (unsigned *)&gi0;
   if (p[0] != 0xE355BACBu) return 2;
   p = (unsigned *)&gi1;

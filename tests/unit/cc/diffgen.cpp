@@ -950,7 +950,9 @@ std::string frozen_test(const Generated& g, const Expected& want) {
   std::string s = "/* A frozen differential-test program (seed " + std::to_string(g.seed) +
                   "): tests/unit/cc/diffgen.cpp generated it and its oracle computed\n"
                   "   the words main checks; they are the same at -O0 and -O1. */\n" + g.source;
-  s += "\nint main(void) {\n  unsigned *p;\n  if (gen_main() != " + std::to_string(want.exit_code) + ") return 1;\n";
+  // INT_MIN written as C can: 2147483648 is no int constant (c30cc warns).
+  const std::string code = want.exit_code == INT32_MIN ? "(-2147483647 - 1)" : std::to_string(want.exit_code);
+  s += "\nint main(void) {\n  unsigned *p;\n  if (gen_main() != " + code + ") return 1;\n";
   int check = 1;
   for (size_t i = 0; i < g.watched.size(); ++i) {
     const std::string name = g.watched[i].first.substr(1);

@@ -59,6 +59,11 @@ TEST_CASE("diagnostics: C errors, several per run", "[diagnostics]") {
   CHECK(diagnostics_of("struct s { int v[2]; }; int f(void) { register struct s x; x.v[0] = 1; return *&x.v[1]; }") ==
         "t.c:1:80: error: address of register variable 'x' requested\n");
   CHECK(diagnostics_of("int f(void) { register int r = 1; return r + 1; }").empty());
+  // A decimal constant over INT_MAX is unsigned here (no long long): said, since C99 code expects otherwise.
+  CHECK(diagnostics_of("int f(void) { return -2147483648 < 0; }") ==
+        "t.c:1:23: warning: decimal constant 2147483648 does not fit in int or long (32 bits): it is unsigned here, so "
+        "-2147483648 is unsigned too (write 2147483648u, or (-2147483647 - 1) for INT_MIN)\n");
+  CHECK(diagnostics_of("unsigned a = 2147483648u, b = 0x80000000; int c = -2147483647 - 1;").empty());
   CHECK(diagnostics_of("int f(void) { int a; a = q; b = 2; return a; }") ==
         "t.c:1:26: error: 'q' undeclared\nt.c:1:29: error: 'b' undeclared\n");
   CHECK(diagnostics_of("int f(void) { return g(1); }") == "t.c:1:22: error: implicit declaration of function 'g'\n");
