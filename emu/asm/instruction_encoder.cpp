@@ -284,7 +284,8 @@ class Converter {
         const c30::Encoded e = c30::encode_short(value);
         if (e.overflow || e.underflow || e.nan) {
           return value_error(op, "short float immediate '" + op.text +
-                                     "' is out of range: the exponent must be -7..+7 (magnitude 0.0078125..255.9375, or 0)");
+                                     "' is out of range: the exponent must be -7..+7 (magnitude 0.0078125..255.9375, which values from "
+                                     "0.00390625 round to, or 0)");
         }
         out = isa::immediate_operand(static_cast<uint16_t>(e.word));
         return true;

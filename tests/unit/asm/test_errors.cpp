@@ -76,9 +76,9 @@ TEST_CASE("each error class: message and location", "[asm][errors]") {
       {" ldi -32769,r0", "test.asm:1:6: error: immediate -32769 is out of range for LDI's source (signed: -32768..65535)"},
       {" and -1,r0", "test.asm:1:6: error: immediate -1 is out of range for AND's source (unsigned: 0..65535)"},
       {" addf 300.0,r0", "test.asm:1:7: error: short float immediate '300.0' is out of range: the exponent must be -7..+7 "
-                         "(magnitude 0.0078125..255.9375, or 0)"},
+                         "(magnitude 0.0078125..255.9375, which values from 0.00390625 round to, or 0)"},
       {" addf 0.001,r0", "test.asm:1:7: error: short float immediate '0.001' is out of range: the exponent must be -7..+7 "
-                         "(magnitude 0.0078125..255.9375, or 0)"},
+                         "(magnitude 0.0078125..255.9375, which values from 0.00390625 round to, or 0)"},
       {" ldi 1.5,r0", "test.asm:1:6: error: expected an integer immediate for LDI's source, got '1.5'"},
       {" ldi *+ar0(256),r0", "test.asm:1:12: error: displacement 256 in '*+ar0(256)' is outside 0-255"},
       {" addi3 *+ar0(2),r1,r2", "test.asm:1:14: error: 3-operand and parallel instructions allow only displacement 0 or 1 "
