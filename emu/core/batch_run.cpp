@@ -27,6 +27,32 @@ constexpr uint32_t kInterruptMask = 0x7FF;
                   p.address_registers, p.decode_write_mask);
 }
 
+// The record of a plain run's instruction after its first (run_batch): a
+// plain instruction leaves the fields its run's first begin_timed_record()
+// set alike for all (no interrupt entry, wait, branch or bus-control write:
+// whatever would set one sets attention_ and ends the run), so only the
+// fields that differ per instruction are written, and of those the ones the
+// memo's key does not read (TimingKey::known_head) wait for
+// complete_plain_record().
+[[gnu::always_inline]] inline void Cpu::begin_plain_record(const Predecoded& p, uint32_t pc) {
+  refresh_fetch_timing(p, pc);
+  info_.pc = pc;  // handlers read it (Cpu::pc())
+  info_.access_key = 0;
+  info_.registers_written = 0;
+  info_.decode_writes = p.decode_write_mask;
+  info_.address_registers_used = p.address_registers;
+  info_.access_count = 0;
+}
+
+// The rest of begin_plain_record()'s record: before anything but the memo
+// reads it (PipelineModel::retire, last_step()).
+[[gnu::always_inline]] inline void Cpu::complete_plain_record(const Predecoded& p) {
+  info_.word = p.word;
+  info_.row = p.decoded.row;
+  info_.fetch_where = p.fetch_where;
+  info_.key_word_head = TimingKey::batch_head(p.key_word_head, true);
+}
+
 // Executes a record the batch has checked (no interrupt, interlock or
 // special case applies), recorded for the pipeline model in cycle mode.
 template <bool kTimed>
@@ -38,6 +64,11 @@ template <bool kTimed>
     info_.word = p.word;
     info_.row = p.decoded.row;
   }
+  run_checked(p, pc);
+}
+
+// execute_checked() after the record.
+[[gnu::always_inline]] inline void Cpu::run_checked(const Predecoded& p, uint32_t pc) {
   repeat_pending_ = false;
   next_pc_ = (pc + 1) & kLow24;
   jumped_ = false;
@@ -139,13 +170,21 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       // one is the store's neighbour, checked as fast_lookup() checks a hint,
       // and the state stays plain until one sets attention_.
       uint32_t at = pc;
+      bool first = true;
       for (;;) {
         const uint32_t st_at_fetch = s_.st;
-        execute_checked<kTimed>(*p, at, true);
+        if (!kTimed || first) {
+          execute_checked<kTimed>(*p, at, true);
+          first = false;
+        } else {
+          begin_plain_record(*p, at);
+          run_checked(*p, at);
+        }
         ++cycle_;  // base_cycles(kSingleCycle)
         ++instructions_;
         if (attention_) {  // the general finish: faults, and ST, RS, RE or RC may have changed
           plain = false;
+          if constexpr (kTimed) complete_plain_record(*p);
           if (bus_.has_faults()) report_bus_faults();
           finish_instruction(next_pc_);
           if constexpr (kTimed) time_step(*model, st_at_fetch);
@@ -154,7 +193,17 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
         }
         s_.pc = next_pc_;
         // No attention_: ST was not written, so no cache clear is pending (time_step()).
-        if constexpr (kTimed) cycle_ = model->retire(info_, st_at_fetch);
+        if constexpr (kTimed) {
+          const TimingKey key =
+              TimingKey::known_head(TimingKey::batch_head(p->key_word_head, true), st_at_fetch, info_.access_count,
+                                    info_.access_key, info_.address_registers_used, info_.registers_written);
+          if (model->replay_known(key)) [[likely]] {
+            cycle_ = model->now();
+          } else {
+            complete_plain_record(*p);
+            cycle_ = model->retire(info_, st_at_fetch);
+          }
+        }
         if (cycle_ >= limit || peripheral_touched_) break;
         const Predecoded* next = sequential_neighbour(*p);
         if (!next) break;
@@ -165,6 +214,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
         p = next;
         at = s_.pc;
       }
+      if constexpr (kTimed) complete_plain_record(*p);  // last_step() of the run's last instruction
       if (following) {
         jump_from_ = nullptr;  // no hint needed: the next iteration takes `following`
       } else {

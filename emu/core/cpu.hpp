@@ -377,8 +377,11 @@ class Cpu {
   template <bool kTimed>
   StopReason run_batch(uint64_t limit, PipelineModel* model);  // batch_run.cpp
   void begin_timed_record(const Predecoded& p, uint32_t pc, bool fetched);
+  void begin_plain_record(const Predecoded& p, uint32_t pc);
+  void complete_plain_record(const Predecoded& p);
   template <bool kTimed>
   void execute_checked(const Predecoded& p, uint32_t pc, bool fetched);
+  void run_checked(const Predecoded& p, uint32_t pc);
   void time_step(PipelineModel& model, uint32_t st_at_fetch);
   // The record of the next PC when the last instruction went on sequentially
   // or repeated itself (saves the page lookup); checked like any record.

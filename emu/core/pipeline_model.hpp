@@ -65,6 +65,17 @@ class PipelineModel {
     }
     return retire_slow(step, st_at_fetch);
   }
+  // retire() for a step the memo knows by `key` (TimingKey::known_head),
+  // without reading its StepInfo: true, and now() is its completion. false
+  // (the memo is not replaying, or the path leaves it here) changes nothing:
+  // the caller then retires the step with its whole StepInfo.
+  bool replay_known(const TimingKey& key) {
+    if (memo_state_ != MemoState::kReplay) return false;
+    const uint32_t next = memo_.child(memo_node_, key);
+    if (next == TimingMemo::kNone) return false;
+    replay(next);
+    return true;
+  }
   // Accounts only the interrupt entry of a step that stopped after it (a
   // breakpoint on the handler); the handler's first instruction retires in the
   // next step. entry + that instruction time exactly as retire() does both.

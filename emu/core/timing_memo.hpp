@@ -74,6 +74,20 @@ struct TimingKey {
   static uint64_t batch_head(uint64_t record_head, bool fetched) {
     return record_head | (uint64_t{fetched} << kFetchedBit);
   }
+  // The key of a step with a known word head (batch_head()) from its own
+  // parts: of() for a step without an interrupt entry, a wait or a
+  // bus-control write. A cycle-mode batch keys the steps of a plain run with
+  // it (an instruction that waits or writes a bus-control register ends the
+  // run first), without assembling their whole StepInfo.
+  static TimingKey known_head(uint64_t batch_head, uint32_t st, uint8_t access_count, uint64_t access_key,
+                              uint32_t address_registers_used, uint32_t registers_written) {
+    TimingKey key;
+    key.head = (batch_head & ~kWordHeadKnown) | (uint64_t{access_count} << kAccessCountShift) |
+               (uint64_t{st & kCacheBits} << (kCacheBitsAt - 10));
+    key.accesses = access_key;
+    key.registers = (uint64_t{address_registers_used} << 32) | registers_written;
+    return key;
+  }
   // The step info account() would see (the inverse of of(), up to the fields
   // account() does not read): how the model is re-run over a remembered path.
   StepInfo step_info(const isa::InstructionRow* row) const;
@@ -95,19 +109,13 @@ inline bool TimingKey::of(const StepInfo& step, uint32_t st, TimingKey& key) {
   static_assert(static_cast<size_t>(Resource::kNone) < 16 && std::tuple_size_v<decltype(step.accesses)> == 4);
   // A bus-control write is not covered (StepInfo::bus_control_write).
   if (step.wait_cycles != 0 || step.bus_control_write) return false;
-  uint64_t head;
-  if (step.key_word_head & kWordHeadKnown) [[likely]] {  // batch_head(): fetched included, no interrupt entry
-    head = step.key_word_head & ~kWordHeadKnown;
-  } else {
+  uint64_t head = step.key_word_head;
+  if (!(head & kWordHeadKnown)) [[unlikely]] {  // not batch_head(): built here, with any interrupt entry
     head = word_head(step.pc, step.row, step.fetch_where) | (uint64_t{step.fetched} << kFetchedBit) |
            (uint64_t{step.interrupt_taken} << kInterruptBit) |
            (uint64_t{step.interrupt_accesses} << kInterruptAccessesShift);
   }
-  head |= uint64_t{step.access_count} << kAccessCountShift;
-  head |= uint64_t{st & kCacheBits} << (kCacheBitsAt - 10);
-  key.head = head;
-  key.accesses = step.access_key;
-  key.registers = (uint64_t{step.address_registers_used} << 32) | step.registers_written;
+  key = known_head(head, st, step.access_count, step.access_key, step.address_registers_used, step.registers_written);
   return true;
 }
 

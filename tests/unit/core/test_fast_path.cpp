@@ -28,10 +28,13 @@ struct Snapshot {
   uint64_t cycle, instructions;
   std::vector<uint32_t> memory;  // internal RAM, then external words 0..0xFFF
   uint64_t stalls, cache_hits, cache_misses;
+  uint32_t last_pc, last_word;  // last_step(): what a batch keeps of its last instruction
+  const c30::isa::InstructionRow* last_row;
 };
 
 Snapshot snapshot(Machine& m, RunEnd end) {
-  Snapshot s{end, m.cpu().state(), m.cycle(), m.cpu().instructions(), {}, 0, 0, 0};
+  const c30::core::StepInfo& last = m.cpu().last_step();
+  Snapshot s{end, m.cpu().state(), m.cycle(), m.cpu().instructions(), {}, 0, 0, 0, last.pc, last.word, last.row};
   for (uint32_t a = c30::core::Bus::kRam0; a < c30::core::Bus::kRam0 + 2 * c30::core::Bus::kRamWords; ++a) {
     s.memory.push_back(m.bus().peek(a));
   }
@@ -51,12 +54,15 @@ void check_same(const Snapshot& fast, const Snapshot& observed) {
   CHECK(fast.stalls == observed.stalls);
   CHECK(fast.cache_hits == observed.cache_hits);
   CHECK(fast.cache_misses == observed.cache_misses);
+  CHECK(fast.last_pc == observed.last_pc);
+  CHECK(fast.last_word == observed.last_word);
+  CHECK(fast.last_row == observed.last_row);
 }
 
 // Runs `prepare`d machines to each of `stops` (and stops early if the program
 // ends), one unobserved and one observed, comparing after every stop.
 template <typename Prepare>
-void compare_paths(Mode mode, Prepare prepare, std::initializer_list<uint64_t> stops) {
+void compare_paths(Mode mode, Prepare prepare, const std::vector<uint64_t>& stops) {
   MachineConfig cfg;
   cfg.mode = mode;
   Machine fast(cfg), observed(cfg);
@@ -74,7 +80,7 @@ void compare_paths(Mode mode, Prepare prepare, std::initializer_list<uint64_t> s
   CHECK(seen > 0);
 }
 
-void compare_source(const std::string& source, std::initializer_list<uint64_t> stops,
+void compare_source(const std::string& source, const std::vector<uint64_t>& stops,
                     const char* map = c30::test::kRamMap) {
   const c30::coff::File exe = c30::test::build(source, map);
   for (Mode mode : {Mode::kFunctional, Mode::kCycle}) {
@@ -157,6 +163,52 @@ TEST_CASE("fast and observed runs agree on every test program", "[core][fast]") 
 
 TEST_CASE("fast and observed runs agree with timer interrupts and peripheral accesses", "[core][fast]") {
   compare_source(kBusyProgram, {1, 17, 100, 1000, 4321, 20'000, 100'000});
+}
+
+TEST_CASE("a batch that stops inside a run of single-cycle instructions keeps the last one as last_step()", "[core][fast]") {
+  // A timer wakes the program from IDLE every 100 cycles into straight code
+  // with a different word at every address (in cycle mode the timing memo
+  // answers for it from the second wake on), stopped every 2, 3, 4 and 5
+  // cycles through a late period each, so that a batch runs a few of them
+  // and ends anywhere in the run: the batch's last_step() (pc, word, row) is
+  // the observed run's (check_same).
+  std::vector<uint64_t> late_wake = {900};
+  for (uint64_t every = 2; every <= 5; ++every) {
+    for (uint64_t c = 1000 + 200 * every; c <= 1100 + 200 * every; c += every) late_wake.push_back(c);
+  }
+  compare_source(R"(
+        .sect ".vectors"
+        .word start
+        .space 8
+        .word tick               ; TINT0 at vector 9
+        .text
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   @t0, ar0
+        ldi   99, r0
+        sti   r0, *+ar0(8)       ; period
+        ldi   2C0h, r0           ; CLKSRC | HLD | GO
+        sti   r0, *ar0
+        ldi   100h, ie           ; ETINT0
+        or    2000h, st
+wait:   idle
+        br    wait
+tick:   ldi   1, r0
+        addi  2, r0
+        ldi   3, r1
+        mpyi  r0, r1
+        subi  4, r1
+        lsh   1, r1
+        ldi   r1, r2
+        xor   r0, r2
+        addi  5, r3
+        and   7, r2
+        or    8, r3
+        ldi   r3, r4
+        reti
+stk:    .word 0809f00h
+t0:     .word 0808020h
+)", late_wake);
 }
 
 TEST_CASE("fast and observed runs agree on external code with the cache", "[core][fast]") {
