@@ -199,12 +199,17 @@ class Cpu {
 
   // ---- used by the instruction handlers (emu/core/handlers/) ----
   // Internal RAM inline (no wait states, no devices); the rest through the bus.
-  uint32_t read_data(uint32_t address) {
+  // (The internal-RAM case inline in every handler, the rest out of line:
+  // a call per access cost ~10 % of the lab's emulated accesses, callgrind.)
+  [[gnu::always_inline]] uint32_t read_data(uint32_t address) {
     address &= 0x00FFFFFFu;
     if (const uint32_t* ram = bus_.internal_ram(address)) {
       record_access(address, *ram, false, {Bus::ram_block(address), 0});
       return *ram;
     }
+    return read_outside_ram(address);
+  }
+  [[gnu::noinline]] uint32_t read_outside_ram(uint32_t address) {
     Access where;
     if (const uint32_t* w = bus_.plain_external(address, where)) {  // plain memory: no side effects either
       record_access(address, *w, false, where);
@@ -216,13 +221,16 @@ class Cpu {
     }
     return read_bus(address);
   }
-  void write_data(uint32_t address, uint32_t value) {
+  [[gnu::always_inline]] void write_data(uint32_t address, uint32_t value) {
     address &= 0x00FFFFFFu;
     if (uint32_t* ram = bus_.internal_ram(address)) {
       *ram = value;
       record_access(address, value, true, {Bus::ram_block(address), 0});
       return;
     }
+    write_outside_ram(address, value);
+  }
+  [[gnu::noinline]] void write_outside_ram(uint32_t address, uint32_t value) {
     Access where;
     if (uint32_t* w = bus_.plain_external(address, where)) {
       *w = value;
