@@ -137,10 +137,11 @@ template <bool kTimed>
 StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
   stop_ = StopReason::kNone;
   if (bus_.map_version() != store_map_version_) invalidate_decode_cache();
-  // `plain`: known not idle, no pin asserted, no interrupt GIE would take, no
-  // delay slots, RM clear. A single-cycle instruction cannot change that
-  // without setting attention_ (it neither branches nor repeats), so a run
-  // of them skips the checks below.
+  // `plain`: known not idle, no pin asserted, no interrupt GIE would take, RM
+  // clear. A single-cycle instruction cannot change that without setting
+  // attention_ (it neither branches nor repeats), so a run of them skips the
+  // checks below. (A run may fill a delayed branch's slots: it counts them
+  // down as finish_instruction() does and follows the branch after the last.)
   bool plain = false;
   // The record at s_.pc when a plain run ended at one it may not run itself
   // (a branch, say), already checked: the next iteration needs no lookup.
@@ -156,7 +157,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
     const Predecoded* p = nullptr;
     if (!plain) {
       const bool may_interrupt = pin_mask_ != 0 || ((s_.st & st::kGIE) && (s_.if_ & s_.ie & kInterruptMask));
-      plain = !idle_ && !may_interrupt && delay_slots_ == 0 && !(s_.st & st::kRM);
+      plain = !idle_ && !may_interrupt && !(s_.st & st::kRM);
       attention_ = false;
       // An RPTS iteration the tight loop did not run (memory changed under
       // the loop, say) goes through step(), which holds the word.
@@ -204,6 +205,12 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
             cycle_ = model->retire(info_, st_at_fetch);
           }
         }
+        if (delay_slots_ != 0 && --delay_slots_ == 0 && delay_taken_) {  // the last slot: the branch (finish_instruction())
+          s_.pc = delay_target_;
+          jumped_ = true;
+          if constexpr (kTimed) info_.took_branch = true;  // (the run ends here: no later record keeps it)
+          break;
+        }
         if (cycle_ >= limit || peripheral_touched_) break;
         const Predecoded* next = sequential_neighbour(*p);
         if (!next) break;
@@ -249,7 +256,15 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       if constexpr (kTimed) info_.took_branch = jumped_;
       s_.pc = next_pc_;
     }
-    if constexpr (kTimed) time_step(*model, st_at_fetch);
+    if constexpr (kTimed) {  // time_step(), with the memo's answer inline
+      TimingKey key;
+      if (take_cache_clear()) model->clear_cache();
+      if (TimingKey::of(info_, st_at_fetch, key) && model->replay_known(key)) [[likely]] {
+        cycle_ = model->now();
+      } else {
+        cycle_ = model->retire(info_, st_at_fetch);
+      }
+    }
     if (stop_ != StopReason::kNone) return stop_;
     if (halted) return StopReason::kHalted;
     set_hint(*p, pc);
