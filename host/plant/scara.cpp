@@ -81,10 +81,19 @@ Matrix4d coriolis_matrix(const ScaraModel& model, const Vector4d& q, const Vecto
   return C;
 }
 
-Vector4d coriolis(const ScaraModel& model, const Vector4d& q, const Vector4d& qd) {
+namespace {
+
+// C(q, q') q' from sin q2 (coriolis(), forward_dynamics()).
+Vector4d coriolis_at(const ScaraModel& model, double s2, const Vector4d& qd) {
   // V112 q1'q2' + V122 q2'² and V211 q1'² (§1.2.2), the product C q'.
-  const double h = coriolis_coefficient(model) * std::sin(q[1]);
+  const double h = coriolis_coefficient(model) * s2;
   return Vector4d(-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0], 0.0, 0.0);
+}
+
+}  // namespace
+
+Vector4d coriolis(const ScaraModel& model, const Vector4d& q, const Vector4d& qd) {
+  return coriolis_at(model, std::sin(q[1]), qd);
 }
 
 Vector4d gravity(const ScaraModel& model, const Vector4d& /*q*/) {
@@ -120,7 +129,9 @@ Vector4d inverse_dynamics(const ScaraModel& model, const Vector4d& q, const Vect
 
 Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector4d& q,
                           const Vector4d& qd, const Vector4d& tau) {
-  const MassEntries e = mass_entries(model, std::cos(q[1]));
+  // Both of q2 here, side by side: the compiler makes them one sincos call.
+  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+  const MassEntries e = mass_entries(model, c2);
   Matrix4d& M = data.M;  // only the structurally non-zero entries are written
   M(0, 0) = e.m11;
   M(0, 1) = M(1, 0) = e.m12;
@@ -128,7 +139,7 @@ Vector4d forward_dynamics(const ScaraModel& model, ScaraData& data, const Vector
   M(2, 2) = e.m33;
   M(0, 3) = M(3, 0) = M(1, 3) = M(3, 1) = e.m14;
   M(3, 3) = e.m44;
-  data.bias = coriolis(model, q, qd) + gravity(model, q) + friction(model, qd);
+  data.bias = coriolis_at(model, s2, qd) + gravity(model, q) + friction(model, qd);
   const Vector4d b = tau - data.bias;
 
   // M q'' = b by symmetric Gaussian elimination on M's zeros (M13 = M23 = M34 =

@@ -34,23 +34,49 @@ int substeps_per_sample(const StepperConfig& config) {
   return static_cast<int>(n);
 }
 
+namespace {
+
+// One step of `method` for a state laid out [q; q'; ...] (semi-implicit Euler
+// needs the four positions first).
+template <int N, class F>
+VectorNd<N> step_with(Method method, F&& f, const VectorNd<N>& x, double h) {
+  switch (method) {
+    case Method::kRk4: return rk4_step<N>(f, 0.0, x, h);
+    case Method::kSemiImplicitEuler: return semi_implicit_euler_step<4, N>(f, 0.0, x, h);
+    case Method::kExplicitEuler: return explicit_euler_step<N>(f, 0.0, x, h);
+  }
+  throw std::invalid_argument("integrate_step: unknown method");
+}
+
+}  // namespace
+
 void integrate_step(const plant::ScaraModel& model, const plant::DriveModel& drive,
                     plant::ScaraData& data, PlantState& state, const Vector4d& command,
                     double h, Method method) {
+  if (drive.mode == plant::DriveMode::kIdealCurrent) {
+    // The currents are the command's, not a state (di/dt = 0): only [q; q']
+    // is integrated, element for element as the whole vector would be.
+    using Mechanical = VectorNd<8>;
+    auto f = [&](double /*t*/, const Mechanical& x) {
+      Mechanical dx;
+      dx.head<4>() = x.tail<4>();
+      dx.tail<4>() = plant::forward_dynamics(model, data, x.head<4>(), x.tail<4>(), command);
+      return dx;
+    };
+    Mechanical x;
+    x << state.q, state.qd;
+    const Mechanical next = step_with<8>(method, f, x, h);
+    state.q = next.head<4>();
+    state.qd = next.tail<4>();
+    return;
+  }
   auto f = [&](double /*t*/, const PlantVector& x) {
     const plant::PlantDerivative d = plant::plant_derivative(model, drive, data, unpack(x), command);
     PlantVector dx;
     dx << d.qd, d.qdd, d.di;
     return dx;
   };
-  const PlantVector x = pack(state);
-  switch (method) {
-    case Method::kRk4: state = unpack(rk4_step<12>(f, 0.0, x, h)); return;
-    case Method::kSemiImplicitEuler:
-      state = unpack(semi_implicit_euler_step<4, 12>(f, 0.0, x, h));
-      return;
-    case Method::kExplicitEuler: state = unpack(explicit_euler_step<12>(f, 0.0, x, h)); return;
-  }
+  state = unpack(step_with<12>(method, f, pack(state), h));
 }
 
 void integrate_held(const plant::ScaraModel& model, const plant::DriveModel& drive,
