@@ -166,10 +166,11 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
       p = following ? following : fast_lookup(pc);
       following = nullptr;
     }
-    if (plain && p && p->runs_plain) {
+    if (plain && p && p->runs_plain && !peripheral_touched_) {
       // A run of single-cycle records in sequence: none branches, so the next
       // one is the store's neighbour, checked as fast_lookup() checks a hint,
-      // and the state stays plain until one sets attention_.
+      // and the state stays plain until one sets attention_ (as whatever
+      // touches a peripheral does: the run need not test that flag).
       uint32_t at = pc;
       bool first = true;
       for (;;) {
@@ -211,7 +212,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
           if constexpr (kTimed) info_.took_branch = true;  // (the run ends here: no later record keeps it)
           break;
         }
-        if (cycle_ >= limit || peripheral_touched_) break;
+        if (cycle_ >= limit) break;
         const Predecoded* next = sequential_neighbour(*p);
         if (!next) break;
         if (!next->runs_plain) {
