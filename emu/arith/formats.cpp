@@ -30,16 +30,36 @@ double short_to_double(uint16_t word) { return to_double(from_short(word)); }
 
 namespace {
 
-// A format described by its fraction width and exponent range (zero = min_exp - 1).
+// A format described by its fraction width and exponent range (zero = min_exp - 1),
+// with the doubles round_to() needs of it (exact: powers of two and their
+// neighbours), so that a conversion calls no ldexp for them.
 struct FormatSpec {
   int fraction_bits;
   int min_exp;  // least exponent of a non-zero value
   int max_exp;
+  double least_positive;  // 2^min_exp
+  double least_negative;  // the magnitude of the negative value nearest 0: (1 + 2^-fraction_bits) * 2^min_exp
+  double fraction_scale;  // 2^(fraction_bits + 1)
 };
 
-constexpr FormatSpec kShortSpec{11, -7, 7};
-constexpr FormatSpec kSingleSpec{23, -127, 127};
-constexpr FormatSpec kExtendedSpec{31, -127, 127};
+// 2^e, exactly (every step is a power of two well inside the double range).
+constexpr double pow2(int e) {
+  double r = 1.0;
+  for (; e > 0; --e) r *= 2.0;
+  for (; e < 0; ++e) r /= 2.0;
+  return r;
+}
+
+constexpr FormatSpec spec(int fraction_bits, int min_exp, int max_exp) {
+  return {fraction_bits, min_exp, max_exp, pow2(min_exp), (1.0 + pow2(-fraction_bits)) * pow2(min_exp),
+          pow2(fraction_bits + 1)};
+}
+
+constexpr FormatSpec kShortSpec = spec(11, -7, 7);
+constexpr FormatSpec kSingleSpec = spec(23, -127, 127);
+constexpr FormatSpec kExtendedSpec = spec(31, -127, 127);
+static_assert(kSingleSpec.least_positive == 0x1p-127 && kSingleSpec.least_negative == 0x1.000002p-127 &&
+              kShortSpec.fraction_scale == 0x1p12);
 
 // The value as an extended register value with the format's fraction width
 // (the low 31 - fraction_bits mantissa bits are zero).
@@ -69,8 +89,7 @@ Rounded round_to(double v, const FormatSpec& f) {
   // exponent min_exp - 1) the nearest value is that least one or zero; a tie
   // goes away from zero, as everywhere.
   const auto one = static_cast<uint64_t>(1) << f.fraction_bits;
-  const double least = negative ? std::ldexp(1.0 + std::ldexp(1.0, -f.fraction_bits), f.min_exp)
-                                : std::ldexp(1.0, f.min_exp);
+  const double least = negative ? f.least_negative : f.least_positive;
   if (std::fabs(v) < least) {
     if (std::fabs(v) < least / 2) return {kZero, true, false, true, false};
     return {negative ? make(f.min_exp, true, static_cast<uint32_t>(one - 1), f.fraction_bits)
@@ -82,7 +101,7 @@ Rounded round_to(double v, const FormatSpec& f) {
   int e2 = 0;
   const double fr = std::frexp(std::fabs(v), &e2);  // fr in [0.5, 1)
   int e = e2 - 1;
-  const double scaled = std::ldexp(fr, f.fraction_bits + 1);  // exact: a power-of-two scaling
+  const double scaled = fr * f.fraction_scale;  // exact: a power-of-two scaling
   double q = std::floor(scaled);
   const bool inexact = q != scaled;
   if (scaled - q >= 0.5) q += 1.0;
