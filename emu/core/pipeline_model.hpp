@@ -201,7 +201,7 @@ class PipelineModel {
     // Only what is read before the segment ends or rebuild() restores the
     // rest: the completion (now(), idle_until()'s test); settled(),
     // last_stalls() and the statistics read the node itself (sync_stats).
-    last_.done = memo_wake_ + memo_[node].done;
+    last_.done = memo_wake_ + memo_.done(node);
     memo_node_ = node;
     ++memo_counts_.replayed;
   }

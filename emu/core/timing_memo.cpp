@@ -40,6 +40,7 @@ uint32_t TimingMemo::root(const InstructionCache& cache) {
   if (roots_.size() >= kMaxRoots || full()) return kNone;
   const auto node = static_cast<uint32_t>(nodes_.size());
   nodes_.emplace_back().cache = cache;  // a root's "cache after it" is the start state
+  links_.emplace_back();
   roots_.emplace_back(cache, node);
   return node;
 }
@@ -47,11 +48,9 @@ uint32_t TimingMemo::root(const InstructionCache& cache) {
 uint32_t TimingMemo::add(uint32_t parent, const Node& node) {
   const auto index = static_cast<uint32_t>(nodes_.size());
   nodes_.push_back(node);
-  Node& n = nodes_.back();
-  n.parent = parent;
-  n.first_child = kNone;
-  n.next_sibling = nodes_[parent].first_child;
-  nodes_[parent].first_child = index;
+  nodes_.back().parent = parent;
+  links_.push_back({node.key, kNone, links_[parent].first_child, node.done});
+  links_[parent].first_child = index;
   return index;
 }
 

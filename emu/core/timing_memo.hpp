@@ -131,7 +131,7 @@ class TimingMemo {
   struct Node {
     TimingKey key;
     const isa::InstructionRow* row = nullptr;
-    uint32_t parent = kNone, first_child = kNone, next_sibling = kNone;
+    uint32_t parent = kNone;
     // What the model answered, relative to the segment's wake cycle: its
     // decode and completion, and the fetch barrier after it.
     uint32_t decode = 0, done = 0, barrier = 0;
@@ -146,6 +146,7 @@ class TimingMemo {
 
   void clear() {
     nodes_.clear();
+    links_.clear();
     roots_.clear();
   }
   bool full() const { return nodes_.size() >= kMaxNodes; }
@@ -153,21 +154,31 @@ class TimingMemo {
   uint32_t root(const InstructionCache& cache);
   // The child of `parent` with `key`, or kNone.
   uint32_t child(uint32_t parent, const TimingKey& key) const {
-    for (uint32_t c = nodes_[parent].first_child; c != kNone; c = nodes_[c].next_sibling) {
-      if (nodes_[c].key == key) return c;
+    for (uint32_t c = links_[parent].first_child; c != kNone; c = links_[c].next_sibling) {
+      if (links_[c].key == key) return c;
     }
     return kNone;
   }
+  // A node's completion (Node::done), as a replay reads it.
+  uint32_t done(uint32_t i) const { return links_[i].done; }
   // Adds a child to `parent` (the caller checked full() and child()).
   uint32_t add(uint32_t parent, const Node& node);
-  Node& operator[](uint32_t i) { return nodes_[i]; }
   const Node& operator[](uint32_t i) const { return nodes_[i]; }
   // The nodes from the root's first instruction down to `node`, in order.
   std::vector<uint32_t> path_to(uint32_t node) const;
   size_t size() const { return nodes_.size(); }
 
  private:
+  // What a replay reads of every node it passes (child(), done()), apart from
+  // the rest: 40 bytes a node, so that a segment's path of a few hundred
+  // instructions stays in the first-level cache and in address order.
+  struct Link {
+    TimingKey key;
+    uint32_t first_child = kNone, next_sibling = kNone;
+    uint32_t done = 0;
+  };
   std::vector<Node> nodes_;
+  std::vector<Link> links_;  // links_[i] belongs to nodes_[i]
   std::vector<std::pair<InstructionCache, uint32_t>> roots_;
 };
 
