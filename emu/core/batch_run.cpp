@@ -29,10 +29,12 @@ constexpr uint32_t kInterruptMask = 0x7FF;
 
 // The record of a plain run's instruction after its first (run_batch): a
 // plain instruction leaves the fields its run's first begin_timed_record()
-// set alike for all (no interrupt entry, wait, branch or bus-control write:
-// whatever would set one sets attention_ and ends the run), so only the
-// fields that differ per instruction are written, and of those the ones the
-// memo's key does not read (TimingKey::known_head) wait for
+// set alike for all (no interrupt entry, wait or bus-control write: whatever
+// would set one sets attention_ and ends the run; the branch after a delayed
+// branch's last slot sets took_branch and ends the run itself), so only the
+// fields that differ per instruction are written. Of those, the ones the
+// memo's key takes from the record rather than from the step (word, row,
+// fetch timing and key head: TimingKey::known_head) wait for
 // complete_plain_record().
 [[gnu::always_inline]] inline void Cpu::begin_plain_record(const Predecoded& p, uint32_t pc) {
   refresh_fetch_timing(p, pc);
@@ -209,7 +211,7 @@ StopReason Cpu::run_batch(uint64_t limit, PipelineModel* model) {
         if (delay_slots_ != 0 && --delay_slots_ == 0 && delay_taken_) {  // the last slot: the branch (finish_instruction())
           s_.pc = delay_target_;
           jumped_ = true;
-          if constexpr (kTimed) info_.took_branch = true;  // (the run ends here: no later record keeps it)
+          if constexpr (kTimed) info_.took_branch = true;  // (the run ends: the next record's begin_timed_record() clears it)
           break;
         }
         if (cycle_ >= limit) break;

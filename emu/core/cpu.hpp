@@ -199,8 +199,8 @@ class Cpu {
 
   // ---- used by the instruction handlers (emu/core/handlers/) ----
   // Internal RAM inline (no wait states, no devices); the rest through the bus.
-  // (The internal-RAM case inline in every handler, the rest out of line:
-  // a call per access cost ~10 % of the lab's emulated accesses, callgrind.)
+  // (The internal-RAM case inline in every handler, the rest out of line: a
+  // call per access cost the lab 2 % of its host instructions, callgrind.)
   [[gnu::always_inline]] uint32_t read_data(uint32_t address) {
     address &= 0x00FFFFFFu;
     if (const uint32_t* ram = bus_.internal_ram(address)) {

@@ -6,6 +6,7 @@
 // debugger poke) must take effect at the next fetch.
 #include "run_program.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -28,13 +29,11 @@ struct Snapshot {
   uint64_t cycle, instructions;
   std::vector<uint32_t> memory;  // internal RAM, then external words 0..0xFFF
   uint64_t stalls, cache_hits, cache_misses;
-  uint32_t last_pc, last_word;  // last_step(): what a batch keeps of its last instruction
-  const c30::isa::InstructionRow* last_row;
+  c30::core::StepInfo last;  // last_step()
 };
 
 Snapshot snapshot(Machine& m, RunEnd end) {
-  const c30::core::StepInfo& last = m.cpu().last_step();
-  Snapshot s{end, m.cpu().state(), m.cycle(), m.cpu().instructions(), {}, 0, 0, 0, last.pc, last.word, last.row};
+  Snapshot s{end, m.cpu().state(), m.cycle(), m.cpu().instructions(), {}, 0, 0, 0, m.cpu().last_step()};
   for (uint32_t a = c30::core::Bus::kRam0; a < c30::core::Bus::kRam0 + 2 * c30::core::Bus::kRamWords; ++a) {
     s.memory.push_back(m.bus().peek(a));
   }
@@ -45,7 +44,43 @@ Snapshot snapshot(Machine& m, RunEnd end) {
   return s;
 }
 
-void check_same(const Snapshot& fast, const Snapshot& observed) {
+bool same_access(const c30::core::MemoryAccess& a, const c30::core::MemoryAccess& b) {
+  return a.address == b.address && a.value == b.value && a.write == b.write && a.where.resource == b.where.resource &&
+         a.where.wait_states == b.where.wait_states && a.where.device == b.where.device &&
+         a.where.synchronise == b.where.synchronise;
+}
+
+// last_step() after a batch against the observed run's: pc, word and row in
+// both modes (all a functional batch keeps); in cycle mode every field the
+// cycle model, the profiler or a trace may read (all but key_word_head, which
+// a batch fills in and step() leaves to the key to build).
+void check_same_step(const c30::core::StepInfo& fast, const c30::core::StepInfo& observed, Mode mode) {
+  CHECK(fast.pc == observed.pc);
+  CHECK(fast.word == observed.word);
+  CHECK(fast.row == observed.row);
+  if (mode != Mode::kCycle) return;
+  CHECK(fast.access_count == observed.access_count);
+  for (uint8_t i = 0; i < std::min<uint8_t>(fast.access_count, 4); ++i) {
+    INFO("access " << int(i));
+    CHECK(same_access(fast.accesses[i], observed.accesses[i]));
+  }
+  CHECK(fast.access_key == observed.access_key);
+  CHECK(fast.registers_written == observed.registers_written);
+  CHECK(fast.decode_writes == observed.decode_writes);
+  CHECK(fast.address_registers_used == observed.address_registers_used);
+  CHECK(fast.wait_cycles == observed.wait_cycles);
+  CHECK(fast.interrupt_accesses == observed.interrupt_accesses);
+  CHECK(fast.bus_control_write == observed.bus_control_write);
+  CHECK(fast.took_branch == observed.took_branch);
+  CHECK(fast.interrupt_taken == observed.interrupt_taken);
+  CHECK(fast.repeated == observed.repeated);
+  CHECK(fast.fetched == observed.fetched);
+  CHECK(fast.retired == observed.retired);
+  CHECK(fast.fetch_where.resource == observed.fetch_where.resource);
+  CHECK(fast.fetch_where.wait_states == observed.fetch_where.wait_states);
+}
+
+void check_same(const Snapshot& fast, const Snapshot& observed, Mode mode) {
   CHECK(fast.end == observed.end);
   CHECK(fast.state == observed.state);
   CHECK(fast.cycle == observed.cycle);
@@ -54,9 +89,7 @@ void check_same(const Snapshot& fast, const Snapshot& observed) {
   CHECK(fast.stalls == observed.stalls);
   CHECK(fast.cache_hits == observed.cache_hits);
   CHECK(fast.cache_misses == observed.cache_misses);
-  CHECK(fast.last_pc == observed.last_pc);
-  CHECK(fast.last_word == observed.last_word);
-  CHECK(fast.last_row == observed.last_row);
+  check_same_step(fast.last, observed.last, mode);
 }
 
 // Runs `prepare`d machines to each of `stops` (and stops early if the program
@@ -74,7 +107,7 @@ void compare_paths(Mode mode, Prepare prepare, const std::vector<uint64_t>& stop
     INFO("run_until(" << stop << ")");
     const RunEnd a = fast.run_until(stop);
     const RunEnd b = observed.run_until(stop);
-    check_same(snapshot(fast, a), snapshot(observed, b));
+    check_same(snapshot(fast, a), snapshot(observed, b), mode);
     if (a != RunEnd::kCycleLimit || b != RunEnd::kCycleLimit) break;
   }
   CHECK(seen > 0);

@@ -20,9 +20,13 @@ using c30::sim::RunEnd;
 // A timer interrupt wakes the program from IDLE every 200 cycles (the
 // controller's sample, in small). The handler's path depends on the wake
 // count: every fourth wake it reads and writes an external word (wait
-// states); the others multiply, and every eighth of those toggles a wait
+// states) and leaves by a delayed branch (its slots run in a batch's plain
+// run); the others multiply, and every eighth of those toggles a wait
 // state bit of the primary bus control register; every sixteenth wake sets
-// ST.CC (clears the cache). Code runs from external memory with the cache on.
+// ST.CC (clears the cache). Code runs from external memory with the cache
+// on; in four wakes of every eight the handler turns it off (ST.CE) at the
+// same instruction for all, so that the same path runs both ways and only
+// the keys' cache bits tell the two apart.
 const char* kWakeProgram = R"(
         .sect ".vectors"
         .word start
@@ -50,13 +54,20 @@ tick:   push  st
         push  ar1
         addi  1, r5
         ldi   r5, r0
+        and   4, r0
+        lsh   9, r0              ; CE (ST bit 11) when bit 2 of the wake count is set
+        xor   r0, st             ; the cache off in those wakes, until POP ST
+        ldi   r5, r0
         and   3, r0
         bnz   other
         ldi   @xword, ar1
         ldi   *ar1, r0           ; external: wait states
         addi  1, r0
         sti   r0, *ar1
-        b     done
+        bd    done
+        addi  2, r7              ; the delay slots
+        subi  1, r7
+        xor   r5, r7
 other:  mpyi  3, r6
         ldi   r5, r0
         and   7, r0
