@@ -132,10 +132,10 @@ std::string read(const std::filesystem::path& p) {
   return s.str();
 }
 
-// A timer interrupt every 37 cycles into a main loop that uses the stack,
-// delayed branches, RPTB, RPTS, calls, loads and stores to RAM: the batches
-// must end exactly where the interrupts and peripheral accesses fall.
-const char* kBusyProgram = R"(
+// The start of a program that timer 0 interrupts every `period` + 1 cycles
+// at `tick` (the program defines tick, stk and t0 = 0808020h), with GIE set.
+std::string timer_program(int period) {
+  return R"(
         .sect ".vectors"
         .word start
         .space 8
@@ -144,12 +144,19 @@ const char* kBusyProgram = R"(
 start:  ldp   stk
         ldi   @stk, sp
         ldi   @t0, ar0
-        ldi   36, r0
+        ldi   )" + std::to_string(period) + R"(, r0
         sti   r0, *+ar0(8)       ; period
         ldi   2C0h, r0           ; CLKSRC | HLD | GO
         sti   r0, *ar0
         ldi   100h, ie           ; ETINT0
         or    2000h, st
+)";
+}
+
+// A timer interrupt every 37 cycles into a main loop that uses the stack,
+// delayed branches, RPTB, RPTS, calls, loads and stores to RAM: the batches
+// must end exactly where the interrupts and peripheral accesses fall.
+const std::string kBusyProgram = timer_program(36) + R"(
         ldi   @buf, ar1
 main:   ldi   7, rc
         rptb  blk
@@ -203,27 +210,13 @@ TEST_CASE("a batch that stops inside a run of single-cycle instructions keeps th
   // with a different word at every address (in cycle mode the timing memo
   // answers for it from the second wake on), stopped every 2, 3, 4 and 5
   // cycles through a late period each, so that a batch runs a few of them
-  // and ends anywhere in the run: the batch's last_step() (pc, word, row) is
-  // the observed run's (check_same).
+  // and ends anywhere in the run: the batch's last_step() is the observed
+  // run's (check_same: pc, word and row, in cycle mode all of it).
   std::vector<uint64_t> late_wake = {900};
   for (uint64_t every = 2; every <= 5; ++every) {
     for (uint64_t c = 1000 + 200 * every; c <= 1100 + 200 * every; c += every) late_wake.push_back(c);
   }
-  compare_source(R"(
-        .sect ".vectors"
-        .word start
-        .space 8
-        .word tick               ; TINT0 at vector 9
-        .text
-start:  ldp   stk
-        ldi   @stk, sp
-        ldi   @t0, ar0
-        ldi   99, r0
-        sti   r0, *+ar0(8)       ; period
-        ldi   2C0h, r0           ; CLKSRC | HLD | GO
-        sti   r0, *ar0
-        ldi   100h, ie           ; ETINT0
-        or    2000h, st
+  compare_source(timer_program(99) + R"(
 wait:   idle
         br    wait
 tick:   ldi   1, r0
