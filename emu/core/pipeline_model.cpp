@@ -140,6 +140,7 @@ void PipelineModel::idle_until(uint64_t cycle) {
   if (cycle <= last_.done) return;
   if (memo_state_ == MemoState::kReplay) {  // what the replay did not keep
     cache_ = memo_[memo_node_].cache;
+    if (memo_[memo_node_].parent != TimingMemo::kNone) last_stalls_ = memo_[memo_node_].stalls;  // (a root's are none)
     sync_stats();
   }
   memo_state_ = MemoState::kOff;

@@ -116,9 +116,11 @@ class PipelineModel {
     sync_stats();
     return stats_;
   }
-  // Stall cycles of the most recent retire(), by cause.
+  // Stall cycles of the most recent retire(), by cause. (At a segment's root,
+  // nothing retired since the idle: the last instruction before it.)
   const std::array<uint16_t, static_cast<size_t>(StallCause::kCount)>& last_stalls() const {
-    return memo_state_ == MemoState::kReplay ? memo_[memo_node_].stalls : last_stalls_;
+    const bool replayed = memo_state_ == MemoState::kReplay && memo_[memo_node_].parent != TimingMemo::kNone;
+    return replayed ? memo_[memo_node_].stalls : last_stalls_;
   }
 
  private:

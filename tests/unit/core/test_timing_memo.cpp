@@ -127,6 +127,8 @@ Trace run(const std::string& source, bool memo, bool observed, c30::core::Pipeli
   for (uint64_t stop : {777u, 5'000u, 12'345u, 40'000u, 2'000'000u}) {
     t.end = m.run_until(stop);
     t.cycles.push_back(m.cycle());
+    const auto& s = m.pipeline().last_stalls();  // idle here, mostly: the last instruction's before the idle
+    t.stalls.push_back({s[0], s[1], s[2], s[3], s[4], s[5], s[6]});
     if (t.end != RunEnd::kCycleLimit) break;
   }
   t.state = m.cpu().state();
