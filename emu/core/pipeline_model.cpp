@@ -60,6 +60,7 @@ void PipelineModel::reset() {
   memo_.clear();
   memo_state_ = MemoState::kOff;
   memo_enabled_ = memo_allowed_;
+  memo_node_ = memo_root_ = TimingMemo::kNone;
   memo_counts_ = {};
 }
 
@@ -135,7 +136,8 @@ void PipelineModel::commit(const Charges& pending, uint64_t stall_cycles) {
 }
 
 // While the CPU idles or waits, nothing moves: the pipeline restarts at `cycle`,
-// empty, and a memo segment starts there.
+// empty, and a memo segment starts there (from the start state of an idle:
+// the cache alone).
 void PipelineModel::idle_until(uint64_t cycle) {
   if (cycle <= last_.done) return;
   if (memo_state_ == MemoState::kReplay) {  // what the replay did not keep
@@ -147,7 +149,9 @@ void PipelineModel::idle_until(uint64_t cycle) {
   fetch_barrier_ = cycle;
   barrier_is_branch_ = false;
   last_.fetch = last_.decode = last_.read = last_.execute = last_.done = cycle;
-  if (memo_enabled_ && retired_any_) begin_segment(cycle);
+  if (!memo_enabled_ || !retired_any_) return;
+  const uint32_t root = memo_.root({cache_, 0, false});
+  if (root != TimingMemo::kNone) begin_segment(root, cycle);
 }
 
 void PipelineModel::clear_cache() {
@@ -169,9 +173,17 @@ uint64_t PipelineModel::enter_interrupt(const StepInfo& step, uint32_t st_at_fet
   return account<true>(step, st_at_fetch);
 }
 
+namespace {
+bool drains(const StepInfo& step) { return step.row && kDrains[static_cast<size_t>(step.row->timing)]; }
+}  // namespace
+
 // Everything but a replayed instruction (retire()).
 uint64_t PipelineModel::retire_slow(const StepInfo& step, uint32_t st_at_fetch) {
-  if (memo_state_ == MemoState::kOff) return retire_by_rules(step, st_at_fetch);
+  if (memo_state_ == MemoState::kOff) {
+    const uint64_t done = retire_by_rules(step, st_at_fetch);
+    if (memo_enabled_ && drains(step)) drain_point();  // a segment starts after it
+    return done;
+  }
   TimingKey key;
   const bool covered = TimingKey::of(step, st_at_fetch, key);
   return retire_and_record(step, st_at_fetch, covered, key);
@@ -183,9 +195,18 @@ uint64_t PipelineModel::retire_and_record(const StepInfo& step, uint32_t st_at_f
     leave_memo();
     return retire_by_rules(step, st_at_fetch);
   }
+  if (memo_state_ == MemoState::kReplay && at_crossed_drain()) {
+    // The hint's part of the root's children did not have the key.
+    const uint32_t next = root_child(key);
+    if (next != TimingMemo::kNone) {
+      replay(next);
+      return last_.done;
+    }
+  }
   if (memo_state_ == MemoState::kReplay) rebuild();  // a new path from here: the rules take over, the memo records it
   const uint64_t done = retire_by_rules(step, st_at_fetch);
   record(key, step.row);
+  if (drains(step)) drain_point();
   return done;
 }
 
@@ -197,24 +218,37 @@ uint64_t PipelineModel::retire_by_rules(const StepInfo& step, uint32_t st_at_fet
 
 // ---- The segment memo (timing_memo.hpp) ----
 
-void PipelineModel::begin_segment(uint64_t wake) {
-  const uint32_t root = memo_.root(cache_);
-  if (root == TimingMemo::kNone) return;
-  memo_wake_ = wake;
-  memo_start_ = {last_, fetch_barrier_, barrier_is_branch_, group_ready_, cache_, stats_};
-  memo_node_ = root;
-  memo_state_ = MemoState::kReplay;
+void PipelineModel::begin_segment(uint32_t root, uint64_t wake) {
+  memo_root_ = memo_node_ = root;
+  memo_wake_ = wake;  // == last_.done: the replay's now()
+  memo_start_stats_ = stats_;
+  memo_state_ = MemoState::kReplay;  // (a root without a path yet: the first key misses, and recording starts)
+}
+
+// The state the rules have at the start of the segment, from its start
+// state alone: nothing before the wake W matters to them any more but the
+// cache and, after a drain, how far before W it was decoded (the branch
+// stall they charge the next fetch). Every earlier reservation and register
+// write lies before W, where no later instruction looks (timing_memo.hpp),
+// so they need no restoring: the ring's slots there are stale, and the
+// register groups count as written long ago.
+void PipelineModel::restore_start() {
+  const TimingMemo::Start& start = memo_.start_of(memo_root_);
+  const uint64_t wake = memo_wake_;
+  const uint64_t decoded = wake - start.drain_lead;
+  last_ = Timing{decoded, decoded, decoded, decoded, wake};
+  fetch_barrier_ = wake;
+  barrier_is_branch_ = start.after_drain;
+  group_ready_.fill(0);
+  cache_ = start.cache;
+  stats_ = memo_start_stats_;
 }
 
 // The state the rules would have reached on the path replayed so far: the
 // segment's start state, then the rules over the path's keys.
 void PipelineModel::rebuild() {
-  last_ = memo_start_.last;
-  fetch_barrier_ = memo_start_.fetch_barrier;
-  barrier_is_branch_ = memo_start_.barrier_is_branch;
-  group_ready_ = memo_start_.group_ready;
-  cache_ = memo_start_.cache;
-  stats_ = memo_start_.stats;
+  if (at_crossed_drain()) memo_node_ = memo_root_;  // (the path so far is none of the root's segment)
+  restore_start();
   for (const uint32_t node : memo_.path_to(memo_node_)) {
     const TimingMemo::Node& n = memo_[node];
     retire_by_rules(n.key.step_info(n.row), n.key.st());
@@ -223,10 +257,43 @@ void PipelineModel::rebuild() {
   ++memo_counts_.rebuilds;
 }
 
+void PipelineModel::drain_point() {
+  const TimingMemo::Start start{cache_, static_cast<uint32_t>(last_.done - last_.decode), true};
+  uint32_t root = TimingMemo::kNone;
+  if (memo_state_ == MemoState::kRecord) {  // (TimingMemo::kLongSegment)
+    root = memo_.find_root(start);
+    if (root == TimingMemo::kNone && memo_[memo_node_].depth >= TimingMemo::kLongSegment) root = memo_.root(start);
+    if (root == TimingMemo::kNone) return;  // the segment goes on
+    memo_.link_drain(memo_node_, root);
+  } else {  // no segment: one starts here
+    root = memo_.root(start);
+    if (root == TimingMemo::kNone) return;
+  }
+  begin_segment(root, last_.done);
+}
+
+void PipelineModel::cross() {
+  const TimingMemo::Node& n = memo_[memo_node_];
+  last_stalls_ = n.stalls;  // last_stalls() once the root is the current node
+  memo_start_stats_.cache_hits += n.hit_sum;
+  memo_start_stats_.cache_misses += n.miss_sum;
+  for (size_t i = 0; i < n.stall_sums.size(); ++i) memo_start_stats_.stalls[i] += n.stall_sums[i];
+  memo_wake_ = last_.done;
+  memo_root_ = memo_.next_root(memo_node_);
+}
+
+uint32_t PipelineModel::root_child(const TimingKey& key) {
+  const uint32_t drain = memo_node_;
+  memo_node_ = memo_root_;
+  const uint32_t next = memo_.child(memo_root_, key);
+  if (next != TimingMemo::kNone) memo_.set_hint(drain, next);
+  return next;
+}
+
 void PipelineModel::sync_stats() const {
   if (memo_state_ != MemoState::kReplay) return;
-  const TimingMemo::Node& n = memo_[memo_node_];
-  const CycleStats& start = memo_start_.stats;
+  const TimingMemo::Node& n = memo_[at_crossed_drain() ? memo_root_ : memo_node_];  // (a root's sums are 0)
+  const CycleStats& start = memo_start_stats_;
   stats_.cache_hits = start.cache_hits + n.hit_sum;
   stats_.cache_misses = start.cache_misses + n.miss_sum;
   for (size_t i = 0; i < n.stall_sums.size(); ++i) stats_.stalls[i] = start.stalls[i] + n.stall_sums[i];
@@ -250,7 +317,7 @@ void PipelineModel::record(const TimingKey& key, const isa::InstructionRow* row)
   // Recording follows the rules from the segment's start (begin_segment or
   // rebuild()), so the segment's sums are the totals less the start's; a
   // segment is shorter than 2^32 cycles (above), so are they.
-  const CycleStats& start = memo_start_.stats;
+  const CycleStats& start = memo_start_stats_;
   n.hit_sum = static_cast<uint32_t>(stats_.cache_hits - start.cache_hits);
   n.miss_sum = static_cast<uint32_t>(stats_.cache_misses - start.cache_misses);
   for (size_t i = 0; i < n.stall_sums.size(); ++i) n.stall_sums[i] = static_cast<uint32_t>(stats_.stalls[i] - start.stalls[i]);

@@ -84,7 +84,8 @@ class PipelineModel {
   void idle_until(uint64_t cycle);
   void clear_cache();
   // The segment memo (timing_memo.hpp; on by default): the same answers, bit
-  // for bit, looked up instead of computed when a wake-to-idle path repeats.
+  // for bit, looked up instead of computed when a path from an idle's wake or
+  // from a drain repeats.
   // Off is for the tests that prove that.
   void set_memo(bool on);
   struct MemoCounts {
@@ -107,6 +108,7 @@ class PipelineModel {
   // restart).
   uint64_t settled() const {
     if (memo_state_ == MemoState::kReplay) {  // replay() keeps only the completion
+      if (at_crossed_drain()) return memo_wake_;  // the root's segment starts at the drain's completion
       const TimingMemo::Node& n = memo_[memo_node_];
       return memo_wake_ + std::max(n.decode, n.barrier);
     }
@@ -198,7 +200,16 @@ class PipelineModel {
   // rebuild() restores the rest, and idle_until() needs no more), kRecord
   // runs the rules and remembers their answers, kOff runs the rules alone.
   enum class MemoState : uint8_t { kOff, kRecord, kReplay };
-  void begin_segment(uint64_t wake);
+  // A segment from `root` whose first fetch waits for `wake` (an idle's
+  // wake, or a drain's completion): the model's state as the rules would
+  // have it (restore_start), then replay if the root has a path, else record.
+  void begin_segment(uint32_t root, uint64_t wake);
+  void restore_start();
+  // After a drain the rules timed: the segment goes on from the root of the
+  // state it leaves (linked to the drain's node when recording).
+  void drain_point();
+  // `node` is a child of the current node (of its next root, if the current
+  // node is a drain linked to one: TimingMemo::child() finds it from the hint).
   void replay(uint32_t node) {
     // Only what is read before the segment ends or rebuild() restores the
     // rest: the completion (now(), idle_until()'s test); settled(),
@@ -206,25 +217,29 @@ class PipelineModel {
     last_.done = memo_wake_ + memo_.done(node);
     memo_node_ = node;
     ++memo_counts_.replayed;
+    if (memo_.next_root(node) != TimingMemo::kNone) [[unlikely]] cross();
   }
+  // A drain linked to a root has just been replayed: the root's segment
+  // starts at its completion. The current node stays the drain, whose
+  // children are the root's (TimingMemo::child() from the hint), so that the
+  // next lookup needs no test of its own; the few places that read the
+  // current node as a segment's node ask at_crossed_drain() first.
+  [[gnu::noinline]] void cross();
+  bool at_crossed_drain() const { return memo_.next_root(memo_node_) != TimingMemo::kNone; }
+  // A key the drain's hint did not lead to: the root's child with it (kNone
+  // if none), the current node then the root.
+  uint32_t root_child(const TimingKey& key);
   [[gnu::noinline]] void rebuild();
   void record(const TimingKey& key, const isa::InstructionRow* row);
   void leave_memo();
-  struct SegmentStart {
-    Timing last;
-    uint64_t fetch_barrier = 0;
-    bool barrier_is_branch = false;
-    std::array<uint64_t, 3> group_ready{};
-    InstructionCache cache;
-    CycleStats stats;
-  };
   TimingMemo memo_;
   MemoState memo_state_ = MemoState::kOff;
   bool memo_allowed_ = true;  // set_memo()
   bool memo_enabled_ = true;  // allowed, and no DMA has asked first_free() since reset
   uint32_t memo_node_ = TimingMemo::kNone;  // the last instruction's node (or the root)
+  uint32_t memo_root_ = TimingMemo::kNone;  // the segment's root
   uint64_t memo_wake_ = 0;
-  SegmentStart memo_start_;
+  CycleStats memo_start_stats_;  // the statistics at the segment's start
   MemoCounts memo_counts_;
 };
 

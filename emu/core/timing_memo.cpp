@@ -33,15 +33,23 @@ StepInfo TimingKey::step_info(const isa::InstructionRow* row) const {
 
 uint32_t TimingKey::st() const { return static_cast<uint32_t>(head >> (kCacheBitsAt - 10)) & kCacheBits; }
 
-uint32_t TimingMemo::root(const InstructionCache& cache) {
-  for (const auto& [start, node] : roots_) {
-    if (start == cache) return node;
+uint32_t TimingMemo::find_root(const Start& start) const {
+  for (size_t k = 0; k < starts_.size(); ++k) {
+    if (starts_[k] == start) return roots_[k];
   }
+  return kNone;
+}
+
+uint32_t TimingMemo::root(const Start& start) {
+  if (const uint32_t known = find_root(start); known != kNone) return known;
   if (roots_.size() >= kMaxRoots || full()) return kNone;
   const auto node = static_cast<uint32_t>(nodes_.size());
-  nodes_.emplace_back().cache = cache;  // a root's "cache after it" is the start state
+  Node& n = nodes_.emplace_back();
+  n.cache = start.cache;  // a root's "cache after it" is the start state's
+  n.start = static_cast<uint32_t>(starts_.size());
   links_.emplace_back();
-  roots_.emplace_back(cache, node);
+  starts_.push_back(start);
+  roots_.push_back(node);
   return node;
 }
 
@@ -49,6 +57,7 @@ uint32_t TimingMemo::add(uint32_t parent, const Node& node) {
   const auto index = static_cast<uint32_t>(nodes_.size());
   nodes_.push_back(node);
   nodes_.back().parent = parent;
+  nodes_.back().depth = nodes_[parent].depth + 1;
   links_.push_back({node.key, kNone, links_[parent].first_child, node.done});
   links_[parent].first_child = index;
   return index;

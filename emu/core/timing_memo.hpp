@@ -10,12 +10,22 @@
 // with the same inputs, so the model's answers can be remembered once and
 // looked up afterwards.
 //
+// The same holds after an instruction that drains the pipeline (a standard
+// branch, call, return, trap, RPTS/RPTB set-up) has completed at D: the next
+// fetch waits for D, every reservation and register write of earlier
+// instructions lies before D, and the only trace of the past the rules still
+// read is how long before D the drain was decoded (the branch stall they
+// charge the next fetch). So a segment also starts at each drain, from a
+// start state (cache, D - decode): loops that never idle repeat too.
+//
 // The memo is a tree per start state: a node is one instruction, identified
 // by its key, holding what the model answered for it (stage times relative to
-// W, its stalls, the cache after it). Following the tree costs a key
-// comparison per instruction instead of the pipeline rules. When the path
-// leaves the tree (a new key), the PipelineModel rebuilds its exact state by
-// running the rules over the keys of the path so far and records from there.
+// W, its stalls, the cache after it). A drain's node names the start state
+// its segment goes on from (`next_root`), so the trees link into a graph that
+// a loop goes round. Following it costs a key comparison per instruction
+// instead of the pipeline rules. When the path leaves the tree (a new key),
+// the PipelineModel rebuilds its exact state by running the rules over the
+// keys of the path so far from the segment's start and records from there.
 #pragma once
 
 #include <array>
@@ -126,7 +136,22 @@ class TimingMemo {
   // data-dependent branches, say) stops being recorded once these are full;
   // what is recorded is still used.
   static constexpr size_t kMaxNodes = 1u << 17;
-  static constexpr size_t kMaxRoots = 16;
+  static constexpr size_t kMaxRoots = 64;
+  // A segment goes on through drains (a path from a wake to the next idle
+  // stays one path of the tree) unless a drain's start state already is a
+  // root, which closes a loop, or the segment has grown this long: a loop
+  // that never idles is unrolled at most this far before it closes.
+  static constexpr uint32_t kLongSegment = 1024;
+
+  // Where a segment starts, apart from its cycle: the cache then, and (after
+  // a drain) how many cycles before it the drain was decoded; an idle's wake
+  // has none (the fetch waits for the wake, which is no branch stall).
+  struct Start {
+    InstructionCache cache;
+    uint32_t drain_lead = 0;  // D - the drain's decode cycle
+    bool after_drain = false;
+    bool operator==(const Start&) const = default;
+  };
 
   struct Node {
     TimingKey key;
@@ -142,25 +167,43 @@ class TimingMemo {
     std::array<uint32_t, 7> stall_sums{};
     uint32_t hit_sum = 0, miss_sum = 0;
     InstructionCache cache;  // the cache after it
+    uint32_t start = 0;      // a root's start state (starts_)
+    uint32_t depth = 0;      // instructions from its root up to and including it
   };
 
   void clear() {
     nodes_.clear();
     links_.clear();
     roots_.clear();
+    starts_.clear();
   }
   bool full() const { return nodes_.size() >= kMaxNodes; }
-  // The root for segments starting with `cache` (kNone if none and no room).
-  uint32_t root(const InstructionCache& cache);
-  // The child of `parent` with `key`, or kNone.
+  // The root for segments starting from `start` (kNone if none and no room).
+  uint32_t root(const Start& start);
+  // The same without adding one.
+  uint32_t find_root(const Start& start) const;
+  const Start& start_of(uint32_t root) const { return starts_[nodes_[root].start]; }
+  // The child of `parent` with `key`, or kNone. (For a drain linked to a
+  // root: the root's child, found from the one taken after it last time on;
+  // kNone may then mean that it lies before that one: PipelineModel asks the
+  // root itself.)
   uint32_t child(uint32_t parent, const TimingKey& key) const {
     for (uint32_t c = links_[parent].first_child; c != kNone; c = links_[c].next_sibling) {
       if (links_[c].key == key) return c;
     }
     return kNone;
   }
+  // The root's child taken after a linked drain: where child() starts next time.
+  void set_hint(uint32_t drain, uint32_t child) { links_[drain].first_child = child; }
   // A node's completion (Node::done), as a replay reads it.
   uint32_t done(uint32_t i) const { return links_[i].done; }
+  // The root a drain's segment goes on from (kNone: the segment goes on).
+  uint32_t next_root(uint32_t i) const { return links_[i].next_root; }
+  // Links the drain `node` (a leaf) to the root its successors start from.
+  void link_drain(uint32_t node, uint32_t root) {
+    links_[node].next_root = root;
+    links_[node].first_child = links_[root].first_child;  // the hint: the root's children from the first
+  }
   // Adds a child to `parent` (the caller checked full() and child()).
   uint32_t add(uint32_t parent, const Node& node);
   const Node& operator[](uint32_t i) const { return nodes_[i]; }
@@ -169,17 +212,22 @@ class TimingMemo {
   size_t size() const { return nodes_.size(); }
 
  private:
-  // What a replay reads of every node it passes (child(), done()), apart from
-  // the rest: 40 bytes a node, so that a segment's path of a few hundred
-  // instructions stays in the first-level cache and in address order.
+  // What a replay reads of every node it passes (child(), done(),
+  // next_root()), apart from the rest: 40 bytes a node, so that a segment's
+  // path of a few hundred instructions stays in the first-level cache and in
+  // address order. A drain linked to a root has no children of its own: its
+  // first_child is a hint, the child of next_root taken after it last time.
   struct Link {
     TimingKey key;
     uint32_t first_child = kNone, next_sibling = kNone;
     uint32_t done = 0;
+    uint32_t next_root = kNone;
   };
+  static_assert(sizeof(TimingKey) == 24);
   std::vector<Node> nodes_;
   std::vector<Link> links_;  // links_[i] belongs to nodes_[i]
-  std::vector<std::pair<InstructionCache, uint32_t>> roots_;
+  std::vector<Start> starts_;   // starts_[k] is the start of roots_[k]
+  std::vector<uint32_t> roots_;
 };
 
 }  // namespace c30::core

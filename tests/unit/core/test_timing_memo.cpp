@@ -8,6 +8,10 @@
 #include "run_program.hpp"
 
 #include <array>
+#include <cstdio>
+#include <iterator>
+#include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -92,6 +96,55 @@ t0:     .word 0808020h
 pbc:    .word 0808064h
 )";
 
+// Loops that never idle: the memo's segments start at drains (timing_memo.hpp).
+// An RPTS dot product (a drain at RPTS and at the loop's BR), and a loop
+// from external memory with the cache on whose body has a data-dependent
+// branch, a call, register conflicts (an AR loaded and used at once),
+// external data with wait states and a DB loop.
+const char* kDotLoop = R"(
+        .text
+start:  ldp   pa
+top:    ldi   @pa, ar0
+        ldi   @pb, ar1
+        ldf   0.0, r0
+        ldf   0.0, r2
+        rpts  15
+        mpyf3 *ar0++, *ar1++, r0
+||      addf3 r0, r2, r2
+        addf  r0, r2
+        br    top
+pa:     .word a
+pb:     .word b
+        .data
+a:      .float 1.5, -2.25, 3.0, 0.5, 1.5, -2.25, 3.0, 0.5, 1.5, -2.25, 3.0, 0.5, 1.5, -2.25, 3.0, 0.5
+b:      .float 0.25, 1.0, -1.0, 2.0, 0.25, 1.0, -1.0, 2.0, 0.25, 1.0, -1.0, 2.0, 0.25, 1.0, -1.0, 2.0
+)";
+
+const char* kExternalLoop = R"(
+        .sect ".ext"
+start:  ldp   xw
+        ldi   @stk, sp
+        or    800h, st           ; cache on
+loop:   addi  1, r5
+        ldi   @px, ar2           ; a register conflict: used at once
+        ldi   *ar2, r0           ; external data: wait states
+        addi  r5, r0
+        sti   r0, *ar2
+        tstb  2, r5
+        bz    even
+        call  sub
+even:   ldi   2, ar4
+inner:  mpyi  3, r6
+        db    ar4, inner
+        br    loop
+sub:    ldi   @px, ar3
+        ldi   *+ar3(1), r1
+        rets
+stk:    .word 0809f00h
+px:     .word xw
+xw:     .word 0, 0
+)";
+
 // Every step's completion cycle and stalls, and the final statistics.
 struct Trace {
   std::vector<uint64_t> cycles;
@@ -113,7 +166,10 @@ void observe(void* user, const c30::core::Cpu& cpu) {
   o.trace->stalls.push_back({s[0], s[1], s[2], s[3], s[4], s[5], s[6]});
 }
 
-Trace run(const std::string& source, bool memo, bool observed, c30::core::PipelineModel::MemoCounts* counts = nullptr) {
+const std::vector<uint64_t> kWakeStops = {777u, 5'000u, 12'345u, 40'000u, 2'000'000u};
+
+Trace run(const std::string& source, bool memo, bool observed, c30::core::PipelineModel::MemoCounts* counts = nullptr,
+          const std::vector<uint64_t>& stops = kWakeStops) {
   MachineConfig cfg;
   cfg.mode = Mode::kCycle;
   cfg.timing_memo = memo;
@@ -124,7 +180,7 @@ Trace run(const std::string& source, bool memo, bool observed, c30::core::Pipeli
   Observed o{&m, &t};
   if (observed) m.set_observer(observe, &o);
   // Stops in the middle of handlers too: a run may end inside a segment.
-  for (uint64_t stop : {777u, 5'000u, 12'345u, 40'000u, 2'000'000u}) {
+  for (uint64_t stop : stops) {
     t.end = m.run_until(stop);
     t.cycles.push_back(m.cycle());
     const auto& s = m.pipeline().last_stalls();  // idle here, mostly: the last instruction's before the idle
@@ -205,4 +261,94 @@ TEST_CASE("the timing memo is off with set_memo(false) and counts nothing", "[co
   run(with_wakes(kWakeProgram, 20), false, false, &counts);
   CHECK(counts.replayed == 0);
   CHECK(counts.recorded == 0);
+}
+
+TEST_CASE("the timing memo gives the rules' cycles on loops that never idle", "[core][memo]") {
+  const std::vector<uint64_t> stops = {3u, 101u, 1'000u, 7'777u, 30'001u, 100'000u};
+  for (const char* source : {kDotLoop, kExternalLoop}) {
+    for (const bool observed : {false, true}) {
+      INFO((observed ? "step by step" : "batches"));
+      c30::core::PipelineModel::MemoCounts counts;
+      const Trace with = run(source, true, observed, &counts, stops);
+      const Trace without = run(source, false, observed, nullptr, stops);
+      check_same(with, without);
+      // The loop closes on a drain's start state: after the first rounds
+      // nearly everything is replayed.
+      CHECK(counts.replayed > 10 * counts.recorded);
+    }
+  }
+}
+
+namespace {
+
+// A random program that loops for ever: blocks of random data instructions
+// (register and indirect memory operands in RAM and external memory, AR and
+// DP loads used at once, stores, parallel pairs), each ended by a random
+// kind of control (a branch on a counter's bits, a call, RPTS, a DB loop, a
+// delayed branch with its slots, RPTB, or none), from internal RAM or from
+// external memory with the cache on or off.
+std::string random_loop_program(std::mt19937& rng) {
+  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  const char* data_ops[] = {
+      "addi  r%d, r%d",         "subi  r%d, r%d",       "mpyi  r%d, r%d",       "xor   r%d, r%d",
+      "addf  r%d, r%d",         "mpyf  r%d, r%d",       "ldi   *ar0++(1), r%d", "ldf   *+ar1(2), r%d",
+      "addi  *ar2, r%d",        "sti   r%d, *ar1++(1)", "sti   r%d, *ar2",      "ldi   @pr, ar0",
+      "ldi   @px, ar2",         "ldp   pr",             "lsh   1, r%d",         "cmpi  r%d, r%d",
+      "mpyf3 *ar0++(1), *ar1++(1), r0\n||      addf3 r0, r2, r2", "ldi   *ar3, r%d",
+  };
+  const bool external = pick(3) != 0;
+  std::string src = external ? "        .sect \".ext\"\n" : "        .text\n";
+  src += "start:  ldp   pr\n        ldi   @stk, sp\n";
+  if (external && pick(2)) src += "        or    800h, st\n";
+  src += "        ldi   @px, ar3\nloop:   addi  1, r5\n        ldi   @pr, ar0\n        ldi   @pr, ar1\n"
+         "        ldi   @px, ar2\n";
+  const int blocks = 2 + pick(5);
+  char line[160];
+  for (int b = 0; b < blocks; ++b) {
+    std::snprintf(line, sizeof line, "b%d:\n", b);
+    src += line;
+    for (int i = 1 + pick(4); i > 0; --i) {
+      const int r1 = pick(8), r2 = pick(8);
+      std::snprintf(line, sizeof line, data_ops[pick(static_cast<int>(std::size(data_ops)))], r1, r2);
+      src += "        " + std::string(line) + "\n";
+    }
+    const int next = b + 1;
+    switch (pick(7)) {
+      case 0: std::snprintf(line, sizeof line, "        tstb  %d, r5\n        bnz   b%d\n", 1 << pick(3), next); break;
+      case 1: std::snprintf(line, sizeof line, "        call  sub\n"); break;
+      case 2: std::snprintf(line, sizeof line, "        rpts  %d\n        addi  1, r6\n", pick(5)); break;
+      case 3: std::snprintf(line, sizeof line, "        ldi   %d, ar4\nd%d:     mpyi  3, r7\n        db    ar4, d%d\n", pick(3), b, b); break;
+      case 4: std::snprintf(line, sizeof line, "        bd    b%d\n        addi  1, r4\n        ldi   *ar3, r3\n        subi  r5, r4\n", next); break;
+      case 5: std::snprintf(line, sizeof line, "        ldi   %d, rc\n        rptb  e%d\n        addi  2, r6\ne%d:     xor   r6, r7\n", pick(3), b, b); break;
+      default: line[0] = 0; break;
+    }
+    src += line;
+  }
+  std::snprintf(line, sizeof line, "b%d:     br    loop\n", blocks);
+  src += line;
+  src += "sub:    ldi   *ar3, r1\n        rets\n"
+         "stk:    .word 0809f00h\npr:     .word 0809c00h\npx:     .word xd\nxd:     .word 5, 6, 7\n"
+         "        .data\n        .space 512\n";
+  return src;
+}
+
+}  // namespace
+
+TEST_CASE("the timing memo gives the rules' cycles on random programs that never idle", "[core][memo]") {
+  std::mt19937 rng(20261215);
+  const std::vector<uint64_t> stops = {5u, 333u, 4'000u, 25'000u};
+  uint64_t replayed = 0;
+  for (int program = 0; program < 40; ++program) {
+    const std::string source = random_loop_program(rng);
+    INFO("program " << program << ":\n" << source);
+    for (const bool observed : {false, true}) {
+      INFO((observed ? "step by step" : "batches"));
+      c30::core::PipelineModel::MemoCounts counts;
+      const Trace with = run(source, true, observed, &counts, stops);
+      const Trace without = run(source, false, observed, nullptr, stops);
+      check_same(with, without);
+      replayed += counts.replayed;
+    }
+  }
+  CHECK(replayed > 0);
 }

@@ -270,7 +270,7 @@ TEST_CASE("the cycle model's timing memo changes no reply, stamp or stall of the
   CHECK(sa.cache_misses == sb.cache_misses);
   // Nearly every instruction after the first samples is answered from the memo.
   const auto& counts = a.machine().pipeline().memo_counts();
-  CHECK(counts.replayed > 100 * counts.recorded);
+  CHECK(counts.replayed > a.machine().cpu().instructions() / 100 * 98);
   CHECK(b.machine().pipeline().memo_counts().replayed == 0);
 }
 
