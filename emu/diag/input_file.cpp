@@ -20,6 +20,25 @@ std::string unreadable_reason(const std::string& path) {
   return "";
 }
 
+std::string same_file_conflict(const std::string& output, const std::vector<NamedPath>& others) {
+  namespace fs = std::filesystem;
+  if (output.empty() || output == "-") return "";
+  std::error_code ec;
+  const fs::path out_normal = fs::weakly_canonical(output, ec);
+  for (const NamedPath& other : others) {
+    if (other.path.empty() || other.path == "-") continue;
+    std::error_code e1, e2;
+    bool same = fs::exists(output, e1) && fs::exists(other.path, e2) && fs::equivalent(output, other.path, ec);
+    if (!same) {
+      std::error_code e3;
+      const fs::path other_normal = fs::weakly_canonical(other.path, e3);
+      same = !e3 && out_normal == other_normal;
+    }
+    if (same) return "'" + output + "' is also " + other.role + (other.path != output ? " ('" + other.path + "')" : "");
+  }
+  return "";
+}
+
 std::optional<std::string> read_input_file(const std::string& path, std::string& why) {
   why = unreadable_reason(path);
   if (!why.empty()) return std::nullopt;

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace c30::diag {
 
@@ -14,5 +15,16 @@ std::optional<std::string> read_input_file(const std::string& path, std::string&
 
 // Empty if `path` names a regular file that can be opened, else why not.
 std::string unreadable_reason(const std::string& path);
+
+// A file a tool reads or writes, and what it is to the tool ("the input").
+struct NamedPath {
+  std::string path;
+  std::string role;
+};
+// Empty unless writing `output` would overwrite one of `others` (the same
+// file: by identity when both exist, else by their normalised paths), else
+// "'OUTPUT' is also ROLE": the tools refuse to write over their own inputs
+// or to write two outputs into one file. Empty paths and "-" never clash.
+std::string same_file_conflict(const std::string& output, const std::vector<NamedPath>& others);
 
 }  // namespace c30::diag

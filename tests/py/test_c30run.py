@@ -531,3 +531,44 @@ def test_an_empty_program_is_flagged_and_its_wild_run_reported_in_bounds(run_too
     total = [line for line in lines if line.endswith("addresses in all")]
     assert len(total) == 1 and int(total[0].split(" at ")[1].split()[0]) > 32
     assert "illegal instruction" in lines[-1]
+
+
+# Every tool refuses to write over a file it reads (or to write two outputs
+# into one file), with exit 2 and the file untouched.
+@pytest.mark.parametrize("tool, args, victim", [
+    ("c30as", ["-o", "{src}", "{src}"], "src"),
+    ("c30as", ["--listing", "{src}", "-o", "{out}", "{src}"], "src"),
+    ("c30as", ["--listing", "{out}", "-o", "{out}", "{src}"], "out"),
+    ("c30ld", ["-o", "{obj}", "{obj}"], "obj"),
+    ("c30ld", ["-o", "{tmp}/x.out", "-m", "{obj}", "{obj}"], "obj"),
+    ("c30cc", ["-o", "{c}", "{c}"], "c"),
+    ("c30cc", ["-S", "-o", "{c}", "{c}"], "c"),
+    ("c30cc", ["-c", "-o", "{c}", "{c}"], "c"),
+    ("c30run", ["{out}", "--trace", "{out}"], "out"),
+    ("c30run", ["{out}", "--chrome-trace", "{out}"], "out"),
+    ("c30run", ["{out}", "--folded", "{out}"], "out"),
+    ("c30run", ["{out}", "--trace", "{tmp}/t.txt", "--folded", "{tmp}/./t.txt"], None),
+])
+def test_tools_refuse_to_overwrite_their_inputs(run_tool, program, tmp_path, tool, args, victim):
+    files = {"src": tmp_path / "p.asm", "out": program, "obj": tmp_path / "p.obj", "c": tmp_path / "m.c"}
+    files["src"].write_text(PROGRAM)
+    assert run_tool("c30as", "-c", "-o", files["obj"], files["src"]).returncode == 0
+    files["c"].write_text("int main(void) { return 0; }\n")
+    before = {k: v.read_bytes() for k, v in files.items()}
+    argv = [a.format(tmp=tmp_path, **files) for a in args]
+    p = run_tool(tool, *argv)
+    assert p.returncode == 2, p.stderr
+    assert "refusing to overwrite" in p.stderr or "different names" in p.stderr
+    for k, v in files.items():
+        assert v.read_bytes() == before[k], f"{k} was changed"
+    if victim is None:
+        assert not (tmp_path / "t.txt").exists()
+
+
+def test_debug_refuses_the_after_run_reports(run_tool, program, tmp_path):
+    for option in (["--stats"], ["--regs"], ["--dump", "result"], ["--profile"], ["--trace", str(tmp_path / "t")],
+                   ["--chrome-trace", str(tmp_path / "c.json")], ["--folded", str(tmp_path / "f")]):
+        p = run_tool("c30run", program, "--debug", *option, stdin="c\n")
+        assert p.returncode == 2, option
+        assert "excludes" in p.stderr
+    assert not any(tmp_path.glob("t")) and not any(tmp_path.glob("*.json"))

@@ -57,13 +57,25 @@ int main(int argc, char** argv) {
     std::cerr << "c30as: error: " << input << ": " << why << "\n";  // bad usage, as in the other tools
     return 2;
   }
+  if (listing && listing_file.empty()) listing_file = with_extension(input, ".lst");
+  if (output.empty()) output = with_extension(input, link ? ".out" : ".obj");
+  const std::vector<c30::diag::NamedPath> reads = {{input, "the source"}, {command_file, "the command file"}};
+  for (const auto& [path, others] : {std::pair{output, reads}, std::pair{listing_file, reads}}) {
+    if (const std::string clash = c30::diag::same_file_conflict(path, others); !clash.empty()) {
+      std::cerr << "c30as: error: " << clash << ": refusing to overwrite it\n";
+      return 2;
+    }
+  }
+  if (const std::string clash = c30::diag::same_file_conflict(listing_file, {{output, "the output"}}); !clash.empty()) {
+    std::cerr << "c30as: error: " << clash << ": give the listing and the output different names\n";
+    return 2;
+  }
   c30::as::Options options;
   options.include_dirs = include_dirs;
   options.silicon_revision = mrev;
   c30::as::Result result = c30::as::assemble_file(input, options);
   c30::print_diagnostics(std::cerr, result.diagnostics);
 
-  if (listing && listing_file.empty()) listing_file = with_extension(input, ".lst");
   if (!listing_file.empty()) {
     std::ofstream out(listing_file);
     out << c30::as::render_listing(result.program);
@@ -74,7 +86,6 @@ int main(int argc, char** argv) {
   }
   if (!result.ok()) return 1;
 
-  if (output.empty()) output = with_extension(input, link ? ".out" : ".obj");
   const bool linking = !object_only && (link || ends_with(output, ".out"));
   c30::coff::File object = c30::as::to_coff(result.program);
   std::string error;

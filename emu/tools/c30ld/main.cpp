@@ -51,6 +51,18 @@ int main(int argc, char** argv) {
     std::cerr << "c30ld: error: no object files given (see c30ld --help)\n";
     return 2;
   }
+  std::vector<c30::diag::NamedPath> reads = {{command_file, "the command file"}};
+  for (const auto& o : objects) reads.push_back({o.name, "an input object"});
+  for (const std::string& path : {output, map_file}) {
+    if (const std::string clash = c30::diag::same_file_conflict(path, reads); !clash.empty()) {
+      std::cerr << "c30ld: error: " << clash << ": refusing to overwrite it\n";
+      return 2;
+    }
+  }
+  if (const std::string clash = c30::diag::same_file_conflict(map_file, {{output, "the output"}}); !clash.empty()) {
+    std::cerr << "c30ld: error: " << clash << ": give the map and the executable different names\n";
+    return 2;
+  }
   c30::link::Options options;
   options.entry = entry;
   if (!command_file.empty()) {

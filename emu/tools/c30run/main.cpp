@@ -10,6 +10,7 @@
 #include "coff/coff.hpp"
 #include "coff/line_info.hpp"
 #include "debugger.hpp"
+#include "diag/input_file.hpp"
 #include "profile/profiler.hpp"
 #include "run_report.hpp"
 #include "sim/machine.hpp"
@@ -75,16 +76,24 @@ int main(int argc, char** argv) {
                  "CLKIN for times, with its unit: 40MHz, 33.3MHz, 8000kHz; 1 MHz to 100 MHz (cycle = 2 CLKIN periods)");
   app.add_option("--on-unmapped", on_unmapped, "warn (report once per address) or stop (exit 4)")
       ->check(CLI::IsMember({"warn", "stop"}));
-  app.add_flag("--regs", regs, "print every register at the end");
-  app.add_option("--dump", dumps, "print memory after the run: ADDR[:COUNT] or SYMBOL[:COUNT] (repeatable)");
-  app.add_flag("--stats", stats, "print instructions, cycles, CPI and time");
-  app.add_option("--trace", trace_file, "write one line per executed instruction to FILE");
-  app.add_flag("--debug", debug, "interactive debugger: breakpoints, step, continue, registers, memory, watchpoints");
-  app.add_flag("--profile", profile, "print cycles, instructions and stalls per function (COFF symbols)");
-  app.add_flag("--profile-lines", profile_lines,
-               "print cycles, instructions and stalls per source line (needs line numbers: c30cc -g)");
-  app.add_option("--chrome-trace", chrome_file, "write function/interrupt spans as Chrome Trace Event JSON (Perfetto)");
-  app.add_option("--folded", folded_file, "write folded stacks weighted by cycles (flame graphs)");
+  // The after-run reports and files; the debugger shows its own instead (so --debug excludes them).
+  std::vector<CLI::Option*> reports = {
+      app.add_flag("--regs", regs, "print every register at the end"),
+      app.add_option("--dump", dumps, "print memory after the run: ADDR[:COUNT] or SYMBOL[:COUNT] (repeatable)"),
+      app.add_flag("--stats", stats, "print instructions, cycles, CPI and time"),
+      app.add_option("--trace", trace_file, "write one line per executed instruction to FILE")};
+  CLI::Option* debug_flag = app.add_flag(
+      "--debug", debug,
+      "interactive debugger: breakpoints, step, continue, registers, memory, watchpoints (not combined with the "
+      "after-run reports and files: --regs, --dump, --stats, --trace, --profile, --profile-lines, --chrome-trace, "
+      "--folded)");
+  reports.push_back(app.add_flag("--profile", profile, "print cycles, instructions and stalls per function (COFF symbols)"));
+  reports.push_back(app.add_flag("--profile-lines", profile_lines,
+                                 "print cycles, instructions and stalls per source line (needs line numbers: c30cc -g)"));
+  reports.push_back(app.add_option("--chrome-trace", chrome_file,
+                                   "write function/interrupt spans as Chrome Trace Event JSON (Perfetto)"));
+  reports.push_back(app.add_option("--folded", folded_file, "write folded stacks weighted by cycles (flame graphs)"));
+  for (CLI::Option* r : reports) debug_flag->excludes(r);
   app.footer(
       "Stops when the program branches to itself with GIE = 0, or idles with no interrupt enabled.\n"
       "Exit status: 0 halted, 2 bad usage or unreadable program, 3 --max-cycles reached,\n"
@@ -135,6 +144,18 @@ int main(int argc, char** argv) {
     }
   }
 
+  {  // no output over the program, or two outputs into one file
+    const std::vector<std::pair<std::string, const char*>> outputs = {
+        {trace_file, "the --trace file"}, {chrome_file, "the --chrome-trace file"}, {folded_file, "the --folded file"}};
+    std::vector<c30::diag::NamedPath> taken = {{program, "the program"}};
+    for (const auto& [path, role] : outputs) {
+      if (const std::string clash = c30::diag::same_file_conflict(path, taken); !clash.empty()) {
+        std::cerr << "c30run: error: " << clash << ": refusing to overwrite it\n";
+        return kExitUsage;
+      }
+      taken.push_back({path, role});
+    }
+  }
   c30::sim::Machine machine(config);
   std::string error;
   if (!machine.load(*file.file, error)) {

@@ -71,6 +71,28 @@ int main(int argc, char** argv) {
     std::cerr << "c30cc: error: -o with -S or -c takes one input\n";
     return 2;
   }
+  {  // every file written (its name as below) must differ from every file read
+    std::vector<c30::diag::NamedPath> reads = {{command_file, "the command file"}};
+    for (const auto& in : inputs) reads.push_back({in, "an input"});
+    std::vector<std::string> writes;
+    if (asm_only || object_only) {
+      for (const auto& in : inputs) {
+        const bool c_source = !(ends_with(in, ".obj") || ends_with(in, ".o") || ends_with(in, ".asm") || ends_with(in, ".s"));
+        if (asm_only && c_source) writes.push_back(output.empty() ? with_extension(in, ".asm") : output);
+        if (object_only && !(ends_with(in, ".obj") || ends_with(in, ".o"))) {
+          writes.push_back(output.empty() ? with_extension(in, ".obj") : output);
+        }
+      }
+    } else {
+      writes.push_back(output.empty() ? "a.out" : output);
+    }
+    for (const std::string& w : writes) {
+      if (const std::string clash = c30::diag::same_file_conflict(w, reads); !clash.empty()) {
+        std::cerr << "c30cc: error: " << clash << ": refusing to overwrite it\n";
+        return 2;
+      }
+    }
+  }
   std::vector<c30::link::InputObject> objects;
   bool failed = false;
   for (const auto& in : inputs) {  // an input that cannot be read is bad usage, as in the other tools
