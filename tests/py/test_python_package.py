@@ -467,6 +467,27 @@ def test_bridge_cli_bad_options_exit_2_with_a_message(firmware, args, said):
     assert p.returncode == 2 and said in p.stderr and "Traceback" not in p.stderr, p.stderr
 
 
+@pytest.mark.parametrize("capture, said", [
+    ("victim.out", "expected a trace name ending in .log or .log.gz"),
+    ("nosuch/x.log", "no folder nosuch"),
+    ("fw.log", "is the firmware: refusing to overwrite it"),
+    ("fw.json.log", None),  # its sidecar fw.json.json is not the firmware: accepted (it fails on the bus instead)
+])
+def test_bridge_refuses_a_capture_it_could_not_write_before_serving(firmware, tmp_path, capture, said):
+    # The firmware copied under names a capture could take: nothing may be written over it,
+    # and a capture that cannot be written is refused before the session, not lost after it.
+    import shutil
+    shutil.copy(firmware, tmp_path / "victim.out")
+    shutil.copy(firmware, tmp_path / "fw.log")
+    fw = tmp_path / ("fw.log" if capture == "fw.log" else "victim.out")
+    before = fw.read_bytes()
+    p = subprocess.run([PY, "-m", "c30lab.bridge", "--firmware", str(fw), "--interface", "nosuch",
+                        "--capture", capture], capture_output=True, text=True, env=ENV, timeout=60, cwd=tmp_path)
+    assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr
+    assert (said or "cannot open the nosuch bus") in p.stderr
+    assert fw.read_bytes() == before
+
+
 @pytest.mark.parametrize("how", ["SIGTERM", "SIGINT while ignored at start"])
 def test_the_bridge_stops_on_a_signal_and_still_writes_its_capture(firmware, tmp_path, how):
     # `kill PID` ends it like its limits do; so does SIGINT for a background job, which

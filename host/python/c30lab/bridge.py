@@ -18,6 +18,7 @@ the exact cycles are in the bridge's capture (`capture=`), a c30lab trace.
     python -m c30lab.bridge --firmware build/firmware/scara.out --interface virtual --channel c30
 """
 import argparse
+import os
 import pathlib
 import signal
 import sys
@@ -246,6 +247,29 @@ class _Stopped(Exception):
     """A signal asked the bridge to stop (main)."""
 
 
+def capture_problem(path, firmware):
+    """Why the capture PATH (a trace: X.log or X.log.gz, and its sidecar X.json) cannot be
+    written after serving, or "": a wrong suffix, a missing or unwritable folder, or a file
+    that is the firmware."""
+    p = pathlib.Path(path)
+    if not (p.name.endswith(".log") or p.name.endswith(".log.gz")):
+        return "expected a trace name ending in .log or .log.gz (its sidecar is written beside it as .json)"
+    folder = p.parent if str(p.parent) else pathlib.Path(".")
+    if not folder.is_dir():
+        return f"no folder {folder}"
+    if not os.access(folder, os.W_OK):
+        return f"cannot write in {folder}"
+    fw = pathlib.Path(firmware)
+    for out in (p, T.sidecar_path(p)):
+        try:
+            same = out.resolve() == fw.resolve() or (out.exists() and fw.exists() and os.path.samefile(out, fw))
+        except OSError:
+            same = False
+        if same:
+            return f"{out} is the firmware: refusing to overwrite it"
+    return ""
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="c30bridge", description="The emulated C30 running a firmware, its mailbox "
                                 "on a python-can bus (frame mapping: docs/traces.md).")
@@ -278,6 +302,12 @@ def main(argv=None):
                                    "more than 0 seconds")):
         if not ok or (isinstance(value, float) and value != value):  # NaN compares false both ways
             print(f"c30bridge: error: {name} {value}: expected {need}", file=sys.stderr)
+            return 2
+
+    if args.capture:  # checked before serving: a capture that cannot be written would lose the session
+        why = capture_problem(args.capture, args.firmware)
+        if why:
+            print(f"c30bridge: error: --capture {args.capture}: {why}", file=sys.stderr)
             return 2
 
     from . import _emu
