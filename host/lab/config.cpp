@@ -299,9 +299,11 @@ void check_ranges(const ExperimentConfig& c) {
   const bool blame_substep = where.count("loop.substep") || !where.count("loop.sample_period");
   char values[96];
   std::snprintf(values, sizeof values, " (%g s and %g s)", c.substep, c.sample_period);
-  need(c.substep > 0, "loop.substep", "must be > 0");
+  // 1 us is 1/100 of the default sub-step and 1/10 of the shortest sample: below it the
+  // count of sub-steps a sample would grow without use (and past an int's range).
+  need(c.substep >= 1e-6, "loop.substep", "must be at least 1 us (" + number_text(c.substep) + " s)");
   if (blame_substep) {
-    need(c.substep <= c.sample_period, "loop.substep", "must be in (0, loop.sample_period]" + std::string(values));
+    need(c.substep <= c.sample_period, "loop.substep", "must be in [1 us, loop.sample_period]" + std::string(values));
   } else {
     need(c.substep <= c.sample_period, "loop.sample_period",
          "must be at least loop.substep" + std::string(values) + "; set loop.substep too");
@@ -315,6 +317,11 @@ void check_ranges(const ExperimentConfig& c) {
   std::snprintf(span, sizeof span, " (%g s < %g s)", c.duration, c.sample_period);
   need(c.duration >= c.sample_period * (1 - 1e-9), "experiment.duration",
        std::string("must be at least one loop.sample_period") + span);
+  // A run keeps its samples in memory for its summaries and plots (~0.4 KB each): an hour at 1 ms.
+  const double samples = std::round(c.duration / c.sample_period);
+  need(samples <= kMaxSamples, where.count("loop.sample_period") ? "loop.sample_period" : "experiment.duration",
+       "must give at most " + number_text(kMaxSamples) + " samples a run (experiment.duration / loop.sample_period = " +
+           number_text(samples) + ")");
   need(c.delay_samples == 0 || c.delay_samples == 1, "loop.delay_samples", "must be 0 or 1");
   need(c.clkin_hz >= 1e6 && c.clkin_hz <= 100e6, "dsp.clkin_hz", "must be in [1, 100] MHz");
   if (c.link == "emulator") {

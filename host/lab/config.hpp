@@ -82,6 +82,8 @@ void validate(const ExperimentConfig& config);
 // the nearest whole number (0.0025 s at 1 ms: 3, at t = 0, 1, 2 ms).
 // validate() makes it at least 1.
 uint32_t sample_count(const ExperimentConfig& config);
+// The most samples a run may have (validate() refuses more): its rows stay in memory.
+inline constexpr double kMaxSamples = 3.6e6;
 // The whole configuration as TOML, every key present.
 std::string to_toml(const ExperimentConfig& config);
 // One line saying what this run is: trajectory, payload and link scale, then

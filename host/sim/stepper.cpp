@@ -28,8 +28,8 @@ int substeps_per_sample(const StepperConfig& config) {
   }
   const double ratio = config.sample_period / config.substep;
   const double n = std::round(ratio);
-  if (n < 1.0 || std::abs(ratio - n) > 1e-9 * ratio) {
-    throw std::invalid_argument("stepper: the sub-step must divide the sample period");
+  if (!(n >= 1.0 && n <= 1e6) || std::abs(ratio - n) > 1e-9 * ratio) {  // (1e6: far beyond any use, inside an int)
+    throw std::invalid_argument("stepper: the sub-step must divide the sample period, at most 1e6 times");
   }
   return static_cast<int>(n);
 }

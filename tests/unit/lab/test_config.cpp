@@ -107,8 +107,17 @@ TEST_CASE("errors name the file, line and column and what was expected", "[lab][
   CHECK(error_of("[loop]\nsample_period = 1e-5\n") ==
         "exp.toml:2:17: loop.sample_period must be at least loop.substep (0.0001 s and 1e-05 s); set loop.substep too");
   CHECK(error_of("[loop]\nsubstep = 2e-3\n") ==
-        "exp.toml:2:11: loop.substep must be in (0, loop.sample_period] (0.002 s and 0.001 s)");
-  CHECK(error_of("[loop]\nsubstep = 0\n") == "exp.toml:2:11: loop.substep must be > 0");
+        "exp.toml:2:11: loop.substep must be in [1 us, loop.sample_period] (0.002 s and 0.001 s)");
+  CHECK(error_of("[loop]\nsubstep = 0\n") == "exp.toml:2:11: loop.substep must be at least 1 us (0 s)");
+  // A tiny sub-step once overflowed the count of sub-steps (a run that integrated nothing) or hung.
+  CHECK(error_of("[loop]\nsubstep = 1e-300\n") == "exp.toml:2:11: loop.substep must be at least 1 us (1e-300 s)");
+  CHECK(error_of("[loop]\nsubstep = 1e-7\n") == "exp.toml:2:11: loop.substep must be at least 1 us (1e-07 s)");
+  CHECK(error_of("[loop]\nsubstep = 1e-6\n").empty());
+  // Every sample stays in memory: an hour at 1 ms at most (10 us samples for an hour once ended in bad_alloc).
+  CHECK(error_of("[experiment]\nduration = 3600\n[loop]\nsample_period = 1e-5\nsubstep = 1e-5\n") ==
+        "exp.toml:4:17: loop.sample_period must give at most 3.6e+06 samples a run (experiment.duration / "
+        "loop.sample_period = 3.6e+08)");
+  CHECK(error_of("[experiment]\nduration = 3600\n").empty());
   CHECK(error_of("[sensor]\nposition_noise = [1, 2]\n") ==
         "exp.toml:2:18: sensor.position_noise must be an array of 4 numbers (joints 1-4)");
   CHECK(error_of("[loop]\ndelay_samples = 2\n") == "exp.toml:2:17: loop.delay_samples must be 0 or 1");
