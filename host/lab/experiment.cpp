@@ -114,6 +114,10 @@ RunResult run_experiment(const ExperimentConfig& config, const std::string& cont
       ++result.unexpected_replies;
       result.incidents.push_back({t, k, u.cycle, "unexpected reply: " + u.what + "; not applied"});
     }
+    for (const std::string& w : reply.bus_warnings) {
+      ++result.bus_warnings;
+      result.incidents.push_back({t, k, reply.post_cycle, "bus: " + w});
+    }
     if (reply.replied && reply.status != 0) {
       std::ostringstream s;
       s << "the controller reported status 0x" << std::hex << reply.status;

@@ -51,6 +51,7 @@ struct RunResult {
   uint64_t cycles_per_sample = 0;   // 0 natively
   uint64_t late_replies = 0;
   uint64_t unexpected_replies = 0;  // replies the protocol has no place for (SampleReply::unexpected)
+  uint64_t bus_warnings = 0;        // unmapped or reserved addresses the firmware used (SampleReply::bus_warnings)
   double wall_seconds = 0;
 };
 

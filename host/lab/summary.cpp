@@ -17,6 +17,7 @@ RunSummary summarise(const ExperimentConfig& config, const RunResult& run) {
   s.diverged = run.diverged;
   s.late_replies = run.late_replies;
   s.unexpected_replies = run.unexpected_replies;
+  s.bus_warnings = run.bus_warnings;
   s.wall_seconds = run.wall_seconds;
   s.realtime_factor = run.wall_seconds > 0 ? s.samples * config.sample_period / run.wall_seconds : 0;
   std::array<double, 4> se{}, sed{};
@@ -87,6 +88,7 @@ nlohmann::json to_json(const RunSummary& s) {
           {"mailbox_overruns", s.overruns},
           {"late_replies", s.late_replies},
           {"unexpected_replies", s.unexpected_replies},
+          {"bus_warnings", s.bus_warnings},
           {"status_reports", s.status_reports},
           {"diverged", s.diverged},
           {"wall_seconds", s.wall_seconds},
@@ -94,7 +96,7 @@ nlohmann::json to_json(const RunSummary& s) {
 }
 
 void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig& config) {
-  char line[200];
+  char line[320];
   out << "controller " << s.controller << " (" << s.link << "), " << setup_text(config) << ", " << s.samples
       << (s.samples == 1 ? " sample\n" : " samples\n");
   std::snprintf(line, sizeof line, "  %-6s %12s %12s %14s %14s %12s\n", "joint", "rms |E|", "max |E|", "rms |E'|",
@@ -128,10 +130,11 @@ void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig&
   } else {
     out << "  DSP: n/a (" << s.link << " link: no DSP, no cycles)\n";
   }
-  std::snprintf(line, sizeof line, "  deadline misses %u%s, mailbox overruns %u, late replies %llu%s%s\n",
+  std::snprintf(line, sizeof line, "  deadline misses %u%s, mailbox overruns %u, late replies %llu%s%s%s\n",
                 s.deadline_misses, s.deadline_misses ? (" (first at " + std::to_string(s.first_miss_t) + " s)").c_str() : "",
                 s.overruns, static_cast<unsigned long long>(s.late_replies),
                 s.unexpected_replies ? (", unexpected replies " + std::to_string(s.unexpected_replies)).c_str() : "",
+                s.bus_warnings ? (", unmapped/reserved addresses used " + std::to_string(s.bus_warnings)).c_str() : "",
                 s.diverged ? ", DIVERGED" : "");
   out << line;
   std::snprintf(line, sizeof line, "  wall time %.3f s (%.1f x real time)\n", s.wall_seconds, s.realtime_factor);

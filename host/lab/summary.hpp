@@ -33,6 +33,7 @@ struct RunSummary {
   uint32_t deadline_misses = 0, overruns = 0, status_reports = 0;
   uint64_t late_replies = 0;
   uint64_t unexpected_replies = 0;
+  uint64_t bus_warnings = 0;                // unmapped or reserved addresses used (once per address)
   bool diverged = false;
   double first_miss_t = -1;                 // [s], −1: none
   double wall_seconds = 0, realtime_factor = 0;

@@ -57,6 +57,10 @@ struct SampleReply {
     std::string what;    // "a second torque for sample 12", ...
   };
   std::vector<Unexpected> unexpected;
+  // Unmapped or reserved addresses the firmware read or wrote during this
+  // exchange (or the configuration before it), as the CPU reports them: PC,
+  // address and cycle, once per address (DspLink).
+  std::vector<std::string> bus_warnings;
 };
 
 class ControllerLink {

@@ -148,6 +148,7 @@ SampleReply DspLink::exchange(const SampleInput& input) {
     reply.status = r.words[SCARA_TORQUE_STATUS];
     for (int j = 0; j < kJoints; ++j) reply.tau[j] = from_c30_word(r.words[SCARA_TORQUE_TAU0 + j]);
   }
+  reply.bus_warnings = machine_->cpu().take_warnings();
   return reply;
 }
 

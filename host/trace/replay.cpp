@@ -366,6 +366,8 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
   }
   if (options.record) options.record->set_end_cycle(machine.cycle());
   cmp.finish();
+  result.bus_warnings = machine.cpu().take_warnings();
+  result.fault_addresses = machine.cpu().fault_addresses();
   return result;
 }
 

@@ -51,6 +51,11 @@ struct ReplayResult {
   size_t reply_cycles_differing = 0;
   int64_t max_cycle_shift = 0;    // actual - expected, largest in magnitude
   std::vector<SignalStats> signals;  // tolerance mode: per float field
+  // Unmapped or reserved addresses the firmware read or wrote (PC, address,
+  // cycle; once per address, the first Cpu::kReportedFaultAddresses), and how
+  // many addresses in all: not a divergence, but never silent.
+  std::vector<std::string> bus_warnings;
+  size_t fault_addresses = 0;
   std::string totals() const;     // several lines
 };
 

@@ -276,3 +276,53 @@ def test_variants_are_named_in_summary_and_plots(run_tool, tmp_path):
     one = tmp_path / "one"
     assert run_tool("c30lab", "run", "--set", "experiment.duration=0.001", "-o", one, "-q").returncode == 0
     assert ", 1 sample\n" in (one / "summary.txt").read_text().splitlines(keepends=True)[0]
+
+
+# A firmware that answers the lab's protocol, but writes a reserved peripheral address
+# (0x808100, between the timers and the serial ports) in every sample.
+STRAY_WRITE_FIRMWARE = r"""
+#include <c30.h>
+#include <mailbox.h>
+#include <scara_protocol.h>
+__interrupt(C30_VECTOR_INT0) void host_isr(void) {
+  while (mbox_in_ready()) {
+    unsigned type = MBOX_IN_TYPE, k;
+    if (type == SCARA_MSG_SAMPLE) {
+      *(volatile unsigned *)0x808100 = 1;
+      MBOX_OUT[0] = MBOX_IN[0];
+      for (k = 1; k <= 4; k++) MBOX_OUT[k] = 0x80000000u; /* 0.0 */
+      MBOX_OUT[5] = 0;
+      mbox_send(SCARA_MSG_TORQUE, SCARA_TORQUE_WORDS);
+    } else {
+      MBOX_OUT[0] = type; MBOX_OUT[1] = 0; MBOX_OUT[2] = SCARA_ACK_OK;
+      mbox_send(SCARA_MSG_ACK, SCARA_ACK_WORDS);
+    }
+    mbox_ack();
+  }
+}
+int main(void) {
+  *(volatile unsigned *)0x808060 = 0x0028u; /* expansion bus: the mailbox's wait states */
+  MBOX_CONTROL = 0;
+  c30_set_ie(C30_IE_INT0);
+  for (;;) c30_idle();
+  return 0;
+}
+"""
+
+
+def test_unmapped_or_reserved_accesses_are_reported_by_the_lab_and_the_replay(run_tool, tmp_path):
+    src = tmp_path / "stray.c"
+    src.write_text(STRAY_WRITE_FIRMWARE)
+    image = tmp_path / "stray.out"
+    r = run_tool("c30cc", "-O2", src, "-o", image, "-I", ROOT / "firmware/include")
+    assert r.returncode == 0, r.stderr
+    r = run_tool("c30lab", "run", "--firmware", image, "--no-plots", "-q", "--set", "experiment.duration=0.02",
+                 "--set", "experiment.controllers=[pid]", "-o", tmp_path / "r")
+    assert r.returncode == 0, r.stderr  # a warning, as c30run's default --on-unmapped warn
+    assert "pid: the firmware used 1 unmapped or reserved addresses (incidents.csv)" in r.stderr
+    incidents = (tmp_path / "r/pid/incidents.csv").read_text()
+    assert re.search(r'"bus: reserved address 0x808100 written at PC 0x[0-9A-F]{6}, cycle \d+"', incidents), incidents
+    assert json.loads((tmp_path / "r/pid/summary.json").read_text())["bus_warnings"] == 1
+    r = run_tool("c30replay", tmp_path / "r/pid/mailbox.log", "--firmware", image)
+    assert r.returncode == 0 and "result: identical" in r.stdout
+    assert re.search(r"c30replay: warning: reserved address 0x808100 written at PC 0x[0-9A-F]{6}, cycle \d+", r.stderr)

@@ -72,6 +72,9 @@ bool report_outcome(const ExperimentConfig& config, const std::string& out_dir, 
     if (r.summary.unexpected_replies)
       std::fprintf(stderr, "c30lab: error: %s: %llu unexpected replies from the firmware (incidents.csv)\n", who,
                    static_cast<unsigned long long>(r.summary.unexpected_replies));
+    if (r.summary.bus_warnings)  // a warning, as c30run's default --on-unmapped warn
+      std::fprintf(stderr, "c30lab: warning: %s: the firmware used %llu unmapped or reserved addresses (incidents.csv)\n",
+                   who, static_cast<unsigned long long>(r.summary.bus_warnings));
     ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0 &&
          r.summary.unexpected_replies == 0;
     if (r.summary.cycles_per_sample && r.summary.budget_used_max > config.budget_limit) {

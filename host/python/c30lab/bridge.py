@@ -361,6 +361,8 @@ def main(argv=None):
         return 1
     if args.capture:
         b.write_capture()
+    for w in m.take_warnings():  # unmapped or reserved accesses: PC, address, cycle, once per address
+        print(f"c30bridge: warning: {w}", file=sys.stderr)
     print(f"c30bridge: {b.posts} messages posted ({b.rejected_posts} rejected), {b.replies} replies, "
           f"DSP at cycle {m.cycle} ({m.cycle * m.cycle_seconds:.6f} s emulated)"
           + (f", {b.lost_messages} host messages lost ({len(b.sequence_gaps)} sequence gaps)"

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "coff/coff.hpp"
+#include "core/cpu.hpp"
 #include "core/loader.hpp"
 #include "host/trace/reader.hpp"
 #include "host/trace/replay.hpp"
@@ -180,6 +181,10 @@ int main(int argc, char** argv) {
       std::cerr << "c30replay: error: " << e.what() << "\n";
       return kBadInput;
     }
+  }
+  for (const std::string& w : r.bus_warnings) std::cerr << "c30replay: warning: " << w << "\n";
+  if (r.fault_addresses > c30::core::Cpu::kReportedFaultAddresses) {
+    std::cerr << "c30replay: warning: unmapped or reserved accesses at " << r.fault_addresses << " addresses in all\n";
   }
   if (r.diverged) {
     std::cout << "first divergence: " << r.first_divergence << "\n";
