@@ -25,6 +25,7 @@ void Mailbox::reset() {
   posted_ = replied_ = 0;
   pulses_ = 0;
   overruns_.clear();
+  bad_doorbells_.clear();
 }
 
 uint32_t Mailbox::read(uint32_t address, uint64_t) {
@@ -56,8 +57,11 @@ void Mailbox::write(uint32_t address, uint32_t value, uint64_t cycle) {
     case kControl: control_ = value & 0xFu; return;
     case kClearFlags: sticky_ &= ~(value & 0xCu); return;
     case kDoorbell: {
-      const uint32_t n = std::min(value, kWords);
-      MailboxMessage m{out_type_, {out_window_.begin(), out_window_.begin() + n}, cycle, out_sequence_++};
+      if (value > kWords) {  // more words than the window holds: refused, never cut short silently
+        bad_doorbells_.push_back({cycle, out_type_, value});
+        return;
+      }
+      MailboxMessage m{out_type_, {out_window_.begin(), out_window_.begin() + value}, cycle, out_sequence_++};
       if (outbound_.size() >= config_.outbound_depth) {
         sticky_ |= 0x8u;
         overruns_.push_back({false, cycle, m.type, m.sequence});

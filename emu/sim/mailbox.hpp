@@ -57,6 +57,14 @@ struct Overrun {
   uint32_t sequence = 0;
 };
 
+// A doorbell rung with a word count over 64 (the OUT window's size): no
+// reply is sent, and this record says when and what was asked.
+struct BadDoorbell {
+  uint64_t cycle = 0;
+  uint32_t type = 0;   // OUT_TYPE then
+  uint32_t value = 0;  // the count written
+};
+
 struct MailboxConfig {
   unsigned interrupt_pin = 0;   // INT0-INT3
   size_t inbound_depth = 1;     // messages the DSP may have pending
@@ -91,6 +99,7 @@ class Mailbox : public core::Device {
   bool reply_pending() const { return !outbound_.empty(); }
   size_t inbound_pending() const { return inbound_.size(); }
   const std::vector<Overrun>& overruns() const { return overruns_; }
+  const std::vector<BadDoorbell>& bad_doorbells() const { return bad_doorbells_; }
   uint64_t posted() const { return posted_; }
   uint64_t replied() const { return replied_; }
 
@@ -121,6 +130,7 @@ class Mailbox : public core::Device {
   uint64_t posted_ = 0, replied_ = 0;
   unsigned pulses_ = 0;
   std::vector<Overrun> overruns_;
+  std::vector<BadDoorbell> bad_doorbells_;
 };
 
 }  // namespace c30::sim

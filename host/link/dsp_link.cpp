@@ -148,6 +148,14 @@ SampleReply DspLink::exchange(const SampleInput& input) {
     reply.status = r.words[SCARA_TORQUE_STATUS];
     for (int j = 0; j < kJoints; ++j) reply.tau[j] = from_c30_word(r.words[SCARA_TORQUE_TAU0 + j]);
   }
+  const auto& bad = machine_->mailbox().bad_doorbells();
+  for (; bad_doorbells_seen_ < bad.size(); ++bad_doorbells_seen_) {  // (a reply never sent: unexpected, not lost)
+    const sim::BadDoorbell& b = bad[bad_doorbells_seen_];
+    std::ostringstream s;
+    s << "a doorbell for " << b.value << " words (type 0x" << std::hex << b.type << std::dec
+      << "), more than the OUT window's 64: no reply was sent";
+    reply.unexpected.push_back({b.cycle, s.str()});
+  }
   reply.bus_warnings = machine_->cpu().take_warnings();
   return reply;
 }

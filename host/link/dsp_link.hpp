@@ -57,6 +57,7 @@ class DspLink : public ControllerLink {
 
   DspLinkConfig config_;
   std::unique_ptr<sim::Machine> machine_;
+  size_t bad_doorbells_seen_ = 0;  // of the mailbox's BadDoorbell records, those reported
   uint64_t cycles_per_sample_ = 0;
   uint64_t start_cycle_ = 0;
   uint64_t late_replies_ = 0;

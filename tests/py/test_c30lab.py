@@ -326,3 +326,19 @@ def test_unmapped_or_reserved_accesses_are_reported_by_the_lab_and_the_replay(ru
     r = run_tool("c30replay", tmp_path / "r/pid/mailbox.log", "--firmware", image)
     assert r.returncode == 0 and "result: identical" in r.stdout
     assert re.search(r"c30replay: warning: reserved address 0x808100 written at PC 0x[0-9A-F]{6}, cycle \d+", r.stderr)
+
+
+def test_a_doorbell_for_more_words_than_the_window_holds_is_an_unexpected_reply(run_tool, tmp_path):
+    # It was cut to 64 words without a word; now no reply is sent and the lab says so (exit 1).
+    src = tmp_path / "ring65.c"
+    src.write_text(STRAY_WRITE_FIRMWARE.replace(
+        "mbox_send(SCARA_MSG_TORQUE, SCARA_TORQUE_WORDS);", "MBOX_OUT_TYPE = SCARA_MSG_TORQUE; MBOX_DOORBELL = 65;"))
+    image = tmp_path / "ring65.out"
+    r = run_tool("c30cc", "-O2", src, "-o", image, "-I", ROOT / "firmware/include")
+    assert r.returncode == 0, r.stderr
+    r = run_tool("c30lab", "run", "--firmware", image, "--no-plots", "-q", "--set", "experiment.duration=0.005",
+                 "--set", "experiment.controllers=[pid]", "-o", tmp_path / "r")
+    assert r.returncode == 1
+    assert "pid: 5 unexpected replies from the firmware" in r.stderr
+    incidents = (tmp_path / "r/pid/incidents.csv").read_text()
+    assert "a doorbell for 65 words (type 0x20), more than the OUT window's 64: no reply was sent" in incidents

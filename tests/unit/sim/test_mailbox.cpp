@@ -87,6 +87,26 @@ TEST_CASE("replies the host does not take overrun the outbound FIFO", "[sim][mai
   CHECK(box.take_replies().size() == 2u);
 }
 
+TEST_CASE("a doorbell for more words than the OUT window holds sends nothing and is recorded", "[sim][mailbox]") {
+  using namespace c30::sim::mailbox_reg;
+  c30::sim::Mailbox box;
+  box.write(kOutType, 0x22, 10);
+  box.write(kDoorbell, 64, 11);  // the whole window: a reply
+  box.write(kDoorbell, 65, 12);  // one word more: it was cut to 64 before, silently
+  box.write(kDoorbell, 0xFFFFFFFFu, 13);
+  const auto replies = box.take_replies();
+  REQUIRE(replies.size() == 1u);
+  CHECK(replies[0].words.size() == 64u);
+  REQUIRE(box.bad_doorbells().size() == 2u);
+  CHECK(box.bad_doorbells()[0].cycle == 12u);
+  CHECK(box.bad_doorbells()[0].value == 65u);
+  CHECK(box.bad_doorbells()[0].type == 0x22u);
+  CHECK(box.bad_doorbells()[1].value == 0xFFFFFFFFu);
+  CHECK(box.replied() == 1u);
+  box.reset();
+  CHECK(box.bad_doorbells().empty());
+}
+
 TEST_CASE("the IN window reads the head message as plain words, kept current at post, IN_ACK and reset",
           "[sim][mailbox]") {
   c30::sim::Mailbox box({0, 2, 4});
