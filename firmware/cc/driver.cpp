@@ -341,6 +341,50 @@ DiagnosticList in_c_terms(const DiagnosticList& diags) {
   return out;
 }
 
+namespace {
+
+std::string hex6(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%06X", v);
+  return b;
+}
+
+// What compiled code assumes of where the linker put it, which a command file
+// can break without the linker seeing why: the vector table at address 0 (the
+// C30 takes its reset and interrupt vectors from words 0-63), and the small
+// model's one data page (crt0 loads DP once; every global is read through it).
+void check_c_placement(const coff::File& exe, const std::string& command_file_name, DiagnosticList& diagnostics) {
+  const SourceLocation where{command_file_name, 0, 0};
+  for (const coff::Section& s : exe.sections) {
+    if (s.name == ".vectors" && s.run_address != 0) {
+      diagnostics.error(where, ".vectors is at " + hex6(s.run_address) +
+                                   ", not 0: the C30 takes its reset and interrupt vectors from words 0-63 "
+                                   "(place it at 0 in SECTIONS, e.g. `.vectors: > VECS` with VECS at origin 0)");
+    }
+  }
+  uint32_t page = UINT32_MAX;
+  std::string page_owner;
+  for (const char* name : {".data", ".bss"}) {
+    for (const coff::Section& s : exe.sections) {
+      if (s.name != name || s.size == 0) continue;
+      const uint32_t first = s.run_address >> 16, last = (s.run_address + s.size - 1) >> 16;
+      if (page == UINT32_MAX) {
+        page = first;
+        page_owner = name;
+      }
+      if (first != page || last != page) {
+        diagnostics.error(where, std::string("small model: ") + name + " (" + hex6(s.run_address) + "-" +
+                                     hex6(s.run_address + s.size - 1) + ") is not all in the 64K-word page " +
+                                     hex6(page << 16) + "-" + hex6((page << 16) | 0xFFFF) + " of " + page_owner +
+                                     ": .data, .bss and the constant pool must lie in one page, which DP addresses "
+                                     "(docs/c-subset.md, Memory model)");
+      }
+    }
+  }
+}
+
+}  // namespace
+
 link::Result link_with_runtime(const std::vector<link::InputObject>& objects, const std::string& command_file,
                                const std::string& command_file_name) {
   link::Result fail;
@@ -377,6 +421,9 @@ link::Result link_with_runtime(const std::vector<link::InputObject>& objects, co
   lo.command_file_name = command_file_name;
   link::Result r = link::link(all, lo);
   r.diagnostics = in_c_terms(r.diagnostics);
+  if (r.executable) check_c_placement(*r.executable, command_file_name.empty() ? "<default map>" : command_file_name,
+                                      r.diagnostics);
+  if (r.diagnostics.has_errors()) r.executable.reset();
   return r;
 }
 

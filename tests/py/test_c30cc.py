@@ -1,4 +1,7 @@
 """c30cc's command line as a user types it."""
+import re
+
+import pytest
 
 
 def test_include_and_define_options_take_one_value_anywhere(run_tool, tmp_path):
@@ -101,3 +104,24 @@ def test_errors_in_generated_assembly_point_at_the_c_line(run_tool, tmp_path):
         assert '__asm("\\tFROB R0");' in r.stderr  # the C line is quoted
     r = run_tool("c30cc", "-c", "--no-source-comments", src, "-o", tmp_path / "inl.obj")
     assert r.returncode == 1 and f"{src}.asm:" in r.stderr  # no comment to map by: the generated file's own line
+
+
+# A command file can break what compiled code assumes without the linker seeing it:
+# the vector table must be at 0, and .data, .bss and the constant pool in DP's one page.
+@pytest.mark.parametrize("sections, said", [
+    (".vectors > VECS\n  .text > EXT\n  .data > RAM0\n  .bss > EXT\n  .stack > RAM1",
+     r"small model: \.bss \(0x[0-9A-F]{6}-0x[0-9A-F]{6}\) is not all in the 64K-word page 0x800000-0x80FFFF of \.data"),
+    (".text > EXT\n  .data > RAM0\n  .bss > RAM1\n  .stack > RAM1",
+     r"\.vectors is at 0x[0-9A-F]{6}, not 0: the C30 takes its reset and interrupt vectors from words 0-63"),
+])
+def test_a_command_file_that_breaks_the_c_placement_is_a_link_error(run_tool, tmp_path, sections, said):
+    cmd = tmp_path / "map.cmd"
+    cmd.write_text("MEMORY {\n  VECS: origin = 0, length = 0x40\n  EXT: origin = 0x40, length = 0x4000\n"
+                   "  RAM0: origin = 0x809800, length = 0x400\n  RAM1: origin = 0x809C00, length = 0x400\n}\n"
+                   "SECTIONS {\n  " + sections + "\n}\n")
+    src = tmp_path / "m.c"
+    src.write_text("int g; int h = 5;\nint main(void) { g = h + 1; return g; }\n")
+    p = run_tool("c30cc", "-T", cmd, src, "-o", tmp_path / "m.out")
+    assert p.returncode == 1
+    assert re.search(re.escape(str(cmd)) + ": error: " + said, p.stderr), p.stderr
+    assert not (tmp_path / "m.out").exists()
