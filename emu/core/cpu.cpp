@@ -365,10 +365,14 @@ void Cpu::enter_idle() {
   idle_ = true;
 }
 
+// The vector is read before the PC is pushed (its read stage comes before the
+// execute stage's push: docs/fidelity.md T6), so a push over the vector table
+// (SP still 0 after reset) does not change where the trap goes.
 void Cpu::trap(unsigned vector_address) {
   s_.st &= ~st::kGIE;
+  const uint32_t vector = read_data(vector_address);
   push(info_.pc + 1);
-  jump(read_data(vector_address));
+  jump(vector);
 }
 
 void Cpu::write_special_register(unsigned reg, uint32_t value) {
@@ -413,9 +417,11 @@ bool Cpu::take_interrupt() {
   s_.if_ &= ~(1u << bit);
   s_.st &= ~st::kGIE;
   info_.pc = s_.pc;
+  // The vector first, then the push (as trap()): with SP = 0 the push lands on INT0's vector.
+  const uint32_t vector = read_data(bit + 1) & kLow24;
   s_.sp += 1;
   write_data(s_.sp & kLow24, s_.pc);
-  s_.pc = read_data(bit + 1) & kLow24;
+  s_.pc = vector;
   cycle_ += 4;  // functional estimate; the cycle model charges the pipeline
   return true;
 }

@@ -4,21 +4,28 @@ namespace c30::profile {
 
 namespace {
 
-// The first read among accesses[from..]: an entry's vector word (the entry
-// pushes the return address, then reads the vector: Cpu::take_interrupt, Cpu::trap).
-uint32_t vector_read(const core::StepInfo& info, unsigned from) {
+// The first read, or write, among accesses[from..]: an entry's vector word and
+// its push of the return address (the entry reads the vector, then pushes:
+// Cpu::take_interrupt, Cpu::trap).
+const core::MemoryAccess* first_access(const core::StepInfo& info, unsigned from, bool write) {
   for (unsigned i = from; i < info.access_count; ++i) {
-    if (!info.accesses[i].write) return info.accesses[i].address;
+    if (info.accesses[i].write == write) return &info.accesses[i];
   }
-  return 0;
+  return nullptr;
+}
+
+uint32_t vector_read(const core::StepInfo& info, unsigned from) {
+  const core::MemoryAccess* a = first_access(info, from, false);
+  return a ? a->address : 0;
 }
 
 }  // namespace
 
 void CallStack::step(const core::StepInfo& info) {
   const CallEffect e = call_effect(info);
-  if (e.interrupt) {  // accesses[0]: the entry's push of the preempted PC
-    const uint32_t preempted = info.accesses[0].value & 0xFFFFFFu;
+  if (e.interrupt) {  // the entry's push holds the preempted PC
+    const core::MemoryAccess* push = first_access(info, 0, true);
+    const uint32_t preempted = push ? push->value & 0xFFFFFFu : info.pc;
     frames_.push_back({Frame::Kind::kInterrupt, preempted, preempted, vector_read(info, 0)});
   }
   if (e.opens()) {

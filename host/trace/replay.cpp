@@ -326,7 +326,6 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
     if (m.direction != Direction::kHostToDsp) continue;
     if (machine.cycle() < m.cycle && !run_to(m.cycle, i)) break;
     collect();
-    ++result.posts;
     // The recorded post went in; if this firmware has not taken the message
     // before, post this one once it has, as a host would wait for room, and
     // count it late (a divergence only with --strict-timing).
@@ -348,6 +347,7 @@ ReplayResult replay(const Trace& trace, const coff::File& firmware, const Replay
       }
     }
     const auto r = cap.post(m.type, m.words);
+    ++result.posts;  // (counted once posted: a firmware that halts while a post waits did not get it)
     const bool rejected = r != sim::Mailbox::PostResult::kAccepted;
     if (rejected != m.rejected) {
       cmp.diverge(i, describe(trace, i, m) + (rejected ? "\n  the mailbox rejected the post (inbound FIFO full), the recording has it accepted"

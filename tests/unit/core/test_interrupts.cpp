@@ -171,3 +171,53 @@ stk:    .word 0809f00h
   m.run_until(10'000);
   CHECK(m.cpu().state().r[2].mantissa == 7u);
 }
+
+// The vector is read (read stage) before the PC is pushed (execute stage;
+// docs/fidelity.md T6). With SP left at 0 after reset, INT0's push lands on
+// INT0's own vector word: the entry must still go to the handler, and the
+// word then holds the pushed PC. TRAP alike, with SP one below its vector.
+TEST_CASE("an interrupt or trap whose push overwrites its vector still goes to the handler", "[core][interrupts]") {
+  for (const auto mode : {c30::sim::Mode::kFunctional, c30::sim::Mode::kCycle}) {
+    INFO((mode == c30::sim::Mode::kCycle ? "cycle mode" : "functional mode"));
+    c30::sim::MachineConfig cfg;
+    cfg.mode = mode;
+    c30::sim::Machine m(cfg);
+    std::string error;
+    REQUIRE(m.load(build(R"(
+        .sect ".vectors"
+        .word start
+        .word isr                ; INT0, at address 1 = SP + 1
+        .text
+start:  ldi   1, ie
+        or    2000h, st
+loop:   br    loop
+isr:    ldi   7, r0
+        andn  2000h, st
+        br    $
+)"), error));
+    m.run_until(100);
+    const uint32_t loop = m.cpu().state().pc;  // waiting at `loop`
+    m.cpu().set_interrupt_pin(0, true);
+    CHECK(m.run_until(1000) == c30::sim::RunEnd::kHalted);
+    CHECK(m.cpu().state().r[0].mantissa == 7u);
+    CHECK(m.cpu().state().sp == 1u);
+    CHECK(m.bus().peek(1) == loop);
+  }
+  c30::sim::Machine m;
+  std::string error;
+  REQUIRE(m.load(build(R"(
+        .sect ".vectors"
+        .word start
+        .space 31
+        .word handler            ; TRAP 0 at 0x20
+        .text
+start:  ldi   1Fh, sp            ; the push goes to 0x20, TRAP 0's vector
+        trapu 0
+        br    $
+handler: ldi  9, r1
+        br    $
+)"), error));
+  CHECK(m.run_until(1000) == c30::sim::RunEnd::kHalted);
+  CHECK(m.cpu().state().r[1].mantissa == 9u);
+  CHECK(m.cpu().state().sp == 0x20u);
+}

@@ -434,6 +434,25 @@ stop:   br    stop
   CHECK_THAT(later.first_divergence, Catch::Contains("missing: the firmware sent no such reply") &&
                                          Catch::Contains("\nthen the firmware halted at cycle") &&
                                          Catch::Contains("before message " + std::to_string(second_post)));
+  // One that takes the first post but never acknowledges it, and halts while the
+  // second waits for room: that post was never made, and is not counted as fed.
+  const auto halts_waiting = c30::test::build(R"(
+        .sect ".vectors"
+        .word start
+        .word isr                ; INT0
+        .text
+start:  ldi   1, ie
+        or    2000h, st
+loop:   br    loop
+isr:    rpts  )" + std::to_string(t.messages[second_post].cycle - t.messages[0].cycle + 500) + R"(
+        nop
+stop:   br    stop               ; GIE = 0 in the handler: a halt
+)");
+  const ReplayResult waiting = replay(t, halts_waiting);
+  CHECK(waiting.halted);
+  CHECK(waiting.posts == 1u);
+  CHECK_THAT(waiting.totals(), Catch::Contains("posts: 1 fed"));
+  CHECK_THAT(waiting.first_divergence, Catch::Contains("before message " + std::to_string(second_post)));
   // A firmware that runs into an illegal instruction.
   const auto bad = c30::test::build(R"(
         .sect ".vectors"
