@@ -392,6 +392,12 @@ def test_a_c_program_that_spins_is_told_apart_from_one_that_returned(run_tool, t
         assert run_tool("c30cc", tmp_path / f"{name}.c", "-o", tmp_path / f"{name}.out").returncode == 0
     p = run_tool("c30run", tmp_path / "spin.out")
     assert p.returncode == 0 and "not at __c30_halt: main did not return" in p.stderr
+    assert "halted by a branch to itself with GIE = 0" in p.stderr
+    (tmp_path / "idle.c").write_text("#include <c30.h>\nint main(void) { c30_idle(); return 1; }\n")
+    assert run_tool("c30cc", tmp_path / "idle.c", "-o", tmp_path / "idle.out",
+                    "-I", ROOT / "firmware/include").returncode == 0
+    p = run_tool("c30run", tmp_path / "idle.out")  # it idles with no interrupt enabled: not a branch
+    assert p.returncode == 0 and "halted by IDLE with no interrupt enabled at PC" in p.stderr
     p = run_tool("c30run", tmp_path / "ret.out", "--dump", "__c30_exit_code")
     assert p.returncode == 0 and "did not return" not in p.stderr and p.stdout.endswith(": 0x00000003\n")
 

@@ -209,7 +209,8 @@ int main(int argc, char** argv) {
       // `for (;;);`) halts too, which the user should hear about.
       if (const c30::coff::Symbol* h = file.file->find_symbol("__c30_halt");
           h && h->section != c30::coff::kSectionUndefined && (h->value & 0xFFFFFFu) != cpu.state().pc) {
-        std::cerr << "c30run: note: halted by a branch to itself with GIE = 0 at PC "
+        std::cerr << "c30run: note: halted by "
+                  << (cpu.idle() ? "IDLE with no interrupt enabled" : "a branch to itself with GIE = 0") << " at PC "
                   << c30::format_word(cpu.state().pc, 6) << ", not at __c30_halt: main did not return\n";
       }
       break;
