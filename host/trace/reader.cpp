@@ -4,11 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "diag/input_file.hpp"
 #include "host/trace/sha256.hpp"
@@ -447,8 +449,54 @@ Trace parse_trace(std::string_view log_text, const std::string* sidecar, const s
 
 namespace {
 
-// The whole log as text: a .log as it is, a .log.gz decompressed (zlib reads
-// the gzip stream; the sidecar's log_sha256 is over the decompressed bytes).
+// A .log.gz's bytes decompressed: one gzip member or several in a row (as
+// `cat a.gz b.gz` makes, which gunzip and Python's gzip read), and nothing
+// else: bytes after the last member that are no gzip member are an error,
+// not ignored (zlib's gzread ignores them; the Python reader refuses them).
+std::string gunzip(const std::string& raw, const std::string& name) {
+  auto magic_at = [&](size_t at) {
+    return raw.size() - at >= 2 && static_cast<uint8_t>(raw[at]) == 0x1F && static_cast<uint8_t>(raw[at + 1]) == 0x8B;
+  };
+  if (!magic_at(0)) throw TraceError(name, 0, "not a valid gzip file: no gzip header");
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  size_t at = 0;
+  while (at < raw.size()) {
+    if (!magic_at(at)) {
+      throw TraceError(name, 0, "not a valid gzip file: " + std::to_string(raw.size() - at) +
+                                    " bytes after the gzip data (from byte " + std::to_string(at) + ")");
+    }
+    z_stream z{};
+    if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) throw TraceError(name, 0, "cannot decompress: zlib failed to start");
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data() + at));
+    z.avail_in = static_cast<uInt>(std::min<size_t>(raw.size() - at, UINT32_MAX));
+    int r = Z_OK;
+    std::string problem;
+    for (;;) {
+      z.next_out = reinterpret_cast<Bytef*>(buf.data());
+      z.avail_out = static_cast<uInt>(buf.size());
+      r = inflate(&z, Z_NO_FLUSH);
+      text.append(buf.data(), buf.size() - z.avail_out);
+      if (r == Z_STREAM_END) break;
+      if ((r == Z_OK || r == Z_BUF_ERROR) && z.avail_in == 0 && z.avail_out != 0) {
+        problem = "the compressed data ends early (truncated)";
+        break;
+      }
+      if (r != Z_OK) {
+        problem = z.msg ? z.msg : "corrupt compressed data";
+        break;
+      }
+    }
+    const size_t used = (raw.size() - at) - z.avail_in;
+    inflateEnd(&z);
+    if (!problem.empty()) throw TraceError(name, 0, "not a valid gzip file: " + problem);
+    at += used;
+  }
+  return text;
+}
+
+// The whole log as text: a .log as it is, a .log.gz decompressed (gunzip();
+// the sidecar's log_sha256 is over the decompressed bytes).
 std::string read_log_text(const std::filesystem::path& log, const std::string& name) {
   if (log.extension() == ".asc" || log.extension() == ".blf") {
     throw TraceError(name, 0, "the C++ reader reads candump .log and .log.gz files; convert with c30trace (Python) first");
@@ -457,21 +505,10 @@ std::string read_log_text(const std::filesystem::path& log, const std::string& n
     if (const std::string why = diag::unreadable_reason(log.string()); !why.empty()) {
       throw TraceError(name, 0, "cannot read the file: " + why);
     }
-    gzFile gz = gzopen(log.c_str(), "rb");
-    if (!gz) throw TraceError(name, 0, "cannot read the file");
-    std::string text;
-    char buf[1 << 16];
-    int n = 0;
-    while ((n = gzread(gz, buf, sizeof buf)) > 0) text.append(buf, static_cast<size_t>(n));
-    int code = Z_OK;
-    const char* why = gzerror(gz, &code);
-    const bool plain = gzdirect(gz) == 1;  // zlib would pass a file that is not gzip through as it is
-    const bool bad = plain || n < 0 || (code != Z_OK && code != Z_STREAM_END);
-    const std::string message = plain ? std::string("not a valid gzip file: no gzip header")
-                                      : bad ? std::string("not a valid gzip file: ") + why : "";
-    gzclose(gz);
-    if (bad) throw TraceError(name, 0, message);
-    return text;
+    std::string why;
+    const std::optional<std::string> raw = diag::read_input_file(log.string(), why);
+    if (!raw) throw TraceError(name, 0, "cannot read the file: " + why);
+    return gunzip(*raw, name);
   }
   std::string why;
   std::optional<std::string> text = diag::read_input_file(log.string(), why);

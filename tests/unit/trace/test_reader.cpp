@@ -189,7 +189,29 @@ TEST_CASE("a .log.gz reads like its .log, with the sidecar; a bad gzip is an err
   const std::string packed = c30::test::slurp(dir / "run.log.gz");
   c30::test::spit(dir / "cut.log.gz", packed.substr(0, packed.size() / 2));
   c30::test::spit(dir / "plain.log.gz", text);
-  for (const char* bad : {"cut.log.gz", "plain.log.gz"}) {
+  c30::test::spit(dir / "trailing.log.gz", packed + "junk after the data\n");  // zlib's gzread ignored it
+  c30::test::spit(dir / "empty.log.gz", "");
+  // Two gzip members in a row (cat a.gz b.gz) are one text, as gunzip reads them.
+  const size_t half = text.find('\n', text.size() / 2) + 1;
+  std::string two;
+  for (const std::string& part : {text.substr(0, half), text.substr(half)}) {
+    c30::test::spit(dir / "part.gz", "");
+    gzFile p = gzopen((dir / "part.gz").c_str(), "wb");
+    REQUIRE(p);
+    REQUIRE(gzwrite(p, part.data(), static_cast<unsigned>(part.size())) == static_cast<int>(part.size()));
+    REQUIRE(gzclose(p) == Z_OK);
+    two += c30::test::slurp(dir / "part.gz");
+  }
+  c30::test::spit(dir / "two.log.gz", two);
+  CHECK(read_trace(dir / "two.log.gz", {.use_sidecar = false}).messages.size() == 400u);
+  try {
+    read_trace(dir / "trailing.log.gz", {.use_sidecar = false});
+    FAIL("accepted");
+  } catch (const TraceError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("not a valid gzip file: 20 bytes after the gzip data (from byte " +
+                                         std::to_string(packed.size()) + ")"));
+  }
+  for (const char* bad : {"cut.log.gz", "plain.log.gz", "empty.log.gz"}) {
     INFO(bad);
     try {
       read_trace(dir / bad, {.use_sidecar = false});
