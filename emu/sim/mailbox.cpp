@@ -57,7 +57,9 @@ void Mailbox::write(uint32_t address, uint32_t value, uint64_t cycle) {
     case kControl: control_ = value & 0xFu; return;
     case kClearFlags: sticky_ &= ~(value & 0xCu); return;
     case kDoorbell: {
-      if (value > kWords) {  // more words than the window holds: refused, never cut short silently
+      // More words than the window holds, or a type a trace cannot carry (8 bits):
+      // refused and recorded, never cut short silently.
+      if (value > kWords || out_type_ > kMaxType) {
         bad_doorbells_.push_back({cycle, out_type_, value});
         return;
       }

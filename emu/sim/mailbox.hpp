@@ -40,6 +40,7 @@ inline constexpr uint32_t kClearFlags = kBase + 0x08; // W: 1 bits clear the sti
 inline constexpr uint32_t kInWindow = kBase + 0x100;  // R: 64 words of the inbound head message
 inline constexpr uint32_t kOutWindow = kBase + 0x200; // R/W: 64 words of the reply being built
 inline constexpr uint32_t kWords = 64;
+inline constexpr uint32_t kMaxType = 255;  // message types 0-255
 inline constexpr uint32_t kLast = kBase + 0x2FF;
 }  // namespace mailbox_reg
 
@@ -57,8 +58,9 @@ struct Overrun {
   uint32_t sequence = 0;
 };
 
-// A doorbell rung with a word count over 64 (the OUT window's size): no
-// reply is sent, and this record says when and what was asked.
+// A doorbell rung with a word count over 64 (the OUT window's size) or with
+// OUT_TYPE over 255 (the message types' range: a trace's 8-bit type field):
+// no reply is sent, and this record says when and what was asked.
 struct BadDoorbell {
   uint64_t cycle = 0;
   uint32_t type = 0;   // OUT_TYPE then

@@ -152,8 +152,13 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   for (; bad_doorbells_seen_ < bad.size(); ++bad_doorbells_seen_) {  // (a reply never sent: unexpected, not lost)
     const sim::BadDoorbell& b = bad[bad_doorbells_seen_];
     std::ostringstream s;
-    s << "a doorbell for " << b.value << " words (type 0x" << std::hex << b.type << std::dec
-      << "), more than the OUT window's 64: no reply was sent";
+    if (b.value > sim::mailbox_reg::kWords) {
+      s << "a doorbell for " << b.value << " words (type 0x" << std::hex << b.type << std::dec
+        << "), more than the OUT window's 64: no reply was sent";
+    } else {
+      s << "a doorbell with OUT_TYPE 0x" << std::hex << b.type << std::dec << " (" << b.value
+        << " words), over 255: no reply was sent";
+    }
     reply.unexpected.push_back({b.cycle, s.str()});
   }
   reply.bus_warnings = machine_->cpu().take_warnings();

@@ -103,6 +103,12 @@ TEST_CASE("a doorbell for more words than the OUT window holds sends nothing and
   CHECK(box.bad_doorbells()[0].type == 0x22u);
   CHECK(box.bad_doorbells()[1].value == 0xFFFFFFFFu);
   CHECK(box.replied() == 1u);
+  box.write(kOutType, 0x120, 14);  // a type over 255 (a trace's type field has 8 bits)
+  box.write(kDoorbell, 6, 15);
+  CHECK(box.take_replies().empty());
+  REQUIRE(box.bad_doorbells().size() == 3u);
+  CHECK(box.bad_doorbells()[2].type == 0x120u);
+  CHECK(box.bad_doorbells()[2].value == 6u);
   box.reset();
   CHECK(box.bad_doorbells().empty());
 }
