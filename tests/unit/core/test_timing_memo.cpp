@@ -263,15 +263,25 @@ TEST_CASE("the timing memo is off with set_memo(false) and counts nothing", "[co
   CHECK(counts.recorded == 0);
 }
 
+namespace {
+// Runs `source` with and without the memo, step by step and in batches, and
+// checks that they agree; returns the memo's counts of each way.
+std::array<c30::core::PipelineModel::MemoCounts, 2> compare_memo(const std::string& source,
+                                                                 const std::vector<uint64_t>& stops) {
+  std::array<c30::core::PipelineModel::MemoCounts, 2> counts;
+  for (const bool observed : {false, true}) {
+    INFO((observed ? "step by step" : "batches"));
+    const Trace with = run(source, true, observed, &counts[observed], stops);
+    const Trace without = run(source, false, observed, nullptr, stops);
+    check_same(with, without);
+  }
+  return counts;
+}
+}  // namespace
+
 TEST_CASE("the timing memo gives the rules' cycles on loops that never idle", "[core][memo]") {
-  const std::vector<uint64_t> stops = {3u, 101u, 1'000u, 7'777u, 30'001u, 100'000u};
   for (const char* source : {kDotLoop, kExternalLoop}) {
-    for (const bool observed : {false, true}) {
-      INFO((observed ? "step by step" : "batches"));
-      c30::core::PipelineModel::MemoCounts counts;
-      const Trace with = run(source, true, observed, &counts, stops);
-      const Trace without = run(source, false, observed, nullptr, stops);
-      check_same(with, without);
+    for (const auto& counts : compare_memo(source, {3u, 101u, 1'000u, 7'777u, 30'001u, 100'000u})) {
       // The loop closes on a drain's start state: after the first rounds
       // nearly everything is replayed.
       CHECK(counts.replayed > 10 * counts.recorded);
@@ -341,14 +351,7 @@ TEST_CASE("the timing memo gives the rules' cycles on random programs that never
   for (int program = 0; program < 40; ++program) {
     const std::string source = random_loop_program(rng);
     INFO("program " << program << ":\n" << source);
-    for (const bool observed : {false, true}) {
-      INFO((observed ? "step by step" : "batches"));
-      c30::core::PipelineModel::MemoCounts counts;
-      const Trace with = run(source, true, observed, &counts, stops);
-      const Trace without = run(source, false, observed, nullptr, stops);
-      check_same(with, without);
-      replayed += counts.replayed;
-    }
+    for (const auto& counts : compare_memo(source, stops)) replayed += counts.replayed;
   }
   CHECK(replayed > 0);
 }
