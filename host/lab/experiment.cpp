@@ -91,7 +91,14 @@ RunResult run_experiment(const ExperimentConfig& config, const std::string& cont
       b[SCARA_SAMPLE_QRD] = r.qd[j];
       b[SCARA_SAMPLE_QRDD] = r.qdd[j];
     }
-    const link::SampleReply reply = link.exchange(input);
+    link::SampleReply reply;
+    try {
+      reply = link.exchange(input);
+    } catch (const link::DspStopped& e) {  // the samples so far are kept: the run ends here, reported
+      result.dsp_stopped = e.what();
+      result.incidents.push_back({t, k, e.cycle, e.what() + std::string(": run stopped")});
+      break;
+    }
     row.busy_cycles = reply.busy_cycles;
     row.reply_cycles = reply.replied ? reply.reply_cycle - reply.post_cycle : 0;
     row.overrun = reply.overrun;

@@ -48,6 +48,7 @@ struct RunResult {
   std::vector<SampleRow> rows;
   std::vector<Incident> incidents;  // deadline misses, overruns, status bits, divergence
   bool diverged = false;            // the plant state left the finite range: the run stopped
+  std::string dsp_stopped;          // the DSP stopped while serving a sample (DspStopped): the run stopped; "" if not
   uint64_t cycles_per_sample = 0;   // 0 natively
   uint64_t late_replies = 0;
   uint64_t unexpected_replies = 0;  // replies the protocol has no place for (SampleReply::unexpected)

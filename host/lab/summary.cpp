@@ -15,6 +15,7 @@ RunSummary summarise(const ExperimentConfig& config, const RunResult& run) {
   s.cycles_per_sample = run.cycles_per_sample;
   s.clock_mhz = config.clkin_hz / 2e6;
   s.diverged = run.diverged;
+  s.dsp_stopped = run.dsp_stopped;
   s.late_replies = run.late_replies;
   s.unexpected_replies = run.unexpected_replies;
   s.bus_warnings = run.bus_warnings;
@@ -91,6 +92,7 @@ nlohmann::json to_json(const RunSummary& s) {
           {"bus_warnings", s.bus_warnings},
           {"status_reports", s.status_reports},
           {"diverged", s.diverged},
+          {"dsp_stopped", s.dsp_stopped.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.dsp_stopped)},
           {"wall_seconds", s.wall_seconds},
           {"realtime_factor", s.realtime_factor}};
 }
@@ -137,6 +139,7 @@ void write_table(std::ostream& out, const RunSummary& s, const ExperimentConfig&
                 s.bus_warnings ? (", unmapped/reserved addresses used " + std::to_string(s.bus_warnings)).c_str() : "",
                 s.diverged ? ", DIVERGED" : "");
   out << line;
+  if (!s.dsp_stopped.empty()) out << "  " << s.dsp_stopped << ": run stopped after " << s.samples << " samples\n";
   std::snprintf(line, sizeof line, "  wall time %.3f s (%.1f x real time)\n", s.wall_seconds, s.realtime_factor);
   out << line;
 }

@@ -35,6 +35,7 @@ struct RunSummary {
   uint64_t unexpected_replies = 0;
   uint64_t bus_warnings = 0;                // unmapped or reserved addresses used (once per address)
   bool diverged = false;
+  std::string dsp_stopped;                  // why the DSP stopped during a sample ("" if it did not)
   double first_miss_t = -1;                 // [s], −1: none
   double wall_seconds = 0, realtime_factor = 0;
 };

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,14 @@ struct SampleReply {
   // exchange (or the configuration before it), as the CPU reports them: PC,
   // address and cycle, once per address (DspLink).
   std::vector<std::string> bus_warnings;
+};
+
+// The DSP stopped (illegal instruction, bus fault with stop, SWI, a halt)
+// while serving a sample: what happened, where and when. The run ends there
+// with what it has (RunResult::dsp_stopped), not as bad input.
+struct DspStopped : std::runtime_error {
+  DspStopped(const std::string& what, uint64_t at) : std::runtime_error(what), cycle(at) {}
+  uint64_t cycle = 0;  // the DSP's cycle when it stopped
 };
 
 class ControllerLink {

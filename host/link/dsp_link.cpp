@@ -41,9 +41,16 @@ void DspLink::check(sim::RunEnd end, const char* during) {
   if (end == sim::RunEnd::kCycleLimit) return;
   const core::Fault& f = machine_->cpu().fault();
   std::ostringstream m;
-  m << "the DSP stopped during " << during << ": " << sim::run_end_name(end) << " at PC 0x" << std::hex
-    << machine_->cpu().state().pc << std::dec << ", cycle " << machine_->cycle();
-  if (!f.message.empty()) m << " (" << f.message << ")";
+  m << "the DSP stopped during " << during << ": ";
+  if (!f.message.empty()) {  // it names what, where and when itself
+    m << f.message;
+  } else {
+    m << sim::run_end_name(end) << " at PC 0x" << std::hex << std::uppercase << std::setw(6) << std::setfill('0')
+      << machine_->cpu().state().pc << std::dec << ", cycle " << machine_->cycle();
+  }
+  if (std::string_view(during).starts_with("a sample") || std::string_view(during).starts_with("the wait")) {
+    throw DspStopped(m.str(), machine_->cycle());
+  }
   throw std::runtime_error(m.str());
 }
 

@@ -342,3 +342,27 @@ def test_a_doorbell_for_more_words_than_the_window_holds_is_an_unexpected_reply(
     assert "pid: 5 unexpected replies from the firmware" in r.stderr
     incidents = (tmp_path / "r/pid/incidents.csv").read_text()
     assert "a doorbell for 65 words (type 0x20), more than the OUT window's 64: no reply was sent" in incidents
+
+
+def test_a_dsp_that_stops_mid_run_keeps_the_samples_before_and_says_where(run_tool, tmp_path):
+    # An illegal word at sample 3: the run ends there, exit 1, with its folder written
+    # (it used to end as bad input with no samples, summary or incidents).
+    src = tmp_path / "stops.c"
+    src.write_text(STRAY_WRITE_FIRMWARE.replace(
+        "*(volatile unsigned *)0x808100 = 1;", 'if (MBOX_IN[0] == 3) __asm("\\t.word 0FFFFFFFFh");'))
+    image = tmp_path / "stops.out"
+    r = run_tool("c30cc", "-O2", src, "-o", image, "-I", ROOT / "firmware/include")
+    assert r.returncode == 0, r.stderr
+    r = run_tool("c30lab", "run", "--firmware", image, "-q", "--set", "experiment.duration=0.01",
+                 "--set", "experiment.controllers=[pid]", "-o", tmp_path / "r")
+    assert r.returncode == 1, r.stderr
+    said = re.search(r"pid: the DSP stopped during a sample: illegal instruction 0xFFFFFFFF at PC 0x[0-9A-F]{6}, "
+                     r"cycle (\d+): no C30 instruction has this encoding, after 3 samples \(incidents.csv\)", r.stderr)
+    assert said, r.stderr
+    rows = list(csv.DictReader((tmp_path / "r/pid/samples.csv").open()))
+    assert len(rows) == 3
+    incidents = (tmp_path / "r/pid/incidents.csv").read_text()
+    assert f"0.003000,3,{said.group(1)},\"the DSP stopped during a sample: illegal instruction" in incidents
+    summary = json.loads((tmp_path / "r/pid/summary.json").read_text())
+    assert summary["samples"] == 3 and "illegal instruction" in summary["dsp_stopped"]
+    assert (tmp_path / "r/plots/position_tracking.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"  # the samples before

@@ -62,6 +62,9 @@ bool report_outcome(const ExperimentConfig& config, const std::string& out_dir, 
   bool ok = true;
   for (const ControllerRun& r : outcome.runs) {
     const char* who = r.summary.controller.c_str();
+    if (!r.summary.dsp_stopped.empty())
+      std::fprintf(stderr, "c30lab: error: %s: %s, after %u samples (incidents.csv)\n", who, r.summary.dsp_stopped.c_str(),
+                   r.summary.samples);
     if (r.summary.diverged)
       std::fprintf(stderr, "c30lab: error: %s: the plant diverged after %u samples (incidents.csv)\n", who, r.summary.samples);
     if (r.summary.deadline_misses)
@@ -75,7 +78,7 @@ bool report_outcome(const ExperimentConfig& config, const std::string& out_dir, 
     if (r.summary.bus_warnings)  // a warning, as c30run's default --on-unmapped warn
       std::fprintf(stderr, "c30lab: warning: %s: the firmware used %llu unmapped or reserved addresses (incidents.csv)\n",
                    who, static_cast<unsigned long long>(r.summary.bus_warnings));
-    ok = ok && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0 &&
+    ok = ok && r.summary.dsp_stopped.empty() && !r.summary.diverged && r.summary.deadline_misses == 0 && r.summary.overruns == 0 &&
          r.summary.unexpected_replies == 0;
     if (r.summary.cycles_per_sample && r.summary.budget_used_max > config.budget_limit) {
       std::fprintf(stderr, "c30lab: error: %s used %.2f %% of the sample period in its slowest sample (limit %.4g %%, "
