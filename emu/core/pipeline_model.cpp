@@ -74,13 +74,17 @@ Access PipelineModel::fetch_timing(const StepInfo& step, uint64_t fetch_cycle) c
   return step.fetch_where;
 }
 
+void PipelineModel::keep_reservations() {
+  if (!memo_enabled_) return;
+  leave_memo();
+  memo_enabled_ = false;
+}
+
 uint64_t PipelineModel::first_free(Resource r, uint64_t t, uint32_t length) {
   // The DMA asks about the reservations themselves, which a memo replay does
-  // not make: the memo stays off from the first question on (until reset).
-  if (memo_enabled_) {
-    leave_memo();
-    memo_enabled_ = false;
-  }
+  // not make: the memo stays off from the first question on (until reset),
+  // if no register write turned it off before (keep_reservations()).
+  keep_reservations();
   if (r == Resource::kNone) return t;
   const auto ri = static_cast<size_t>(r);
   for (uint64_t start = t;; ++start) {

@@ -103,6 +103,11 @@ class PipelineModel {
   static constexpr uint64_t kUnsettled = UINT64_MAX - 1;
   // (Asking turns the memo off until reset(): it does not keep reservations.)
   uint64_t first_free(Resource r, uint64_t t, uint32_t length);
+  // The DMA may ask from now on: the memo is off until reset(), with every
+  // reservation from the current segment's start on made by the rules. (At
+  // the first first_free() would be too late: a replayed segment that
+  // started after the cycle asked about left no reservations before it.)
+  void keep_reservations();
   // Cycles before this are final: the next instruction's fetch, and so every
   // later access, cannot start before the last one's decode stage (or an idle
   // restart).

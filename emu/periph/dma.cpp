@@ -147,6 +147,7 @@ uint32_t Dma::read(uint32_t address, uint64_t cycle) {
 }
 
 void Dma::write(uint32_t address, uint32_t value, uint64_t cycle) {
+  if (before_write_) before_write_();
   sync(cycle);
   // Any register write can (re)start the DMA (e.g. a counter written after a
   // TC stop, UG 12-54); its next access is never before the next cycle.

@@ -117,6 +117,11 @@ class Dma final : public Peripheral {
   static constexpr uint64_t kCpuUseUnknown = kNever - 1;
   using CpuResourceUse = std::function<uint64_t(core::Resource, uint64_t cycle, uint32_t length)>;
   void set_cpu_resource_use(CpuResourceUse use) { cpu_use_ = std::move(use); }
+  // Called at each register write, before it takes effect: any write may start
+  // the DMA, whose questions about the CPU's use may reach back to cycles
+  // before the current instruction (a synchronisation event latched at its
+  // own cycle), so the cycle model must keep its reservations from then on.
+  void set_before_write(std::function<void()> notice) { before_write_ = std::move(notice); }
   // The next access is due but the CPU's use of its cycles is not known yet.
   bool waiting_for_cpu() const;
   // Cycles the DMA's accesses waited for the CPU since reset.
@@ -154,6 +159,7 @@ class Dma final : public Peripheral {
   uint32_t ie_ = 0;
   std::function<void(unsigned, uint64_t)> acknowledge_;
   CpuResourceUse cpu_use_;
+  std::function<void()> before_write_;
   uint64_t conflict_cycles_ = 0;
   std::vector<DmaAccess> accesses_;
   bool record_ = false;

@@ -34,6 +34,7 @@ Machine::Machine(MachineConfig config)
   if (config_.mode == Mode::kCycle) {
     periph_.dma().set_cpu_resource_use(
         [this](core::Resource r, uint64_t t, uint32_t length) { return pipeline_.first_free(r, t, length); });
+    periph_.dma().set_before_write([this] { pipeline_.keep_reservations(); });
   }
   pipeline_.set_memo(config_.timing_memo);
   cpu_.set_unmapped_policy(config_.on_unmapped);

@@ -355,3 +355,53 @@ TEST_CASE("the timing memo gives the rules' cycles on random programs that never
   }
   CHECK(replayed > 0);
 }
+
+TEST_CASE("the timing memo is off from the DMA's first register write: a synchronised DMA under a loop that never idles",
+          "[core][memo]") {
+  // The DMA synchronises on timer 0: it latches the timer's event at the
+  // timer's own cycle and asks the model about the cycles after it, which can
+  // lie before the wake of the segment the memo is replaying (a crossed
+  // drain's completion). Found by a review: with the memo turned off only at
+  // the DMA's first question, the CPU's CALL pushes to the external stack and
+  // its fetches, in a segment replayed before, held no reservations, and the
+  // DMA (and its DINT, and R6) came earlier than the rules say.
+  const std::string source = R"(
+        .sect ".vectors"
+        .word start
+        .space 10
+        .word dint               ; DINT, vector 11
+        .sect ".ext"
+start:  ldp   stk
+        ldi   @stk, sp
+        ldi   @t0, ar0
+        ldi   289, r0
+        sti   r0, *+ar0(8)
+        ldi   2C0h, r0
+        sti   r0, *ar0           ; timer 0 running
+        ldi   @dma, ar1
+        ldi   @src, r0
+        sti   r0, *+ar1(4)
+        ldi   @dst, r0
+        sti   r0, *+ar1(6)
+        ldi   1, r0
+        sti   r0, *+ar1(8)       ; one word
+        ldi   @ie0, ie           ; EDINT, and TINT0 for the DMA (bit 24)
+        or    2000h, st
+        ldi   @ctl, r0           ; TCINT | TC | SYNC = read | INCDST | INCSRC | START
+        sti   r0, *ar1
+loop:   call  sub
+        br    loop
+sub:    addi  1, r7
+        rets
+dint:   ldi   r7, r6
+        reti
+stk:    .word 01000h             ; the stack in external memory
+t0:     .word 0808020h
+dma:    .word 0808000h
+src:    .word 02000h
+dst:    .word 0809c00h
+ie0:    .word 01000400h
+ctl:    .word 0D53h
+)";
+  compare_memo(source, {5'000u, 20'000u});
+}
