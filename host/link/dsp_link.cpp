@@ -37,7 +37,7 @@ DspLink::DspLink(const coff::File& firmware, DspLinkConfig config, trace::TraceW
   }
 }
 
-void DspLink::check(sim::RunEnd end, const char* during) {
+void DspLink::check(sim::RunEnd end, const char* during, Phase phase) {
   if (end == sim::RunEnd::kCycleLimit) return;
   const core::Fault& f = machine_->cpu().fault();
   std::ostringstream m;
@@ -48,9 +48,7 @@ void DspLink::check(sim::RunEnd end, const char* during) {
     m << sim::run_end_name(end) << " at PC 0x" << std::hex << std::uppercase << std::setw(6) << std::setfill('0')
       << machine_->cpu().state().pc << std::dec << ", cycle " << machine_->cycle();
   }
-  if (std::string_view(during).starts_with("a sample") || std::string_view(during).starts_with("the wait")) {
-    throw DspStopped(m.str(), machine_->cycle());
-  }
+  if (phase == Phase::kSamples) throw DspStopped(m.str(), machine_->cycle());
   throw std::runtime_error(m.str());
 }
 
@@ -118,7 +116,7 @@ SampleReply DspLink::exchange(const SampleInput& input) {
     reply.late.push_back(l);
   };
   // Finish whatever the DSP still does (an overdue sample), then idle to the post.
-  check(machine_->run_until(post_cycle), "the wait for a sample");
+  check(machine_->run_until(post_cycle), "the wait for a sample", Phase::kSamples);
   // Anything but a torque of the right size has no place in the protocol.
   auto is_torque = [&](const sim::MailboxMessage& r) {
     if (r.type == SCARA_MSG_TORQUE && r.words.size() == SCARA_TORQUE_WORDS) return true;
@@ -136,7 +134,7 @@ SampleReply DspLink::exchange(const SampleInput& input) {
   for (size_t i = 0; i < input.joints.size(); ++i) words[SCARA_SAMPLE_JOINT0 + i] = to_c30_word(input.joints[i]);
   reply.post_cycle = post_cycle;
   post(SCARA_MSG_SAMPLE, words, &reply.overrun);
-  check(machine_->run_until_idle(deadline), "a sample");
+  check(machine_->run_until_idle(deadline), "a sample", Phase::kSamples);
   // Busy until IDLE, timed to the deadline when it missed it (docs/experiments.md):
   // the instruction running at the deadline ends a cycle or two past it.
   reply.busy_cycles = std::min(machine_->cycle() - post_cycle, cycles_per_sample_);

@@ -49,7 +49,10 @@ class DspLink : public ControllerLink {
   uint64_t late_replies() const { return late_replies_; }
 
  private:
-  void check(sim::RunEnd end, const char* during);
+  // Throws unless `end` is the cycle limit: DspStopped while serving samples
+  // (the run keeps what it has), std::runtime_error during boot or configuration.
+  enum class Phase : uint8_t { kSetUp, kSamples };
+  void check(sim::RunEnd end, const char* during, Phase phase = Phase::kSetUp);
   std::vector<sim::MailboxMessage> take();
   void post(uint32_t type, const std::vector<uint32_t>& words, bool* overrun);
   // Posts a CONFIG/RESET and waits for its ACK; returns the ACK code.
