@@ -310,12 +310,18 @@ int main(void) {
 """
 
 
-def test_unmapped_or_reserved_accesses_are_reported_by_the_lab_and_the_replay(run_tool, tmp_path):
-    src = tmp_path / "stray.c"
-    src.write_text(STRAY_WRITE_FIRMWARE)
-    image = tmp_path / "stray.out"
+def build_firmware(run_tool, tmp_path, name, source):
+    """A firmware image compiled from `source` as the SCARA firmware is (-O2)."""
+    src = tmp_path / f"{name}.c"
+    src.write_text(source)
+    image = tmp_path / f"{name}.out"
     r = run_tool("c30cc", "-O2", src, "-o", image, "-I", ROOT / "firmware/include")
     assert r.returncode == 0, r.stderr
+    return image
+
+
+def test_unmapped_or_reserved_accesses_are_reported_by_the_lab_and_the_replay(run_tool, tmp_path):
+    image = build_firmware(run_tool, tmp_path, "stray", STRAY_WRITE_FIRMWARE)
     r = run_tool("c30lab", "run", "--firmware", image, "--no-plots", "-q", "--set", "experiment.duration=0.02",
                  "--set", "experiment.controllers=[pid]", "-o", tmp_path / "r")
     assert r.returncode == 0, r.stderr  # a warning, as c30run's default --on-unmapped warn
@@ -330,12 +336,8 @@ def test_unmapped_or_reserved_accesses_are_reported_by_the_lab_and_the_replay(ru
 
 def test_a_doorbell_for_more_words_than_the_window_holds_is_an_unexpected_reply(run_tool, tmp_path):
     # It was cut to 64 words without a word; now no reply is sent and the lab says so (exit 1).
-    src = tmp_path / "ring65.c"
-    src.write_text(STRAY_WRITE_FIRMWARE.replace(
+    image = build_firmware(run_tool, tmp_path, "ring65", STRAY_WRITE_FIRMWARE.replace(
         "mbox_send(SCARA_MSG_TORQUE, SCARA_TORQUE_WORDS);", "MBOX_OUT_TYPE = SCARA_MSG_TORQUE; MBOX_DOORBELL = 65;"))
-    image = tmp_path / "ring65.out"
-    r = run_tool("c30cc", "-O2", src, "-o", image, "-I", ROOT / "firmware/include")
-    assert r.returncode == 0, r.stderr
     r = run_tool("c30lab", "run", "--firmware", image, "--no-plots", "-q", "--set", "experiment.duration=0.005",
                  "--set", "experiment.controllers=[pid]", "-o", tmp_path / "r")
     assert r.returncode == 1
@@ -347,12 +349,8 @@ def test_a_doorbell_for_more_words_than_the_window_holds_is_an_unexpected_reply(
 def test_a_dsp_that_stops_mid_run_keeps_the_samples_before_and_says_where(run_tool, tmp_path):
     # An illegal word at sample 3: the run ends there, exit 1, with its folder written
     # (it used to end as bad input with no samples, summary or incidents).
-    src = tmp_path / "stops.c"
-    src.write_text(STRAY_WRITE_FIRMWARE.replace(
+    image = build_firmware(run_tool, tmp_path, "stops", STRAY_WRITE_FIRMWARE.replace(
         "*(volatile unsigned *)0x808100 = 1;", 'if (MBOX_IN[0] == 3) __asm("\\t.word 0FFFFFFFFh");'))
-    image = tmp_path / "stops.out"
-    r = run_tool("c30cc", "-O2", src, "-o", image, "-I", ROOT / "firmware/include")
-    assert r.returncode == 0, r.stderr
     r = run_tool("c30lab", "run", "--firmware", image, "-q", "--set", "experiment.duration=0.01",
                  "--set", "experiment.controllers=[pid]", "-o", tmp_path / "r")
     assert r.returncode == 1, r.stderr
